@@ -1,0 +1,107 @@
+cmake_minimum_required(VERSION 3.22)
+project(peacock_bench LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(PEACOCK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PEACOCK_WERROR "Treat warnings as errors" ON)
+
+# Every dependency is a Debian 12 package (scripts/install_deps.sh installs exactly these).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(octomap REQUIRED)
+find_package(ompl REQUIRED)
+find_package(fcl REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(GTest REQUIRED)
+find_package(sdformat12 REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+set(PEACOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+    -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2
+    # GCC 12 reports false -Wrestrict positives inside libstdc++ string code at -O3 (GCC PR 105329).
+    -Wno-restrict)
+if(PEACOCK_WERROR)
+  list(APPEND PEACOCK_WARNINGS -Werror)
+endif()
+if(PEACOCK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Third-party headers are system headers so their warnings do not drown ours.
+add_library(peacock_third_party INTERFACE)
+target_include_directories(peacock_third_party SYSTEM INTERFACE
+  ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS} ${EMBREE_INCLUDE_DIRS})
+target_link_libraries(peacock_third_party INTERFACE
+  Eigen3::Eigen ${OCTOMAP_LIBRARIES} fcl sdformat12::sdformat12 embree yaml-cpp)
+
+execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
+  OUTPUT_VARIABLE PEACOCK_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT PEACOCK_GIT_COMMIT)
+  set(PEACOCK_GIT_COMMIT "unknown")
+endif()
+
+function(peacock_library name)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARGN})
+  list(FILTER sources EXCLUDE REGEX "(_bench|_main)\\.cpp$")
+  if(NOT sources)  # a folder whose first source has not landed yet
+    set(sources ${PROJECT_BINARY_DIR}/${name}_empty.cpp)
+    file(WRITE ${sources} "")
+  endif()
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${PEACOCK_WARNINGS})
+  target_compile_definitions(${name} PUBLIC
+    PEACOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PEACOCK_GIT_COMMIT="${PEACOCK_GIT_COMMIT}")
+endfunction()
+
+# Dependencies point one way: bench -> metrics, planners -> env.
+peacock_library(peacock_env ${PROJECT_SOURCE_DIR}/env/*.cpp)
+target_link_libraries(peacock_env PUBLIC peacock_third_party)
+
+peacock_library(peacock_planners ${PROJECT_SOURCE_DIR}/planners/*.cpp)
+target_link_libraries(peacock_planners PUBLIC peacock_env ${OMPL_LIBRARIES})
+
+peacock_library(peacock_metrics ${PROJECT_SOURCE_DIR}/metrics/*.cpp)
+target_link_libraries(peacock_metrics PUBLIC peacock_env)
+
+# The episode runner and the CLI's commands; the executables below are thin mains over it.
+peacock_library(peacock_runner ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+target_link_libraries(peacock_runner PUBLIC peacock_planners peacock_metrics CLI11::CLI11)
+
+add_executable(peacock-bench bench/peacock_bench_main.cpp)
+target_compile_options(peacock-bench PRIVATE ${PEACOCK_WARNINGS})
+target_link_libraries(peacock-bench PRIVATE peacock_runner)
+
+file(GLOB microbench_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*_bench.cpp)
+if(microbench_sources)
+  add_executable(peacock_microbench ${microbench_sources})
+  target_compile_options(peacock_microbench PRIVATE ${PEACOCK_WARNINGS})
+  target_link_libraries(peacock_microbench PRIVATE peacock_runner benchmark::benchmark_main)
+endif()
+
+enable_testing()
+include(GoogleTest)
+# One test binary per source folder; tests/<folder>/<name>_test.cpp tests <folder>/<name>.cpp.
+foreach(folder env planners metrics bench)
+  file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${folder}/*_test.cpp)
+  if(test_sources)
+    add_executable(${folder}_tests ${test_sources})
+    target_compile_options(${folder}_tests PRIVATE ${PEACOCK_WARNINGS})
+    target_link_libraries(${folder}_tests PRIVATE peacock_runner GTest::gtest_main GTest::gmock)
+    target_compile_definitions(${folder}_tests PRIVATE
+      PEACOCK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+      PEACOCK_BENCH_EXE="$<TARGET_FILE:peacock-bench>")
+    add_dependencies(${folder}_tests peacock-bench)
+    gtest_discover_tests(${folder}_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()

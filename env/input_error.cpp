@@ -1,0 +1,24 @@
+#include "env/input_error.hpp"
+
+namespace peacock::env {
+namespace {
+
+// "file:line: field 'x': message", omitting the parts that are unknown.
+std::string formatInputError(const std::string& file, int line, const std::string& field,
+                             const std::string& message) {
+  std::string text = file.empty() ? "<input>" : file;
+  if (line > 0) text += ":" + std::to_string(line);
+  text += ": ";
+  if (!field.empty()) text += "field '" + field + "': ";
+  return text + message;
+}
+
+}  // namespace
+
+InputError::InputError(std::string file, int line, std::string field, const std::string& message)
+    : std::runtime_error(formatInputError(file, line, field, message)),
+      file_(std::move(file)),
+      line_(line),
+      field_(std::move(field)) {}
+
+}  // namespace peacock::env

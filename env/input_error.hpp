@@ -1,0 +1,28 @@
+#pragma once
+
+#include <string>
+#include <stdexcept>
+
+namespace peacock::env {
+
+/// A problem with user input (a world, scenario, waypoint or parameter file): which file,
+/// which line (0 when unknown), which field, and what was expected. The CLI prints what()
+/// and exits with status 2 without writing anything.
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, int line, std::string field, const std::string& message);
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string field_;
+};
+
+/// Exit status of the CLI for any bad input.
+inline constexpr int kBadInputExitStatus = 2;
+
+}  // namespace peacock::env

@@ -1,0 +1,78 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "env/aabb.hpp"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace peacock::env {
+
+enum class CellState { unknown, free, occupied };
+
+/// OctoMap settings; defaults are the paper's Table 2.
+struct MapParams {
+  double resolution = 0.5;     // m (Table 2)
+  double prob_hit = 0.65;      // Table 2
+  double prob_miss = 0.35;     // Table 2
+  double clamping_min = 0.1192;  // OctoMap's default clamping thresholds
+  double clamping_max = 0.971;
+  double occupancy_threshold = 0.5;
+  double max_range = 15.0;     // m, insertion range (camera depth range, Table 2)
+  unsigned search_depth = 15;  // octree level for queries (Table 2: 15 of 16)
+};
+
+/// One depth frame in the world frame, ready for insertion: hits are obstacle surface points
+/// within range; free_ray_ends are points beyond max_range on rays that hit nothing (OctoMap
+/// then clears the ray up to max_range and marks no endpoint occupied).
+struct ScanFrame {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> hits;
+  std::vector<Eigen::Vector3d> free_ray_ends;
+};
+
+/// The vehicle's occupancy map: an octomap::OcTree with Table 2 settings.
+class OccupancyMap {
+ public:
+  /// Throws InputError (field named) on invalid params (resolution <= 0, hit <= miss, ...).
+  explicit OccupancyMap(const MapParams& params);
+  ~OccupancyMap();
+  OccupancyMap(OccupancyMap&&) noexcept;
+  OccupancyMap& operator=(OccupancyMap&&) noexcept;
+
+  const MapParams& params() const { return params_; }
+
+  /// Inserts one frame (discretized insertion, see README for why).
+  void insert(const ScanFrame& frame);
+
+  /// State of the cell containing p at the configured search depth.
+  CellState state(const Eigen::Vector3d& p) const;
+  /// State of the cell containing p at the given octree depth (1..16).
+  CellState state(const Eigen::Vector3d& p, unsigned depth) const;
+
+  /// Volume (m^3) of known (free + occupied) leaves, clipped to bounds.
+  double knownVolume(const Aabb& bounds) const;
+  /// Volume (m^3) of all known leaves, unbounded.
+  double knownVolume() const;
+
+  /// Number of nodes in the octree.
+  std::size_t nodeCount() const;
+  /// Order-independent-of-nothing hash of the tree's binary serialization (for determinism tests).
+  std::uint64_t hash() const;
+  /// Writes a .bt file that octovis opens; written to a temporary name and renamed.
+  void writeBinary(const std::filesystem::path& file) const;
+
+  const octomap::OcTree& tree() const { return *tree_; }
+
+ private:
+  MapParams params_;
+  std::unique_ptr<octomap::OcTree> tree_;
+};
+
+}  // namespace peacock::env

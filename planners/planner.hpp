@@ -1,0 +1,70 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "env/aabb.hpp"
+#include "env/occupancy_map.hpp"
+#include "env/trajectory.hpp"
+#include "env/vehicle_state.hpp"
+
+namespace peacock::planners {
+
+/// Outcome of one planning cycle (after OMPL's PlannerStatus: a value, not a bool).
+enum class PlanStatus {
+  ok,                   // trajectory is a move to track
+  recovery,             // trajectory is a recovery manoeuvre (e.g. yaw in place)
+  no_informative_move,  // nothing left worth exploring: the episode ends exploration_complete
+  failed,               // the planner could not produce anything: planner_failed
+};
+
+const char* toString(PlanStatus status);
+
+/// Everything fixed for one episode.
+struct PlannerContext {
+  env::Aabb map_bounds;                 // where mapped volume is counted (maze: 90 x 90 x 8 m)
+  std::vector<env::Aabb> flight_volume;  // union of boxes the vehicle may fly in
+  env::Aabb goal_region;                // reaching it ends the episode goal_reached
+  double vehicle_radius = 0.35;         // m, collision sphere
+  double max_speed = 5.0;               // m/s, same limit for every planner
+  double map_resolution = 0.5;          // m
+  std::uint64_t seed = 0;               // for planners that sample; derived from the episode seed
+};
+
+/// Everything that changes between cycles. The map is read-only for the planner.
+struct PlanRequest {
+  const env::VehicleState& state;
+  const env::OccupancyMap& map;
+  double sim_time = 0.0;  // s since the end of take-off
+};
+
+/// Counters a planner reports for each cycle; CPU time is measured by the runner.
+struct PlanStats {
+  std::uint64_t candidates_evaluated = 0;
+  std::uint64_t map_lookups = 0;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::failed;
+  env::Trajectory trajectory;  // world frame, starts at the current state, t = 0 is now
+  double replan_after = 0.0;   // s of trajectory time after which the runner asks again
+  PlanStats stats;
+  std::string message;  // why, when status is not ok
+};
+
+/// The interface every planner implements (Peacock, RRT, RRT*, frontier).
+/// Termination inside plan() must be by deterministic budgets (iterations, nodes), never by
+/// the wall clock.
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  virtual std::string name() const = 0;
+  /// Once per episode, before the first plan().
+  virtual void setup(const PlannerContext& context) = 0;
+  /// Once per cycle.
+  virtual PlanResult plan(const PlanRequest& request) = 0;
+};
+
+}  // namespace peacock::planners

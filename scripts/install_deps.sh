@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs exactly the Debian 12 packages the project builds against (run as root or via sudo).
+set -euo pipefail
+packages=(
+  build-essential cmake ninja-build git time
+  libeigen3-dev liboctomap-dev libompl-dev libfcl-dev
+  libbenchmark-dev libgtest-dev libgmock-dev
+  libsdformat-dev libembree-dev libyaml-cpp-dev libcli11-dev
+  # Debian's libompl-dev CMake config links these without depending on their -dev packages.
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+  echo "install_deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+sudo_cmd=()
+[[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

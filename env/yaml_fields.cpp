@@ -1,0 +1,194 @@
+#include "env/yaml_fields.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "env/input_error.hpp"
+
+namespace peacock::env {
+namespace {
+
+// yaml-cpp marks are 0-based; -1 means unknown.
+int lineOfNode(const YAML::Node& node) {
+  const int line = node.Mark().line;
+  return line >= 0 ? line + 1 : 0;
+}
+
+std::string describe(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a sequence";
+  if (node.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+}  // namespace
+
+YamlFields::YamlFields(const YAML::Node& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+  if (node_ && !node_.IsNull() && !node_.IsMap()) {
+    throw InputError(file_, lineOfNode(node_), path_,
+                     "expected a mapping of keys, got " + describe(node_));
+  }
+}
+
+std::string YamlFields::fieldName(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool YamlFields::has(const std::string& key) const {
+  return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
+
+int YamlFields::lineOf(const std::string& key) const {
+  if (node_ && node_.IsMap()) {
+    for (const auto& entry : node_) {
+      if (entry.first.Scalar() == key) return lineOfNode(entry.first);
+    }
+  }
+  return node_ ? lineOfNode(node_) : 0;
+}
+
+void YamlFields::fail(const std::string& key, const std::string& message) const {
+  throw InputError(file_, lineOf(key), fieldName(key), message);
+}
+
+void YamlFields::failMissing(const std::string& key) const { fail(key, "required key is missing"); }
+
+YAML::Node YamlFields::valueOf(const std::string& key) {
+  consumed_.insert(key);
+  return node_[key];
+}
+
+void YamlFields::read(const std::string& key, double& value) {
+  if (!has(key)) {
+    consumed_.insert(key);
+    return;
+  }
+  const YAML::Node v = valueOf(key);
+  double parsed = 0.0;
+  if (!v.IsScalar() || !YAML::convert<double>::decode(v, parsed) || !std::isfinite(parsed)) {
+    fail(key, "expected a finite number, got " + describe(v));
+  }
+  value = parsed;
+}
+
+void YamlFields::read(const std::string& key, int& value) {
+  double number = value;
+  read(key, number);
+  if (number != std::floor(number) || std::abs(number) > std::numeric_limits<int>::max()) {
+    fail(key, "expected an integer, got " + describe(node_[key]));
+  }
+  value = static_cast<int>(number);
+}
+
+void YamlFields::read(const std::string& key, unsigned& value) {
+  double number = value;
+  read(key, number);
+  if (number != std::floor(number) || number < 0 || number > std::numeric_limits<unsigned>::max()) {
+    fail(key, "expected a non-negative integer, got " + describe(node_[key]));
+  }
+  value = static_cast<unsigned>(number);
+}
+
+void YamlFields::read(const std::string& key, std::uint64_t& value) {
+  if (!has(key)) {
+    consumed_.insert(key);
+    return;
+  }
+  const YAML::Node v = valueOf(key);
+  std::uint64_t parsed = 0;
+  const bool negative = v.IsScalar() && !v.Scalar().empty() && v.Scalar()[0] == '-';
+  if (!v.IsScalar() || negative || !YAML::convert<std::uint64_t>::decode(v, parsed)) {
+    fail(key, "expected a non-negative integer, got " + describe(v));
+  }
+  value = parsed;
+}
+
+void YamlFields::read(const std::string& key, bool& value) {
+  if (!has(key)) {
+    consumed_.insert(key);
+    return;
+  }
+  const YAML::Node v = valueOf(key);
+  bool parsed = false;
+  if (!v.IsScalar() || !YAML::convert<bool>::decode(v, parsed)) {
+    fail(key, "expected true or false, got " + describe(v));
+  }
+  value = parsed;
+}
+
+void YamlFields::read(const std::string& key, std::string& value) {
+  if (!has(key)) {
+    consumed_.insert(key);
+    return;
+  }
+  const YAML::Node v = valueOf(key);
+  if (!v.IsScalar()) fail(key, "expected a string, got " + describe(v));
+  value = v.Scalar();
+}
+
+void YamlFields::read(const std::string& key, Eigen::Vector3d& value) {
+  if (!has(key)) {
+    consumed_.insert(key);
+    return;
+  }
+  const YAML::Node v = valueOf(key);
+  if (!v.IsSequence() || v.size() != 3) {
+    fail(key, "expected a sequence of three numbers [x, y, z], got " + describe(v));
+  }
+  Eigen::Vector3d parsed;
+  for (int i = 0; i < 3; ++i) {
+    double component = 0.0;
+    if (!v[i].IsScalar() || !YAML::convert<double>::decode(v[i], component) ||
+        !std::isfinite(component)) {
+      fail(key, "expected a sequence of three finite numbers, element " + std::to_string(i) +
+                    " is " + describe(v[i]));
+    }
+    parsed[i] = component;
+  }
+  value = parsed;
+}
+
+YamlFields YamlFields::child(const std::string& key) {
+  consumed_.insert(key);
+  if (!has(key)) return YamlFields(YAML::Node(), file_, fieldName(key));
+  return YamlFields(node_[key], file_, fieldName(key));
+}
+
+std::vector<YamlFields> YamlFields::children(const std::string& key) {
+  consumed_.insert(key);
+  std::vector<YamlFields> result;
+  if (!has(key)) return result;
+  const YAML::Node v = node_[key];
+  if (!v.IsSequence()) fail(key, "expected a sequence of mappings, got " + describe(v));
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    result.emplace_back(v[i], file_, fieldName(key) + "[" + std::to_string(i) + "]");
+  }
+  return result;
+}
+
+void YamlFields::finish() const {
+  if (!node_ || !node_.IsMap()) return;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    if (!consumed_.contains(key)) {
+      throw InputError(file_, lineOfNode(entry.first), fieldName(key), "unknown key");
+    }
+  }
+}
+
+YAML::Node loadYamlFile(const std::string& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) {
+    throw InputError(file, 0, "", "file not found or not a regular file");
+  }
+  try {
+    return YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
+                     "YAML syntax error: " + e.msg);
+  }
+}
+
+}  // namespace peacock::env

@@ -1,0 +1,67 @@
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace peacock::env {
+
+/// Strict reader over one YAML mapping: typed reads with file/line/field in every error, and
+/// finish() rejects any key that nothing read (a misspelt key is an error, never ignored).
+/// Keys are optional unless read with require(); absent keys keep the caller's default.
+class YamlFields {
+ public:
+  /// node must be a mapping (or null, meaning empty); path is the dotted prefix for messages.
+  YamlFields(const YAML::Node& node, std::string file, std::string path = "");
+
+  bool has(const std::string& key) const;
+
+  void read(const std::string& key, double& value);
+  void read(const std::string& key, int& value);
+  void read(const std::string& key, unsigned& value);
+  void read(const std::string& key, std::uint64_t& value);
+  void read(const std::string& key, bool& value);
+  void read(const std::string& key, std::string& value);
+  /// A sequence of three numbers.
+  void read(const std::string& key, Eigen::Vector3d& value);
+
+  /// Like read() but the key must be present.
+  template <typename T>
+  void require(const std::string& key, T& value) {
+    if (!has(key)) failMissing(key);
+    read(key, value);
+  }
+
+  /// A nested mapping (empty if absent); it must be finished by the caller too.
+  YamlFields child(const std::string& key);
+  /// A nested sequence of mappings (empty if absent).
+  std::vector<YamlFields> children(const std::string& key);
+
+  /// Throws InputError for the first key that was never read.
+  void finish() const;
+
+  /// Throws InputError about key (its line when the key exists, else the mapping's line).
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+  const std::string& file() const { return file_; }
+  std::string fieldName(const std::string& key) const;
+
+ private:
+  [[noreturn]] void failMissing(const std::string& key) const;
+  YAML::Node valueOf(const std::string& key);
+  int lineOf(const std::string& key) const;
+
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+  std::set<std::string> consumed_;
+};
+
+/// Loads a YAML file as a mapping; missing file or syntax errors become InputError.
+YAML::Node loadYamlFile(const std::string& file);
+
+}  // namespace peacock::env

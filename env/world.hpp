@@ -16,12 +16,13 @@ struct Shape {
   std::string link;       // link name
   std::string collision;  // collision element name
   ShapeType type = ShapeType::box;
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // shape frame in world frame
-  Eigen::Vector3d box_size = Eigen::Vector3d::Zero();      // box: full edge lengths
-  double radius = 0.0;                                     // cylinder, sphere
-  double length = 0.0;                                     // cylinder: along its local z
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();   // shape frame in world frame
+  Eigen::Vector3d box_size = Eigen::Vector3d::Zero();       // box: full edge lengths
+  double radius = 0.0;                                      // cylinder, sphere
+  double length = 0.0;                                      // cylinder: along its local z
   Eigen::Vector3d plane_normal = Eigen::Vector3d::UnitZ();  // plane: normal in shape frame
-  Eigen::Vector2d plane_size = Eigen::Vector2d::Zero();     // plane: visual extent (collision is infinite)
+  Eigen::Vector2d plane_size =
+      Eigen::Vector2d::Zero();  // plane: visual extent (collision is infinite)
 };
 
 /// The static truth of a simulated world: every collision shape, immutable after load.

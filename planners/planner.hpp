@@ -24,13 +24,13 @@ const char* toString(PlanStatus status);
 
 /// Everything fixed for one episode.
 struct PlannerContext {
-  env::Aabb map_bounds;                 // where mapped volume is counted (maze: 90 x 90 x 8 m)
+  env::Aabb map_bounds;                  // where mapped volume is counted (maze: 90 x 90 x 8 m)
   std::vector<env::Aabb> flight_volume;  // union of boxes the vehicle may fly in
-  env::Aabb goal_region;                // reaching it ends the episode goal_reached
-  double vehicle_radius = 0.35;         // m, collision sphere
-  double max_speed = 5.0;               // m/s, same limit for every planner
-  double map_resolution = 0.5;          // m
-  std::uint64_t seed = 0;               // for planners that sample; derived from the episode seed
+  env::Aabb goal_region;                 // reaching it ends the episode goal_reached
+  double vehicle_radius = 0.35;          // m, collision sphere
+  double max_speed = 5.0;                // m/s, same limit for every planner
+  double map_resolution = 0.5;           // m
+  std::uint64_t seed = 0;                // for planners that sample; derived from the episode seed
 };
 
 /// Everything that changes between cycles. The map is read-only for the planner.

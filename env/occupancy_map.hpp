@@ -10,7 +10,8 @@
 
 namespace octomap {
 class OcTree;
-}
+class Pointcloud;
+}  // namespace octomap
 
 namespace peacock::env {
 
@@ -18,9 +19,9 @@ enum class CellState { unknown, free, occupied };
 
 /// OctoMap settings; defaults are the paper's Table 2.
 struct MapParams {
-  double resolution = 0.5;     // m (Table 2)
-  double prob_hit = 0.65;      // Table 2
-  double prob_miss = 0.35;     // Table 2
+  double resolution = 0.5;       // m (Table 2)
+  double prob_hit = 0.65;        // Table 2
+  double prob_miss = 0.35;       // Table 2
   double clamping_min = 0.1192;  // OctoMap's default clamping thresholds
   double clamping_max = 0.971;
   double occupancy_threshold = 0.5;
@@ -73,6 +74,7 @@ class OccupancyMap {
  private:
   MapParams params_;
   std::unique_ptr<octomap::OcTree> tree_;
+  std::unique_ptr<octomap::Pointcloud> cloud_;  // insertion buffer, reused across frames
 };
 
 }  // namespace peacock::env

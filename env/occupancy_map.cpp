@@ -1,0 +1,159 @@
+#include "env/occupancy_map.hpp"
+
+#include <octomap/OcTree.h>
+#include <octomap/octomap.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <system_error>
+
+#include "env/input_error.hpp"
+
+namespace peacock::env {
+namespace {
+
+void requireProbability(double value, const char* field) {
+  if (!std::isfinite(value) || value <= 0.0 || value >= 1.0) {
+    throw InputError("", 0, field,
+                     "expected a probability in (0, 1), got " + std::to_string(value));
+  }
+}
+
+void validate(const MapParams& p) {
+  if (!std::isfinite(p.resolution) || p.resolution <= 0.0) {
+    throw InputError("", 0, "map.resolution",
+                     "expected a finite number > 0, got " + std::to_string(p.resolution));
+  }
+  requireProbability(p.prob_hit, "map.prob_hit");
+  requireProbability(p.prob_miss, "map.prob_miss");
+  if (p.prob_hit <= p.prob_miss) {
+    throw InputError("", 0, "map.prob_hit",
+                     "expected prob_hit > prob_miss (" + std::to_string(p.prob_miss) + "), got " +
+                         std::to_string(p.prob_hit));
+  }
+  requireProbability(p.clamping_min, "map.clamping_min");
+  requireProbability(p.clamping_max, "map.clamping_max");
+  if (p.clamping_min >= p.clamping_max) {
+    throw InputError("", 0, "map.clamping_max", "expected clamping_max > clamping_min");
+  }
+  requireProbability(p.occupancy_threshold, "map.occupancy_threshold");
+  if (!std::isfinite(p.max_range) || p.max_range <= 0.0) {
+    throw InputError("", 0, "map.max_range",
+                     "expected a finite number > 0, got " + std::to_string(p.max_range));
+  }
+  if (p.search_depth < 1 || p.search_depth > 16) {
+    throw InputError("", 0, "map.search_depth",
+                     "expected an octree depth in 1..16, got " + std::to_string(p.search_depth));
+  }
+}
+
+octomap::point3d toPoint(const Eigen::Vector3d& v) {
+  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+}
+
+}  // namespace
+
+OccupancyMap::OccupancyMap(const MapParams& params) : params_(params) {
+  validate(params_);
+  tree_ = std::make_unique<octomap::OcTree>(params_.resolution);
+  tree_->setProbHit(params_.prob_hit);
+  tree_->setProbMiss(params_.prob_miss);
+  tree_->setClampingThresMin(params_.clamping_min);
+  tree_->setClampingThresMax(params_.clamping_max);
+  tree_->setOccupancyThres(params_.occupancy_threshold);
+  cloud_ = std::make_unique<octomap::Pointcloud>();
+}
+
+OccupancyMap::~OccupancyMap() = default;
+OccupancyMap::OccupancyMap(OccupancyMap&&) noexcept = default;
+OccupancyMap& OccupancyMap::operator=(OccupancyMap&&) noexcept = default;
+
+void OccupancyMap::insert(const ScanFrame& frame) {
+  // Free-ray ends lie beyond max_range, so OctoMap truncates those rays at max_range and marks
+  // no endpoint occupied; hits within range mark their endpoint cell occupied.
+  cloud_->clear();
+  cloud_->reserve(frame.hits.size() + frame.free_ray_ends.size());
+  for (const auto& p : frame.hits) cloud_->push_back(toPoint(p));
+  for (const auto& p : frame.free_ray_ends) cloud_->push_back(toPoint(p));
+  // discretize = true: one ray per end cell instead of per point (24-36x faster, design.md).
+  tree_->insertPointCloud(*cloud_, toPoint(frame.origin), params_.max_range, /*lazy_eval=*/false,
+                          /*discretize=*/true);
+}
+
+CellState OccupancyMap::state(const Eigen::Vector3d& p) const {
+  return state(p, params_.search_depth);
+}
+
+CellState OccupancyMap::state(const Eigen::Vector3d& p, unsigned depth) const {
+  if (depth < 1 || depth > 16) {
+    throw InputError("", 0, "depth",
+                     "expected an octree depth in 1..16, got " + std::to_string(depth));
+  }
+  const octomap::OcTreeNode* node = tree_->search(toPoint(p), depth);
+  if (node == nullptr) return CellState::unknown;
+  return tree_->isNodeOccupied(node) ? CellState::occupied : CellState::free;
+}
+
+double OccupancyMap::knownVolume(const Aabb& bounds) const {
+  // Leaves can be pruned (larger than one voxel), so each leaf contributes the part of its cube
+  // that lies inside the bounds, not all or nothing.
+  if (!bounds.valid()) return 0.0;
+  double volume = 0.0;
+  // The bbx iterator yields nothing if a corner lies outside the key range, so clamp to it.
+  const double limit = params_.resolution * 32767.0;
+  const octomap::point3d bbx_min = toPoint(bounds.min.cwiseMax(-limit));
+  const octomap::point3d bbx_max = toPoint(bounds.max.cwiseMin(limit));
+  for (auto it = tree_->begin_leafs_bbx(bbx_min, bbx_max), end = tree_->end_leafs_bbx(); it != end;
+       ++it) {
+    const double half = 0.5 * it.getSize();
+    const Eigen::Vector3d centre(it.getX(), it.getY(), it.getZ());
+    const Eigen::Vector3d lo = (centre.array() - half).max(bounds.min.array());
+    const Eigen::Vector3d hi = (centre.array() + half).min(bounds.max.array());
+    volume += (hi - lo).cwiseMax(0.0).prod();
+  }
+  return volume;
+}
+
+double OccupancyMap::knownVolume() const {
+  double volume = 0.0;
+  for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+    const double size = it.getSize();
+    volume += size * size * size;
+  }
+  return volume;
+}
+
+std::size_t OccupancyMap::nodeCount() const { return tree_->size(); }
+
+std::uint64_t OccupancyMap::hash() const {
+  std::stringstream stream;
+  tree_->writeBinaryConst(stream);
+  const std::string bytes = stream.str();
+  std::uint64_t h = 14695981039346656037ULL;  // FNV-1a 64 offset basis
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ULL;  // FNV-1a 64 prime
+  }
+  return h;
+}
+
+void OccupancyMap::writeBinary(const std::filesystem::path& file) const {
+  // Write then rename, so a reader never sees a half-written map.
+  std::filesystem::path tmp = file;
+  tmp += ".tmp";
+  if (!tree_->writeBinaryConst(tmp.string())) {
+    throw InputError(file.string(), 0, "", "cannot write octree to " + tmp.string());
+  }
+  std::error_code error;
+  std::filesystem::rename(tmp, file, error);
+  if (error) {
+    std::filesystem::remove(tmp, error);
+    throw InputError(file.string(), 0, "",
+                     "cannot rename " + tmp.string() + ": " + error.message());
+  }
+}
+
+}  // namespace peacock::env

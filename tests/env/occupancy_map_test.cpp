@@ -1,0 +1,306 @@
+#include "env/occupancy_map.hpp"
+
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <string>
+
+#include "env/input_error.hpp"
+
+namespace peacock::env {
+namespace {
+
+// Cell centres at 0.5 m resolution lie at odd multiples of 0.25 m; putting the origin and the
+// hits on centres keeps every expected cell away from voxel boundaries.
+const Eigen::Vector3d kOrigin(0.25, 0.25, 0.25);
+
+std::string fieldOfError(const MapParams& params) {
+  try {
+    OccupancyMap map(params);
+  } catch (const InputError& error) {
+    return error.field();
+  }
+  return "<no error>";
+}
+
+TEST(OccupancyMapParams, DefaultsAreTable2) {
+  const MapParams params;
+  EXPECT_EQ(params.resolution, 0.5);
+  EXPECT_EQ(params.prob_hit, 0.65);
+  EXPECT_EQ(params.prob_miss, 0.35);
+  EXPECT_EQ(params.search_depth, 15u);
+  EXPECT_EQ(params.max_range, 15.0);
+  EXPECT_NO_THROW(OccupancyMap{params});
+}
+
+TEST(OccupancyMapParams, RejectsBadResolution) {
+  MapParams p;
+  p.resolution = 0.0;
+  EXPECT_EQ(fieldOfError(p), "map.resolution");
+  p.resolution = -0.5;
+  EXPECT_EQ(fieldOfError(p), "map.resolution");
+  p.resolution = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(fieldOfError(p), "map.resolution");
+  p.resolution = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(fieldOfError(p), "map.resolution");
+}
+
+TEST(OccupancyMapParams, RejectsHitNotAboveMiss) {
+  MapParams p;
+  p.prob_hit = 0.35;
+  p.prob_miss = 0.35;
+  EXPECT_EQ(fieldOfError(p), "map.prob_hit");
+  p.prob_hit = 0.3;
+  EXPECT_EQ(fieldOfError(p), "map.prob_hit");
+}
+
+TEST(OccupancyMapParams, RejectsHitOutsideUnitInterval) {
+  MapParams p;
+  p.prob_hit = 1.0;
+  EXPECT_EQ(fieldOfError(p), "map.prob_hit");
+  p.prob_hit = 1.5;
+  EXPECT_EQ(fieldOfError(p), "map.prob_hit");
+}
+
+TEST(OccupancyMapParams, RejectsMissOutsideUnitInterval) {
+  MapParams p;
+  p.prob_miss = 0.0;
+  EXPECT_EQ(fieldOfError(p), "map.prob_miss");
+  p.prob_miss = -0.1;
+  EXPECT_EQ(fieldOfError(p), "map.prob_miss");
+}
+
+TEST(OccupancyMapParams, RejectsBadClamping) {
+  MapParams p;
+  p.clamping_min = 0.0;
+  EXPECT_EQ(fieldOfError(p), "map.clamping_min");
+  p = MapParams{};
+  p.clamping_max = 1.0;
+  EXPECT_EQ(fieldOfError(p), "map.clamping_max");
+  p = MapParams{};
+  p.clamping_min = 0.9;
+  p.clamping_max = 0.8;
+  EXPECT_EQ(fieldOfError(p), "map.clamping_max");
+}
+
+TEST(OccupancyMapParams, RejectsBadOccupancyThreshold) {
+  MapParams p;
+  p.occupancy_threshold = 1.0;
+  EXPECT_EQ(fieldOfError(p), "map.occupancy_threshold");
+}
+
+TEST(OccupancyMapParams, RejectsBadMaxRange) {
+  MapParams p;
+  p.max_range = 0.0;
+  EXPECT_EQ(fieldOfError(p), "map.max_range");
+  p.max_range = -1.0;
+  EXPECT_EQ(fieldOfError(p), "map.max_range");
+  p.max_range = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(fieldOfError(p), "map.max_range");
+}
+
+TEST(OccupancyMapParams, RejectsBadSearchDepth) {
+  MapParams p;
+  p.search_depth = 0;
+  EXPECT_EQ(fieldOfError(p), "map.search_depth");
+  p.search_depth = 17;
+  EXPECT_EQ(fieldOfError(p), "map.search_depth");
+  p.search_depth = 16;
+  EXPECT_EQ(fieldOfError(p), "<no error>");
+  p.search_depth = 1;
+  EXPECT_EQ(fieldOfError(p), "<no error>");
+}
+
+// A wall of hits at x = 5.25 in front of the origin, plus one no-hit ray along -y.
+ScanFrame wallFrame() {
+  ScanFrame frame;
+  frame.origin = kOrigin;
+  for (double y = -1.75; y <= 2.25; y += 0.5) {
+    for (double z = -1.75; z <= 2.25; z += 0.5) frame.hits.emplace_back(5.25, y, z);
+  }
+  frame.free_ray_ends.emplace_back(0.25, -16.25, 0.25);  // beyond max range 15 m
+  return frame;
+}
+
+TEST(OccupancyMap, UnknownFreeOccupiedAfterOneFrame) {
+  OccupancyMap map{MapParams{}};
+  EXPECT_EQ(map.state(Eigen::Vector3d(2.25, 0.25, 0.25), 16), CellState::unknown);
+  map.insert(wallFrame());
+
+  // On the wall, in front of it, behind it, and behind the camera.
+  EXPECT_EQ(map.state(Eigen::Vector3d(5.25, 0.25, 0.25), 16), CellState::occupied);
+  EXPECT_EQ(map.state(Eigen::Vector3d(5.25, 2.25, -1.75), 16), CellState::occupied);
+  EXPECT_EQ(map.state(Eigen::Vector3d(2.25, 0.25, 0.25), 16), CellState::free);
+  EXPECT_EQ(map.state(Eigen::Vector3d(4.75, 0.25, 0.25), 16), CellState::free);
+  EXPECT_EQ(map.state(Eigen::Vector3d(5.75, 0.25, 0.25), 16), CellState::unknown);
+  EXPECT_EQ(map.state(Eigen::Vector3d(8.25, 0.25, 0.25), 16), CellState::unknown);
+  EXPECT_EQ(map.state(Eigen::Vector3d(-3.25, 0.25, 0.25), 16), CellState::unknown);
+
+  // The no-hit ray is cleared up to max range and leaves no occupied endpoint: the ray is cut
+  // at y = -14.75, which lies in cell [-15, -14.5].
+  EXPECT_EQ(map.state(Eigen::Vector3d(0.25, -10.25, 0.25), 16), CellState::free);
+  EXPECT_EQ(map.state(Eigen::Vector3d(0.25, -14.25, 0.25), 16), CellState::free);
+  EXPECT_EQ(map.state(Eigen::Vector3d(0.25, -14.75, 0.25), 16), CellState::unknown);
+  EXPECT_EQ(map.state(Eigen::Vector3d(0.25, -16.25, 0.25), 16), CellState::unknown);
+  for (auto it = map.tree().begin_leafs(); it != map.tree().end_leafs(); ++it) {
+    if (map.tree().isNodeOccupied(*it)) {
+      EXPECT_DOUBLE_EQ(it.getX(), 5.25);
+    }
+  }
+}
+
+// One ray along +x: free cells centred at x = 0.25, 0.75, 1.25, 1.75, occupied at 2.25.
+ScanFrame lineFrame() {
+  ScanFrame frame;
+  frame.origin = kOrigin;
+  frame.hits.emplace_back(2.25, 0.25, 0.25);
+  return frame;
+}
+
+TEST(OccupancyMap, StateAtDepth15And16) {
+  OccupancyMap map{MapParams{}};
+  map.insert(lineFrame());
+  // Depth 16 is the 0.5 m voxel; depth 15 the 1 m parent, whose value is its children's max.
+  const Eigen::Vector3d next_to_hit(2.75, 0.75, 0.75);  // unknown voxel, parent holds the hit
+  EXPECT_EQ(map.state(next_to_hit, 16), CellState::unknown);
+  EXPECT_EQ(map.state(next_to_hit, 15), CellState::occupied);
+  EXPECT_EQ(map.state(next_to_hit), CellState::occupied);  // search_depth defaults to 15
+  const Eigen::Vector3d next_to_free(1.75, 0.75, 0.75);
+  EXPECT_EQ(map.state(next_to_free, 16), CellState::unknown);
+  EXPECT_EQ(map.state(next_to_free, 15), CellState::free);
+  EXPECT_EQ(map.state(Eigen::Vector3d(2.25, 0.25, 0.25), 16), CellState::occupied);
+  EXPECT_EQ(map.state(Eigen::Vector3d(3.25, 0.25, 0.25), 15), CellState::unknown);
+
+  MapParams deep;
+  deep.search_depth = 16;
+  OccupancyMap map16{deep};
+  map16.insert(lineFrame());
+  EXPECT_EQ(map16.state(next_to_hit), CellState::unknown);
+
+  EXPECT_THROW(map.state(next_to_hit, 0), InputError);
+  EXPECT_THROW(map.state(next_to_hit, 17), InputError);
+}
+
+TEST(OccupancyMap, KnownVolumeOfALineOfCells) {
+  OccupancyMap map{MapParams{}};
+  EXPECT_EQ(map.knownVolume(), 0.0);
+  map.insert(lineFrame());
+  const double voxel = 0.125;  // 0.5^3
+  EXPECT_DOUBLE_EQ(map.knownVolume(), 5 * voxel);
+
+  const Aabb everything{Eigen::Vector3d(-10, -10, -10), Eigen::Vector3d(10, 10, 10)};
+  EXPECT_DOUBLE_EQ(map.knownVolume(everything), 5 * voxel);
+  // Aligned bounds holding the three cells x in [0.5, 2.0].
+  const Aabb aligned{Eigen::Vector3d(0.5, 0.0, 0.0), Eigen::Vector3d(2.0, 0.5, 0.5)};
+  EXPECT_DOUBLE_EQ(map.knownVolume(aligned), 3 * voxel);
+  // Clipped on every axis: x covers 0.4 + 0.5 + 0.5 + 0.5 + 0.1 = 2.0 m of cells,
+  // y [0.1, 0.3] and z [0.2, 0.5] leave 0.2 * 0.3 of each cell's cross-section.
+  const Aabb clipped{Eigen::Vector3d(0.1, 0.1, 0.2), Eigen::Vector3d(2.1, 0.3, 0.7)};
+  EXPECT_NEAR(map.knownVolume(clipped), 2.0 * 0.2 * 0.3, 1e-12);
+  // Bounds outside the known cells, and empty bounds.
+  EXPECT_EQ(map.knownVolume(Aabb{Eigen::Vector3d(3, 3, 3), Eigen::Vector3d(4, 4, 4)}), 0.0);
+  EXPECT_EQ(map.knownVolume(Aabb{}), 0.0);
+  // Bounds beyond the octree's key range still count everything.
+  const Aabb huge{Eigen::Vector3d::Constant(-1e9), Eigen::Vector3d::Constant(1e9)};
+  EXPECT_DOUBLE_EQ(map.knownVolume(huge), 5 * voxel);
+}
+
+TEST(OccupancyMap, KnownVolumeClipsPrunedLeaves) {
+  // A dense fan of rays clears a pyramid; interior blocks are pruned to leaves above 0.5 m.
+  OccupancyMap map{MapParams{}};
+  ScanFrame frame;
+  frame.origin = kOrigin;
+  for (double y = -3.75; y <= 4.25; y += 0.05) {
+    for (double z = -3.75; z <= 4.25; z += 0.05) frame.hits.emplace_back(6.25, y, z);
+  }
+  map.insert(frame);
+  bool pruned = false;
+  for (auto it = map.tree().begin_leafs(); it != map.tree().end_leafs(); ++it) {
+    pruned = pruned || it.getSize() > 0.5;
+  }
+  ASSERT_TRUE(pruned);
+
+  // Brute force over 0.5 m voxels: a voxel is known when a search at full depth finds a node
+  // (possibly a pruned ancestor); it contributes its overlap with the bounds.
+  const Aabb bounds{Eigen::Vector3d(-0.8, -1.3, -0.9), Eigen::Vector3d(4.7, 2.2, 1.6)};
+  double expected = 0.0;
+  double expected_unbounded = 0.0;
+  for (int i = -40; i < 40; ++i) {
+    for (int j = -40; j < 40; ++j) {
+      for (int k = -40; k < 40; ++k) {
+        const Eigen::Vector3d lo(0.5 * i, 0.5 * j, 0.5 * k);
+        const Eigen::Vector3d hi = lo.array() + 0.5;
+        if (map.state(lo.array() + 0.25, 16) == CellState::unknown) continue;
+        expected_unbounded += 0.125;
+        const Eigen::Vector3d a = lo.cwiseMax(bounds.min);
+        const Eigen::Vector3d b = hi.cwiseMin(bounds.max);
+        expected += (b - a).cwiseMax(0.0).prod();
+      }
+    }
+  }
+  ASSERT_GT(expected, 1.0);
+  EXPECT_NEAR(map.knownVolume(bounds), expected, 1e-9);
+  EXPECT_NEAR(map.knownVolume(), expected_unbounded, 1e-9);
+}
+
+TEST(OccupancyMap, WriteBinaryRoundTrip) {
+  OccupancyMap map{MapParams{}};
+  map.insert(wallFrame());
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "peacock_occupancy_map_test";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "map.bt";
+  std::filesystem::remove(file);
+  map.writeBinary(file);
+  ASSERT_TRUE(std::filesystem::exists(file));
+  EXPECT_FALSE(std::filesystem::exists(dir / "map.bt.tmp"));
+
+  const octomap::OcTree loaded(file.string());
+  EXPECT_EQ(loaded.size(), map.nodeCount());
+  EXPECT_GT(loaded.size(), 0u);
+  EXPECT_DOUBLE_EQ(loaded.getResolution(), 0.5);
+  const octomap::OcTreeNode* node = loaded.search(5.25, 0.25, 0.25);
+  ASSERT_NE(node, nullptr);
+  EXPECT_TRUE(loaded.isNodeOccupied(node));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(OccupancyMap, WriteBinaryToMissingDirectoryThrows) {
+  OccupancyMap map{MapParams{}};
+  EXPECT_THROW(map.writeBinary("/nonexistent_peacock_dir/map.bt"), InputError);
+}
+
+TEST(OccupancyMap, HashIsEqualForIdenticalInsertionsOnly) {
+  OccupancyMap a{MapParams{}};
+  OccupancyMap b{MapParams{}};
+  EXPECT_EQ(a.hash(), b.hash());
+  a.insert(wallFrame());
+  b.insert(wallFrame());
+  EXPECT_EQ(a.hash(), b.hash());
+  EXPECT_EQ(a.nodeCount(), b.nodeCount());
+
+  OccupancyMap c{MapParams{}};
+  ScanFrame shifted = wallFrame();
+  shifted.hits.front().x() = 6.25;
+  c.insert(shifted);
+  EXPECT_NE(a.hash(), c.hash());
+
+  OccupancyMap empty{MapParams{}};
+  EXPECT_NE(a.hash(), empty.hash());
+}
+
+TEST(OccupancyMap, MoveKeepsTheTree) {
+  OccupancyMap a{MapParams{}};
+  a.insert(lineFrame());
+  const std::uint64_t h = a.hash();
+  OccupancyMap b = std::move(a);
+  EXPECT_EQ(b.hash(), h);
+  EXPECT_EQ(b.state(Eigen::Vector3d(2.25, 0.25, 0.25), 16), CellState::occupied);
+}
+
+}  // namespace
+}  // namespace peacock::env

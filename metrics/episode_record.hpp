@@ -1,0 +1,76 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+
+namespace peacock::metrics {
+
+/// The paper's Table 3 columns for one episode.
+struct Table3Metrics {
+  double duration_s = 0.0;                    // from the end of take-off
+  double flight_length_m = 0.0;               // integral of speed
+  double average_velocity_mps = 0.0;          // flight length / duration
+  double mapped_volume_m3 = 0.0;              // known space inside the scenario's map bounds
+  double average_rate_of_mapping_m3ps = 0.0;  // mapped volume / duration
+  double mapping_efficiency_m3pm = 0.0;       // mapped volume / flight length
+};
+
+/// Distribution summary of a per-cycle quantity.
+struct Summary {
+  double mean = 0.0;
+  double p50 = 0.0;
+  double p99 = 0.0;
+  double max = 0.0;
+};
+
+/// Everything one episode reports (one JSON file, see ../shared/design.md "Results schema").
+struct EpisodeRecord {
+  // What ran.
+  std::string scenario_file;
+  std::string scenario_name;
+  std::string planner;
+  std::string planner_params;  // the effective parameters, as YAML text
+  std::string mode;            // kinematic | dynamic
+  std::uint64_t seed = 0;
+
+  // How it ended.
+  std::string
+      status;  // goal_reached, crashed, time_limit, exploration_complete, planner_failed, diverged
+  std::string status_detail;
+  double end_time_s = 0.0;
+  Eigen::Vector3d end_position = Eigen::Vector3d::Zero();
+  double takeoff_duration_s = 0.0;  // not counted in the duration
+
+  Table3Metrics table3;
+
+  // Extras.
+  double mapped_volume_unbounded_m3 = 0.0;
+  double true_free_volume_m3 = 0.0;  // from the world geometry, inside the map bounds
+  double coverage = 0.0;  // mapped volume / true free volume (can exceed 1 slightly: occupied cells
+                          // count as mapped)
+  double mapped_volume_at_reference_time_m3 =
+      0.0;  // at the paper's duration, for time-aligned comparison
+  double reference_time_s = 0.0;
+  double tracking_error_rms_m = 0.0;
+  double tracking_error_max_m = 0.0;
+  double control_effort_jerk_sq = 0.0;  // integral of |jerk|^2 of the reference, m^2/s^5
+  double control_effort_snap_sq = 0.0;  // integral of |snap|^2 of the reference, m^2/s^7
+  std::uint64_t cycles = 0;
+  std::uint64_t recoveries = 0;
+  std::uint64_t collisions = 0;
+  std::uint64_t frames = 0;
+  std::uint64_t candidates_evaluated = 0;
+  std::uint64_t map_lookups = 0;
+  std::uint64_t map_hash = 0;
+};
+
+/// Measured costs of one episode. Kept apart from EpisodeRecord (and written to its own
+/// file) because they vary run to run, while the record is bit-identical for equal inputs.
+struct EpisodeTiming {
+  Summary planning_cpu_ms;        // thread CPU time per planning cycle
+  double wall_time_s = 0.0;       // whole episode; measured, reported, never used in a decision
+  double real_time_factor = 0.0;  // simulated seconds (take-off included) / wall seconds
+};
+
+}  // namespace peacock::metrics

@@ -1,0 +1,56 @@
+#include "metrics/mapping_collector.hpp"
+
+#include <charconv>
+#include <string>
+
+namespace peacock::metrics {
+
+MappingCollector::MappingCollector(double true_free_volume_m3, double reference_time_s)
+    : true_free_volume_m3_(true_free_volume_m3), reference_time_s_(reference_time_s) {}
+
+void MappingCollector::onFrame(const FrameSample& sample) { series_.push_back(sample); }
+
+void MappingCollector::finish(EpisodeRecord& record, EpisodeTiming& /*timing*/) const {
+  const FrameSample last = series_.empty() ? FrameSample{} : series_.back();
+  Table3Metrics& t = record.table3;
+  t.mapped_volume_m3 = last.mapped_volume_m3;
+  record.mapped_volume_unbounded_m3 = last.mapped_volume_unbounded_m3;
+  t.average_rate_of_mapping_m3ps = t.duration_s > 0.0 ? t.mapped_volume_m3 / t.duration_s : 0.0;
+  t.mapping_efficiency_m3pm =
+      t.flight_length_m > 0.0 ? t.mapped_volume_m3 / t.flight_length_m : 0.0;
+  record.true_free_volume_m3 = true_free_volume_m3_;
+  record.coverage = true_free_volume_m3_ > 0.0 ? t.mapped_volume_m3 / true_free_volume_m3_ : 0.0;
+  record.frames = series_.size();
+  // Last frame at or before the reference time (the episode may end before it).
+  record.reference_time_s = reference_time_s_;
+  record.mapped_volume_at_reference_time_m3 = 0.0;
+  for (const FrameSample& sample : series_) {
+    if (sample.time_s > reference_time_s_) break;
+    record.mapped_volume_at_reference_time_m3 = sample.mapped_volume_m3;
+  }
+}
+
+namespace {
+
+void appendNumber(std::string& out, double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.append(buffer, result.ptr);
+}
+
+}  // namespace
+
+std::string volumeSeriesCsv(const std::vector<FrameSample>& series) {
+  std::string out = "time_s,mapped_volume_m3,mapped_volume_unbounded_m3\n";
+  for (const FrameSample& sample : series) {
+    appendNumber(out, sample.time_s);
+    out += ',';
+    appendNumber(out, sample.mapped_volume_m3);
+    out += ',';
+    appendNumber(out, sample.mapped_volume_unbounded_m3);
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace peacock::metrics

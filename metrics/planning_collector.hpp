@@ -1,0 +1,26 @@
+#pragma once
+
+#include <vector>
+
+#include "metrics/metric_collector.hpp"
+
+namespace peacock::metrics {
+
+/// Planning cycles, recoveries, candidates and map lookups (deterministic), and the thread
+/// CPU time per cycle summarised as mean, p50, p99 and max (measured, goes to the timing).
+class PlanningCollector final : public MetricCollector {
+ public:
+  void onPlan(const PlanSample& sample) override;
+  void finish(EpisodeRecord& record, EpisodeTiming& timing) const override;
+
+ private:
+  std::vector<double> cpu_ms_;
+  std::uint64_t recoveries_ = 0;
+  std::uint64_t candidates_ = 0;
+  std::uint64_t lookups_ = 0;
+};
+
+/// Mean and nearest-rank percentiles of values (empty: all zero).
+Summary summarize(std::vector<double> values);
+
+}  // namespace peacock::metrics

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <numbers>
+
+#include "env/trajectory.hpp"
+
+namespace peacock::env {
+
+/// Wraps an angle to (-pi, pi].
+double wrapAngle(double angle);
+
+/// Settings of the yaw reference policy.
+struct YawPolicyParams {
+  // rad/s. 90 deg/s: Peacock's candidates turn by up to 60 deg within one step period, so the
+  // forward camera (60 deg horizontal FoV) keeps up with a turn completed in about 1 s.
+  double max_yaw_rate = std::numbers::pi / 2.0;
+  // m/s. Below this horizontal speed the direction of travel is noise: hold the last yaw.
+  double min_horizontal_speed = 0.1;
+};
+
+/// Yaw reference for the forward-looking camera: face the direction of horizontal velocity,
+/// pass explicit-yaw segments through, hold the previous yaw when (almost) hovering or climbing
+/// vertically, and limit the yaw rate in every case. Stateful: call step() once per physics step.
+class YawPolicy {
+ public:
+  /// Throws InputError for a non-finite or non-positive max_yaw_rate, a negative or non-finite
+  /// min_horizontal_speed, or a non-finite initial yaw.
+  explicit YawPolicy(double initial_yaw, YawPolicyParams params = {});
+
+  /// Advances by dt (s, finite, >= 0) towards the target yaw of ref and returns the commanded
+  /// yaw, wrapped to (-pi, pi]. Turns the short way round; a non-finite reference yaw or
+  /// velocity holds the previous yaw (the simulator reports the bad reference itself).
+  double step(const ReferenceSample& ref, double dt);
+
+  double yaw() const { return yaw_; }
+  void reset(double yaw);
+  const YawPolicyParams& params() const { return params_; }
+
+ private:
+  YawPolicyParams params_;
+  double yaw_ = 0.0;
+};
+
+}  // namespace peacock::env

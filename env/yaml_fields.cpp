@@ -150,6 +150,24 @@ void YamlFields::read(const std::string& key, Eigen::Vector3d& value) {
   value = parsed;
 }
 
+void YamlFields::read(const std::string& key, std::vector<std::string>& value) {
+  if (!has(key)) {
+    consumed_.insert(key);
+    return;
+  }
+  const YAML::Node v = valueOf(key);
+  if (!v.IsSequence()) fail(key, "expected a sequence of strings, got " + describe(v));
+  std::vector<std::string> parsed;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!v[i].IsScalar()) {
+      fail(key, "expected a sequence of strings, element " + std::to_string(i) + " is " +
+                    describe(v[i]));
+    }
+    parsed.push_back(v[i].Scalar());
+  }
+  value = parsed;
+}
+
 YamlFields YamlFields::child(const std::string& key) {
   consumed_.insert(key);
   if (!has(key)) return YamlFields(YAML::Node(), file_, fieldName(key));

@@ -28,6 +28,8 @@ class YamlFields {
   void read(const std::string& key, std::string& value);
   /// A sequence of three numbers.
   void read(const std::string& key, Eigen::Vector3d& value);
+  /// A sequence of strings.
+  void read(const std::string& key, std::vector<std::string>& value);
 
   /// Like read() but the key must be present.
   template <typename T>

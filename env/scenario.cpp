@@ -1,0 +1,163 @@
+#include "env/scenario.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "env/input_error.hpp"
+#include "env/yaml_fields.hpp"
+
+namespace peacock::env {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+Aabb readBox(YamlFields fields) {
+  Aabb box;
+  fields.require("min", box.min);
+  fields.require("max", box.max);
+  fields.finish();
+  if (!box.valid()) fields.fail("max", "expected max > min on every axis");
+  return box;
+}
+
+std::filesystem::path resolvedPath(const std::filesystem::path& base, const std::string& text) {
+  const std::filesystem::path path(text);
+  return path.is_absolute() ? path : (base / path).lexically_normal();
+}
+
+// A struct-level validation error ("map.resolution: ...") re-raised at the YAML key it came
+// from, so the user sees the file and line.
+template <typename Validate>
+void validateAt(YamlFields& section, const std::string& prefix, Validate&& validate) {
+  try {
+    validate();
+  } catch (const InputError& e) {
+    std::string key = e.field();
+    if (key.rfind(prefix + ".", 0) == 0) key = key.substr(prefix.size() + 1);
+    section.fail(key, e.message());
+  }
+}
+
+void readMap(YamlFields fields, MapParams& map) {
+  fields.read("resolution", map.resolution);
+  fields.read("prob_hit", map.prob_hit);
+  fields.read("prob_miss", map.prob_miss);
+  fields.read("clamping_min", map.clamping_min);
+  fields.read("clamping_max", map.clamping_max);
+  fields.read("occupancy_threshold", map.occupancy_threshold);
+  fields.read("max_range", map.max_range);
+  fields.read("search_depth", map.search_depth);
+  fields.finish();
+  validateAt(fields, "map", [&] { OccupancyMap validated(map); });
+}
+
+void readCamera(YamlFields fields, DepthCameraParams& camera) {
+  fields.read("width", camera.width);
+  fields.read("height", camera.height);
+  fields.read("hfov_deg", camera.hfov_deg);
+  fields.read("vfov_deg", camera.vfov_deg);
+  fields.read("min_range", camera.min_range);
+  fields.read("max_range", camera.max_range);
+  fields.read("rate_hz", camera.rate_hz);
+  fields.read("pixel_stride", camera.pixel_stride);
+  fields.read("noise_stddev", camera.noise_stddev);
+  fields.read("free_ray_margin", camera.free_ray_margin);
+  fields.read("mount_translation", camera.mount_translation);
+  fields.finish();
+  validateAt(fields, "camera", [&] { camera.validate(); });
+}
+
+void readVehicle(YamlFields fields, Scenario& s) {
+  fields.read("radius", s.vehicle_radius);
+  fields.read("max_speed", s.max_speed);
+  QuadrotorParams& q = s.quadrotor;
+  fields.read("mass", q.mass);
+  fields.read("inertia", q.inertia);
+  fields.read("gravity", q.gravity);
+  fields.read("min_thrust", q.min_thrust);
+  fields.read("max_thrust", q.max_thrust);
+  fields.read("max_torque", q.max_torque);
+  fields.read("motor_time_constant", q.motor_time_constant);
+  fields.read("physics_step", q.physics_step);
+  fields.finish();
+  if (!(s.vehicle_radius > 0.0)) fields.fail("radius", "expected a number > 0");
+  if (!(s.max_speed > 0.0)) fields.fail("max_speed", "expected a number > 0");
+  validateAt(fields, "quadrotor", [&] {
+    const std::vector<InputError> found = q.problems();
+    if (!found.empty()) throw found.front();
+  });
+}
+
+void readController(YamlFields fields, Scenario& s) {
+  ControllerGains& g = s.controller;
+  fields.read("kx", g.kx);
+  fields.read("kv", g.kv);
+  fields.read("kR", g.kR);
+  fields.read("kOmega", g.kOmega);
+  fields.finish();
+  validateAt(fields, "controller", [&] {
+    const std::vector<InputError> gain_problems = g.problems();
+    if (!gain_problems.empty()) throw gain_problems.front();
+  });
+}
+
+}  // namespace
+
+bool Scenario::insideFlightVolume(const Eigen::Vector3d& p) const {
+  for (const Aabb& box : flight_volume) {
+    if (box.contains(p)) return true;
+  }
+  return false;
+}
+
+Scenario loadScenario(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  const std::filesystem::path base = std::filesystem::absolute(file).parent_path();
+  YamlFields root(loadYamlFile(name), name);
+  Scenario s;
+  s.file = name;
+  root.read("name", s.name);
+
+  std::string world;
+  root.require("world", world);
+  s.world_file = resolvedPath(base, world);
+  std::vector<std::string> model_paths;
+  root.read("model_paths", model_paths);
+  for (const std::string& path : model_paths) s.model_paths.push_back(resolvedPath(base, path));
+
+  if (!root.has("map_bounds")) root.fail("map_bounds", "required key is missing");
+  s.map_bounds = readBox(root.child("map_bounds"));
+  for (YamlFields box : root.children("flight_volume")) s.flight_volume.push_back(readBox(box));
+  if (s.flight_volume.empty()) s.flight_volume.push_back(s.map_bounds);
+  if (!root.has("goal_region")) root.fail("goal_region", "required key is missing");
+  s.goal_region = readBox(root.child("goal_region"));
+
+  if (!root.has("start")) root.fail("start", "required key is missing");
+  YamlFields start = root.child("start");
+  start.require("position", s.start_position);
+  double yaw_deg = 0.0;
+  start.read("yaw_deg", yaw_deg);
+  start.finish();
+  s.start_yaw = yaw_deg * kDegToRad;
+
+  root.read("takeoff_altitude", s.takeoff_altitude);
+  root.read("time_limit", s.time_limit);
+  root.read("reference_time", s.reference_time);
+  if (!(s.takeoff_altitude > 0.0)) root.fail("takeoff_altitude", "expected a number > 0");
+  if (!(s.time_limit > 0.0)) root.fail("time_limit", "expected a number > 0");
+  if (!(s.reference_time >= 0.0)) root.fail("reference_time", "expected a number >= 0");
+
+  readVehicle(root.child("vehicle"), s);
+  readController(root.child("controller"), s);
+  readCamera(root.child("camera"), s.camera);
+  readMap(root.child("map"), s.map);
+  root.finish();
+
+  const Eigen::Vector3d hover = s.start_position + Eigen::Vector3d(0, 0, s.takeoff_altitude);
+  if (!s.insideFlightVolume(hover)) {
+    root.fail("takeoff_altitude", "the take-off hover point is outside the flight volume");
+  }
+  return s;
+}
+
+}  // namespace peacock::env

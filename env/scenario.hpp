@@ -1,0 +1,46 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "env/aabb.hpp"
+#include "env/depth_camera.hpp"
+#include "env/occupancy_map.hpp"
+#include "env/quadrotor_params.hpp"
+
+namespace peacock::env {
+
+/// One exploration task: the world, where mapped volume counts, where the vehicle may fly,
+/// where it starts and what ends the episode, plus sensor, map and vehicle settings.
+/// Defaults are the paper's (Table 2, Section 4); env/scenarios/paper_maze.yaml is the maze.
+struct Scenario {
+  std::string file;  // the YAML it came from ("" when built in code)
+  std::string name = "unnamed";
+  std::filesystem::path world_file;                // resolved against the YAML's folder
+  std::vector<std::filesystem::path> model_paths;  // model:// roots, same resolution
+  Aabb map_bounds;                  // mapped volume is counted here (maze: 90 x 90 x 8 m)
+  std::vector<Aabb> flight_volume;  // union of boxes the vehicle may fly in (maze: open to the sky)
+  Aabb goal_region;                 // reaching it ends the episode goal_reached
+  Eigen::Vector3d start_position = Eigen::Vector3d::Zero();  // on the ground (vehicle centre)
+  double start_yaw = 0.0;                                    // rad
+  double takeoff_altitude = 2.0;   // m above the start (paper Section 4: two metres)
+  double time_limit = 400.0;       // s of episode time after take-off
+  double reference_time = 140.24;  // s, the paper's duration: mapped volume is also reported there
+  double vehicle_radius = 0.35;    // m, collision sphere
+  double max_speed = 5.0;          // m/s, the same limit for every planner (Table 2)
+  DepthCameraParams camera;
+  MapParams map;
+  QuadrotorParams quadrotor;
+  ControllerGains controller;
+
+  bool insideFlightVolume(const Eigen::Vector3d& p) const;
+};
+
+/// Loads and validates a scenario YAML. Every problem is an InputError naming the file, the
+/// line and the field: unknown keys, wrong types, out-of-range values.
+Scenario loadScenario(const std::filesystem::path& file);
+
+}  // namespace peacock::env

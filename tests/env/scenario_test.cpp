@@ -1,0 +1,147 @@
+#include "env/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "env/input_error.hpp"
+
+namespace peacock::env {
+namespace {
+
+const std::filesystem::path kPaperMaze =
+    std::filesystem::path(PEACOCK_SOURCE_DIR) / "env/scenarios/paper_maze.yaml";
+
+// Writes a scenario beside the paper maze one (so its relative world path resolves) and
+// removes it afterwards.
+class ScenarioFile {
+ public:
+  explicit ScenarioFile(const std::string& text)
+      : path_(std::filesystem::temp_directory_path() /
+              ("peacock_scenario_" + std::to_string(counter_++) + ".yaml")) {
+    std::ofstream(path_) << text;
+  }
+  ~ScenarioFile() { std::filesystem::remove(path_); }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  static inline int counter_ = 0;
+  std::filesystem::path path_;
+};
+
+const std::string kMinimal =
+    "world: /tmp/none.world\n"
+    "map_bounds: {min: [-45, -45, 0], max: [45, 45, 8]}\n"
+    "goal_region: {min: [45, -15, 0], max: [60, 15, 8]}\n"
+    "start: {position: [-37.5, -37.5, 0.5]}\n";
+
+// The InputError message of loading text (with the minimal keys first), or "".
+std::string errorOf(const std::string& extra) {
+  const ScenarioFile file(kMinimal + extra);
+  try {
+    loadScenario(file.path());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, PaperMazeHasTable2Defaults) {
+  const Scenario s = loadScenario(kPaperMaze);
+  EXPECT_EQ(s.name, "paper_maze");
+  EXPECT_EQ(s.world_file,
+            std::filesystem::path(PEACOCK_SOURCE_DIR) / "env/worlds/peacock_maze.world");
+  EXPECT_TRUE(std::filesystem::exists(s.world_file));
+  EXPECT_EQ(s.map_bounds.min, Eigen::Vector3d(-45, -45, 0));
+  EXPECT_EQ(s.map_bounds.max, Eigen::Vector3d(45, 45, 8));
+  EXPECT_EQ(s.flight_volume.size(), 2u);
+  EXPECT_EQ(s.start_position, Eigen::Vector3d(-37.5, -37.5, 0.5));
+  EXPECT_EQ(s.takeoff_altitude, 2.0);
+  EXPECT_EQ(s.camera.width, 640);
+  EXPECT_EQ(s.camera.height, 480);
+  EXPECT_EQ(s.camera.hfov_deg, 60.0);
+  EXPECT_EQ(s.camera.vfov_deg, 45.0);
+  EXPECT_EQ(s.camera.min_range, 0.11);
+  EXPECT_EQ(s.camera.max_range, 15.0);
+  EXPECT_EQ(s.map.resolution, 0.5);
+  EXPECT_EQ(s.map.prob_hit, 0.65);
+  EXPECT_EQ(s.map.prob_miss, 0.35);
+  EXPECT_EQ(s.map.search_depth, 15u);
+  EXPECT_EQ(s.max_speed, 5.0);
+  EXPECT_TRUE(s.insideFlightVolume({50, 0, 2}));
+  EXPECT_FALSE(s.insideFlightVolume({50, 20, 2}));
+  EXPECT_FALSE(s.insideFlightVolume({0, 0, 9}));
+}
+
+TEST(Scenario, MinimalFileTakesDefaultsAndFlightVolumeIsTheMapBounds) {
+  const ScenarioFile file(kMinimal);
+  const Scenario s = loadScenario(file.path());
+  EXPECT_EQ(s.flight_volume.size(), 1u);
+  EXPECT_EQ(s.map.resolution, 0.5);
+  EXPECT_EQ(s.vehicle_radius, 0.35);
+}
+
+TEST(Scenario, MissingFileIsAnInputError) {
+  EXPECT_THROW(loadScenario("/nonexistent/scenario.yaml"), InputError);
+}
+
+TEST(Scenario, UnknownKeyNamesLineAndField) {
+  const std::string message = errorOf("map: {resolution: 0.5, resolutoin: 1}\n");
+  EXPECT_NE(message.find(":5: field 'map.resolutoin': unknown key"), std::string::npos) << message;
+  EXPECT_NE(errorOf("speed: 3\n").find(":5: field 'speed': unknown key"), std::string::npos);
+}
+
+TEST(Scenario, WrongTypeNamesField) {
+  EXPECT_NE(errorOf("time_limit: forever\n").find("field 'time_limit': expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(errorOf("camera: {width: 64.5}\n").find("field 'camera.width': expected an integer"),
+            std::string::npos);
+}
+
+TEST(Scenario, NonPositiveResolutionIsRejected) {
+  const std::string message = errorOf("map:\n  resolution: 0\n");
+  EXPECT_NE(message.find(":6: field 'map.resolution'"), std::string::npos) << message;
+}
+
+TEST(Scenario, FieldOfViewOf180IsRejected) {
+  const std::string message = errorOf("camera:\n  hfov_deg: 180\n");
+  EXPECT_NE(message.find(":6: field 'camera.hfov_deg'"), std::string::npos) << message;
+}
+
+TEST(Scenario, HitNotAboveMissIsRejected) {
+  const std::string message = errorOf("map:\n  prob_hit: 0.3\n");
+  EXPECT_NE(message.find(":6: field 'map.prob_hit'"), std::string::npos) << message;
+}
+
+TEST(Scenario, MinRangeNotBelowMaxRangeIsRejected) {
+  const std::string message = errorOf("camera:\n  min_range: 20\n");
+  EXPECT_NE(message.find("field 'camera.min_range'"), std::string::npos) << message;
+}
+
+TEST(Scenario, InvalidBoxAndMissingKeysAreRejected) {
+  const ScenarioFile no_world("map_bounds: {min: [0, 0, 0], max: [1, 1, 1]}\n");
+  try {
+    loadScenario(no_world.path());
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "world");
+  }
+  EXPECT_NE(
+      errorOf("flight_volume: [{min: [0, 0, 0], max: [0, 1, 1]}]\n").find("flight_volume[0].max"),
+      std::string::npos);
+}
+
+TEST(Scenario, VehicleValuesAreValidated) {
+  EXPECT_NE(errorOf("vehicle: {mass: -1}\n").find("field 'vehicle.mass'"), std::string::npos);
+  EXPECT_NE(errorOf("vehicle: {radius: 0}\n").find("field 'vehicle.radius'"), std::string::npos);
+  EXPECT_NE(errorOf("controller: {kx: [1, 1, .nan]}\n").find("field 'controller.kx'"),
+            std::string::npos);
+}
+
+TEST(Scenario, HoverPointOutsideFlightVolumeIsRejected) {
+  EXPECT_NE(errorOf("takeoff_altitude: 20\n").find("field 'takeoff_altitude'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace peacock::env

@@ -1,0 +1,134 @@
+#include "env/se3_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace peacock::env {
+namespace {
+
+Eigen::Vector3d vee(const Eigen::Matrix3d& m) { return Eigen::Vector3d(m(2, 1), m(0, 2), m(1, 0)); }
+
+TEST(Se3Controller, HoverAtReferenceNeedsWeightAndNoTorque) {
+  const QuadrotorParams p;
+  Se3Controller controller(p, ControllerGains{});
+  RigidBodyState s;
+  s.position = Eigen::Vector3d(1, 2, 3);
+  ReferenceSample ref;
+  ref.position = s.position;
+  const ControlInput u = controller.compute(s, ref, 0.0, 0.0);
+  EXPECT_NEAR(u.thrust, p.mass * p.gravity, 1e-12);
+  EXPECT_LT(u.torque.norm(), 1e-12);
+  EXPECT_LT((controller.desired().rotation - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+}
+
+TEST(Se3Controller, PositionErrorTiltsThrustTowardsTheReference) {
+  const QuadrotorParams p;
+  const ControllerGains g;
+  Se3Controller controller(p, g);
+  RigidBodyState s;
+  ReferenceSample ref;
+  ref.position = Eigen::Vector3d(1, 0, 0);  // 1 m ahead in +x
+  const ControlInput u = controller.compute(s, ref, 0.0, 0.0);
+  // F = (kx, 0, m g); body z is still up, so f = F . e3 = m g.
+  EXPECT_NEAR(u.thrust, p.mass * p.gravity, 1e-12);
+  const double theta = std::atan2(g.kx.x(), p.mass * p.gravity);  // desired pitch
+  EXPECT_NEAR(controller.desired().rotation.col(2).x(), std::sin(theta), 1e-12);
+  // eR = -sin(theta) about y: a positive pitch torque kR sin(theta) tilts z towards +x.
+  EXPECT_NEAR(controller.rotation_error().y(), -std::sin(theta), 1e-12);
+  EXPECT_NEAR(u.torque.y(), g.kR.y() * std::sin(theta), 1e-12);
+  EXPECT_NEAR(u.torque.x(), 0.0, 1e-12);
+  EXPECT_EQ(controller.position_error(), Eigen::Vector3d(1, 0, 0));
+}
+
+TEST(Se3Controller, FeedForwardAccelerationAndYawError) {
+  const QuadrotorParams p;
+  const ControllerGains g;
+  Se3Controller controller(p, g);
+  RigidBodyState s;
+  ReferenceSample ref;
+  ref.acceleration = Eigen::Vector3d(0, 0, 2.0);
+  const ControlInput u = controller.compute(s, ref, 0.3, 0.0);
+  EXPECT_NEAR(u.thrust, p.mass * (p.gravity + 2.0), 1e-12);
+  // Pure yaw error 0.3 rad: eR = -sin(0.3) e3, so M_z = kR_z sin(0.3).
+  EXPECT_NEAR(u.torque.z(), g.kR.z() * std::sin(0.3), 1e-12);
+}
+
+TEST(Se3Controller, RateErrorIsDampedAndGyroscopicTermCancelled) {
+  const QuadrotorParams p;
+  const ControllerGains g;
+  Se3Controller controller(p, g);
+  RigidBodyState s;
+  s.body_rates = Eigen::Vector3d(0.5, -0.2, 0.1);
+  const ControlInput u = controller.compute(s, ReferenceSample{}, 0.0, 0.0);
+  const Eigen::Vector3d& w = s.body_rates;
+  const Eigen::Vector3d expected = -g.kOmega.cwiseProduct(w) + w.cross(p.inertia.cwiseProduct(w));
+  EXPECT_LT((u.torque - expected).norm(), 1e-12);
+}
+
+// R(t) of a tilting, yawing flat trajectory, for numeric differentiation.
+struct Flat {
+  Eigen::Vector3d force(double t) const {  // a(t) + g e3 with a polynomial a
+    return Eigen::Vector3d(2 * std::sin(t), t * t - 1, 9.81 + 0.5 * t);
+  }
+  Eigen::Vector3d force_rate(double t) const {
+    return Eigen::Vector3d(2 * std::cos(t), 2 * t, 0.5);
+  }
+  Eigen::Vector3d force_accel(double t) const { return Eigen::Vector3d(-2 * std::sin(t), 2, 0); }
+  double yaw(double t) const { return 0.2 + 0.5 * t; }  // constant yaw rate 0.5
+  DesiredAttitude at(double t) const {
+    return desiredAttitude(force(t), force_rate(t), force_accel(t), yaw(t), 0.5,
+                           Eigen::Matrix3d::Identity());
+  }
+};
+
+TEST(Se3Controller, FlatnessRatesMatchNumericDerivativeOfDesiredRotation) {
+  const Flat flat;
+  const double h = 1e-5;
+  for (double t : {0.3, 1.1, 2.0}) {
+    const DesiredAttitude d = flat.at(t);
+    EXPECT_LT((d.rotation.transpose() * d.rotation - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    EXPECT_NEAR(d.rotation.col(2).dot(flat.force(t).normalized()), 1.0, 1e-12);
+    // Omega = vee(R^T R').
+    const Eigen::Matrix3d r_dot = (flat.at(t + h).rotation - flat.at(t - h).rotation) / (2 * h);
+    const Eigen::Vector3d numeric = vee(d.rotation.transpose() * r_dot);
+    EXPECT_LT((d.body_rates - numeric).norm(), 1e-6) << t;
+    EXPECT_GT(std::abs(d.body_rates.z()), 0.1);  // the yaw rate shows up in body z
+    // Omega' against the numeric derivative of the analytic rates.
+    const Eigen::Vector3d w_dot = (flat.at(t + h).body_rates - flat.at(t - h).body_rates) / (2 * h);
+    EXPECT_LT((d.body_acceleration - w_dot).norm(), 1e-5) << t;
+  }
+}
+
+TEST(Se3Controller, DegenerateThrustFallsBackToCurrentAttitude) {
+  const Eigen::Matrix3d fallback =
+      Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  // Free fall: no force, keep the fallback's body z.
+  const DesiredAttitude none = desiredAttitude(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                               Eigen::Vector3d::Zero(), 0.0, 0.0, fallback);
+  EXPECT_LT((none.rotation.col(2) - fallback.col(2)).norm(), 1e-12);
+  EXPECT_TRUE(none.rotation.allFinite());
+  // Force along the heading (b3 x b1c = 0): still a proper rotation.
+  const DesiredAttitude sideways =
+      desiredAttitude(Eigen::Vector3d(5, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                      0.0, 0.0, fallback);
+  EXPECT_LT(
+      (sideways.rotation.transpose() * sideways.rotation - Eigen::Matrix3d::Identity()).norm(),
+      1e-12);
+  EXPECT_NEAR(sideways.rotation.col(2).x(), 1.0, 1e-12);
+}
+
+TEST(Se3Controller, RejectsInvalidGains) {
+  ControllerGains g;
+  g.kR.x() = -1.0;
+  try {
+    Se3Controller controller(QuadrotorParams{}, g);
+    FAIL() << "negative gain accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "controller.kR.x");
+  }
+}
+
+}  // namespace
+}  // namespace peacock::env

@@ -4,11 +4,13 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <numbers>
 #include <string>
 
 #include "env/input_error.hpp"
+#include "env/world_loader.hpp"
 
 namespace peacock::env {
 namespace {
@@ -331,6 +333,52 @@ TEST(DepthCamera, FrameFeedsTheOccupancyMap) {
   EXPECT_EQ(map.state(Eigen::Vector3d(5.25, 0.25, 0.25), 16), CellState::occupied);
   EXPECT_EQ(map.state(Eigen::Vector3d(2.25, 0.25, 0.25), 16), CellState::free);
   EXPECT_EQ(map.state(Eigen::Vector3d(6.25, 0.25, 0.25), 16), CellState::unknown);
+}
+
+}  // namespace
+}  // namespace peacock::env
+
+namespace peacock::env {
+namespace {
+
+// Stride fidelity on the paper's maze: ~40 poses along the first corridor (y = -37.5, between
+// the walls at y = -45 and y = -30), at z = 2 under the high wall w201 at x = -30 and stopping
+// short of the low wall w101 at x = 0, with a yaw sweep so the walls are seen obliquely.
+double mazeVolume(const EmbreeScene& scene, int stride) {
+  DepthCameraParams p;
+  p.pixel_stride = stride;
+  DepthCamera camera(p, scene);
+  OccupancyMap map{MapParams{}};
+  DepthFrame frame;
+  for (int i = 0; i < 40; ++i) {
+    const Eigen::Vector3d position(-37.5 + 0.8 * i, -37.5 + 1.5 * std::sin(0.5 * i), 2.0);
+    camera.capture(position, yaw(0.6 * std::sin(0.35 * i)), frame);
+    map.insert(frame.scan);
+  }
+  const Aabb bounds{Eigen::Vector3d(-45, -45, 0), Eigen::Vector3d(45, 45, 8)};
+  return map.knownVolume(bounds);
+}
+
+TEST(DepthCameraMaze, DefaultStrideMapsWithinOnePercentOfFullResolution) {
+  const EmbreeScene scene(loadWorld(PEACOCK_SOURCE_DIR "/env/worlds/peacock_maze.world"));
+  const double full = mazeVolume(scene, 1);
+  const double decimated = mazeVolume(scene, DepthCameraParams{}.pixel_stride);
+  RecordProperty("full_m3", std::to_string(full));
+  RecordProperty("default_stride_m3", std::to_string(decimated));
+  EXPECT_GT(full, 1000.0);  // the corridor really was mapped
+  EXPECT_LT(std::abs(decimated - full) / full, 0.01) << "full " << full << " vs " << decimated;
+}
+
+// The table behind the default stride; run with --gtest_also_run_disabled_tests.
+TEST(DepthCameraMaze, DISABLED_StrideTable) {
+  const EmbreeScene scene(loadWorld(PEACOCK_SOURCE_DIR "/env/worlds/peacock_maze.world"));
+  const double full = mazeVolume(scene, 1);
+  std::printf("stride 1: %.3f m^3\n", full);
+  for (const int stride : {2, 4, 8, 16}) {
+    const double v = mazeVolume(scene, stride);
+    std::printf("stride %d (%dx%d): %.3f m^3, %+.3f%%\n", stride, 640 / stride, 480 / stride, v,
+                100.0 * (v - full) / full);
+  }
 }
 
 }  // namespace

@@ -1,0 +1,180 @@
+#include "planners/peacock/peacock_bunch.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace peacock::planners {
+namespace {
+
+// Time sub-intervals per step for the arc-length table (chords of a smooth 5 m curve: the
+// chord-vs-arc error is far below a millimetre).
+constexpr int kArcIntervals = 64;
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+std::vector<double> grid(int count, double lo_deg, double hi_deg) {
+  std::vector<double> out(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    const double deg = count == 1 ? 0.5 * (lo_deg + hi_deg)
+                                  : lo_deg + (hi_deg - lo_deg) * i / static_cast<double>(count - 1);
+    out[static_cast<std::size_t>(i)] = deg * kDegToRad;
+  }
+  return out;
+}
+
+Eigen::Vector3d positionAt(const env::PolynomialSegment& s, double t) {
+  Eigen::Vector3d p = s.coefficients.col(7);
+  for (int k = 6; k >= 0; --k) p = p * t + s.coefficients.col(k);
+  return p;
+}
+
+Eigen::Vector3d velocityAt(const env::PolynomialSegment& s, double t) {
+  Eigen::Vector3d v = 7.0 * s.coefficients.col(7);
+  for (int k = 6; k >= 1; --k) v = v * t + static_cast<double>(k) * s.coefficients.col(k);
+  return v;
+}
+
+Eigen::Vector3d horizontal(double yaw) { return {std::cos(yaw), std::sin(yaw), 0.0}; }
+
+}  // namespace
+
+PeacockBunch::PeacockBunch(const PeacockParams& params, double sample_spacing)
+    : rows_(params.yaw_count),
+      cols_(params.pitch_count),
+      branches_(params.branch_count),
+      period_(params.period),
+      speed_(params.speed),
+      spacing_(sample_spacing) {
+  const std::vector<ParamProblem> problems = validate(params);
+  if (!problems.empty()) {
+    throw std::invalid_argument("PeacockBunch: " + problems.front().field + ": " +
+                                problems.front().message);
+  }
+  if (!std::isfinite(sample_spacing) || sample_spacing <= 0.0) {
+    throw std::invalid_argument("PeacockBunch: sample spacing must be finite and > 0, got " +
+                                std::to_string(sample_spacing));
+  }
+  yaw_ = grid(rows_, params.yaw_min_deg, params.yaw_max_deg);
+  pitch_ = grid(cols_, params.pitch_min_deg, params.pitch_max_deg);
+  branch_ = grid(branches_, params.branch_min_deg, params.branch_max_deg);
+
+  const MinSnapBoundarySolver solver(period_);
+  const std::size_t n = static_cast<std::size_t>(candidates());
+  const std::size_t nb = n * static_cast<std::size_t>(branches_);
+  for (auto& v : first_) v.reserve(n);
+  second_.reserve(nb);
+  for (auto& s : first_points_) {
+    s.points.reserve(n * 12);
+    s.offsets.reserve(n + 1);
+    s.offsets.push_back(0);
+  }
+  second_points_.points.reserve(nb * 12);
+  second_points_.offsets.reserve(nb + 1);
+  second_points_.offsets.push_back(0);
+
+  for (int start = 0; start < 2; ++start) {
+    const BoundaryState from = firstStepStart(static_cast<BunchStart>(start));
+    for (std::size_t c = 0; c < n; ++c) {
+      first_[start].push_back(solver.solve(from, firstStepEnd(static_cast<int>(c))));
+      sample(first_[start].back(), first_points_[start]);
+    }
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    const BoundaryState from = firstStepEnd(static_cast<int>(c));
+    for (int b = 0; b < branches_; ++b) {
+      second_.push_back(solver.solve(from, secondStepEnd(static_cast<int>(c), b)));
+      sample(second_.back(), second_points_);
+    }
+  }
+}
+
+BoundaryState PeacockBunch::firstStepStart(BunchStart start) const {
+  BoundaryState s;
+  if (start == BunchStart::cruise) s.velocity = Eigen::Vector3d(speed_, 0.0, 0.0);
+  return s;
+}
+
+BoundaryState PeacockBunch::firstStepEnd(int candidate) const {
+  const double psi = yaw(candidate / cols_);
+  const double theta = pitch(candidate % cols_);
+  const double d = speed_ * period_;
+  BoundaryState s;
+  s.position = d * Eigen::Vector3d(std::cos(psi) * std::cos(theta), std::sin(psi) * std::cos(theta),
+                                   std::sin(theta));
+  s.velocity = speed_ * horizontal(psi);
+  return s;
+}
+
+BoundaryState PeacockBunch::secondStepEnd(int candidate, int branch) const {
+  const double heading = yaw(candidate / cols_) + branchYaw(branch);
+  BoundaryState s;
+  s.position = firstStepEnd(candidate).position + speed_ * period_ * horizontal(heading);
+  s.velocity = speed_ * horizontal(heading);
+  return s;
+}
+
+const env::PolynomialSegment& PeacockBunch::firstStep(BunchStart start, int candidate) const {
+  return first_[static_cast<int>(start)].at(static_cast<std::size_t>(candidate));
+}
+
+const env::PolynomialSegment& PeacockBunch::secondStep(int candidate, int branch) const {
+  return second_.at(static_cast<std::size_t>(candidate * branches_ + branch));
+}
+
+std::span<const Eigen::Vector3d> PeacockBunch::firstStepPoints(BunchStart start,
+                                                               int candidate) const {
+  return first_points_[static_cast<int>(start)].of(static_cast<std::size_t>(candidate));
+}
+
+std::span<const Eigen::Vector3d> PeacockBunch::secondStepPoints(int candidate, int branch) const {
+  return second_points_.of(static_cast<std::size_t>(candidate * branches_ + branch));
+}
+
+std::size_t PeacockBunch::pointCount() const {
+  return first_points_[0].points.size() + second_points_.points.size();
+}
+
+void PeacockBunch::sample(const env::PolynomialSegment& segment, Samples& out) {
+  // Cumulative chord length over a uniform time grid approximates arc length s(t).
+  std::array<double, kArcIntervals + 1> length{};
+  std::array<Eigen::Vector3d, kArcIntervals + 1> at;
+  const double dt = segment.duration / kArcIntervals;
+  at[0] = positionAt(segment, 0.0);
+  for (int i = 1; i <= kArcIntervals; ++i) {
+    at[i] = positionAt(segment, i * dt);
+    length[i] = length[i - 1] + (at[i] - at[i - 1]).norm();
+  }
+  for (const Eigen::Vector3d& p : at) {
+    reach_xy_ = std::max(reach_xy_, p.head<2>().norm());
+    min_z_ = std::min(min_z_, p.z());
+    max_z_ = std::max(max_z_, p.z());
+  }
+  const double total = length[kArcIntervals];
+  const int n = std::max(1, static_cast<int>(std::ceil(total / spacing_ - 1e-9)));
+  // Invert s(t): linear guess inside the table interval, then Newton steps on
+  // length[i] + |p(t) - p(t_i)| = s (the path is straight to first order within an interval;
+  // the linear guess alone is off by percent where the speed changes fast, e.g. from rest).
+  int i = 0;
+  for (int k = 1; k < n; ++k) {
+    const double s = total * k / n;
+    while (i < kArcIntervals - 1 && length[i + 1] < s) ++i;
+    const double span = length[i + 1] - length[i];
+    const double t0 = i * dt;
+    double t = t0 + (span > 0.0 ? (s - length[i]) / span : 0.0) * dt;
+    for (int iteration = 0; iteration < 3; ++iteration) {
+      const double speed = velocityAt(segment, t).norm();
+      if (!(speed > 1e-9)) break;
+      const double error = length[i] + (positionAt(segment, t) - at[i]).norm() - s;
+      t = std::clamp(t - error / speed, t0, t0 + dt);
+    }
+    out.points.push_back(positionAt(segment, t));
+  }
+  out.points.push_back(at[kArcIntervals]);
+  out.offsets.push_back(out.points.size());
+}
+
+}  // namespace peacock::planners

@@ -1,0 +1,148 @@
+#include "planners/peacock/peacock_params.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace peacock::planners {
+namespace {
+
+std::string str(double v) {
+  std::string s = std::to_string(v);
+  return s;
+}
+
+void requirePositive(std::vector<ParamProblem>& out, const char* field, double v) {
+  if (!std::isfinite(v) || v <= 0.0) {
+    out.push_back({field, "expected a finite number > 0, got " + str(v)});
+  }
+}
+
+void requireNonNegative(std::vector<ParamProblem>& out, const char* field, double v) {
+  if (!std::isfinite(v) || v < 0.0) {
+    out.push_back({field, "expected a finite number >= 0, got " + str(v)});
+  }
+}
+
+// An angle grid: count >= 1, limits finite, min <= max, |limits| < bound (exclusive).
+void requireGrid(std::vector<ParamProblem>& out, const std::string& name, int count, double lo,
+                 double hi, double bound) {
+  if (count < 1) {
+    out.push_back({name + "_count", "expected an integer >= 1, got " + std::to_string(count)});
+  }
+  const std::string min_field = name + "_min_deg";
+  const std::string max_field = name + "_max_deg";
+  bool ok = true;
+  for (const auto& [field, v] : {std::pair{min_field, lo}, std::pair{max_field, hi}}) {
+    if (!std::isfinite(v) || std::abs(v) >= bound) {
+      out.push_back({field, "expected an angle in (-" + str(bound) + ", " + str(bound) +
+                                ") degrees, got " + str(v)});
+      ok = false;
+    }
+  }
+  if (ok && lo > hi) {
+    out.push_back({min_field, "expected " + min_field + " <= " + max_field + ", got " + str(lo) +
+                                  " > " + str(hi)});
+  }
+}
+
+}  // namespace
+
+const char* toString(SecondStepOccupied mode) {
+  switch (mode) {
+    case SecondStepOccupied::whole_candidate:
+      return "whole_candidate";
+    case SecondStepOccupied::branch_only:
+      return "branch_only";
+  }
+  return "unknown";
+}
+
+std::vector<ParamProblem> validate(const PeacockParams& p) {
+  std::vector<ParamProblem> out;
+  requirePositive(out, "speed", p.speed);
+  requirePositive(out, "period", p.period);
+  requireGrid(out, "yaw", p.yaw_count, p.yaw_min_deg, p.yaw_max_deg, 180.0);
+  requireGrid(out, "pitch", p.pitch_count, p.pitch_min_deg, p.pitch_max_deg, 90.0);
+  requireGrid(out, "branch", p.branch_count, p.branch_min_deg, p.branch_max_deg, 180.0);
+  requireNonNegative(out, "sample_spacing", p.sample_spacing);
+  if (p.search_depth < 1 || p.search_depth > 16) {
+    out.push_back({"search_depth",
+                   "expected an octree depth in 1..16, got " + std::to_string(p.search_depth)});
+  }
+  requireNonNegative(out, "score_free", p.score_free);
+  if (!std::isfinite(p.score_unknown) || !(p.score_unknown > p.score_free)) {
+    out.push_back({"score_unknown", "expected a finite number > score_free (" + str(p.score_free) +
+                                        ") (Algorithm 1: b > a), got " + str(p.score_unknown)});
+  }
+  requireNonNegative(out, "safety_margin", p.safety_margin);
+  if (!std::isfinite(p.replan_lead_time) || p.replan_lead_time < 0.0 ||
+      (std::isfinite(p.period) && p.period > 0.0 && p.replan_lead_time >= p.period)) {
+    out.push_back(
+        {"replan_lead_time", "expected a number in [0, period), got " + str(p.replan_lead_time)});
+  }
+  if (!std::isfinite(p.recovery_yaw_step_deg) || p.recovery_yaw_step_deg == 0.0 ||
+      std::abs(p.recovery_yaw_step_deg) > 180.0) {
+    out.push_back(
+        {"recovery_yaw_step_deg",
+         "expected a non-zero angle in [-180, 180] degrees, got " + str(p.recovery_yaw_step_deg)});
+  }
+  requirePositive(out, "recovery_yaw_duration", p.recovery_yaw_duration);
+  requirePositive(out, "recovery_brake_duration", p.recovery_brake_duration);
+  if (p.max_consecutive_recoveries < 0) {
+    out.push_back({"max_consecutive_recoveries", "expected an integer >= 0, got " +
+                                                     std::to_string(p.max_consecutive_recoveries)});
+  }
+  return out;
+}
+
+PeacockParams peacockParamsFromYaml(env::YamlFields& fields) {
+  PeacockParams p;
+  fields.read("speed", p.speed);
+  fields.read("period", p.period);
+  fields.read("yaw_count", p.yaw_count);
+  fields.read("yaw_min_deg", p.yaw_min_deg);
+  fields.read("yaw_max_deg", p.yaw_max_deg);
+  fields.read("pitch_count", p.pitch_count);
+  fields.read("pitch_min_deg", p.pitch_min_deg);
+  fields.read("pitch_max_deg", p.pitch_max_deg);
+  fields.read("branch_count", p.branch_count);
+  fields.read("branch_min_deg", p.branch_min_deg);
+  fields.read("branch_max_deg", p.branch_max_deg);
+  fields.read("sample_spacing", p.sample_spacing);
+  fields.read("search_depth", p.search_depth);
+  fields.read("score_free", p.score_free);
+  fields.read("score_unknown", p.score_unknown);
+  std::string mode = toString(p.second_step_occupied);
+  fields.read("second_step_occupied", mode);
+  if (mode == "whole_candidate") {
+    p.second_step_occupied = SecondStepOccupied::whole_candidate;
+  } else if (mode == "branch_only") {
+    p.second_step_occupied = SecondStepOccupied::branch_only;
+  } else {
+    fields.fail("second_step_occupied",
+                "expected whole_candidate or branch_only, got '" + mode + "'");
+  }
+  fields.read("safety_check", p.safety_check);
+  fields.read("safety_margin", p.safety_margin);
+  fields.read("unknown_first_step_blocks", p.unknown_first_step_blocks);
+  fields.read("flight_volume_check", p.flight_volume_check);
+  fields.read("replan_lead_time", p.replan_lead_time);
+  fields.read("recovery_yaw_step_deg", p.recovery_yaw_step_deg);
+  fields.read("recovery_yaw_duration", p.recovery_yaw_duration);
+  fields.read("recovery_brake_duration", p.recovery_brake_duration);
+  fields.read("max_consecutive_recoveries", p.max_consecutive_recoveries);
+  fields.finish();
+
+  const std::vector<ParamProblem> problems = validate(p);
+  if (!problems.empty()) {
+    std::string message;
+    for (const ParamProblem& problem : problems) {
+      if (!message.empty()) message += "; ";
+      message += fields.fieldName(problem.field) + ": " + problem.message;
+    }
+    fields.fail(problems.front().field, message);
+  }
+  return p;
+}
+
+}  // namespace peacock::planners

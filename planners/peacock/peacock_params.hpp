@@ -1,0 +1,89 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "env/yaml_fields.hpp"
+
+namespace peacock::planners {
+
+/// What an occupied (or otherwise blocked) second-step point kills.
+enum class SecondStepOccupied {
+  whole_candidate,  // literal Algorithm 1: score(row, col) = 0 for the parent first step
+  branch_only,      // only that branch's contribution is dropped; the first step still counts
+};
+
+const char* toString(SecondStepOccupied mode);
+
+/// Parameters of the Peacock planner (Lee, Choi, Myung: "Peacock Exploration", Section 3 and
+/// Table 2). Angles are in degrees as in the paper; every default is the paper's value where it
+/// gives one, otherwise a documented choice. YAML keys are exactly the field names.
+struct PeacockParams {
+  // --- Bunch geometry (Eq. 4-5) ---
+  double speed = 5.0;   // m/s, v: Table 2 "Max Velocity v = 5 m/s (Ours)"
+  double period = 1.0;  // s, T. Eq. 4-5 as printed mix vT (x, y) and v (z, second step); with
+                        // T = 1 s both readings agree, so 1 s is the paper's value. We use vT.
+  int yaw_count = 9;    // Table 2 "Columns (psi_i) 9"
+  double yaw_min_deg = -60.0;  // Table 2 [-60, 60]
+  double yaw_max_deg = 60.0;
+  int pitch_count = 9;           // Table 2 "Rows (theta_j) 9"
+  double pitch_min_deg = -40.0;  // Table 2 [-40, 40]
+  double pitch_max_deg = 40.0;
+  int branch_count = 7;           // Table 2 "Branches 7"
+  double branch_min_deg = -27.0;  // Table 2 [-27, 27], relative to the first step's heading
+  double branch_max_deg = 27.0;
+  // m between sample points along each trajectory (arc length). 0 = the map resolution from
+  // the PlannerContext (Table 2: 0.5 m), so one point per voxel along the path.
+  double sample_spacing = 0.0;
+
+  // --- Scoring (Algorithm 1) ---
+  unsigned search_depth = 15;  // Table 2 "OctoMap Search Depth 15 level" (1 m cells at 0.5 m)
+  // a and b (b > a, "user-defined"; the paper gives no values). a = 1, b = 2: an unknown point
+  // is worth two free ones, so paths into unknown space win, yet a path through known free
+  // space still scores > 0 and the vehicle keeps moving rather than recovering. Small integers
+  // also keep every score an exact integer in double arithmetic, so ties (which the median
+  // rule of lines 11-13 resolves) are detected exactly and deterministically.
+  double score_free = 1.0;     // a
+  double score_unknown = 2.0;  // b
+  SecondStepOccupied second_step_occupied = SecondStepOccupied::whole_candidate;
+
+  // --- Safety (additions to the paper; design.md explains why each is needed) ---
+  // A point is blocked if any occupied cell at search_depth intersects the ball of radius
+  // vehicle_radius + safety_margin around it (exact cell-ball test, not just the centre line).
+  bool safety_check = true;
+  double safety_margin = 0.1;  // m, added to PlannerContext::vehicle_radius
+  // true: an unknown first-step point blocks its candidate like an occupied one (design.md:
+  // the remaining crashes came from unknown space in the first step). false = literal paper.
+  bool unknown_first_step_blocks = false;
+  // Points outside the union of PlannerContext::flight_volume boxes are blocked like occupied
+  // ones (the maze is open to the sky). An empty flight volume means no limit.
+  bool flight_volume_check = true;
+
+  // --- Receding horizon and recovery ---
+  double replan_lead_time = 0.0;  // s before the first step ends at which to replan (0: at its end)
+  // When every candidate scores 0: brake to rest, then yaw in place by this step (positive =
+  // counter-clockwise). 45 deg is less than the camera's 60 deg horizontal FoV, so consecutive
+  // views overlap, and 8 steps make a full turn.
+  double recovery_yaw_step_deg = 45.0;
+  double recovery_yaw_duration = 1.0;    // s per yaw step (peak rate 35/16 * step / duration)
+  double recovery_brake_duration = 1.0;  // s to brake from the current velocity to rest
+  // Consecutive recoveries after which a further all-zero cycle reports no_informative_move.
+  // 8 x 45 deg = one full turn without finding anything.
+  int max_consecutive_recoveries = 8;
+};
+
+/// One problem found by validate(): the field (YAML key) and what was expected.
+struct ParamProblem {
+  std::string field;
+  std::string message;
+};
+
+/// Every problem with params (empty when valid).
+std::vector<ParamProblem> validate(const PeacockParams& params);
+
+/// Reads every field of PeacockParams from fields (absent keys keep the defaults), rejects
+/// unknown keys (fields.finish()) and invalid values (InputError naming the first bad field and
+/// listing every problem).
+PeacockParams peacockParamsFromYaml(env::YamlFields& fields);
+
+}  // namespace peacock::planners

@@ -1,0 +1,222 @@
+#include "planners/peacock/peacock_scorer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace peacock::planners {
+namespace {
+
+constexpr int kTreeDepth = 16;  // OctoMap's fixed tree depth
+
+// Median of sorted values; an even count's half-integer mean is rounded toward centre.
+int medianTowardCentre(std::vector<int>& v, double centre) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  if (n % 2 == 1) return v[n / 2];
+  const int sum = v[n / 2 - 1] + v[n / 2];
+  if (sum % 2 == 0) return sum / 2;
+  const int lo = (sum - 1) / 2;  // sum > 0 here: both values >= 0 and not both 0
+  const int hi = lo + 1;
+  return std::abs(hi - centre) < std::abs(lo - centre) ? hi : lo;
+}
+
+}  // namespace
+
+BestCell selectBest(const Eigen::MatrixXd& scores) {
+  BestCell best;
+  if (scores.size() == 0) return best;
+  best.score = scores.maxCoeff();
+  std::vector<std::pair<int, int>> tied;
+  for (int r = 0; r < scores.rows(); ++r) {
+    for (int c = 0; c < scores.cols(); ++c) {
+      if (scores(r, c) == best.score) tied.emplace_back(r, c);
+    }
+  }
+  best.tied = static_cast<int>(tied.size());
+  if (tied.size() == 1) {
+    best.row = tied.front().first;
+    best.col = tied.front().second;
+    return best;
+  }
+  const double centre_row = 0.5 * static_cast<double>(scores.rows() - 1);
+  const double centre_col = 0.5 * static_cast<double>(scores.cols() - 1);
+  std::vector<int> rows, cols;
+  for (const auto& [r, c] : tied) {
+    rows.push_back(r);
+    cols.push_back(c);
+  }
+  const int median_row = medianTowardCentre(rows, centre_row);
+  const int median_col = medianTowardCentre(cols, centre_col);
+  // Nearest tied cell to the median (itself when it is tied); row-major order breaks the rest.
+  double best_distance = std::numeric_limits<double>::infinity();
+  double best_centre = std::numeric_limits<double>::infinity();
+  for (const auto& [r, c] : tied) {
+    const double d = std::pow(r - median_row, 2) + std::pow(c - median_col, 2);
+    const double centre = std::pow(r - centre_row, 2) + std::pow(c - centre_col, 2);
+    if (d < best_distance || (d == best_distance && centre < best_centre)) {
+      best_distance = d;
+      best_centre = centre;
+      best.row = r;
+      best.col = c;
+    }
+  }
+  return best;
+}
+
+PeacockScorer::PeacockScorer(const PeacockParams& params, double vehicle_radius,
+                             std::vector<env::Aabb> flight_volume)
+    : params_(params),
+      safety_radius_(params.safety_check ? vehicle_radius + params.safety_margin : 0.0),
+      flight_volume_(params.flight_volume_check ? std::move(flight_volume)
+                                                : std::vector<env::Aabb>{}) {}
+
+bool PeacockScorer::inFlightVolume(const Eigen::Vector3d& p) const {
+  return std::any_of(flight_volume_.begin(), flight_volume_.end(),
+                     [&](const env::Aabb& box) { return box.contains(p); });
+}
+
+std::uint8_t PeacockScorer::cell(const env::OccupancyMap& map, const Eigen::Vector3i& index,
+                                 ScoreResult& r) {
+  ++r.cell_queries;
+  const Eigen::Vector3i local = index - grid_origin_;
+  const bool cached = (local.array() >= 0).all() && (local.array() < grid_size_.array()).all();
+  std::size_t slot = 0;
+  if (cached) {
+    slot = (static_cast<std::size_t>(local.z()) * static_cast<std::size_t>(grid_size_.y()) +
+            static_cast<std::size_t>(local.y())) *
+               static_cast<std::size_t>(grid_size_.x()) +
+           static_cast<std::size_t>(local.x());
+    if (cache_[slot] != 0) return cache_[slot];
+  }
+  // Query at the cell centre: unambiguous whatever the float rounding of the point was.
+  const Eigen::Vector3d centre = (index.cast<double>().array() + 0.5) * cell_size_;
+  ++r.lookups;
+  const auto value =
+      static_cast<std::uint8_t>(1 + static_cast<int>(map.state(centre, params_.search_depth)));
+  if (cached) cache_[slot] = value;
+  return value;
+}
+
+PeacockScorer::Point PeacockScorer::classify(const env::OccupancyMap& map, const Eigen::Vector3d& p,
+                                             bool first_step, ScoreResult& r) {
+  constexpr auto kUnknown =
+      static_cast<std::uint8_t>(1 + static_cast<int>(env::CellState::unknown));
+  constexpr auto kOccupied =
+      static_cast<std::uint8_t>(1 + static_cast<int>(env::CellState::occupied));
+  ++r.points;
+  if (!flight_volume_.empty() && !inFlightVolume(p)) return Point::blocked;
+  const double inv_size = 1.0 / cell_size_;
+  // Same discretisation as OctoMap's coordToKey (float coordinates, floor), at search depth.
+  auto indexOf = [&](const Eigen::Vector3d& q) {
+    Eigen::Vector3i i;
+    for (int a = 0; a < 3; ++a) {
+      i(a) = static_cast<int>(std::floor(static_cast<double>(static_cast<float>(q(a))) * inv_size));
+    }
+    return i;
+  };
+  const Eigen::Vector3i own = indexOf(p);
+  const std::uint8_t state = cell(map, own, r);
+  if (state == kOccupied) return Point::blocked;
+  if (state == kUnknown && first_step && params_.unknown_first_step_blocks) return Point::blocked;
+  if (safety_radius_ > 0.0) {
+    const double radius2 = safety_radius_ * safety_radius_;
+    const Eigen::Vector3i lo = indexOf(p.array() - safety_radius_).cwiseMin(own);
+    const Eigen::Vector3i hi = indexOf(p.array() + safety_radius_).cwiseMax(own);
+    for (int z = lo.z(); z <= hi.z(); ++z) {
+      for (int y = lo.y(); y <= hi.y(); ++y) {
+        for (int x = lo.x(); x <= hi.x(); ++x) {
+          const Eigen::Vector3i index(x, y, z);
+          if (index == own) continue;
+          // Squared distance from p to the cell's cube.
+          double d2 = 0.0;
+          for (int a = 0; a < 3; ++a) {
+            const double min = index(a) * cell_size_;
+            const double gap = std::max({min - p(a), 0.0, p(a) - (min + cell_size_)});
+            d2 += gap * gap;
+          }
+          if (d2 <= radius2 && cell(map, index, r) == kOccupied) return Point::blocked;
+        }
+      }
+    }
+  }
+  return state == kUnknown ? Point::unknown : Point::free;
+}
+
+ScoreResult PeacockScorer::score(const PeacockBunch& bunch, BunchStart start,
+                                 const env::OccupancyMap& map, const Eigen::Vector3d& position,
+                                 double yaw) {
+  ScoreResult r;
+  r.matrix = Eigen::MatrixXd::Zero(bunch.rows(), bunch.cols());
+
+  // Local cache grid covering every point and its safety ball, plus one cell of slack.
+  // Cell size at depth d: resolution * 2^(16 - d), the same as OctoMap's key arithmetic.
+  cell_size_ = map.params().resolution *
+               std::ldexp(1.0, kTreeDepth - static_cast<int>(params_.search_depth));
+  const double pad = safety_radius_ + cell_size_;
+  const Eigen::Vector3d lo =
+      position + Eigen::Vector3d(-bunch.horizontalReach() - pad, -bunch.horizontalReach() - pad,
+                                 bunch.minZ() - pad);
+  const Eigen::Vector3d hi =
+      position + Eigen::Vector3d(bunch.horizontalReach() + pad, bunch.horizontalReach() + pad,
+                                 bunch.maxZ() + pad);
+  for (int a = 0; a < 3; ++a) {
+    grid_origin_(a) = static_cast<int>(std::floor(lo(a) / cell_size_));
+    grid_size_(a) = static_cast<int>(std::floor(hi(a) / cell_size_)) - grid_origin_(a) + 1;
+  }
+  const std::size_t cells = static_cast<std::size_t>(grid_size_.x()) *
+                            static_cast<std::size_t>(grid_size_.y()) *
+                            static_cast<std::size_t>(grid_size_.z());
+  if (cache_.size() < cells) cache_.resize(cells);
+  std::fill(cache_.begin(), cache_.begin() + static_cast<std::ptrdiff_t>(cells), std::uint8_t{0});
+
+  // Body to world: rotate by yaw about z, then translate.
+  const double cy = std::cos(yaw);
+  const double sy = std::sin(yaw);
+  auto world = [&](const Eigen::Vector3d& b) {
+    return Eigen::Vector3d(position.x() + cy * b.x() - sy * b.y(),
+                           position.y() + sy * b.x() + cy * b.y(), position.z() + b.z());
+  };
+  const double a = params_.score_free;
+  const double b = params_.score_unknown;
+  const bool whole = params_.second_step_occupied == SecondStepOccupied::whole_candidate;
+
+  for (int c = 0; c < bunch.candidates(); ++c) {
+    ++r.candidates;
+    bool dead = false;
+    double total = 0.0;
+    for (const Eigen::Vector3d& p : bunch.firstStepPoints(start, c)) {
+      const Point cls = classify(map, world(p), true, r);
+      if (cls == Point::blocked) {
+        dead = true;
+        break;
+      }
+      total += cls == Point::free ? a : b;
+    }
+    for (int branch = 0; !dead && branch < bunch.branches(); ++branch) {
+      double sum = 0.0;
+      bool branch_dead = false;
+      for (const Eigen::Vector3d& p : bunch.secondStepPoints(c, branch)) {
+        const Point cls = classify(map, world(p), false, r);
+        if (cls == Point::blocked) {
+          branch_dead = true;
+          dead = whole;
+          break;
+        }
+        sum += cls == Point::free ? a : b;
+      }
+      if (!branch_dead) total += sum;
+    }
+    r.matrix(c / bunch.cols(), c % bunch.cols()) = dead ? 0.0 : total;
+  }
+
+  const BestCell best = selectBest(r.matrix);
+  r.best_row = best.row;
+  r.best_col = best.col;
+  r.max_score = best.score;
+  r.tied = best.tied;
+  return r;
+}
+
+}  // namespace peacock::planners

@@ -1,0 +1,92 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "env/aabb.hpp"
+#include "env/occupancy_map.hpp"
+#include "planners/peacock/peacock_bunch.hpp"
+#include "planners/peacock/peacock_params.hpp"
+
+namespace peacock::planners {
+
+/// Result of one Algorithm 1 cycle.
+struct ScoreResult {
+  Eigen::MatrixXd matrix;  // rows x cols = yaw x pitch (Eq. 4 indices i, j)
+  int best_row = -1;
+  int best_col = -1;
+  double max_score = 0.0;
+  int tied = 0;                    // cells that share max_score
+  std::uint64_t lookups = 0;       // OccupancyMap::state() calls (octree searches)
+  std::uint64_t cell_queries = 0;  // cell states needed (centre + safety ball), cached or not
+  std::uint64_t points = 0;        // sample points classified
+  std::uint64_t candidates = 0;    // first-step candidates scored
+};
+
+/// Cell of the score matrix picked by Algorithm 1 lines 10-13.
+struct BestCell {
+  int row = -1;
+  int col = -1;
+  double score = 0.0;
+  int tied = 0;
+};
+
+/// Arg-max with the paper's tie rule. Lines 11-13 say "if size(Max_score) > 2"; we read it as
+/// "if more than one cell has the maximum" (with exactly two tied cells the literal reading
+/// would pick whichever find() met first, an order the paper does not define). Then
+/// best_row = median of the tied cells' rows and best_col = median of their columns (with
+/// repetition). An even count's median is the mean of the two middle values; a half-integer
+/// mean is rounded toward the grid centre (straight ahead / level), which keeps the rule
+/// mirror-symmetric. If that (row, col) is not itself a tied cell (e.g. it scores 0), the tied
+/// cell nearest to it in index space is taken; equal distances go to the cell nearer the grid
+/// centre, then the first in row-major order. Scores are compared exactly (see
+/// PeacockParams::score_free for why that is sound).
+BestCell selectBest(const Eigen::MatrixXd& scores);
+
+/// Scores the precomputed bunch against the occupancy map exactly as Algorithm 1, plus the
+/// documented additions of PeacockParams (safety ball, flight volume, unknown-blocks option).
+///
+/// Each body-frame point is rotated by the current yaw (about z only) and translated to the
+/// current position, then classified at params.search_depth:
+///  - blocked: its cell is occupied, or an occupied cell intersects its safety ball (when
+///    safety_check), or it is outside the flight volume (when flight_volume_check and the
+///    volume is not empty), or it is an unknown first-step point with unknown_first_step_blocks;
+///  - otherwise free (+a) or unknown (+b).
+/// A blocked first-step point sets its candidate to 0 for good. A blocked second-step point
+/// does the same (whole_candidate) or drops only that branch's sum (branch_only). Second-step
+/// points add to their parent first step. Points of an already-zeroed candidate are skipped:
+/// they cannot change its score, so results equal the literal loop over every point.
+///
+/// Cell states are cached per cycle in a dense local grid around the vehicle, so a cell shared
+/// by many points (all candidates start together) costs one octree search.
+class PeacockScorer {
+ public:
+  /// vehicle_radius: PlannerContext::vehicle_radius (the ball is radius + safety_margin).
+  PeacockScorer(const PeacockParams& params, double vehicle_radius,
+                std::vector<env::Aabb> flight_volume);
+
+  ScoreResult score(const PeacockBunch& bunch, BunchStart start, const env::OccupancyMap& map,
+                    const Eigen::Vector3d& position, double yaw);
+
+  double safetyRadius() const { return safety_radius_; }
+
+ private:
+  enum class Point : std::uint8_t { free, unknown, blocked };
+  // Cache values: 0 = not looked up yet, else 1 + CellState.
+  std::uint8_t cell(const env::OccupancyMap& map, const Eigen::Vector3i& index, ScoreResult& r);
+  Point classify(const env::OccupancyMap& map, const Eigen::Vector3d& p, bool first_step,
+                 ScoreResult& r);
+  bool inFlightVolume(const Eigen::Vector3d& p) const;
+
+  PeacockParams params_;
+  double safety_radius_;  // 0 when the safety check is off
+  std::vector<env::Aabb> flight_volume_;
+  // Per-cycle state (preallocated; reused across cycles).
+  double cell_size_ = 0.0;
+  Eigen::Vector3i grid_origin_ = Eigen::Vector3i::Zero();
+  Eigen::Vector3i grid_size_ = Eigen::Vector3i::Zero();
+  std::vector<std::uint8_t> cache_;
+};
+
+}  // namespace peacock::planners

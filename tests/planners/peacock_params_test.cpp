@@ -1,0 +1,191 @@
+#include "planners/peacock/peacock_params.hpp"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <limits>
+#include <string>
+
+#include "env/input_error.hpp"
+#include "env/yaml_fields.hpp"
+
+namespace peacock::planners {
+namespace {
+
+bool hasProblem(const std::vector<ParamProblem>& problems, const std::string& field) {
+  return std::any_of(problems.begin(), problems.end(),
+                     [&](const ParamProblem& p) { return p.field == field; });
+}
+
+PeacockParams fromYaml(const std::string& text) {
+  env::YamlFields fields(YAML::Load(text), "planner.yaml", "planner.params");
+  return peacockParamsFromYaml(fields);
+}
+
+TEST(PeacockParams, DefaultsAreTable2AndValid) {
+  const PeacockParams p;
+  EXPECT_EQ(p.speed, 5.0);
+  EXPECT_EQ(p.period, 1.0);
+  EXPECT_EQ(p.yaw_count, 9);
+  EXPECT_EQ(p.yaw_min_deg, -60.0);
+  EXPECT_EQ(p.yaw_max_deg, 60.0);
+  EXPECT_EQ(p.pitch_count, 9);
+  EXPECT_EQ(p.pitch_min_deg, -40.0);
+  EXPECT_EQ(p.pitch_max_deg, 40.0);
+  EXPECT_EQ(p.branch_count, 7);
+  EXPECT_EQ(p.branch_min_deg, -27.0);
+  EXPECT_EQ(p.branch_max_deg, 27.0);
+  EXPECT_EQ(p.search_depth, 15u);
+  EXPECT_GT(p.score_unknown, p.score_free);
+  EXPECT_EQ(p.second_step_occupied, SecondStepOccupied::whole_candidate);
+  EXPECT_TRUE(p.safety_check);
+  EXPECT_FALSE(p.unknown_first_step_blocks);
+  EXPECT_TRUE(p.flight_volume_check);
+  EXPECT_EQ(p.replan_lead_time, 0.0);
+  EXPECT_EQ(p.max_consecutive_recoveries, 8);
+  EXPECT_TRUE(validate(p).empty());
+}
+
+TEST(PeacockParams, ValidateReportsEveryProblem) {
+  PeacockParams p;
+  p.speed = 0.0;
+  p.period = -1.0;
+  p.yaw_count = 0;
+  p.pitch_min_deg = 95.0;
+  p.branch_min_deg = 10.0;
+  p.branch_max_deg = -10.0;
+  p.sample_spacing = -0.5;
+  p.search_depth = 17;
+  p.score_free = 2.0;
+  p.score_unknown = 2.0;
+  p.safety_margin = std::numeric_limits<double>::quiet_NaN();
+  p.recovery_yaw_step_deg = 0.0;
+  p.recovery_yaw_duration = 0.0;
+  p.recovery_brake_duration = -1.0;
+  p.max_consecutive_recoveries = -1;
+  const std::vector<ParamProblem> problems = validate(p);
+  for (const char* field :
+       {"speed", "period", "yaw_count", "pitch_min_deg", "branch_min_deg", "sample_spacing",
+        "search_depth", "score_unknown", "safety_margin", "recovery_yaw_step_deg",
+        "recovery_yaw_duration", "recovery_brake_duration", "max_consecutive_recoveries"}) {
+    EXPECT_TRUE(hasProblem(problems, field)) << field;
+  }
+  EXPECT_EQ(problems.size(), 13u);
+}
+
+TEST(PeacockParams, LeadTimeMustBeShorterThanThePeriod) {
+  PeacockParams p;
+  p.replan_lead_time = 1.0;
+  EXPECT_TRUE(hasProblem(validate(p), "replan_lead_time"));
+  p.replan_lead_time = 0.25;
+  EXPECT_TRUE(validate(p).empty());
+}
+
+TEST(PeacockParams, ReadsEveryKeyFromYaml) {
+  const PeacockParams p = fromYaml(R"(
+speed: 4.0
+period: 1.5
+yaw_count: 7
+yaw_min_deg: -45
+yaw_max_deg: 45
+pitch_count: 5
+pitch_min_deg: -20
+pitch_max_deg: 30
+branch_count: 3
+branch_min_deg: -10
+branch_max_deg: 10
+sample_spacing: 0.25
+search_depth: 16
+score_free: 0.5
+score_unknown: 3
+second_step_occupied: branch_only
+safety_check: false
+safety_margin: 0.2
+unknown_first_step_blocks: true
+flight_volume_check: false
+replan_lead_time: 0.2
+recovery_yaw_step_deg: -30
+recovery_yaw_duration: 2
+recovery_brake_duration: 1.5
+max_consecutive_recoveries: 12
+)");
+  EXPECT_EQ(p.speed, 4.0);
+  EXPECT_EQ(p.period, 1.5);
+  EXPECT_EQ(p.yaw_count, 7);
+  EXPECT_EQ(p.yaw_min_deg, -45.0);
+  EXPECT_EQ(p.yaw_max_deg, 45.0);
+  EXPECT_EQ(p.pitch_count, 5);
+  EXPECT_EQ(p.pitch_min_deg, -20.0);
+  EXPECT_EQ(p.pitch_max_deg, 30.0);
+  EXPECT_EQ(p.branch_count, 3);
+  EXPECT_EQ(p.branch_min_deg, -10.0);
+  EXPECT_EQ(p.branch_max_deg, 10.0);
+  EXPECT_EQ(p.sample_spacing, 0.25);
+  EXPECT_EQ(p.search_depth, 16u);
+  EXPECT_EQ(p.score_free, 0.5);
+  EXPECT_EQ(p.score_unknown, 3.0);
+  EXPECT_EQ(p.second_step_occupied, SecondStepOccupied::branch_only);
+  EXPECT_FALSE(p.safety_check);
+  EXPECT_EQ(p.safety_margin, 0.2);
+  EXPECT_TRUE(p.unknown_first_step_blocks);
+  EXPECT_FALSE(p.flight_volume_check);
+  EXPECT_EQ(p.replan_lead_time, 0.2);
+  EXPECT_EQ(p.recovery_yaw_step_deg, -30.0);
+  EXPECT_EQ(p.recovery_yaw_duration, 2.0);
+  EXPECT_EQ(p.recovery_brake_duration, 1.5);
+  EXPECT_EQ(p.max_consecutive_recoveries, 12);
+}
+
+TEST(PeacockParams, EmptyYamlKeepsDefaults) {
+  const PeacockParams p = fromYaml("{}");
+  EXPECT_EQ(p.speed, PeacockParams{}.speed);
+  EXPECT_EQ(p.second_step_occupied, SecondStepOccupied::whole_candidate);
+}
+
+TEST(PeacockParams, UnknownKeyIsAnInputError) {
+  try {
+    fromYaml("speed: 5\nsped: 4\n");
+    FAIL() << "expected InputError";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.file(), "planner.yaml");
+    EXPECT_EQ(e.field(), "planner.params.sped");
+    EXPECT_EQ(e.line(), 2);
+  }
+}
+
+TEST(PeacockParams, BadEnumIsAnInputError) {
+  try {
+    fromYaml("second_step_occupied: everything\n");
+    FAIL() << "expected InputError";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.field(), "planner.params.second_step_occupied");
+    EXPECT_NE(std::string(e.what()).find("branch_only"), std::string::npos);
+  }
+}
+
+TEST(PeacockParams, InvalidValuesAreAnInputErrorListingEveryProblem) {
+  try {
+    fromYaml("score_free: 3\nscore_unknown: 2\nspeed: -1\n");
+    FAIL() << "expected InputError";
+  } catch (const env::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.field(), "planner.params.speed");  // validate() reports speed first
+    EXPECT_NE(what.find("planner.params.score_unknown"), std::string::npos);
+    EXPECT_NE(what.find("planner.params.speed"), std::string::npos);
+  }
+}
+
+TEST(PeacockParams, WrongTypeIsAnInputError) {
+  EXPECT_THROW(fromYaml("yaw_count: 8.5\n"), env::InputError);
+  EXPECT_THROW(fromYaml("safety_check: maybe\n"), env::InputError);
+  EXPECT_THROW(fromYaml("search_depth: -3\n"), env::InputError);
+}
+
+TEST(PeacockParams, ModeNames) {
+  EXPECT_STREQ(toString(SecondStepOccupied::whole_candidate), "whole_candidate");
+  EXPECT_STREQ(toString(SecondStepOccupied::branch_only), "branch_only");
+}
+
+}  // namespace
+}  // namespace peacock::planners

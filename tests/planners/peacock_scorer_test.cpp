@@ -1,0 +1,410 @@
+#include "planners/peacock/peacock_scorer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "env/occupancy_map.hpp"
+#include "planners/peacock/peacock_bunch.hpp"
+
+namespace peacock::planners {
+namespace {
+
+// --- Hand-built maps through ScanFrames -------------------------------------------------------
+// With max_range 0.3 m (< one 0.5 m leaf from its centre to beyond the next face), a frame whose
+// origin is a leaf centre and whose only ray has no hit clears exactly that leaf; a frame whose
+// origin and hit are the same point marks exactly that leaf occupied.
+
+env::MapParams handMapParams() {
+  env::MapParams p;
+  p.max_range = 0.3;
+  return p;
+}
+
+Eigen::Vector3d leafCentre(const Eigen::Vector3d& p, double res = 0.5) {
+  return ((p / res).array().floor() + 0.5) * res;
+}
+
+void markFree(env::OccupancyMap& map, const Eigen::Vector3d& p) {
+  env::ScanFrame f;
+  f.origin = leafCentre(p);
+  f.free_ray_ends = {f.origin + Eigen::Vector3d(100.0, 0.0, 0.0)};
+  map.insert(f);
+}
+
+void markOccupied(env::OccupancyMap& map, const Eigen::Vector3d& p) {
+  env::ScanFrame f;
+  f.origin = leafCentre(p);
+  f.hits = {f.origin};
+  for (int i = 0; i < 3; ++i) map.insert(f);  // enough hits to win over earlier misses
+}
+
+// Every cell at the given stride in [lo, hi] free.
+void markFreeBox(env::OccupancyMap& map, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                 double stride) {
+  for (double x = lo.x(); x <= hi.x(); x += stride)
+    for (double y = lo.y(); y <= hi.y(); y += stride)
+      for (double z = lo.z(); z <= hi.z(); z += stride) markFree(map, {x, y, z});
+}
+
+// --- An independent, literal Algorithm 1 (no cache, no early exit) -----------------------------
+
+struct Oracle {
+  PeacockParams params;
+  double vehicle_radius = 0.35;
+  std::vector<env::Aabb> flight;
+
+  enum Cls { kFree, kUnknown, kBlocked };
+
+  Cls classify(const env::OccupancyMap& map, const Eigen::Vector3d& p, bool first) const {
+    if (params.flight_volume_check && !flight.empty()) {
+      bool inside = false;
+      for (const env::Aabb& b : flight) inside = inside || b.contains(p);
+      if (!inside) return kBlocked;
+    }
+    const env::CellState s = map.state(p, params.search_depth);
+    if (s == env::CellState::occupied) return kBlocked;
+    if (s == env::CellState::unknown && first && params.unknown_first_step_blocks) return kBlocked;
+    if (params.safety_check) {
+      const double r = vehicle_radius + params.safety_margin;
+      const double c = 0.5 * std::pow(2.0, 16 - static_cast<int>(params.search_depth));
+      const Eigen::Vector3d base = (p / c).array().floor();
+      for (int dx = -2; dx <= 2; ++dx)
+        for (int dy = -2; dy <= 2; ++dy)
+          for (int dz = -2; dz <= 2; ++dz) {
+            const Eigen::Vector3d lo = (base + Eigen::Vector3d(dx, dy, dz)) * c;
+            const Eigen::Vector3d nearest = p.cwiseMax(lo).cwiseMin((lo.array() + c).matrix());
+            if ((nearest - p).norm() > r) continue;
+            const Eigen::Vector3d centre = (lo.array() + 0.5 * c).matrix();
+            if (map.state(centre, params.search_depth) == env::CellState::occupied) return kBlocked;
+          }
+    }
+    return s == env::CellState::free ? kFree : kUnknown;
+  }
+
+  Eigen::MatrixXd score(const PeacockBunch& bunch, BunchStart start, const env::OccupancyMap& map,
+                        const Eigen::Vector3d& position, double yaw) const {
+    const Eigen::Matrix3d rz = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    Eigen::MatrixXd m(bunch.rows(), bunch.cols());
+    for (int c = 0; c < bunch.candidates(); ++c) {
+      bool zero = false;
+      double total = 0.0;
+      for (const Eigen::Vector3d& p : bunch.firstStepPoints(start, c)) {
+        const Cls k = classify(map, position + rz * p, true);
+        if (k == kBlocked) zero = true;
+        total += k == kFree ? params.score_free : (k == kUnknown ? params.score_unknown : 0.0);
+      }
+      for (int b = 0; b < bunch.branches(); ++b) {
+        bool branch_zero = false;
+        double sum = 0.0;
+        for (const Eigen::Vector3d& p : bunch.secondStepPoints(c, b)) {
+          const Cls k = classify(map, position + rz * p, false);
+          if (k == kBlocked) branch_zero = true;
+          sum += k == kFree ? params.score_free : (k == kUnknown ? params.score_unknown : 0.0);
+        }
+        if (branch_zero && params.second_step_occupied == SecondStepOccupied::whole_candidate)
+          zero = true;
+        if (!branch_zero) total += sum;
+      }
+      m(c / bunch.cols(), c % bunch.cols()) = zero ? 0.0 : total;
+    }
+    return m;
+  }
+};
+
+// Number of sample points of a candidate, first step plus all branches.
+double pointsOf(const PeacockBunch& bunch, BunchStart start, int c) {
+  double n = static_cast<double>(bunch.firstStepPoints(start, c).size());
+  for (int b = 0; b < bunch.branches(); ++b)
+    n += static_cast<double>(bunch.secondStepPoints(c, b).size());
+  return n;
+}
+
+class PeacockScorerTest : public ::testing::Test {
+ protected:
+  PeacockParams params;
+  PeacockBunch bunch{params, 0.5};
+  env::OccupancyMap map{handMapParams()};
+  // Leaf centres, so straight-line paths run through cell middles, not faces.
+  Eigen::Vector3d position{0.25, 0.25, 2.25};
+
+  ScoreResult run(const PeacockParams& p, double radius = 0.35, std::vector<env::Aabb> flight = {},
+                  double yaw = 0.0, BunchStart start = BunchStart::cruise) {
+    PeacockScorer scorer(p, radius, flight);
+    ScoreResult r = scorer.score(bunch, start, map, position, yaw);
+    Oracle oracle{p, radius, flight};
+    const Eigen::MatrixXd expected = oracle.score(bunch, start, map, position, yaw);
+    EXPECT_TRUE((r.matrix.array() == expected.array()).all()) << "scorer\n"
+                                                              << r.matrix << "\noracle\n"
+                                                              << expected;
+    return r;
+  }
+};
+
+// --- selectBest: the tie rule ----------------------------------------------------------------
+
+TEST(SelectBest, UniqueMaximum) {
+  Eigen::MatrixXd m = Eigen::MatrixXd::Constant(9, 9, 3.0);
+  m(1, 7) = 5.0;
+  const BestCell b = selectBest(m);
+  EXPECT_EQ(b.row, 1);
+  EXPECT_EQ(b.col, 7);
+  EXPECT_EQ(b.score, 5.0);
+  EXPECT_EQ(b.tied, 1);
+}
+
+TEST(SelectBest, OddTieTakesTheMedianRowAndColumn) {
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(9, 9);
+  m(2, 6) = m(2, 2) = m(6, 2) = 4.0;  // rows {2,2,6} -> 2, cols {2,2,6} -> 2
+  const BestCell b = selectBest(m);
+  EXPECT_EQ(b.row, 2);
+  EXPECT_EQ(b.col, 2);
+  EXPECT_EQ(b.tied, 3);
+}
+
+TEST(SelectBest, TwoTiedCellsAlreadyUseTheMedianRule) {
+  // "size(Max_score) > 2" read as "more than one": (3,4) and (4,4) -> median row 3.5 -> toward
+  // the centre 4; the literal reading would return the first found, (3,4).
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(9, 9);
+  m(3, 4) = m(4, 4) = 1.0;
+  BestCell b = selectBest(m);
+  EXPECT_EQ(b.row, 4);
+  EXPECT_EQ(b.col, 4);
+  // Mirror image: (4,4), (5,4) -> 4.5 -> 4.
+  m.setZero();
+  m(4, 4) = m(5, 4) = 1.0;
+  b = selectBest(m);
+  EXPECT_EQ(b.row, 4);
+  // Off centre: (6,1), (7,1) -> 6.5 -> 6 (toward 4).
+  m.setZero();
+  m(6, 1) = m(7, 1) = 1.0;
+  b = selectBest(m);
+  EXPECT_EQ(b.row, 6);
+  EXPECT_EQ(b.col, 1);
+}
+
+TEST(SelectBest, MedianCellNotTiedFallsBackToTheNearestTiedCell) {
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(9, 9);
+  m(2, 6) = m(6, 2) = m(7, 7) = 2.0;  // median (6, 6) scores 0
+  BestCell b = selectBest(m);
+  EXPECT_EQ(b.row, 7);
+  EXPECT_EQ(b.col, 7);
+  // Median (3, 4) between (2,4) and (4,4) at equal distance: the one nearer the centre wins.
+  m.setZero();
+  m(2, 4) = m(4, 4) = 2.0;
+  b = selectBest(m);
+  EXPECT_EQ(b.row, 4);
+  EXPECT_EQ(b.col, 4);
+}
+
+TEST(SelectBest, AllZeroPicksTheCentre) {
+  const BestCell b = selectBest(Eigen::MatrixXd::Zero(9, 9));
+  EXPECT_EQ(b.row, 4);
+  EXPECT_EQ(b.col, 4);
+  EXPECT_EQ(b.score, 0.0);
+  EXPECT_EQ(b.tied, 81);
+}
+
+TEST(SelectBest, RowOfTiesIsMirrorSymmetric) {
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(9, 9);
+  for (int c = 0; c < 9; ++c) m(0, c) = 1.0;  // whole first row tied
+  BestCell b = selectBest(m);
+  EXPECT_EQ(b.row, 0);
+  EXPECT_EQ(b.col, 4);
+  m.setZero();
+  m(0, 1) = m(0, 2) = m(0, 5) = m(0, 6) = 1.0;  // cols {1,2,5,6}: (2+5)/2 = 3.5 -> 4 -> not tied
+  b = selectBest(m);
+  EXPECT_EQ(b.row, 0);
+  EXPECT_EQ(b.col, 5);  // nearest tied cell to (0, 4)
+  m.setZero();
+  m(0, 7) = m(0, 6) = m(0, 3) = m(0, 2) = 1.0;  // the mirror image: (3+6)/2 = 4.5 -> 4
+  b = selectBest(m);
+  EXPECT_EQ(b.row, 0);
+  EXPECT_EQ(b.col, 3);  // the mirror of 5
+}
+
+// --- Scoring ---------------------------------------------------------------------------------
+
+TEST_F(PeacockScorerTest, AllUnknownMapScoresBTimesThePointCount) {
+  const ScoreResult r = run(params);
+  for (int c = 0; c < 81; ++c) {
+    EXPECT_EQ(r.matrix(c / 9, c % 9), 2.0 * pointsOf(bunch, BunchStart::cruise, c));
+  }
+  EXPECT_EQ(r.candidates, 81u);
+  EXPECT_EQ(r.max_score, r.matrix.maxCoeff());
+  const BestCell best = selectBest(r.matrix);
+  EXPECT_EQ(r.best_row, best.row);
+  EXPECT_EQ(r.best_col, best.col);
+  EXPECT_GT(r.lookups, 0u);
+  EXPECT_LT(r.lookups, r.cell_queries);  // the cache answers repeated cells
+  EXPECT_GE(r.cell_queries, r.points);
+}
+
+TEST_F(PeacockScorerTest, CacheKeepsOneLookupPerCellAndNoSafetyMeansOneQueryPerPoint) {
+  PeacockParams p = params;
+  p.safety_check = false;
+  const ScoreResult r = run(p);
+  EXPECT_EQ(r.cell_queries, r.points);
+  EXPECT_EQ(r.points, static_cast<std::uint64_t>(bunch.pointCount()));
+  EXPECT_LT(r.lookups, r.points / 3);
+}
+
+TEST_F(PeacockScorerTest, FreeSpaceScoresA) {
+  markFreeBox(map, position + Eigen::Vector3d(-2, -12, -5), position + Eigen::Vector3d(12, 12, 5),
+              1.0);
+  const ScoreResult r = run(params);
+  for (int c = 0; c < 81; ++c) {
+    EXPECT_EQ(r.matrix(c / 9, c % 9), 1.0 * pointsOf(bunch, BunchStart::cruise, c)) << c;
+  }
+  // Only the centre grid cell's point count is compared by the tie rule; at least one cell wins.
+  EXPECT_GT(r.max_score, 0.0);
+}
+
+TEST_F(PeacockScorerTest, OccupiedFirstStepPointZeroesItsCandidate) {
+  PeacockParams p = params;
+  p.search_depth = 16;
+  p.safety_check = false;
+  markOccupied(map, position + Eigen::Vector3d(3.0, 0.0, 0.0));
+  const ScoreResult r = run(p);
+  EXPECT_EQ(r.matrix(4, 4), 0.0);
+  EXPECT_GT(r.matrix(4, 3), 0.0);
+  EXPECT_GT(r.matrix(0, 0), 0.0);
+  EXPECT_NE(r.best_row * 9 + r.best_col, 4 * 9 + 4);
+}
+
+TEST_F(PeacockScorerTest, SecondStepModes) {
+  PeacockParams p = params;
+  p.search_depth = 16;
+  p.safety_check = false;
+  // On the straight branch (3) of the straight candidate (4,4), 2.5 m past the first step.
+  markOccupied(map, position + Eigen::Vector3d(7.5, 0.0, 0.0));
+  const double unknown_total = 2.0 * pointsOf(bunch, BunchStart::cruise, bunch.index(4, 4));
+  const double straight_branch =
+      2.0 * static_cast<double>(bunch.secondStepPoints(bunch.index(4, 4), 3).size());
+
+  p.second_step_occupied = SecondStepOccupied::whole_candidate;
+  const ScoreResult whole = run(p);
+  EXPECT_EQ(whole.matrix(4, 4), 0.0);
+
+  p.second_step_occupied = SecondStepOccupied::branch_only;
+  const ScoreResult branch = run(p);
+  EXPECT_GT(branch.matrix(4, 4), 0.0);
+  EXPECT_LE(branch.matrix(4, 4), unknown_total - straight_branch);
+  // Every candidate zeroed by branch_only is zeroed by whole_candidate too, never the reverse.
+  EXPECT_TRUE(((branch.matrix.array() == 0.0) <= (whole.matrix.array() == 0.0)).all());
+  EXPECT_TRUE((branch.matrix.array() >= whole.matrix.array()).all());
+}
+
+TEST_F(PeacockScorerTest, SafetyBallBlocksNearMisses) {
+  PeacockParams p = params;
+  p.search_depth = 16;
+  // Cell y in [0.5, 1.0] beside the straight path (y = 0.25): 0.25 m from it.
+  markOccupied(map, position + Eigen::Vector3d(3.0, 0.5, 0.0));
+  const double unknown_total = 2.0 * pointsOf(bunch, BunchStart::cruise, bunch.index(4, 4));
+
+  p.safety_check = false;
+  EXPECT_EQ(run(p, 0.2).matrix(4, 4), unknown_total);
+  p.safety_check = true;
+  p.safety_margin = 0.0;
+  EXPECT_EQ(run(p, 0.2).matrix(4, 4), unknown_total);  // ball 0.2 m < 0.25 m
+  p.safety_margin = 0.1;
+  EXPECT_EQ(run(p, 0.2).matrix(4, 4), 0.0);  // ball 0.3 m > 0.25 m
+}
+
+TEST_F(PeacockScorerTest, FlightVolumeBlocksLikeOccupied) {
+  env::Aabb box;
+  box.min = position + Eigen::Vector3d(-50, -50, -10);
+  box.max = position + Eigen::Vector3d(50, 50, 1.0);  // climbs of 20 deg and more end 1.7 m up
+  const ScoreResult r = run(params, 0.35, {box});
+  for (int row = 0; row < 9; ++row) {
+    for (int col = 0; col < 9; ++col) {
+      const double expected =
+          col >= 6 ? 0.0 : 2.0 * pointsOf(bunch, BunchStart::cruise, bunch.index(row, col));
+      EXPECT_EQ(r.matrix(row, col), expected) << row << "," << col;
+    }
+  }
+  PeacockParams off = params;
+  off.flight_volume_check = false;
+  EXPECT_GT(run(off, 0.35, {box}).matrix(0, 8), 0.0);
+}
+
+TEST_F(PeacockScorerTest, UnknownFirstStepBlocksOption) {
+  PeacockParams p = params;
+  p.unknown_first_step_blocks = true;
+  const ScoreResult unknown = run(p);
+  EXPECT_EQ(unknown.max_score, 0.0);
+  // Free first steps pass; unknown second steps still add b.
+  markFreeBox(map, position + Eigen::Vector3d(-2, -6, -5), position + Eigen::Vector3d(6, 6, 5),
+              1.0);
+  const ScoreResult known = run(p);
+  EXPECT_GT(known.max_score, 0.0);
+}
+
+TEST_F(PeacockScorerTest, PointsAreRotatedByYawAndTranslated) {
+  PeacockParams p = params;
+  p.search_depth = 16;
+  p.safety_check = false;
+  position = Eigen::Vector3d(10.25, -4.75, 2.25);
+  // Body (5, 0, 0) at yaw 90 deg is world (10.25, 0.25, 2.25).
+  markOccupied(map, Eigen::Vector3d(10.25, 0.25, 2.25));
+  EXPECT_EQ(run(p, 0.35, {}, std::numbers::pi / 2).matrix(4, 4), 0.0);
+  EXPECT_GT(run(p, 0.35, {}, 0.0).matrix(4, 4), 0.0);
+}
+
+TEST_F(PeacockScorerTest, MatchesTheLiteralAlgorithmOnAClutteredMap) {
+  // Seeded clutter: free and occupied leaves around the vehicle.
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> x(-2, 12), y(-11, 11), z(-4, 4), u(0, 1);
+  for (int i = 0; i < 3000; ++i) {
+    const Eigen::Vector3d q = position + Eigen::Vector3d(x(rng), y(rng), z(rng));
+    if (u(rng) < 0.08) {
+      markOccupied(map, q);
+    } else {
+      markFree(map, q);
+    }
+  }
+  env::Aabb box;
+  box.min = position + Eigen::Vector3d(-50, -50, -2.5);
+  box.max = position + Eigen::Vector3d(50, 50, 2.5);
+  const double yaw = 0.3;
+  int nonzero = 0;
+  for (const unsigned depth : {15u, 16u}) {
+    for (const bool safety : {false, true}) {
+      for (const auto mode :
+           {SecondStepOccupied::whole_candidate, SecondStepOccupied::branch_only}) {
+        for (const bool unknown_blocks : {false, true}) {
+          for (const BunchStart start : {BunchStart::cruise, BunchStart::rest}) {
+            PeacockParams p = params;
+            p.search_depth = depth;
+            p.safety_check = safety;
+            p.second_step_occupied = mode;
+            p.unknown_first_step_blocks = unknown_blocks;
+            SCOPED_TRACE(testing::Message() << depth << safety << static_cast<int>(mode)
+                                            << unknown_blocks << static_cast<int>(start));
+            const ScoreResult r = run(p, 0.35, {box}, yaw, start);  // compares with the oracle
+            nonzero += (r.matrix.array() > 0.0).count() > 0 ? 1 : 0;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(nonzero, 0);  // the comparison is not vacuous
+}
+
+TEST_F(PeacockScorerTest, ScoringIsDeterministic) {
+  markOccupied(map, position + Eigen::Vector3d(4.0, 1.0, 0.5));
+  PeacockScorer scorer(params, 0.35, {});
+  const ScoreResult a = scorer.score(bunch, BunchStart::cruise, map, position, 0.1);
+  const ScoreResult b = scorer.score(bunch, BunchStart::cruise, map, position, 0.1);
+  EXPECT_TRUE((a.matrix.array() == b.matrix.array()).all());
+  EXPECT_EQ(a.best_row, b.best_row);
+  EXPECT_EQ(a.best_col, b.best_col);
+  EXPECT_EQ(a.lookups, b.lookups);
+}
+
+}  // namespace
+}  // namespace peacock::planners

@@ -1,0 +1,160 @@
+#include "planners/peacock/peacock_planner.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+#include "env/input_error.hpp"
+#include "planners/min_snap.hpp"
+
+namespace peacock::planners {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kAtRest = 1e-3;  // m/s below which no brake segment is needed
+
+std::string describe(const std::vector<ParamProblem>& problems) {
+  std::string s;
+  for (const ParamProblem& p : problems) {
+    if (!s.empty()) s += "; ";
+    s += p.field + ": " + p.message;
+  }
+  return s;
+}
+
+// Segment holding position p with explicit yaw from yaw0 to yaw0 + delta (rest to rest).
+env::PolynomialSegment yawSegment(const Eigen::Vector3d& p, double yaw0, double delta,
+                                  double duration) {
+  BoundaryState from, to;
+  from.position.x() = yaw0;
+  to.position.x() = yaw0 + delta;
+  const env::PolynomialSegment profile = minSnapSegment(from, to, duration);
+  env::PolynomialSegment s;
+  s.duration = duration;
+  s.coefficients.col(0) = p;
+  s.explicit_yaw = true;
+  s.yaw_coefficients = profile.coefficients.row(0);
+  return s;
+}
+
+}  // namespace
+
+PeacockPlanner::PeacockPlanner(const PeacockParams& params) : params_(params) {
+  const std::vector<ParamProblem> problems = validate(params_);
+  if (!problems.empty()) {
+    throw std::invalid_argument("PeacockPlanner: " + describe(problems));
+  }
+}
+
+void PeacockPlanner::setup(const PlannerContext& context) {
+  if (!std::isfinite(context.vehicle_radius) || context.vehicle_radius < 0.0) {
+    throw env::InputError(
+        "", 0, "vehicle_radius",
+        "expected a finite number >= 0, got " + std::to_string(context.vehicle_radius));
+  }
+  if (!(params_.speed <= context.max_speed)) {
+    throw env::InputError("", 0, "speed",
+                          "peacock speed " + std::to_string(params_.speed) +
+                              " m/s exceeds the scenario's max_speed " +
+                              std::to_string(context.max_speed) + " m/s");
+  }
+  double spacing = params_.sample_spacing;
+  if (spacing == 0.0) {
+    if (!std::isfinite(context.map_resolution) || context.map_resolution <= 0.0) {
+      throw env::InputError("", 0, "map_resolution",
+                            "sample_spacing 0 means the map resolution, which must be > 0, got " +
+                                std::to_string(context.map_resolution));
+    }
+    spacing = context.map_resolution;
+  }
+  bunch_.emplace(params_, spacing);
+  scorer_.emplace(params_, context.vehicle_radius, context.flight_volume);
+  last_score_ = ScoreResult{};
+  last_start_ = BunchStart::rest;
+  recoveries_ = 0;
+}
+
+const PeacockBunch& PeacockPlanner::bunch() const {
+  if (!bunch_) throw std::logic_error("PeacockPlanner::bunch: setup() has not run");
+  return *bunch_;
+}
+
+env::Trajectory PeacockPlanner::stopTrajectory(const env::VehicleState& state, double yaw_step,
+                                               double hold) const {
+  // Built in the body frame (origin at the vehicle, x along its yaw), then re-anchored.
+  const Eigen::Matrix3d to_body =
+      Eigen::AngleAxisd(-state.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  std::vector<env::PolynomialSegment> segments;
+  Eigen::Vector3d rest = Eigen::Vector3d::Zero();
+  if (state.velocity.norm() > kAtRest) {
+    // Brake to rest over the distance a linear deceleration would cover: v Tb / 2.
+    BoundaryState from;
+    from.velocity = to_body * state.velocity;
+    BoundaryState to;
+    to.position = 0.5 * params_.recovery_brake_duration * from.velocity;
+    env::PolynomialSegment brake = minSnapSegment(from, to, params_.recovery_brake_duration);
+    brake.explicit_yaw = true;  // hold the heading; "face the velocity" is undefined at rest
+    segments.push_back(brake);
+    rest = to.position;
+  }
+  if (yaw_step != 0.0) {
+    segments.push_back(yawSegment(rest, 0.0, yaw_step, params_.recovery_yaw_duration));
+  } else if (segments.empty()) {
+    segments.push_back(yawSegment(rest, 0.0, 0.0, hold));
+  }
+  return env::Trajectory(std::move(segments)).transformed(state.yaw, state.position);
+}
+
+PlanResult PeacockPlanner::plan(const PlanRequest& request) {
+  PlanResult result;
+  if (!bunch_ || !scorer_) {
+    result.status = PlanStatus::failed;
+    result.message = "PeacockPlanner::plan called before setup";
+    return result;
+  }
+  const env::VehicleState& state = request.state;
+  if (!state.position.allFinite() || !state.velocity.allFinite() || !std::isfinite(state.yaw)) {
+    result.status = PlanStatus::failed;
+    result.message = "PeacockPlanner::plan: non-finite vehicle state";
+    return result;
+  }
+  // Cruise bunch when the vehicle already flies at about v along its heading, else from rest.
+  const Eigen::Vector2d heading(std::cos(state.yaw), std::sin(state.yaw));
+  const double along = state.velocity.head<2>().dot(heading);
+  last_start_ = along >= 0.5 * params_.speed ? BunchStart::cruise : BunchStart::rest;
+
+  last_score_ = scorer_->score(*bunch_, last_start_, request.map, state.position, state.yaw);
+  result.stats.candidates_evaluated = last_score_.candidates;
+  result.stats.map_lookups = last_score_.lookups;
+
+  if (last_score_.max_score > 0.0) {
+    recoveries_ = 0;
+    const int candidate = bunch_->index(last_score_.best_row, last_score_.best_col);
+    result.status = PlanStatus::ok;
+    result.trajectory = env::Trajectory({bunch_->firstStep(last_start_, candidate)})
+                            .transformed(state.yaw, state.position);
+    result.replan_after = params_.period - params_.replan_lead_time;
+    return result;
+  }
+
+  const std::string why = "all " + std::to_string(last_score_.candidates) + " candidates scored 0";
+  if (recoveries_ >= params_.max_consecutive_recoveries) {
+    result.status = PlanStatus::no_informative_move;
+    result.trajectory = stopTrajectory(state, 0.0, params_.period);
+    result.replan_after = result.trajectory.duration();
+    result.message = why + " after " + std::to_string(recoveries_) + " consecutive recoveries";
+    return result;
+  }
+  ++recoveries_;
+  result.status = PlanStatus::recovery;
+  result.trajectory = stopTrajectory(state, params_.recovery_yaw_step_deg * kDegToRad, 0.0);
+  result.replan_after = result.trajectory.duration();
+  result.message = why + "; recovery " + std::to_string(recoveries_) + " of " +
+                   std::to_string(params_.max_consecutive_recoveries) + ": yaw in place by " +
+                   std::to_string(params_.recovery_yaw_step_deg) + " deg";
+  return result;
+}
+
+}  // namespace peacock::planners

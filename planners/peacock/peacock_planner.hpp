@@ -1,0 +1,58 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "planners/peacock/peacock_bunch.hpp"
+#include "planners/peacock/peacock_params.hpp"
+#include "planners/peacock/peacock_scorer.hpp"
+#include "planners/planner.hpp"
+
+namespace peacock::planners {
+
+/// Peacock Exploration (Lee, Choi, Myung; Section 3): a precomputed bunch of minimum-snap
+/// trajectories scored against the OctoMap by Algorithm 1; the best first step is tracked as
+/// a receding-horizon move.
+///
+/// plan(): picks the bunch start from the vehicle's speed along its heading (>= v/2: cruise,
+/// else rest, i.e. the first cycle and after a recovery), scores, and returns the best first
+/// step re-anchored at the current position and yaw with replan_after = T - replan_lead_time.
+/// When every candidate scores 0 it returns a recovery (PlanStatus::recovery): brake from the
+/// current velocity to rest over recovery_brake_duration (skipped at rest), then yaw in place
+/// by recovery_yaw_step_deg over recovery_yaw_duration (explicit yaw, rest-to-rest min-snap
+/// profile); replan_after = the whole manoeuvre. After max_consecutive_recoveries such cycles
+/// in a row, a further all-zero cycle returns no_informative_move (with a brake-or-hold
+/// trajectory, so a runner that keeps tracking stays put). Any move resets the count.
+class PeacockPlanner final : public Planner {
+ public:
+  /// Throws std::invalid_argument listing every problem of validate(params).
+  explicit PeacockPlanner(const PeacockParams& params);
+
+  std::string name() const override { return "peacock"; }
+  /// Precomputes the bunch. Throws env::InputError when the context contradicts the params
+  /// (speed above max_speed, non-positive resolution with sample_spacing = 0, bad radius).
+  void setup(const PlannerContext& context) override;
+  PlanResult plan(const PlanRequest& request) override;
+
+  const PeacockParams& params() const { return params_; }
+  bool isSetUp() const { return bunch_.has_value(); }
+  /// The precomputed bunch; throws std::logic_error before setup().
+  const PeacockBunch& bunch() const;
+  /// Score of the latest plan() (empty matrix before the first).
+  const ScoreResult& lastScore() const { return last_score_; }
+  BunchStart lastStart() const { return last_start_; }
+  int consecutiveRecoveries() const { return recoveries_; }
+
+ private:
+  env::Trajectory stopTrajectory(const env::VehicleState& state, double yaw_step,
+                                 double hold) const;
+
+  PeacockParams params_;
+  std::optional<PeacockBunch> bunch_;
+  std::optional<PeacockScorer> scorer_;
+  ScoreResult last_score_;
+  BunchStart last_start_ = BunchStart::rest;
+  int recoveries_ = 0;
+};
+
+}  // namespace peacock::planners

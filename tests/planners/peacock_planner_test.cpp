@@ -1,0 +1,242 @@
+#include "planners/peacock/peacock_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "env/input_error.hpp"
+#include "env/occupancy_map.hpp"
+
+namespace peacock::planners {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+PlannerContext context() {
+  PlannerContext c;
+  c.map_bounds.min = Eigen::Vector3d(-100, -100, -10);
+  c.map_bounds.max = Eigen::Vector3d(100, 100, 10);
+  return c;  // no flight volume: unbounded
+}
+
+// A flight volume of +-1 m around p: every candidate leaves it, so everything scores 0.
+PlannerContext boxedIn(const Eigen::Vector3d& p) {
+  PlannerContext c = context();
+  env::Aabb box;
+  box.min = p.array() - 1.0;
+  box.max = p.array() + 1.0;
+  c.flight_volume = {box};
+  return c;
+}
+
+env::VehicleState stateAt(const Eigen::Vector3d& p, double yaw, double speed) {
+  env::VehicleState s;
+  s.position = p;
+  s.yaw = yaw;
+  s.velocity = speed * Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0);
+  s.rotation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return s;
+}
+
+class PeacockPlannerTest : public ::testing::Test {
+ protected:
+  env::OccupancyMap map{env::MapParams{}};
+  Eigen::Vector3d position{3.0, -2.0, 2.0};
+  double yaw = 30 * kDeg;
+};
+
+TEST_F(PeacockPlannerTest, PlanBeforeSetupFails) {
+  PeacockPlanner planner{PeacockParams{}};
+  EXPECT_EQ(planner.name(), "peacock");
+  EXPECT_FALSE(planner.isSetUp());
+  EXPECT_THROW(planner.bunch(), std::logic_error);
+  const env::VehicleState s = stateAt(position, yaw, 0.0);
+  const PlanResult r = planner.plan({s, map, 0.0});
+  EXPECT_EQ(r.status, PlanStatus::failed);
+  EXPECT_FALSE(r.message.empty());
+}
+
+TEST_F(PeacockPlannerTest, FromRestReturnsTheBestFirstStepReAnchored) {
+  PeacockPlanner planner{PeacockParams{}};
+  planner.setup(context());
+  ASSERT_TRUE(planner.isSetUp());
+  EXPECT_EQ(planner.bunch().sampleSpacing(), 0.5);  // map resolution
+  const env::VehicleState s = stateAt(position, yaw, 0.0);
+  const PlanResult r = planner.plan({s, map, 0.0});
+  ASSERT_EQ(r.status, PlanStatus::ok) << r.message;
+  EXPECT_EQ(planner.lastStart(), BunchStart::rest);
+  EXPECT_EQ(r.replan_after, 1.0);
+  EXPECT_EQ(r.trajectory.duration(), 1.0);
+  EXPECT_EQ(r.stats.candidates_evaluated, 81u);
+  EXPECT_EQ(r.stats.map_lookups, planner.lastScore().lookups);
+  EXPECT_GT(r.stats.map_lookups, 0u);
+
+  const ScoreResult& score = planner.lastScore();
+  const int best = planner.bunch().index(score.best_row, score.best_col);
+  const Eigen::Matrix3d rz = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const env::ReferenceSample start = r.trajectory.sample(0.0);
+  const env::ReferenceSample end = r.trajectory.sample(1.0);
+  EXPECT_NEAR((start.position - position).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(start.velocity.norm(), 0.0, 1e-12);
+  EXPECT_NEAR((end.position - (position + rz * planner.bunch().firstStepEnd(best).position)).norm(),
+              0.0, 1e-9);
+  const double heading = yaw + planner.bunch().yaw(score.best_row);
+  EXPECT_NEAR(
+      (end.velocity - 5.0 * Eigen::Vector3d(std::cos(heading), std::sin(heading), 0)).norm(), 0.0,
+      1e-9);
+  EXPECT_FALSE(start.explicit_yaw);
+}
+
+TEST_F(PeacockPlannerTest, AtCruiseSpeedUsesTheCruiseBunchAndLeadTime) {
+  PeacockParams p;
+  p.replan_lead_time = 0.25;
+  PeacockPlanner planner{p};
+  planner.setup(context());
+  const env::VehicleState s = stateAt(position, yaw, 4.8);  // tracking error: still cruise
+  const PlanResult r = planner.plan({s, map, 3.0});
+  ASSERT_EQ(r.status, PlanStatus::ok);
+  EXPECT_EQ(planner.lastStart(), BunchStart::cruise);
+  EXPECT_EQ(r.replan_after, 0.75);
+  const env::ReferenceSample start = r.trajectory.sample(0.0);
+  EXPECT_NEAR((start.velocity - 5.0 * Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0)).norm(), 0.0,
+              1e-9);
+  // Below v/2 along the heading: from rest.
+  planner.plan({stateAt(position, yaw, 2.4), map, 4.0});
+  EXPECT_EQ(planner.lastStart(), BunchStart::rest);
+}
+
+TEST_F(PeacockPlannerTest, RecoveryBrakesThenYawsInPlace) {
+  PeacockPlanner planner{PeacockParams{}};
+  planner.setup(boxedIn(position));
+  const env::VehicleState s = stateAt(position, yaw, 5.0);
+  const PlanResult r = planner.plan({s, map, 0.0});
+  ASSERT_EQ(r.status, PlanStatus::recovery);
+  EXPECT_EQ(planner.lastScore().max_score, 0.0);
+  EXPECT_EQ(planner.consecutiveRecoveries(), 1);
+  ASSERT_EQ(r.trajectory.segments().size(), 2u);
+  EXPECT_EQ(r.replan_after, 2.0);  // 1 s brake + 1 s yaw
+  EXPECT_EQ(r.trajectory.duration(), 2.0);
+  EXPECT_FALSE(r.message.empty());
+
+  const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);
+  const env::ReferenceSample s0 = r.trajectory.sample(0.0);
+  EXPECT_NEAR((s0.position - position).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((s0.velocity - 5.0 * heading).norm(), 0.0, 1e-9);
+  // Brake: straight along the heading, never reversing, to rest 2.5 m ahead (v Tb / 2).
+  for (int k = 0; k <= 100; ++k) {
+    const env::ReferenceSample b = r.trajectory.sample(0.01 * k);
+    EXPECT_GE(b.velocity.dot(heading), -1e-9);
+    EXPECT_NEAR((b.velocity - b.velocity.dot(heading) * heading).norm(), 0.0, 1e-9);
+    EXPECT_TRUE(b.explicit_yaw);
+    EXPECT_NEAR(b.yaw, yaw, 1e-12);
+  }
+  const Eigen::Vector3d rest = position + 2.5 * heading;
+  const env::ReferenceSample s1 = r.trajectory.sample(1.0);
+  EXPECT_NEAR((s1.position - rest).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(s1.velocity.norm(), 0.0, 1e-9);
+  // Yaw in place: position held, yaw 30 -> 75 deg, rest to rest.
+  for (int k = 0; k <= 100; ++k) {
+    const env::ReferenceSample y = r.trajectory.sample(1.0 + 0.01 * k);
+    EXPECT_NEAR((y.position - rest).norm(), 0.0, 1e-9);
+    EXPECT_TRUE(y.explicit_yaw);
+  }
+  const env::ReferenceSample s2 = r.trajectory.sample(2.0);
+  EXPECT_NEAR(s2.yaw, yaw + 45 * kDeg, 1e-9);
+  EXPECT_NEAR(s2.yaw_rate, 0.0, 1e-9);
+  EXPECT_NEAR(r.trajectory.sample(1.5).yaw, yaw + 22.5 * kDeg, 1e-9);  // symmetric profile
+}
+
+TEST_F(PeacockPlannerTest, RecoveriesUpToTheLimitThenNoInformativeMoveThenResetOnAMove) {
+  PeacockPlanner planner{PeacockParams{}};
+  planner.setup(boxedIn(position));
+  double heading = yaw;
+  for (int k = 1; k <= 8; ++k) {
+    const PlanResult r = planner.plan({stateAt(position, heading, 0.0), map, 0.0});
+    ASSERT_EQ(r.status, PlanStatus::recovery) << k;
+    EXPECT_EQ(planner.consecutiveRecoveries(), k);
+    ASSERT_EQ(r.trajectory.segments().size(), 1u);  // at rest: no brake segment
+    EXPECT_EQ(r.replan_after, 1.0);
+    EXPECT_NEAR((r.trajectory.sample(1.0).position - position).norm(), 0.0, 1e-12);
+    heading = r.trajectory.sample(1.0).yaw;
+  }
+  EXPECT_NEAR(heading, yaw + 2 * std::numbers::pi, 1e-9);  // one full turn
+  const PlanResult done = planner.plan({stateAt(position, heading, 0.0), map, 0.0});
+  EXPECT_EQ(done.status, PlanStatus::no_informative_move);
+  EXPECT_FALSE(done.message.empty());
+  ASSERT_FALSE(done.trajectory.empty());
+  EXPECT_NEAR((done.trajectory.sample(done.trajectory.duration()).position - position).norm(), 0.0,
+              1e-12);
+  EXPECT_EQ(planner.consecutiveRecoveries(), 8);
+
+  // A new episode (setup) without the box: a move, and the count starts again.
+  planner.setup(context());
+  EXPECT_EQ(planner.consecutiveRecoveries(), 0);
+  const PlanResult moved = planner.plan({stateAt(position, heading, 0.0), map, 0.0});
+  EXPECT_EQ(moved.status, PlanStatus::ok);
+}
+
+TEST_F(PeacockPlannerTest, AMoveResetsTheRecoveryCount) {
+  // Flight volume only on the +x side of the vehicle: facing -x everything leaves it.
+  PlannerContext c = context();
+  env::Aabb half;
+  half.min = Eigen::Vector3d(position.x() - 0.1, -100, -100);
+  half.max = Eigen::Vector3d(100, 100, 100);
+  c.flight_volume = {half};
+  PeacockPlanner planner{PeacockParams{}};
+  planner.setup(c);
+  EXPECT_EQ(planner.plan({stateAt(position, std::numbers::pi, 0.0), map, 0.0}).status,
+            PlanStatus::recovery);
+  EXPECT_EQ(planner.plan({stateAt(position, std::numbers::pi, 0.0), map, 0.0}).status,
+            PlanStatus::recovery);
+  EXPECT_EQ(planner.consecutiveRecoveries(), 2);
+  EXPECT_EQ(planner.plan({stateAt(position, 0.0, 0.0), map, 0.0}).status, PlanStatus::ok);
+  EXPECT_EQ(planner.consecutiveRecoveries(), 0);
+
+  PeacockParams none;
+  none.max_consecutive_recoveries = 0;  // report at once
+  PeacockPlanner immediate{none};
+  immediate.setup(boxedIn(position));
+  EXPECT_EQ(immediate.plan({stateAt(position, yaw, 0.0), map, 0.0}).status,
+            PlanStatus::no_informative_move);
+}
+
+TEST_F(PeacockPlannerTest, SetupRejectsAContextThatContradictsTheParams) {
+  PeacockPlanner planner{PeacockParams{}};
+  PlannerContext slow = context();
+  slow.max_speed = 2.5;
+  EXPECT_THROW(planner.setup(slow), env::InputError);
+  PlannerContext no_resolution = context();
+  no_resolution.map_resolution = 0.0;
+  EXPECT_THROW(planner.setup(no_resolution), env::InputError);
+  PlannerContext bad_radius = context();
+  bad_radius.vehicle_radius = -1.0;
+  EXPECT_THROW(planner.setup(bad_radius), env::InputError);
+}
+
+TEST_F(PeacockPlannerTest, ConstructorRejectsInvalidParams) {
+  PeacockParams p;
+  p.score_unknown = p.score_free;
+  EXPECT_THROW(PeacockPlanner{p}, std::invalid_argument);
+}
+
+TEST_F(PeacockPlannerTest, IsDeterministic) {
+  PeacockPlanner a{PeacockParams{}}, b{PeacockParams{}};
+  a.setup(context());
+  b.setup(context());
+  const env::VehicleState s = stateAt(position, yaw, 5.0);
+  const PlanResult ra = a.plan({s, map, 0.0});
+  const PlanResult rb = b.plan({s, map, 0.0});
+  ASSERT_EQ(ra.trajectory.segments().size(), rb.trajectory.segments().size());
+  for (std::size_t i = 0; i < ra.trajectory.segments().size(); ++i) {
+    EXPECT_TRUE((ra.trajectory.segments()[i].coefficients.array() ==
+                 rb.trajectory.segments()[i].coefficients.array())
+                    .all());
+  }
+  EXPECT_EQ(ra.stats.map_lookups, rb.stats.map_lookups);
+}
+
+}  // namespace
+}  // namespace peacock::planners

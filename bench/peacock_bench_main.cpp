@@ -1,6 +1,10 @@
-#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
 
-int main() {
-  std::puts("peacock-bench: not yet wired");
-  return 0;
+#include "bench/cli.hpp"
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  return peacock::bench::runCli(args, std::cout, std::cerr);
 }

@@ -153,7 +153,7 @@ Scenario loadScenario(const std::filesystem::path& file) {
   readMap(root.child("map"), s.map);
   root.finish();
 
-  const Eigen::Vector3d hover = s.start_position + Eigen::Vector3d(0, 0, s.takeoff_altitude);
+  const Eigen::Vector3d hover(s.start_position.x(), s.start_position.y(), s.takeoff_altitude);
   if (!s.insideFlightVolume(hover)) {
     root.fail("takeoff_altitude", "the take-off hover point is outside the flight volume");
   }

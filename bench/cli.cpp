@@ -1,0 +1,161 @@
+#include "bench/cli.hpp"
+
+#include <yaml-cpp/yaml.h>
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <ostream>
+
+#include "bench/episode_files.hpp"
+#include "bench/episode_runner.hpp"
+#include "bench/simulated_world.hpp"
+#include "bench/waypoint_path.hpp"
+#include "env/input_error.hpp"
+#include "env/scenario.hpp"
+#include "env/yaml_fields.hpp"
+#include "metrics/table3_report.hpp"
+#include "planners/planner_registry.hpp"
+#include "planners/scripted_planner.hpp"
+
+namespace peacock::bench {
+namespace {
+
+// Options shared by the episode commands.
+struct EpisodeArgs {
+  std::string scenario;
+  std::vector<std::string> model_paths;
+  std::string mode = "kinematic";
+  std::uint64_t seed = 0;
+  std::string out_dir;
+};
+
+void addEpisodeOptions(CLI::App& command, EpisodeArgs& args) {
+  command
+      .add_option("--scenario", args.scenario, "scenario YAML (e.g. env/scenarios/paper_maze.yaml)")
+      ->required();
+  command.add_option("--model-path", args.model_paths,
+                     "extra folder to resolve model:// includes (repeatable; GAZEBO_MODEL_PATH "
+                     "is also searched)");
+  command.add_option("--mode", args.mode, "vehicle model")
+      ->check(CLI::IsMember({"kinematic", "dynamic"}));
+  command.add_option("--seed", args.seed, "episode seed (recorded in every result)");
+  command.add_option("--out", args.out_dir, "output folder for episode.json, CSVs and map.bt")
+      ->required();
+}
+
+SimulatedWorld prepareWorld(const EpisodeArgs& args) {
+  env::Scenario scenario = env::loadScenario(args.scenario);
+  for (const std::string& path : args.model_paths) scenario.model_paths.emplace_back(path);
+  return loadSimulatedWorld(scenario);
+}
+
+EpisodeOptions episodeOptions(const EpisodeArgs& args) {
+  EpisodeOptions options;
+  options.mode = args.mode == "dynamic" ? env::VehicleMode::dynamic : env::VehicleMode::kinematic;
+  options.seed = args.seed;
+  return options;
+}
+
+void printSummary(const EpisodeOutput& output, const std::string& out_dir, std::ostream& out) {
+  const metrics::EpisodeRecord& r = output.record;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "status: %s (%s) at t = %.2f s, position (%.2f, %.2f, %.2f)\n"
+                "mapped volume: %.1f m^3 in bounds (%.1f unbounded), coverage %.3f, "
+                "%.1f m^3 at t = %.2f s\n"
+                "tracking error: rms %.4f m, max %.4f m; cycles %llu, recoveries %llu; "
+                "frames %llu; real-time factor %.1f\n",
+                r.status.c_str(), r.status_detail.c_str(), r.end_time_s, r.end_position.x(),
+                r.end_position.y(), r.end_position.z(), r.table3.mapped_volume_m3,
+                r.mapped_volume_unbounded_m3, r.coverage, r.mapped_volume_at_reference_time_m3,
+                r.reference_time_s, r.tracking_error_rms_m, r.tracking_error_max_m,
+                static_cast<unsigned long long>(r.cycles),
+                static_cast<unsigned long long>(r.recoveries),
+                static_cast<unsigned long long>(r.frames), output.timing.real_time_factor);
+  out << line << "results: " << out_dir << "\n";
+}
+
+int flyCommand(const EpisodeArgs& args, const std::string& waypoints, double speed,
+               std::ostream& out) {
+  if (!(speed > 0.0)) throw env::InputError("", 0, "--speed", "expected a number > 0");
+  const SimulatedWorld world = prepareWorld(args);
+  const env::Trajectory path = waypointTrajectory(loadWaypoints(waypoints), speed);
+  planners::ScriptedPlanner planner(path);
+  EpisodeOptions options = episodeOptions(args);
+  options.planner_params_yaml = "{waypoints: " + waypoints + "}";
+  const EpisodeOutput output = runEpisode(world, planner, options);
+  writeEpisodeFiles(args.out_dir, output);
+  out << metrics::table3Markdown({{"scripted flight", output.record.table3}});
+  printSummary(output, args.out_dir, out);
+  return 0;
+}
+
+int runCommand(const EpisodeArgs& args, const std::string& planner_name,
+               const std::string& params_file, std::ostream& out) {
+  const SimulatedWorld world = prepareWorld(args);
+  YAML::Node params_node;
+  if (!params_file.empty()) params_node = env::loadYamlFile(params_file);
+  env::YamlFields params(params_node, params_file.empty() ? "--planner-params" : params_file);
+  const std::unique_ptr<planners::Planner> planner = planners::createPlanner(planner_name, params);
+  EpisodeOptions options = episodeOptions(args);
+  options.planner_params_yaml = params_node ? YAML::Dump(params_node) : "{}";
+  const EpisodeOutput output = runEpisode(world, *planner, options);
+  writeEpisodeFiles(args.out_dir, output);
+  out << metrics::table3Markdown(
+      {{planner_name + " (" + args.mode + ", seed " + std::to_string(args.seed) + ")",
+        output.record.table3},
+       metrics::paperPeacockRow(),
+       metrics::paperMbpRow()});
+  printSummary(output, args.out_dir, out);
+  return 0;
+}
+
+}  // namespace
+
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  CLI::App app{"peacock-bench: a deterministic benchmark harness for UAV exploration planners"};
+  app.require_subcommand(1);
+
+  EpisodeArgs fly_args;
+  std::string waypoints;
+  double speed = 2.0;
+  CLI::App* fly = app.add_subcommand("fly", "fly a scripted waypoint path with the camera on");
+  addEpisodeOptions(*fly, fly_args);
+  fly->add_option("--waypoints", waypoints, "CSV of x,y,z waypoints")->required();
+  fly->add_option("--speed", speed, "cruise speed along the path, m/s");
+
+  EpisodeArgs run_args;
+  std::string planner_name = "peacock";
+  std::string params_file;
+  CLI::App* run = app.add_subcommand("run", "run one exploration episode");
+  addEpisodeOptions(*run, run_args);
+  run->add_option("--planner", planner_name, "planner name");
+  run->add_option("--planner-params", params_file, "planner parameter YAML");
+
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    out << app.help();
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) {
+      out << app.help();
+      return 0;
+    }
+    err << "peacock-bench: " << e.what() << "\n";
+    return env::kBadInputExitStatus;
+  }
+  try {
+    if (*fly) return flyCommand(fly_args, waypoints, speed, out);
+    return runCommand(run_args, planner_name, params_file, out);
+  } catch (const env::InputError& e) {
+    err << "peacock-bench: bad input: " << e.what() << "\n";
+    return env::kBadInputExitStatus;
+  } catch (const std::exception& e) {
+    err << "peacock-bench: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace peacock::bench

@@ -1,0 +1,241 @@
+#include "bench/episode_runner.hpp"
+
+#include <time.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "env/depth_camera.hpp"
+#include "env/takeoff.hpp"
+#include "env/yaw_policy.hpp"
+#include "metrics/flight_collector.hpp"
+#include "metrics/mapping_collector.hpp"
+#include "metrics/planning_collector.hpp"
+
+namespace peacock::bench {
+namespace {
+
+constexpr std::uint64_t kCameraNoiseStream = 1;
+constexpr std::uint64_t kPlannerStream = 2;
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+env::VehicleState restingState(const env::Scenario& s) {
+  env::VehicleState state;
+  state.position = s.start_position;
+  state.yaw = s.start_yaw;
+  state.rotation = Eigen::AngleAxisd(s.start_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return state;
+}
+
+// The episode's mutable state and the pieces it steps; one instance per episode.
+class Episode {
+ public:
+  Episode(const SimulatedWorld& world, planners::Planner& planner, const EpisodeOptions& options)
+      : world_(world),
+        s_(world.scenario),
+        planner_(planner),
+        options_(options),
+        camera_(cameraParams(), *world.scene),
+        map_(std::make_unique<env::OccupancyMap>(s_.map)),
+        vehicle_(s_.quadrotor, s_.controller, options.mode, restingState(s_)),
+        yaw_(s_.start_yaw),
+        mapping_(world.true_free_volume_m3, s_.reference_time) {
+    steps_per_frame_ = std::max<std::int64_t>(
+        1, std::llround(1.0 / (s_.camera.rate_hz * s_.quadrotor.physics_step)));
+  }
+
+  EpisodeOutput run();
+
+ private:
+  env::DepthCameraParams cameraParams() const {
+    env::DepthCameraParams params = s_.camera;
+    params.seed = derivedSeed(options_.seed, kCameraNoiseStream);
+    return params;
+  }
+
+  // Advances one physics step tracking ref; false when the episode ended.
+  bool step(const env::Trajectory& trajectory, double tau, bool counted);
+  void sense(const env::ReferenceSample& ref, bool counted);
+  void end(const std::string& status, const std::string& detail);
+  double episodeTime() const { return vehicle_.time() - takeoff_end_s_; }
+
+  const SimulatedWorld& world_;
+  const env::Scenario& s_;
+  planners::Planner& planner_;
+  EpisodeOptions options_;
+  env::DepthCamera camera_;
+  env::DepthFrame frame_;
+  std::unique_ptr<env::OccupancyMap> map_;
+  env::VehicleSimulator vehicle_;
+  env::YawPolicy yaw_;
+  metrics::FlightCollector flight_;
+  metrics::MappingCollector mapping_;
+  metrics::PlanningCollector planning_;
+  std::vector<TraceSample> trace_;
+  std::int64_t steps_per_frame_ = 1;
+  double takeoff_end_s_ = 0.0;
+  std::string status_;
+  std::string detail_;
+  std::uint64_t collisions_ = 0;
+};
+
+void Episode::end(const std::string& status, const std::string& detail) {
+  status_ = status;
+  detail_ = detail;
+}
+
+void Episode::sense(const env::ReferenceSample& ref, bool counted) {
+  const env::VehicleState& state = vehicle_.state();
+  camera_.capture(state.position, state.rotation, frame_);
+  map_->insert(frame_.scan);
+  if (!counted) return;
+  const double t = episodeTime();
+  mapping_.onFrame({t, map_->knownVolume(s_.map_bounds), map_->knownVolume()});
+  trace_.push_back({t, state.position, state.velocity, state.yaw, ref.position});
+}
+
+bool Episode::step(const env::Trajectory& trajectory, double tau, bool counted) {
+  // Kinematic mode puts the vehicle on the reference at the end of the step; dynamic mode
+  // holds the controller output computed from the reference at its start. Metrics compare
+  // the state at the end of the step with the reference there.
+  const double dt = vehicle_.dt();
+  const env::ReferenceSample ref_end = trajectory.sample(tau + dt);
+  const env::ReferenceSample ref =
+      options_.mode == env::VehicleMode::kinematic ? ref_end : trajectory.sample(tau);
+  const double commanded_yaw = yaw_.step(ref, dt);
+  vehicle_.step(ref, commanded_yaw);
+  const env::VehicleState& state = vehicle_.state();
+  if (vehicle_.diverged()) {
+    end("diverged", "the vehicle state became non-finite or ran away");
+    return false;
+  }
+  if (const auto hit = world_.collision->sphereCollides(state.position, s_.vehicle_radius)) {
+    ++collisions_;
+    end("crashed", "collision with '" + hit->model + "'");
+    return false;
+  }
+  if (counted) {
+    metrics::StepSample sample;
+    sample.time_s = episodeTime();
+    sample.dt_s = dt;
+    sample.position = state.position;
+    sample.velocity = state.velocity;
+    sample.reference_position = ref_end.position;
+    sample.reference_jerk = ref_end.jerk;
+    sample.reference_snap = ref_end.snap;
+    flight_.onStep(sample);
+  }
+  if (vehicle_.steps() % steps_per_frame_ == 0) sense(ref_end, counted);
+  if (!counted) return true;
+  if (s_.goal_region.contains(state.position)) {
+    end("goal_reached", "arrived in the goal region");
+    return false;
+  }
+  if (episodeTime() >= s_.time_limit) {
+    end("time_limit", "time limit of " + std::to_string(s_.time_limit) + " s reached");
+    return false;
+  }
+  return true;
+}
+
+EpisodeOutput Episode::run() {
+  const auto wall_start = std::chrono::steady_clock::now();
+
+  // Take-off: the camera maps from the ground up, but nothing here counts toward the metrics.
+  env::TakeoffParams takeoff_params;
+  takeoff_params.altitude = s_.takeoff_altitude;
+  const env::Takeoff takeoff(vehicle_.state(), takeoff_params);
+  bool running = true;
+  sense(takeoff.trajectory().sample(0.0), false);
+  while (running) {
+    running = step(takeoff.trajectory(), vehicle_.time(), false);
+    if (running && takeoff.settled(vehicle_.time(), vehicle_.state())) break;
+  }
+  takeoff_end_s_ = vehicle_.time();
+
+  if (running) {
+    planners::PlannerContext context;
+    context.map_bounds = s_.map_bounds;
+    context.flight_volume = s_.flight_volume;
+    context.goal_region = s_.goal_region;
+    context.vehicle_radius = s_.vehicle_radius;
+    context.max_speed = s_.max_speed;
+    context.map_resolution = s_.map.resolution;
+    context.seed = derivedSeed(options_.seed, kPlannerStream);
+    planner_.setup(context);
+    sense(takeoff.trajectory().sample(vehicle_.time()), true);  // the map at t = 0
+  }
+  while (running) {
+    const double cpu_start = threadCpuSeconds();
+    const planners::PlanResult plan = planner_.plan({vehicle_.state(), *map_, episodeTime()});
+    const double cpu = threadCpuSeconds() - cpu_start;
+    planning_.onPlan({episodeTime(), cpu, plan.status == planners::PlanStatus::recovery,
+                      plan.stats.candidates_evaluated, plan.stats.map_lookups});
+    if (plan.status == planners::PlanStatus::no_informative_move) {
+      end("exploration_complete", plan.message);
+      break;
+    }
+    if (plan.status == planners::PlanStatus::failed || plan.trajectory.empty()) {
+      end("planner_failed", plan.message.empty() ? "no trajectory" : plan.message);
+      break;
+    }
+    // Track the plan for replan_after seconds (at least one step), counting steps exactly.
+    const double dt = vehicle_.dt();
+    const auto steps = std::max<std::int64_t>(1, std::llround(plan.replan_after / dt));
+    for (std::int64_t i = 1; running && i <= steps; ++i) {
+      running = step(plan.trajectory, static_cast<double>(i - 1) * dt, true);
+    }
+  }
+
+  EpisodeOutput out;
+  metrics::EpisodeRecord& r = out.record;
+  r.scenario_file = s_.file;
+  r.scenario_name = s_.name;
+  r.planner = planner_.name();
+  r.planner_params = options_.planner_params_yaml;
+  r.mode = toString(options_.mode);
+  r.seed = options_.seed;
+  r.status = status_;
+  r.status_detail = detail_;
+  r.end_time_s = episodeTime();
+  r.end_position = vehicle_.state().position;
+  r.takeoff_duration_s = takeoff_end_s_;
+  r.collisions = collisions_;
+  flight_.finish(r, out.timing);
+  mapping_.finish(r, out.timing);  // after flight_: it needs duration and length
+  planning_.finish(r, out.timing);
+  r.map_hash = map_->hash();
+  out.volume_series = mapping_.series();
+  out.trace = std::move(trace_);
+  out.map = std::move(map_);
+  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall_start;
+  out.timing.wall_time_s = wall.count();
+  out.timing.real_time_factor = wall.count() > 0.0 ? vehicle_.time() / wall.count() : 0.0;
+  return out;
+}
+
+}  // namespace
+
+const char* toString(env::VehicleMode mode) {
+  return mode == env::VehicleMode::kinematic ? "kinematic" : "dynamic";
+}
+
+std::uint64_t derivedSeed(std::uint64_t episode_seed, std::uint64_t stream) {
+  std::uint64_t z = episode_seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+EpisodeOutput runEpisode(const SimulatedWorld& world, planners::Planner& planner,
+                         const EpisodeOptions& options) {
+  Episode episode(world, planner, options);
+  return episode.run();
+}
+
+}  // namespace peacock::bench

@@ -1,0 +1,55 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bench/simulated_world.hpp"
+#include "env/occupancy_map.hpp"
+#include "env/vehicle_simulator.hpp"
+#include "metrics/episode_record.hpp"
+#include "metrics/metric_collector.hpp"
+#include "planners/planner.hpp"
+
+namespace peacock::bench {
+
+/// One pose of the vehicle and its reference, logged at the camera rate.
+struct TraceSample {
+  double time_s = 0.0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  double yaw = 0.0;
+  Eigen::Vector3d reference_position = Eigen::Vector3d::Zero();
+};
+
+/// What the caller chooses for one episode beyond the scenario.
+struct EpisodeOptions {
+  env::VehicleMode mode = env::VehicleMode::kinematic;
+  std::uint64_t seed = 0;  // recorded; camera noise and sampling planners derive theirs from it
+  std::string planner_params_yaml = "{}";  // recorded with the result
+};
+
+/// Everything an episode produces.
+struct EpisodeOutput {
+  metrics::EpisodeRecord record;
+  metrics::EpisodeTiming timing;
+  std::vector<metrics::FrameSample> volume_series;
+  std::vector<TraceSample> trace;
+  std::unique_ptr<env::OccupancyMap> map;
+};
+
+/// Runs one episode: take-off (not counted), then the plan / track / sense loop in sim time
+/// with a fixed physics step, until goal_reached, crashed, time_limit, exploration_complete,
+/// planner_failed or diverged. Owns the loop and the clock; every other piece is called by it.
+/// Deterministic: the wall clock only feeds EpisodeTiming.
+EpisodeOutput runEpisode(const SimulatedWorld& world, planners::Planner& planner,
+                         const EpisodeOptions& options);
+
+const char* toString(env::VehicleMode mode);
+
+/// Derives an independent stream seed from the episode seed (SplitMix64), so adding a random
+/// source never shifts another's numbers.
+std::uint64_t derivedSeed(std::uint64_t episode_seed, std::uint64_t stream);
+
+}  // namespace peacock::bench

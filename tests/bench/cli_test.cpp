@@ -1,0 +1,127 @@
+#include "bench/cli.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "tests/bench/test_scenarios.hpp"
+
+namespace peacock::bench {
+namespace {
+
+using testing::TempScenario;
+
+struct CliResult {
+  int status;
+  std::string out;
+  std::string err;
+};
+
+CliResult cli(const std::vector<std::string>& args) {
+  std::ostringstream out;
+  std::ostringstream err;
+  const int status = runCli(args, out, err);
+  return {status, out.str(), err.str()};
+}
+
+std::filesystem::path writeFile(const std::filesystem::path& dir, const std::string& name,
+                                const std::string& text) {
+  const auto path = dir / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(Cli, FlyWritesResultsAndPrintsTheRow) {
+  const TempScenario scenario;
+  const auto waypoints = writeFile(scenario.dir(), "w.csv", "0,0,2\n0,-5,2\n3,-5,2\n");
+  const auto out_dir = scenario.dir() / "out";
+  const CliResult r = cli({"fly", "--scenario", scenario.path().string(), "--waypoints",
+                           waypoints.string(), "--out", out_dir.string()});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("| scripted flight |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("status: exploration_complete"), std::string::npos) << r.out;
+  for (const char* name : {"episode.json", "timing.json", "volume.csv", "trace.csv", "map.bt"}) {
+    EXPECT_TRUE(std::filesystem::exists(out_dir / name)) << name;
+  }
+}
+
+TEST(Cli, MissingScenarioExitsTwoAndWritesNothing) {
+  const TempScenario scenario;
+  const auto out_dir = scenario.dir() / "out";
+  const CliResult r = cli(
+      {"run", "--scenario", (scenario.dir() / "missing.yaml").string(), "--out", out_dir.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("missing.yaml: file not found"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out_dir));
+}
+
+TEST(Cli, BadScenarioValueExitsTwoNamingLineAndField) {
+  const TempScenario scenario("map: {resolution: -1}\n");
+  const auto out_dir = scenario.dir() / "out";
+  const CliResult r =
+      cli({"run", "--scenario", scenario.path().string(), "--out", out_dir.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("scenario.yaml:6: field 'map.resolution'"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out_dir));
+}
+
+TEST(Cli, MissingWorldFileExitsTwo) {
+  const TempScenario scenario;
+  const auto yaml = writeFile(scenario.dir(), "s.yaml",
+                              "world: nowhere.world\nmap_bounds: {min: [0,0,0], max: [1,1,1]}\n"
+                              "goal_region: {min: [0,0,0], max: [1,1,1]}\n"
+                              "start: {position: [0.5, 0.5, 0.5]}\ntakeoff_altitude: 0.8\n");
+  const CliResult r =
+      cli({"run", "--scenario", yaml.string(), "--out", (scenario.dir() / "out").string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("nowhere.world"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(scenario.dir() / "out"));
+}
+
+TEST(Cli, UnknownPlannerAndUnknownParameterExitTwo) {
+  const TempScenario scenario;
+  const auto out_dir = scenario.dir() / "out";
+  CliResult r = cli({"run", "--scenario", scenario.path().string(), "--planner", "astar", "--out",
+                     out_dir.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown planner 'astar'"), std::string::npos) << r.err;
+  const auto params = writeFile(scenario.dir(), "p.yaml", "speeed: 3\n");
+  r = cli({"run", "--scenario", scenario.path().string(), "--planner-params", params.string(),
+           "--out", out_dir.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("p.yaml:1: field 'speeed': unknown key"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out_dir));
+}
+
+TEST(Cli, BadWaypointsAndBadOptionsExitTwo) {
+  const TempScenario scenario;
+  const auto waypoints = writeFile(scenario.dir(), "w.csv", "0,0,2\n1,x,2\n");
+  const auto out_dir = scenario.dir() / "out";
+  CliResult r = cli({"fly", "--scenario", scenario.path().string(), "--waypoints",
+                     waypoints.string(), "--out", out_dir.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("w.csv:2: field 'waypoint'"), std::string::npos) << r.err;
+  r = cli(
+      {"run", "--scenario", scenario.path().string(), "--mode", "fast", "--out", out_dir.string()});
+  EXPECT_EQ(r.status, 2);
+  r = cli({"run", "--bogus"});
+  EXPECT_EQ(r.status, 2);
+  r = cli({});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_FALSE(std::filesystem::exists(out_dir));
+}
+
+TEST(Cli, ExecutableExitsTwoOnBadInput) {
+  const std::string command =
+      std::string(PEACOCK_BENCH_EXE) +
+      " run --scenario /nonexistent.yaml --out /tmp/peacock_none 2>/dev/null";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+}
+
+}  // namespace
+}  // namespace peacock::bench

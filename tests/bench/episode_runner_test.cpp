@@ -1,0 +1,162 @@
+#include "bench/episode_runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "bench/waypoint_path.hpp"
+#include "env/input_error.hpp"
+#include "metrics/build_info.hpp"
+#include "metrics/episode_json.hpp"
+#include "planners/min_snap.hpp"
+#include "planners/scripted_planner.hpp"
+#include "tests/bench/test_scenarios.hpp"
+
+namespace peacock::bench {
+namespace {
+
+using testing::TempScenario;
+
+// A planner whose every cycle is a given function of the request.
+class FunctionPlanner final : public planners::Planner {
+ public:
+  explicit FunctionPlanner(std::function<planners::PlanResult(const planners::PlanRequest&)> f)
+      : f_(std::move(f)) {}
+  std::string name() const override { return "function"; }
+  void setup(const planners::PlannerContext& context) override { context_ = context; }
+  planners::PlanResult plan(const planners::PlanRequest& request) override { return f_(request); }
+  planners::PlannerContext context_;
+
+ private:
+  std::function<planners::PlanResult(const planners::PlanRequest&)> f_;
+};
+
+// Straight line from `from` at constant velocity for `duration` seconds.
+env::Trajectory constantVelocity(const Eigen::Vector3d& from, const Eigen::Vector3d& velocity,
+                                 double duration) {
+  env::PolynomialSegment segment;
+  segment.duration = duration;
+  segment.coefficients.col(0) = from;
+  segment.coefficients.col(1) = velocity;
+  return env::Trajectory({segment});
+}
+
+EpisodeOutput runScripted(const SimulatedWorld& world, const env::Trajectory& path,
+                          env::VehicleMode mode) {
+  planners::ScriptedPlanner planner(path);
+  EpisodeOptions options;
+  options.mode = mode;
+  return runEpisode(world, planner, options);
+}
+
+EpisodeOutput runScripted(const std::string& scenario_extra, const env::Trajectory& path,
+                          env::VehicleMode mode = env::VehicleMode::kinematic) {
+  const TempScenario file(scenario_extra);
+  return runScripted(loadSimulatedWorld(env::loadScenario(file.path())), path, mode);
+}
+
+TEST(EpisodeRunner, KinematicCrashHappensWithinOneStepOfAnalyticContact) {
+  // Hover at (0, 0, 2), then 2 m/s along +x into the wall face at x = 9.6: the 0.35 m sphere
+  // touches it when its centre reaches x = 9.25, at t = 4.625 s.
+  const EpisodeOutput out =
+      runScripted("", constantVelocity({0, 0, 2}, {2, 0, 0}, 10.0), env::VehicleMode::kinematic);
+  EXPECT_EQ(out.record.status, "crashed");
+  EXPECT_NE(out.record.status_detail.find("wall"), std::string::npos) << out.record.status_detail;
+  EXPECT_NEAR(out.record.end_time_s, 4.625, 0.002 + 1e-9);
+  EXPECT_GE(out.record.end_time_s, 4.625);
+  EXPECT_EQ(out.record.collisions, 1u);
+}
+
+TEST(EpisodeRunner, GoalRegionEndsTheEpisode) {
+  const EpisodeOutput out = runScripted("", waypointTrajectory({{0, 0, 2}, {0, 9, 2}}, 2.0));
+  EXPECT_EQ(out.record.status, "goal_reached");
+  EXPECT_GE(out.record.end_position.y(), 8.0);
+  EXPECT_GT(out.record.table3.flight_length_m, 7.9);
+  EXPECT_GT(out.record.table3.mapped_volume_m3, 0.0);
+  EXPECT_EQ(out.record.tracking_error_max_m, 0.0);  // kinematic: exactly on the reference
+}
+
+TEST(EpisodeRunner, TimeLimitEndsTheEpisode) {
+  const EpisodeOutput out =
+      runScripted("time_limit: 1.5\n", constantVelocity({0, 0, 2}, {0, -1, 0}, 5.0));
+  EXPECT_EQ(out.record.status, "time_limit");
+  EXPECT_NEAR(out.record.table3.duration_s, 1.5, 0.002);
+}
+
+TEST(EpisodeRunner, FinishedScriptIsExplorationCompleteAndTakeoffIsNotCounted) {
+  const EpisodeOutput out = runScripted("", constantVelocity({0, 0, 2}, {0, -1, 0}, 2.0));
+  EXPECT_EQ(out.record.status, "exploration_complete");
+  EXPECT_EQ(out.record.status_detail, "scripted path finished");
+  EXPECT_GT(out.record.takeoff_duration_s, 1.0);
+  EXPECT_NEAR(out.record.table3.duration_s, 2.0, 1e-9);
+  EXPECT_NEAR(out.record.table3.flight_length_m, 2.0, 1e-6);
+  EXPECT_NEAR(out.record.table3.average_velocity_mps, 1.0, 1e-6);
+  EXPECT_EQ(out.record.cycles, 2u);
+  // Frames at 10 Hz over 2 s, plus the one at t = 0.
+  EXPECT_EQ(out.record.frames, 21u);
+  EXPECT_EQ(out.volume_series.front().time_s, 0.0);
+}
+
+TEST(EpisodeRunner, FailedPlannerEndsPlannerFailed) {
+  const TempScenario file;
+  const SimulatedWorld world = loadSimulatedWorld(env::loadScenario(file.path()));
+  FunctionPlanner planner([](const planners::PlanRequest&) {
+    planners::PlanResult result;
+    result.status = planners::PlanStatus::failed;
+    result.message = "no path";
+    return result;
+  });
+  const EpisodeOutput out = runEpisode(world, planner, {});
+  EXPECT_EQ(out.record.status, "planner_failed");
+  EXPECT_EQ(out.record.status_detail, "no path");
+  EXPECT_EQ(planner.context_.vehicle_radius, 0.35);
+  EXPECT_EQ(planner.context_.map_bounds.max, Eigen::Vector3d(15, 10, 8));
+}
+
+TEST(EpisodeRunner, OverflowingReferenceEndsDivergedNotWithGarbage) {
+  // z(t) = 2 + 1e308 t^7 overflows to infinity just after t = 1 s.
+  env::PolynomialSegment segment;
+  segment.duration = 2.0;
+  segment.coefficients.col(0) = Eigen::Vector3d(0, 0, 2);
+  segment.coefficients(2, 7) = 1e308;
+  const EpisodeOutput out = runScripted("", env::Trajectory({segment}));
+  EXPECT_EQ(out.record.status, "diverged");
+  EXPECT_TRUE(std::isfinite(out.record.table3.flight_length_m));
+  EXPECT_TRUE(out.record.end_position.allFinite());
+}
+
+TEST(EpisodeRunner, DynamicModeTracksAndReportsError) {
+  const EpisodeOutput out = runScripted(
+      "", waypointTrajectory({{0, 0, 2}, {0, -6, 2}, {4, -6, 3}}, 2.0), env::VehicleMode::dynamic);
+  EXPECT_EQ(out.record.status, "exploration_complete");
+  EXPECT_GT(out.record.tracking_error_max_m, 0.0);
+  EXPECT_LT(out.record.tracking_error_rms_m, 0.15);
+  EXPECT_LT(out.record.tracking_error_max_m, 0.4);
+}
+
+TEST(EpisodeRunner, SameInputsGiveBitIdenticalResultsInBothModes) {
+  const TempScenario file;
+  const SimulatedWorld world = loadSimulatedWorld(env::loadScenario(file.path()));
+  for (const auto mode : {env::VehicleMode::kinematic, env::VehicleMode::dynamic}) {
+    const env::Trajectory path = waypointTrajectory({{0, 0, 2}, {5, -5, 2}, {0, -8, 3}}, 2.5);
+    const EpisodeOutput a = runScripted(world, path, mode);
+    const EpisodeOutput b = runScripted(world, path, mode);
+    EXPECT_EQ(metrics::episodeJson(a.record, metrics::currentBuildInfo()),
+              metrics::episodeJson(b.record, metrics::currentBuildInfo()));
+    EXPECT_EQ(a.record.map_hash, b.record.map_hash);
+    ASSERT_EQ(a.trace.size(), b.trace.size());
+    for (std::size_t i = 0; i < a.trace.size(); ++i) {
+      ASSERT_EQ(a.trace[i].position, b.trace[i].position) << "sample " << i;
+      ASSERT_EQ(a.trace[i].velocity, b.trace[i].velocity) << "sample " << i;
+    }
+  }
+}
+
+TEST(EpisodeRunner, DerivedSeedsAreDistinctPerStreamAndEpisode) {
+  EXPECT_NE(derivedSeed(0, 1), derivedSeed(0, 2));
+  EXPECT_NE(derivedSeed(0, 1), derivedSeed(1, 1));
+  EXPECT_EQ(derivedSeed(7, 3), derivedSeed(7, 3));
+}
+
+}  // namespace
+}  // namespace peacock::bench

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "env/scenario.hpp"
+
+namespace peacock::bench::testing {
+
+inline std::filesystem::path testDataDir() {
+  return std::filesystem::path(PEACOCK_SOURCE_DIR) / "tests/bench/data";
+}
+
+/// A scenario YAML in a fresh temporary folder around the one-wall test world; extra is
+/// appended (top-level keys). Removed with the object.
+class TempScenario {
+ public:
+  explicit TempScenario(const std::string& extra = "", const std::string& name = "scenario") {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("peacock_bench_test_" + name + "_" + std::to_string(counter_++));
+    std::filesystem::create_directories(dir_);
+    path_ = dir_ / "scenario.yaml";
+    std::ofstream(path_) << "name: wall_test\n"
+                         << "world: " << (testDataDir() / "wall.world").string() << "\n"
+                         << "map_bounds: {min: [-5, -10, 0], max: [15, 10, 8]}\n"
+                         << "goal_region: {min: [-5, 8, 0], max: [15, 10, 8]}\n"
+                         << "start: {position: [0, 0, 0.5], yaw_deg: 0}\n"
+                         << extra;
+  }
+  ~TempScenario() { std::filesystem::remove_all(dir_); }
+  const std::filesystem::path& path() const { return path_; }
+  const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  static inline int counter_ = 0;
+  std::filesystem::path dir_;
+  std::filesystem::path path_;
+};
+
+}  // namespace peacock::bench::testing

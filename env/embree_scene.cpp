@@ -97,6 +97,15 @@ void addPlane(Mesh& mesh, const Shape& s) {
 // Nearest t in (t_near, t_far) where the ray meets the cylinder (side or caps), or NaN.
 double intersectCylinder(const SceneCylinder& c, const Eigen::Vector3d& org,
                          const Eigen::Vector3d& dir, double t_near, double t_far) {
+  // Bounding-sphere rejection first: a lone cylinder's BVH is a single leaf, so Embree calls
+  // this for every ray in the scene, and nearly all of them miss.
+  const Eigen::Vector3d to_centre = c.centre - org;
+  const double dd = dir.squaredNorm();
+  const double along = to_centre.dot(dir);
+  const double bound_sq = c.radius * c.radius + c.half_length * c.half_length;
+  if (to_centre.squaredNorm() - along * along / dd > bound_sq * (1.0 + 1e-9)) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
   const Eigen::Vector3d o = c.rotation.transpose() * (org - c.centre);
   const Eigen::Vector3d d = c.rotation.transpose() * dir;
   double best = std::numeric_limits<double>::quiet_NaN();

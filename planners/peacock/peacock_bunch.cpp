@@ -12,7 +12,7 @@ namespace {
 
 // Time sub-intervals per step for the arc-length table (chords of a smooth 5 m curve: the
 // chord-vs-arc error is far below a millimetre).
-constexpr int kArcIntervals = 64;
+constexpr int kArcIntervals = 24;
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
@@ -26,16 +26,24 @@ std::vector<double> grid(int count, double lo_deg, double hi_deg) {
   return out;
 }
 
+// Power basis rather than Horner: the eight products are independent, so they pipeline
+// instead of forming a seven-deep multiply-add latency chain (precompute is sampling-bound).
 Eigen::Vector3d positionAt(const env::PolynomialSegment& s, double t) {
-  Eigen::Vector3d p = s.coefficients.col(7);
-  for (int k = 6; k >= 0; --k) p = p * t + s.coefficients.col(k);
-  return p;
+  Eigen::Matrix<double, 8, 1> powers;
+  powers(0) = 1.0;
+  for (int k = 1; k < 8; ++k) powers(k) = powers(k - 1) * t;
+  return s.coefficients * powers;
 }
 
 Eigen::Vector3d velocityAt(const env::PolynomialSegment& s, double t) {
-  Eigen::Vector3d v = 7.0 * s.coefficients.col(7);
-  for (int k = 6; k >= 1; --k) v = v * t + static_cast<double>(k) * s.coefficients.col(k);
-  return v;
+  Eigen::Matrix<double, 8, 1> powers;
+  powers(0) = 0.0;
+  double tk = 1.0;
+  for (int k = 1; k < 8; ++k) {
+    powers(k) = static_cast<double>(k) * tk;
+    tk *= t;
+  }
+  return s.coefficients * powers;
 }
 
 Eigen::Vector3d horizontal(double yaw) { return {std::cos(yaw), std::sin(yaw), 0.0}; }
@@ -165,7 +173,7 @@ void PeacockBunch::sample(const env::PolynomialSegment& segment, Samples& out) {
     const double span = length[i + 1] - length[i];
     const double t0 = i * dt;
     double t = t0 + (span > 0.0 ? (s - length[i]) / span : 0.0) * dt;
-    for (int iteration = 0; iteration < 3; ++iteration) {
+    for (int iteration = 0; iteration < 2; ++iteration) {
       const double speed = velocityAt(segment, t).norm();
       if (!(speed > 1e-9)) break;
       const double error = length[i] + (positionAt(segment, t) - at[i]).norm() - s;

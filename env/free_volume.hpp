@@ -1,0 +1,23 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "env/aabb.hpp"
+#include "env/world.hpp"
+
+namespace peacock::env {
+
+/// True when p lies inside or on the boundary of any collision shape of the world
+/// (analytic closed tests: box, cylinder, sphere; a plane is the halfspace behind its normal).
+bool pointInsideAnyShape(const World& world, const Eigen::Vector3d& p);
+
+/// The true free volume (m^3) inside `bounds`, the reference for the coverage metric: the
+/// bounds are cut into cubes of edge `cell` starting at bounds.min (the last cell on an axis
+/// is clipped to bounds.max when the size is not a whole multiple), and a cell counts as free
+/// when its centre is inside no shape (pointInsideAnyShape). Deterministic: cells are
+/// counted as integers per cell-size class and multiplied once.
+/// Throws InputError (field "bounds" or "cell") for invalid bounds or a cell that is not
+/// finite and > 0.
+double trueFreeVolume(const World& world, const Aabb& bounds, double cell);
+
+}  // namespace peacock::env

@@ -9,9 +9,8 @@ namespace peacock::bench {
 SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario) {
   SimulatedWorld sim;
   sim.scenario = scenario;
-  std::vector<std::filesystem::path> model_paths = scenario.model_paths;
-  for (const auto& path : env::modelPathsFromEnvironment()) model_paths.push_back(path);
-  sim.world = env::loadWorld(scenario.world_file, model_paths);
+  // loadWorld searches GAZEBO_MODEL_PATH after the scenario's model paths.
+  sim.world = env::loadWorld(scenario.world_file, scenario.model_paths);
   sim.scene = std::make_unique<env::EmbreeScene>(sim.world);
   sim.collision = std::make_unique<env::CollisionChecker>(sim.world);
 

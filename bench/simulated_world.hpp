@@ -21,7 +21,8 @@ struct SimulatedWorld {
   double true_free_volume_m3 = 0.0;
 };
 
-/// Loads the scenario's world (model paths: the scenario's, then GAZEBO_MODEL_PATH) and checks
+/// Loads the scenario's world (model:// from the scenario's model paths, then GAZEBO_MODEL_PATH)
+/// and checks
 /// the scenario against it (the start must not be inside an obstacle). Throws InputError.
 SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario);
 

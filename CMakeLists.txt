@@ -59,9 +59,7 @@ function(peacock_library name)
   add_library(${name} STATIC ${sources})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE ${PEACOCK_WARNINGS})
-  target_compile_definitions(${name} PUBLIC
-    PEACOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    PEACOCK_GIT_COMMIT="${PEACOCK_GIT_COMMIT}")
+  target_compile_definitions(${name} PUBLIC PEACOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 
 # Dependencies point one way: bench -> metrics, planners -> env.
@@ -73,6 +71,9 @@ target_link_libraries(peacock_planners PUBLIC peacock_env ${OMPL_LIBRARIES})
 
 peacock_library(peacock_metrics ${PROJECT_SOURCE_DIR}/metrics/*.cpp)
 target_link_libraries(peacock_metrics PUBLIC peacock_env)
+# Only the build-info source sees the commit, so a new commit recompiles one file.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/metrics/build_info.cpp PROPERTIES
+  COMPILE_DEFINITIONS PEACOCK_GIT_COMMIT="${PEACOCK_GIT_COMMIT}")
 
 # The episode runner and the CLI's commands; the executables below are thin mains over it.
 peacock_library(peacock_runner ${PROJECT_SOURCE_DIR}/bench/*.cpp)

@@ -43,8 +43,9 @@ class Episode {
         camera_(cameraParams(), *world.scene),
         map_(std::make_unique<env::OccupancyMap>(s_.map)),
         vehicle_(s_.quadrotor, s_.controller, options.mode, restingState(s_)),
-        yaw_(s_.start_yaw),
+        yaw_(s_.start_yaw, s_.yaw),
         mapping_(world.true_free_volume_m3, s_.reference_time) {
+    map_->trackKnownVolume(s_.map_bounds);
     steps_per_frame_ = std::max<std::int64_t>(
         1, std::llround(1.0 / (s_.camera.rate_hz * s_.quadrotor.physics_step)));
   }
@@ -95,7 +96,7 @@ void Episode::sense(const env::ReferenceSample& ref, bool counted) {
   map_->insert(frame_.scan);
   if (!counted) return;
   const double t = episodeTime();
-  mapping_.onFrame({t, map_->knownVolume(s_.map_bounds), map_->knownVolume()});
+  mapping_.onFrame({t, map_->trackedKnownVolume(), map_->trackedKnownVolumeUnbounded()});
   trace_.push_back({t, state.position, state.velocity, state.yaw, ref.position});
 }
 

@@ -78,9 +78,39 @@ void OccupancyMap::insert(const ScanFrame& frame) {
   cloud_->reserve(frame.hits.size() + frame.free_ray_ends.size());
   for (const auto& p : frame.hits) cloud_->push_back(toPoint(p));
   for (const auto& p : frame.free_ray_ends) cloud_->push_back(toPoint(p));
-  // discretize = true: one ray per end cell instead of per point (24-36x faster, design.md).
-  tree_->insertPointCloud(*cloud_, toPoint(frame.origin), params_.max_range, /*lazy_eval=*/false,
-                          /*discretize=*/true);
+  // What insertPointCloud(..., discretize = true) does (one ray per end cell instead of per
+  // point: 24-36x faster, design.md), with the newly known voxels counted on the way.
+  octomap::KeySet free_cells;
+  octomap::KeySet occupied_cells;
+  tree_->computeDiscreteUpdate(*cloud_, toPoint(frame.origin), free_cells, occupied_cells,
+                               params_.max_range);
+  if (tracking_) {
+    const double voxel = params_.resolution;
+    const auto count = [&](const octomap::OcTreeKey& key) {
+      if (tree_->search(key) != nullptr) return;
+      tracked_volume_unbounded_ += voxel * voxel * voxel;
+      const octomap::point3d c = tree_->keyToCoord(key);
+      const Eigen::Vector3d centre(c.x(), c.y(), c.z());
+      const Eigen::Vector3d lo = (centre.array() - 0.5 * voxel).max(tracked_bounds_.min.array());
+      const Eigen::Vector3d hi = (centre.array() + 0.5 * voxel).min(tracked_bounds_.max.array());
+      tracked_volume_ += (hi - lo).cwiseMax(0.0).prod();
+    };
+    for (const auto& key : free_cells) {
+      if (occupied_cells.find(key) == occupied_cells.end()) count(key);
+    }
+    for (const auto& key : occupied_cells) count(key);
+  }
+  for (const auto& key : free_cells) {
+    if (occupied_cells.find(key) == occupied_cells.end()) tree_->updateNode(key, false);
+  }
+  for (const auto& key : occupied_cells) tree_->updateNode(key, true);
+}
+
+void OccupancyMap::trackKnownVolume(const Aabb& bounds) {
+  tracking_ = true;
+  tracked_bounds_ = bounds;
+  tracked_volume_ = knownVolume(bounds);
+  tracked_volume_unbounded_ = knownVolume();
 }
 
 CellState OccupancyMap::state(const Eigen::Vector3d& p) const {
@@ -130,7 +160,7 @@ std::size_t OccupancyMap::nodeCount() const { return tree_->size(); }
 
 std::uint64_t OccupancyMap::hash() const {
   std::stringstream stream;
-  tree_->writeBinaryConst(stream);
+  tree_->write(stream);
   const std::string bytes = stream.str();
   std::uint64_t h = 14695981039346656037ULL;  // FNV-1a 64 offset basis
   for (const char c : bytes) {

@@ -62,9 +62,17 @@ class OccupancyMap {
   /// Volume (m^3) of all known leaves, unbounded.
   double knownVolume() const;
 
+  /// Starts keeping the known volume inside bounds (and unbounded) up to date on every
+  /// insert(), so per-frame volume needs no tree traversal: a voxel is counted when an update
+  /// first creates it (OctoMap never forgets a known voxel). Starts from one full traversal.
+  void trackKnownVolume(const Aabb& bounds);
+  /// Equal to knownVolume(tracked bounds) and knownVolume() (tests check it), in O(1).
+  double trackedKnownVolume() const { return tracked_volume_; }
+  double trackedKnownVolumeUnbounded() const { return tracked_volume_unbounded_; }
+
   /// Number of nodes in the octree.
   std::size_t nodeCount() const;
-  /// Order-independent-of-nothing hash of the tree's binary serialization (for determinism tests).
+  /// FNV-1a hash of the tree's full serialization (log-odds included), for determinism tests.
   std::uint64_t hash() const;
   /// Writes a .bt file that octovis opens; written to a temporary name and renamed.
   void writeBinary(const std::filesystem::path& file) const;
@@ -75,6 +83,10 @@ class OccupancyMap {
   MapParams params_;
   std::unique_ptr<octomap::OcTree> tree_;
   std::unique_ptr<octomap::Pointcloud> cloud_;  // insertion buffer, reused across frames
+  bool tracking_ = false;
+  Aabb tracked_bounds_;
+  double tracked_volume_ = 0.0;
+  double tracked_volume_unbounded_ = 0.0;
 };
 
 }  // namespace peacock::env

@@ -70,6 +70,9 @@ void readCamera(YamlFields fields, DepthCameraParams& camera) {
 void readVehicle(YamlFields fields, Scenario& s) {
   fields.read("radius", s.vehicle_radius);
   fields.read("max_speed", s.max_speed);
+  double max_yaw_rate_deg = s.yaw.max_yaw_rate / kDegToRad;
+  fields.read("max_yaw_rate_deg", max_yaw_rate_deg);
+  s.yaw.max_yaw_rate = max_yaw_rate_deg * kDegToRad;
   QuadrotorParams& q = s.quadrotor;
   fields.read("mass", q.mass);
   fields.read("inertia", q.inertia);
@@ -82,6 +85,7 @@ void readVehicle(YamlFields fields, Scenario& s) {
   fields.finish();
   if (!(s.vehicle_radius > 0.0)) fields.fail("radius", "expected a number > 0");
   if (!(s.max_speed > 0.0)) fields.fail("max_speed", "expected a number > 0");
+  if (!(s.yaw.max_yaw_rate > 0.0)) fields.fail("max_yaw_rate_deg", "expected a number > 0");
   validateAt(fields, "quadrotor", [&] {
     const std::vector<InputError> found = q.problems();
     if (!found.empty()) throw found.front();

@@ -10,6 +10,7 @@
 #include "env/depth_camera.hpp"
 #include "env/occupancy_map.hpp"
 #include "env/quadrotor_params.hpp"
+#include "env/yaw_policy.hpp"
 
 namespace peacock::env {
 
@@ -31,6 +32,7 @@ struct Scenario {
   double reference_time = 140.24;  // s, the paper's duration: mapped volume is also reported there
   double vehicle_radius = 0.35;    // m, collision sphere
   double max_speed = 5.0;          // m/s, the same limit for every planner (Table 2)
+  YawPolicyParams yaw;             // the camera faces the direction of travel, rate-limited
   DepthCameraParams camera;
   MapParams map;
   QuadrotorParams quadrotor;

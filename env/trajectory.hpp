@@ -12,8 +12,8 @@ struct ReferenceSample {
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
   Eigen::Vector3d jerk = Eigen::Vector3d::Zero();
   Eigen::Vector3d snap = Eigen::Vector3d::Zero();
-  double yaw = 0.0;       // only meaningful when the segment has an explicit yaw
-  double yaw_rate = 0.0;  // idem
+  double yaw = 0.0;           // only meaningful when the segment has an explicit yaw
+  double yaw_rate = 0.0;      // idem
   bool explicit_yaw = false;  // false: the yaw policy (face horizontal velocity) decides
 };
 
@@ -24,9 +24,11 @@ struct ReferenceSample {
 struct PolynomialSegment {
   static constexpr int kCoefficients = 8;
   double duration = 0.0;
-  Eigen::Matrix<double, 3, kCoefficients> coefficients = Eigen::Matrix<double, 3, kCoefficients>::Zero();
+  Eigen::Matrix<double, 3, kCoefficients> coefficients =
+      Eigen::Matrix<double, 3, kCoefficients>::Zero();
   bool explicit_yaw = false;
-  Eigen::Matrix<double, 1, kCoefficients> yaw_coefficients = Eigen::Matrix<double, 1, kCoefficients>::Zero();
+  Eigen::Matrix<double, 1, kCoefficients> yaw_coefficients =
+      Eigen::Matrix<double, 1, kCoefficients>::Zero();
 };
 
 /// Piecewise polynomial trajectory in time, t in [0, duration()].

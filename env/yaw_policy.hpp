@@ -11,9 +11,10 @@ double wrapAngle(double angle);
 
 /// Settings of the yaw reference policy.
 struct YawPolicyParams {
-  // rad/s. 90 deg/s: Peacock's candidates turn by up to 60 deg within one step period, so the
-  // forward camera (60 deg horizontal FoV) keeps up with a turn completed in about 1 s.
-  double max_yaw_rate = std::numbers::pi / 2.0;
+  // rad/s. 180 deg/s: Peacock's candidates turn by up to 60 deg within one 1 s step, often
+  // twice in a row; at 90 deg/s the forward camera (60 deg horizontal FoV) fell 45 deg behind
+  // the direction of travel on the maze and the vehicle flew into walls it had not seen.
+  double max_yaw_rate = std::numbers::pi;
   // m/s. Below this horizontal speed the direction of travel is noise: hold the last yaw.
   double min_horizontal_speed = 0.1;
 };

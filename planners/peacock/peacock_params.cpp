@@ -69,6 +69,10 @@ std::vector<ParamProblem> validate(const PeacockParams& p) {
     out.push_back({"search_depth",
                    "expected an octree depth in 1..16, got " + std::to_string(p.search_depth)});
   }
+  if (p.safety_search_depth < 1 || p.safety_search_depth > 16) {
+    out.push_back({"safety_search_depth", "expected an octree depth in 1..16, got " +
+                                              std::to_string(p.safety_search_depth)});
+  }
   requireNonNegative(out, "score_free", p.score_free);
   if (!std::isfinite(p.score_unknown) || !(p.score_unknown > p.score_free)) {
     out.push_back({"score_unknown", "expected a finite number > score_free (" + str(p.score_free) +
@@ -110,6 +114,7 @@ PeacockParams peacockParamsFromYaml(env::YamlFields& fields) {
   fields.read("branch_max_deg", p.branch_max_deg);
   fields.read("sample_spacing", p.sample_spacing);
   fields.read("search_depth", p.search_depth);
+  fields.read("safety_search_depth", p.safety_search_depth);
   fields.read("score_free", p.score_free);
   fields.read("score_unknown", p.score_unknown);
   std::string mode = toString(p.second_step_occupied);

@@ -52,9 +52,14 @@ struct PeacockParams {
   // vehicle_radius + safety_margin around it (exact cell-ball test, not just the centre line).
   bool safety_check = true;
   double safety_margin = 0.1;  // m, added to PlannerContext::vehicle_radius
-  // true: an unknown first-step point blocks its candidate like an occupied one (design.md:
-  // the remaining crashes came from unknown space in the first step). false = literal paper.
-  bool unknown_first_step_blocks = false;
+  // Octree depth of the cells the safety ball is tested against. 16 = the map's own 0.5 m
+  // voxels: at the scoring depth 15 (1 m cells) the ball inflates obstacles by up to a further
+  // metre, which closes the 4 m passages under the maze's upper-blocked walls (design.md).
+  unsigned safety_search_depth = 16;
+  // true: an unknown first-step point blocks its candidate like an occupied one. An ADDITION to
+  // the paper, on by default because the literal reading (false) crashes into an unseen wall
+  // within 2 s on the maze (README "Reproduction"; design.md saw the same).
+  bool unknown_first_step_blocks = true;
   // Points outside the union of PlannerContext::flight_volume boxes are blocked like occupied
   // ones (the maze is open to the sky). An empty flight volume means no limit.
   bool flight_volume_check = true;

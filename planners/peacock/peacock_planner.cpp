@@ -1,6 +1,7 @@
 #include "planners/peacock/peacock_planner.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -71,6 +72,7 @@ void PeacockPlanner::setup(const PlannerContext& context) {
   }
   bunch_.emplace(params_, spacing);
   scorer_.emplace(params_, context.vehicle_radius, context.flight_volume);
+  clearance_ = context.vehicle_radius + params_.safety_margin;
   last_score_ = ScoreResult{};
   last_start_ = BunchStart::rest;
   recoveries_ = 0;
@@ -81,7 +83,29 @@ const PeacockBunch& PeacockPlanner::bunch() const {
   return *bunch_;
 }
 
-env::Trajectory PeacockPlanner::stopTrajectory(const env::VehicleState& state, double yaw_step,
+double PeacockPlanner::brakeDuration(const env::VehicleState& state,
+                                     const env::OccupancyMap& map) const {
+  // A rest-to-rest style brake over Tb covers v Tb / 2, so stopping within d needs
+  // Tb = 2 d / v. Walk the straight line ahead at the finest depth to find d.
+  const double speed = state.velocity.norm();
+  const double nominal = params_.recovery_brake_duration;
+  const Eigen::Vector3d direction = state.velocity / speed;
+  const double reach = 0.5 * nominal * speed + clearance_;
+  const double step = 0.5 * map.params().resolution;
+  double free_distance = reach;
+  for (double d = step; d <= reach; d += step) {
+    if (map.state(state.position + d * direction, 16) != env::CellState::free) {
+      free_distance = d;
+      break;
+    }
+  }
+  const double stop_within = std::max(free_distance - clearance_, 0.0);
+  // Never shorter than a tenth of the nominal brake: a planner cannot brake instantly.
+  return std::clamp(2.0 * stop_within / speed, 0.1 * nominal, nominal);
+}
+
+env::Trajectory PeacockPlanner::stopTrajectory(const env::VehicleState& state,
+                                               const env::OccupancyMap& map, double yaw_step,
                                                double hold) const {
   // Built in the body frame (origin at the vehicle, x along its yaw), then re-anchored.
   const Eigen::Matrix3d to_body =
@@ -89,12 +113,14 @@ env::Trajectory PeacockPlanner::stopTrajectory(const env::VehicleState& state, d
   std::vector<env::PolynomialSegment> segments;
   Eigen::Vector3d rest = Eigen::Vector3d::Zero();
   if (state.velocity.norm() > kAtRest) {
-    // Brake to rest over the distance a linear deceleration would cover: v Tb / 2.
+    // Brake to rest over the distance a linear deceleration would cover: v Tb / 2, with Tb
+    // short enough to stop before what lies ahead (an addition: the paper has no recovery).
+    const double duration = brakeDuration(state, map);
     BoundaryState from;
     from.velocity = to_body * state.velocity;
     BoundaryState to;
-    to.position = 0.5 * params_.recovery_brake_duration * from.velocity;
-    env::PolynomialSegment brake = minSnapSegment(from, to, params_.recovery_brake_duration);
+    to.position = 0.5 * duration * from.velocity;
+    env::PolynomialSegment brake = minSnapSegment(from, to, duration);
     brake.explicit_yaw = true;  // hold the heading; "face the velocity" is undefined at rest
     segments.push_back(brake);
     rest = to.position;
@@ -120,12 +146,16 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
     result.message = "PeacockPlanner::plan: non-finite vehicle state";
     return result;
   }
-  // Cruise bunch when the vehicle already flies at about v along its heading, else from rest.
-  const Eigen::Vector2d heading(std::cos(state.yaw), std::sin(state.yaw));
-  const double along = state.velocity.head<2>().dot(heading);
-  last_start_ = along >= 0.5 * params_.speed ? BunchStart::cruise : BunchStart::rest;
+  // Cruise bunch when the vehicle already flies at about v, anchored at its direction of
+  // travel so the new reference continues the current velocity (the camera's yaw lags it
+  // in turns); from rest, anchored at the body heading.
+  const double horizontal_speed = state.velocity.head<2>().norm();
+  last_start_ = horizontal_speed >= 0.5 * params_.speed ? BunchStart::cruise : BunchStart::rest;
+  const double anchor_yaw = last_start_ == BunchStart::cruise
+                                ? std::atan2(state.velocity.y(), state.velocity.x())
+                                : state.yaw;
 
-  last_score_ = scorer_->score(*bunch_, last_start_, request.map, state.position, state.yaw);
+  last_score_ = scorer_->score(*bunch_, last_start_, request.map, state.position, anchor_yaw);
   result.stats.candidates_evaluated = last_score_.candidates;
   result.stats.map_lookups = last_score_.lookups;
 
@@ -134,7 +164,7 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
     const int candidate = bunch_->index(last_score_.best_row, last_score_.best_col);
     result.status = PlanStatus::ok;
     result.trajectory = env::Trajectory({bunch_->firstStep(last_start_, candidate)})
-                            .transformed(state.yaw, state.position);
+                            .transformed(anchor_yaw, state.position);
     result.replan_after = params_.period - params_.replan_lead_time;
     return result;
   }
@@ -142,14 +172,15 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
   const std::string why = "all " + std::to_string(last_score_.candidates) + " candidates scored 0";
   if (recoveries_ >= params_.max_consecutive_recoveries) {
     result.status = PlanStatus::no_informative_move;
-    result.trajectory = stopTrajectory(state, 0.0, params_.period);
+    result.trajectory = stopTrajectory(state, request.map, 0.0, params_.period);
     result.replan_after = result.trajectory.duration();
     result.message = why + " after " + std::to_string(recoveries_) + " consecutive recoveries";
     return result;
   }
   ++recoveries_;
   result.status = PlanStatus::recovery;
-  result.trajectory = stopTrajectory(state, params_.recovery_yaw_step_deg * kDegToRad, 0.0);
+  result.trajectory =
+      stopTrajectory(state, request.map, params_.recovery_yaw_step_deg * kDegToRad, 0.0);
   result.replan_after = result.trajectory.duration();
   result.message = why + "; recovery " + std::to_string(recoveries_) + " of " +
                    std::to_string(params_.max_consecutive_recoveries) + ": yaw in place by " +

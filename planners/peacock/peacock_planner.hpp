@@ -44,12 +44,16 @@ class PeacockPlanner final : public Planner {
   int consecutiveRecoveries() const { return recoveries_; }
 
  private:
-  env::Trajectory stopTrajectory(const env::VehicleState& state, double yaw_step,
-                                 double hold) const;
+  // Seconds to brake from the current velocity so that the vehicle (radius + margin) stops
+  // before the first cell ahead that is not known free (recovery_brake_duration at most).
+  double brakeDuration(const env::VehicleState& state, const env::OccupancyMap& map) const;
+  env::Trajectory stopTrajectory(const env::VehicleState& state, const env::OccupancyMap& map,
+                                 double yaw_step, double hold) const;
 
   PeacockParams params_;
   std::optional<PeacockBunch> bunch_;
   std::optional<PeacockScorer> scorer_;
+  double clearance_ = 0.0;  // vehicle radius + safety margin, m
   ScoreResult last_score_;
   BunchStart last_start_ = BunchStart::rest;
   int recoveries_ = 0;

@@ -77,25 +77,47 @@ bool PeacockScorer::inFlightVolume(const Eigen::Vector3d& p) const {
                      [&](const env::Aabb& box) { return box.contains(p); });
 }
 
-std::uint8_t PeacockScorer::cell(const env::OccupancyMap& map, const Eigen::Vector3i& index,
-                                 ScoreResult& r) {
+void PeacockScorer::CellGrid::reset(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                                    double resolution) {
+  // Cell size at depth d: resolution * 2^(16 - d), the same as OctoMap's key arithmetic.
+  cell_size = resolution * std::ldexp(1.0, kTreeDepth - static_cast<int>(depth));
+  for (int a = 0; a < 3; ++a) {
+    origin(a) = static_cast<int>(std::floor(lo(a) / cell_size));
+    size(a) = static_cast<int>(std::floor(hi(a) / cell_size)) - origin(a) + 1;
+  }
+  const std::size_t cells = static_cast<std::size_t>(size.x()) *
+                            static_cast<std::size_t>(size.y()) * static_cast<std::size_t>(size.z());
+  if (cache.size() < cells) cache.resize(cells);
+  std::fill(cache.begin(), cache.begin() + static_cast<std::ptrdiff_t>(cells), std::uint8_t{0});
+}
+
+Eigen::Vector3i PeacockScorer::CellGrid::indexOf(const Eigen::Vector3d& q) const {
+  const double inv_size = 1.0 / cell_size;
+  Eigen::Vector3i i;
+  for (int a = 0; a < 3; ++a) {
+    i(a) = static_cast<int>(std::floor(static_cast<double>(static_cast<float>(q(a))) * inv_size));
+  }
+  return i;
+}
+
+std::uint8_t PeacockScorer::cell(const env::OccupancyMap& map, CellGrid& grid,
+                                 const Eigen::Vector3i& index, ScoreResult& r) {
   ++r.cell_queries;
-  const Eigen::Vector3i local = index - grid_origin_;
-  const bool cached = (local.array() >= 0).all() && (local.array() < grid_size_.array()).all();
+  const Eigen::Vector3i local = index - grid.origin;
+  const bool cached = (local.array() >= 0).all() && (local.array() < grid.size.array()).all();
   std::size_t slot = 0;
   if (cached) {
-    slot = (static_cast<std::size_t>(local.z()) * static_cast<std::size_t>(grid_size_.y()) +
+    slot = (static_cast<std::size_t>(local.z()) * static_cast<std::size_t>(grid.size.y()) +
             static_cast<std::size_t>(local.y())) *
-               static_cast<std::size_t>(grid_size_.x()) +
+               static_cast<std::size_t>(grid.size.x()) +
            static_cast<std::size_t>(local.x());
-    if (cache_[slot] != 0) return cache_[slot];
+    if (grid.cache[slot] != 0) return grid.cache[slot];
   }
   // Query at the cell centre: unambiguous whatever the float rounding of the point was.
-  const Eigen::Vector3d centre = (index.cast<double>().array() + 0.5) * cell_size_;
+  const Eigen::Vector3d centre = (index.cast<double>().array() + 0.5) * grid.cell_size;
   ++r.lookups;
-  const auto value =
-      static_cast<std::uint8_t>(1 + static_cast<int>(map.state(centre, params_.search_depth)));
-  if (cached) cache_[slot] = value;
+  const auto value = static_cast<std::uint8_t>(1 + static_cast<int>(map.state(centre, grid.depth)));
+  if (cached) grid.cache[slot] = value;
   return value;
 }
 
@@ -107,36 +129,28 @@ PeacockScorer::Point PeacockScorer::classify(const env::OccupancyMap& map, const
       static_cast<std::uint8_t>(1 + static_cast<int>(env::CellState::occupied));
   ++r.points;
   if (!flight_volume_.empty() && !inFlightVolume(p)) return Point::blocked;
-  const double inv_size = 1.0 / cell_size_;
-  // Same discretisation as OctoMap's coordToKey (float coordinates, floor), at search depth.
-  auto indexOf = [&](const Eigen::Vector3d& q) {
-    Eigen::Vector3i i;
-    for (int a = 0; a < 3; ++a) {
-      i(a) = static_cast<int>(std::floor(static_cast<double>(static_cast<float>(q(a))) * inv_size));
-    }
-    return i;
-  };
-  const Eigen::Vector3i own = indexOf(p);
-  const std::uint8_t state = cell(map, own, r);
+  const std::uint8_t state = cell(map, score_grid_, score_grid_.indexOf(p), r);
   if (state == kOccupied) return Point::blocked;
   if (state == kUnknown && first_step && params_.unknown_first_step_blocks) return Point::blocked;
   if (safety_radius_ > 0.0) {
     const double radius2 = safety_radius_ * safety_radius_;
-    const Eigen::Vector3i lo = indexOf(p.array() - safety_radius_).cwiseMin(own);
-    const Eigen::Vector3i hi = indexOf(p.array() + safety_radius_).cwiseMax(own);
+    const double size = safety_grid_.cell_size;
+    const Eigen::Vector3i lo = safety_grid_.indexOf(p.array() - safety_radius_);
+    const Eigen::Vector3i hi = safety_grid_.indexOf(p.array() + safety_radius_);
     for (int z = lo.z(); z <= hi.z(); ++z) {
       for (int y = lo.y(); y <= hi.y(); ++y) {
         for (int x = lo.x(); x <= hi.x(); ++x) {
           const Eigen::Vector3i index(x, y, z);
-          if (index == own) continue;
           // Squared distance from p to the cell's cube.
           double d2 = 0.0;
           for (int a = 0; a < 3; ++a) {
-            const double min = index(a) * cell_size_;
-            const double gap = std::max({min - p(a), 0.0, p(a) - (min + cell_size_)});
+            const double min = index(a) * size;
+            const double gap = std::max({min - p(a), 0.0, p(a) - (min + size)});
             d2 += gap * gap;
           }
-          if (d2 <= radius2 && cell(map, index, r) == kOccupied) return Point::blocked;
+          if (d2 <= radius2 && cell(map, safety_grid_, index, r) == kOccupied) {
+            return Point::blocked;
+          }
         }
       }
     }
@@ -150,26 +164,22 @@ ScoreResult PeacockScorer::score(const PeacockBunch& bunch, BunchStart start,
   ScoreResult r;
   r.matrix = Eigen::MatrixXd::Zero(bunch.rows(), bunch.cols());
 
-  // Local cache grid covering every point and its safety ball, plus one cell of slack.
-  // Cell size at depth d: resolution * 2^(16 - d), the same as OctoMap's key arithmetic.
-  cell_size_ = map.params().resolution *
-               std::ldexp(1.0, kTreeDepth - static_cast<int>(params_.search_depth));
-  const double pad = safety_radius_ + cell_size_;
+  // Local cache grids covering every point and its safety ball, plus one cell of slack.
+  score_grid_.depth = params_.search_depth;
+  safety_grid_.depth = params_.safety_search_depth;
+  const double coarse =
+      map.params().resolution *
+      std::ldexp(1.0, kTreeDepth - static_cast<int>(std::min(params_.search_depth,
+                                                             params_.safety_search_depth)));
+  const double pad = safety_radius_ + coarse;
   const Eigen::Vector3d lo =
       position + Eigen::Vector3d(-bunch.horizontalReach() - pad, -bunch.horizontalReach() - pad,
                                  bunch.minZ() - pad);
   const Eigen::Vector3d hi =
       position + Eigen::Vector3d(bunch.horizontalReach() + pad, bunch.horizontalReach() + pad,
                                  bunch.maxZ() + pad);
-  for (int a = 0; a < 3; ++a) {
-    grid_origin_(a) = static_cast<int>(std::floor(lo(a) / cell_size_));
-    grid_size_(a) = static_cast<int>(std::floor(hi(a) / cell_size_)) - grid_origin_(a) + 1;
-  }
-  const std::size_t cells = static_cast<std::size_t>(grid_size_.x()) *
-                            static_cast<std::size_t>(grid_size_.y()) *
-                            static_cast<std::size_t>(grid_size_.z());
-  if (cache_.size() < cells) cache_.resize(cells);
-  std::fill(cache_.begin(), cache_.begin() + static_cast<std::ptrdiff_t>(cells), std::uint8_t{0});
+  score_grid_.reset(lo, hi, map.params().resolution);
+  if (safety_radius_ > 0.0) safety_grid_.reset(lo, hi, map.params().resolution);
 
   // Body to world: rotate by yaw about z, then translate.
   const double cy = std::cos(yaw);

@@ -73,8 +73,21 @@ class PeacockScorer {
 
  private:
   enum class Point : std::uint8_t { free, unknown, blocked };
+  // Dense per-cycle cache of cell states at one octree depth around the vehicle.
   // Cache values: 0 = not looked up yet, else 1 + CellState.
-  std::uint8_t cell(const env::OccupancyMap& map, const Eigen::Vector3i& index, ScoreResult& r);
+  struct CellGrid {
+    unsigned depth = 16;
+    double cell_size = 0.0;
+    Eigen::Vector3i origin = Eigen::Vector3i::Zero();
+    Eigen::Vector3i size = Eigen::Vector3i::Zero();
+    std::vector<std::uint8_t> cache;
+    // Covers [lo, hi] with cells of this depth; clears the cache.
+    void reset(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double resolution);
+    // Same discretisation as OctoMap's coordToKey (float coordinates, floor).
+    Eigen::Vector3i indexOf(const Eigen::Vector3d& q) const;
+  };
+  std::uint8_t cell(const env::OccupancyMap& map, CellGrid& grid, const Eigen::Vector3i& index,
+                    ScoreResult& r);
   Point classify(const env::OccupancyMap& map, const Eigen::Vector3d& p, bool first_step,
                  ScoreResult& r);
   bool inFlightVolume(const Eigen::Vector3d& p) const;
@@ -82,11 +95,10 @@ class PeacockScorer {
   PeacockParams params_;
   double safety_radius_;  // 0 when the safety check is off
   std::vector<env::Aabb> flight_volume_;
-  // Per-cycle state (preallocated; reused across cycles).
-  double cell_size_ = 0.0;
-  Eigen::Vector3i grid_origin_ = Eigen::Vector3i::Zero();
-  Eigen::Vector3i grid_size_ = Eigen::Vector3i::Zero();
-  std::vector<std::uint8_t> cache_;
+  // Per-cycle state (preallocated; reused across cycles): the scoring cells at search_depth
+  // and the safety-ball cells at safety_search_depth.
+  CellGrid score_grid_;
+  CellGrid safety_grid_;
 };
 
 }  // namespace peacock::planners

@@ -304,3 +304,36 @@ TEST(OccupancyMap, MoveKeepsTheTree) {
 
 }  // namespace
 }  // namespace peacock::env
+
+namespace peacock::env {
+namespace {
+
+// Incremental volume tracking must equal the full traversal after every frame, bounded
+// (with bounds that cut voxels) and unbounded.
+TEST(OccupancyMapTracking, TrackedVolumeEqualsTraversalFrameByFrame) {
+  OccupancyMap map{MapParams{}};
+  const Aabb bounds{{-3.3, -2.0, 0.0}, {6.1, 4.2, 3.0}};
+  map.trackKnownVolume(bounds);
+  EXPECT_EQ(map.trackedKnownVolume(), 0.0);
+  for (int frame = 0; frame < 6; ++frame) {
+    ScanFrame scan;
+    scan.origin = {0.3 * frame, 0.1, 1.5};
+    for (int i = -20; i <= 20; ++i) {
+      for (int j = -5; j <= 5; ++j) {
+        const Eigen::Vector3d direction(1.0, 0.05 * i, 0.05 * j);
+        if ((i + j + frame) % 3 == 0) {
+          scan.free_ray_ends.push_back(scan.origin + direction.normalized() * 16.0);
+        } else {
+          scan.hits.push_back(scan.origin + direction * (4.0 + 0.1 * frame));
+        }
+      }
+    }
+    map.insert(scan);
+    EXPECT_NEAR(map.trackedKnownVolume(), map.knownVolume(bounds), 1e-9) << "frame " << frame;
+    EXPECT_EQ(map.trackedKnownVolumeUnbounded(), map.knownVolume()) << "frame " << frame;
+  }
+  EXPECT_GT(map.trackedKnownVolume(), 10.0);
+}
+
+}  // namespace
+}  // namespace peacock::env

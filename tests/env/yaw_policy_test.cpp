@@ -11,6 +11,9 @@
 namespace peacock::env {
 namespace {
 
+// The behaviour tests below were derived for a 90 deg/s limit.
+const YawPolicyParams kNinetyDegreesPerSecond{std::numbers::pi / 2.0, 0.1};
+
 constexpr double kPi = std::numbers::pi;
 
 ReferenceSample moving(double vx, double vy, double vz = 0.0) {
@@ -35,12 +38,12 @@ TEST(YawPolicy, WrapAngleMapsIntoHalfOpenInterval) {
   EXPECT_EQ(wrapAngle(0.0), 0.0);
 }
 
-TEST(YawPolicy, DefaultRateIsNinetyDegreesPerSecond) {
-  EXPECT_DOUBLE_EQ(YawPolicy(0.0).params().max_yaw_rate, kPi / 2);
+TEST(YawPolicy, DefaultRateIsOneEightyDegreesPerSecond) {
+  EXPECT_DOUBLE_EQ(YawPolicy(0.0).params().max_yaw_rate, kPi);
 }
 
 TEST(YawPolicy, TurnsTowardsHorizontalVelocityAtTheRateLimit) {
-  YawPolicy policy(0.0);
+  YawPolicy policy(0.0, kNinetyDegreesPerSecond);
   const ReferenceSample north = moving(0.0, 3.0);  // target pi/2, 1 s at pi/2 rad/s
   double yaw = 0.0;
   for (int i = 0; i < 50; ++i) yaw = policy.step(north, 0.01);
@@ -54,14 +57,14 @@ TEST(YawPolicy, TurnsTowardsHorizontalVelocityAtTheRateLimit) {
 }
 
 TEST(YawPolicy, ReachesSmallTargetWithinOneStep) {
-  YawPolicy policy(0.0);
+  YawPolicy policy(0.0, kNinetyDegreesPerSecond);
   const double target = std::atan2(0.5, 5.0);  // about 5.7 deg, below pi/2 * 0.1 s
   EXPECT_NEAR(policy.step(moving(5.0, 0.5), 0.1), target, 1e-15);
 }
 
 TEST(YawPolicy, TurnsTheShortWayAcrossPi) {
   const double start = 170.0 * kPi / 180.0;
-  YawPolicy policy(start);
+  YawPolicy policy(start, kNinetyDegreesPerSecond);
   const ReferenceSample target = moving(std::cos(-170.0 * kPi / 180.0),
                                         std::sin(-170.0 * kPi / 180.0));  // -170 deg
   // 20 deg the short way at 90 deg/s takes 2/9 s; after 0.1 s we are at 179 deg.
@@ -74,7 +77,7 @@ TEST(YawPolicy, TurnsTheShortWayAcrossPi) {
 }
 
 TEST(YawPolicy, HoldsYawBelowMinimumHorizontalSpeed) {
-  YawPolicy policy(1.0);
+  YawPolicy policy(1.0, kNinetyDegreesPerSecond);
   EXPECT_EQ(policy.step(moving(0.05, -0.05), 0.1), 1.0);    // 0.07 m/s < 0.1 m/s
   EXPECT_EQ(policy.step(moving(0.0, 0.0, 5.0), 0.1), 1.0);  // vertical climb
   EXPECT_EQ(policy.step(moving(0.0, 0.0), 0.1), 1.0);
@@ -83,7 +86,7 @@ TEST(YawPolicy, HoldsYawBelowMinimumHorizontalSpeed) {
 }
 
 TEST(YawPolicy, ExplicitYawPassesThroughRateLimited) {
-  YawPolicy policy(0.0);
+  YawPolicy policy(0.0, kNinetyDegreesPerSecond);
   EXPECT_NEAR(policy.step(explicitYaw(0.3), 1.0), 0.3, 1e-15);               // within the limit
   EXPECT_NEAR(policy.step(explicitYaw(3.0), 0.01), 0.3 + kPi / 200, 1e-15);  // limited
   YawPolicy wrapped(0.0);
@@ -91,12 +94,12 @@ TEST(YawPolicy, ExplicitYawPassesThroughRateLimited) {
 }
 
 TEST(YawPolicy, ZeroStepDoesNotMove) {
-  YawPolicy policy(0.4);
+  YawPolicy policy(0.4, kNinetyDegreesPerSecond);
   EXPECT_EQ(policy.step(moving(0.0, 5.0), 0.0), 0.4);
 }
 
 TEST(YawPolicy, NonFiniteReferenceHoldsYaw) {
-  YawPolicy policy(0.4);
+  YawPolicy policy(0.4, kNinetyDegreesPerSecond);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(policy.step(moving(nan, 1.0), 0.1), 0.4);
   EXPECT_EQ(policy.step(explicitYaw(nan), 0.1), 0.4);
@@ -118,7 +121,7 @@ TEST(YawPolicy, RejectsBadParametersAndStep) {
   }
   EXPECT_THROW(static_cast<void>(YawPolicy(0.0, YawPolicyParams{nan, 0.1})), InputError);
   EXPECT_THROW(static_cast<void>(YawPolicy{nan}), InputError);
-  YawPolicy policy(0.0);
+  YawPolicy policy(0.0, kNinetyDegreesPerSecond);
   EXPECT_THROW(static_cast<void>(policy.step(moving(1, 0), -0.1)), std::invalid_argument);
   EXPECT_THROW(static_cast<void>(policy.step(moving(1, 0), nan)), std::invalid_argument);
 }

@@ -40,7 +40,7 @@ TEST(PeacockParams, DefaultsAreTable2AndValid) {
   EXPECT_GT(p.score_unknown, p.score_free);
   EXPECT_EQ(p.second_step_occupied, SecondStepOccupied::whole_candidate);
   EXPECT_TRUE(p.safety_check);
-  EXPECT_FALSE(p.unknown_first_step_blocks);
+  EXPECT_TRUE(p.unknown_first_step_blocks);
   EXPECT_TRUE(p.flight_volume_check);
   EXPECT_EQ(p.replan_lead_time, 0.0);
   EXPECT_EQ(p.max_consecutive_recoveries, 8);
@@ -102,7 +102,8 @@ score_unknown: 3
 second_step_occupied: branch_only
 safety_check: false
 safety_margin: 0.2
-unknown_first_step_blocks: true
+safety_search_depth: 15
+unknown_first_step_blocks: false
 flight_volume_check: false
 replan_lead_time: 0.2
 recovery_yaw_step_deg: -30
@@ -127,8 +128,9 @@ max_consecutive_recoveries: 12
   EXPECT_EQ(p.score_unknown, 3.0);
   EXPECT_EQ(p.second_step_occupied, SecondStepOccupied::branch_only);
   EXPECT_FALSE(p.safety_check);
+  EXPECT_EQ(p.safety_search_depth, 15u);
   EXPECT_EQ(p.safety_margin, 0.2);
-  EXPECT_TRUE(p.unknown_first_step_blocks);
+  EXPECT_FALSE(p.unknown_first_step_blocks);
   EXPECT_FALSE(p.flight_volume_check);
   EXPECT_EQ(p.replan_lead_time, 0.2);
   EXPECT_EQ(p.recovery_yaw_step_deg, -30.0);

@@ -13,6 +13,13 @@
 namespace peacock::planners {
 namespace {
 
+// The paper's literal reading (unknown first-step points do not block).
+PeacockParams literalParams() {
+  PeacockParams p;
+  p.unknown_first_step_blocks = false;
+  return p;
+}
+
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 PlannerContext context() {
@@ -49,7 +56,7 @@ class PeacockPlannerTest : public ::testing::Test {
 };
 
 TEST_F(PeacockPlannerTest, PlanBeforeSetupFails) {
-  PeacockPlanner planner{PeacockParams{}};
+  PeacockPlanner planner{literalParams()};
   EXPECT_EQ(planner.name(), "peacock");
   EXPECT_FALSE(planner.isSetUp());
   EXPECT_THROW(planner.bunch(), std::logic_error);
@@ -60,7 +67,7 @@ TEST_F(PeacockPlannerTest, PlanBeforeSetupFails) {
 }
 
 TEST_F(PeacockPlannerTest, FromRestReturnsTheBestFirstStepReAnchored) {
-  PeacockPlanner planner{PeacockParams{}};
+  PeacockPlanner planner{literalParams()};
   planner.setup(context());
   ASSERT_TRUE(planner.isSetUp());
   EXPECT_EQ(planner.bunch().sampleSpacing(), 0.5);  // map resolution
@@ -91,7 +98,7 @@ TEST_F(PeacockPlannerTest, FromRestReturnsTheBestFirstStepReAnchored) {
 }
 
 TEST_F(PeacockPlannerTest, AtCruiseSpeedUsesTheCruiseBunchAndLeadTime) {
-  PeacockParams p;
+  PeacockParams p = literalParams();
   p.replan_lead_time = 0.25;
   PeacockPlanner planner{p};
   planner.setup(context());
@@ -109,7 +116,7 @@ TEST_F(PeacockPlannerTest, AtCruiseSpeedUsesTheCruiseBunchAndLeadTime) {
 }
 
 TEST_F(PeacockPlannerTest, RecoveryBrakesThenYawsInPlace) {
-  PeacockPlanner planner{PeacockParams{}};
+  PeacockPlanner planner{literalParams()};
   planner.setup(boxedIn(position));
   const env::VehicleState s = stateAt(position, yaw, 5.0);
   const PlanResult r = planner.plan({s, map, 0.0});
@@ -117,40 +124,44 @@ TEST_F(PeacockPlannerTest, RecoveryBrakesThenYawsInPlace) {
   EXPECT_EQ(planner.lastScore().max_score, 0.0);
   EXPECT_EQ(planner.consecutiveRecoveries(), 1);
   ASSERT_EQ(r.trajectory.segments().size(), 2u);
-  EXPECT_EQ(r.replan_after, 2.0);  // 1 s brake + 1 s yaw
-  EXPECT_EQ(r.trajectory.duration(), 2.0);
+  // Boxed in, the brake is shortened so the vehicle stops before what lies ahead.
+  const double brake = r.trajectory.segments()[0].duration;
+  EXPECT_GE(brake, 0.1);
+  EXPECT_LT(brake, 1.0);
+  EXPECT_DOUBLE_EQ(r.replan_after, brake + 1.0);  // brake + 1 s yaw
+  EXPECT_DOUBLE_EQ(r.trajectory.duration(), brake + 1.0);
   EXPECT_FALSE(r.message.empty());
 
   const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);
   const env::ReferenceSample s0 = r.trajectory.sample(0.0);
   EXPECT_NEAR((s0.position - position).norm(), 0.0, 1e-12);
   EXPECT_NEAR((s0.velocity - 5.0 * heading).norm(), 0.0, 1e-9);
-  // Brake: straight along the heading, never reversing, to rest 2.5 m ahead (v Tb / 2).
+  // Brake: straight along the heading, never reversing, to rest v Tb / 2 ahead.
   for (int k = 0; k <= 100; ++k) {
-    const env::ReferenceSample b = r.trajectory.sample(0.01 * k);
+    const env::ReferenceSample b = r.trajectory.sample(0.01 * k * brake);
     EXPECT_GE(b.velocity.dot(heading), -1e-9);
     EXPECT_NEAR((b.velocity - b.velocity.dot(heading) * heading).norm(), 0.0, 1e-9);
     EXPECT_TRUE(b.explicit_yaw);
     EXPECT_NEAR(b.yaw, yaw, 1e-12);
   }
-  const Eigen::Vector3d rest = position + 2.5 * heading;
-  const env::ReferenceSample s1 = r.trajectory.sample(1.0);
+  const Eigen::Vector3d rest = position + 0.5 * brake * 5.0 * heading;
+  const env::ReferenceSample s1 = r.trajectory.sample(brake);
   EXPECT_NEAR((s1.position - rest).norm(), 0.0, 1e-9);
   EXPECT_NEAR(s1.velocity.norm(), 0.0, 1e-9);
   // Yaw in place: position held, yaw 30 -> 75 deg, rest to rest.
   for (int k = 0; k <= 100; ++k) {
-    const env::ReferenceSample y = r.trajectory.sample(1.0 + 0.01 * k);
+    const env::ReferenceSample y = r.trajectory.sample(brake + 0.01 * k);
     EXPECT_NEAR((y.position - rest).norm(), 0.0, 1e-9);
     EXPECT_TRUE(y.explicit_yaw);
   }
-  const env::ReferenceSample s2 = r.trajectory.sample(2.0);
+  const env::ReferenceSample s2 = r.trajectory.sample(brake + 1.0);
   EXPECT_NEAR(s2.yaw, yaw + 45 * kDeg, 1e-9);
   EXPECT_NEAR(s2.yaw_rate, 0.0, 1e-9);
-  EXPECT_NEAR(r.trajectory.sample(1.5).yaw, yaw + 22.5 * kDeg, 1e-9);  // symmetric profile
+  EXPECT_NEAR(r.trajectory.sample(brake + 0.5).yaw, yaw + 22.5 * kDeg, 1e-9);  // symmetric
 }
 
 TEST_F(PeacockPlannerTest, RecoveriesUpToTheLimitThenNoInformativeMoveThenResetOnAMove) {
-  PeacockPlanner planner{PeacockParams{}};
+  PeacockPlanner planner{literalParams()};
   planner.setup(boxedIn(position));
   double heading = yaw;
   for (int k = 1; k <= 8; ++k) {
@@ -185,7 +196,7 @@ TEST_F(PeacockPlannerTest, AMoveResetsTheRecoveryCount) {
   half.min = Eigen::Vector3d(position.x() - 0.1, -100, -100);
   half.max = Eigen::Vector3d(100, 100, 100);
   c.flight_volume = {half};
-  PeacockPlanner planner{PeacockParams{}};
+  PeacockPlanner planner{literalParams()};
   planner.setup(c);
   EXPECT_EQ(planner.plan({stateAt(position, std::numbers::pi, 0.0), map, 0.0}).status,
             PlanStatus::recovery);
@@ -204,7 +215,7 @@ TEST_F(PeacockPlannerTest, AMoveResetsTheRecoveryCount) {
 }
 
 TEST_F(PeacockPlannerTest, SetupRejectsAContextThatContradictsTheParams) {
-  PeacockPlanner planner{PeacockParams{}};
+  PeacockPlanner planner{literalParams()};
   PlannerContext slow = context();
   slow.max_speed = 2.5;
   EXPECT_THROW(planner.setup(slow), env::InputError);
@@ -217,13 +228,13 @@ TEST_F(PeacockPlannerTest, SetupRejectsAContextThatContradictsTheParams) {
 }
 
 TEST_F(PeacockPlannerTest, ConstructorRejectsInvalidParams) {
-  PeacockParams p;
+  PeacockParams p = literalParams();
   p.score_unknown = p.score_free;
   EXPECT_THROW(PeacockPlanner{p}, std::invalid_argument);
 }
 
 TEST_F(PeacockPlannerTest, IsDeterministic) {
-  PeacockPlanner a{PeacockParams{}}, b{PeacockParams{}};
+  PeacockPlanner a{literalParams()}, b{literalParams()};
   a.setup(context());
   b.setup(context());
   const env::VehicleState s = stateAt(position, yaw, 5.0);

@@ -14,6 +14,14 @@
 namespace peacock::planners {
 namespace {
 
+// The paper's literal reading (unknown first-step points do not block); tests that need the
+// addition switch it on.
+PeacockParams literalParams() {
+  PeacockParams p;
+  p.unknown_first_step_blocks = false;
+  return p;
+}
+
 // --- Hand-built maps through ScanFrames -------------------------------------------------------
 // With max_range 0.3 m (< one 0.5 m leaf from its centre to beyond the next face), a frame whose
 // origin is a leaf centre and whose only ray has no hit clears exactly that leaf; a frame whose
@@ -54,7 +62,7 @@ void markFreeBox(env::OccupancyMap& map, const Eigen::Vector3d& lo, const Eigen:
 // --- An independent, literal Algorithm 1 (no cache, no early exit) -----------------------------
 
 struct Oracle {
-  PeacockParams params;
+  PeacockParams params = literalParams();
   double vehicle_radius = 0.35;
   std::vector<env::Aabb> flight;
 
@@ -71,7 +79,7 @@ struct Oracle {
     if (s == env::CellState::unknown && first && params.unknown_first_step_blocks) return kBlocked;
     if (params.safety_check) {
       const double r = vehicle_radius + params.safety_margin;
-      const double c = 0.5 * std::pow(2.0, 16 - static_cast<int>(params.search_depth));
+      const double c = 0.5 * std::pow(2.0, 16 - static_cast<int>(params.safety_search_depth));
       const Eigen::Vector3d base = (p / c).array().floor();
       for (int dx = -2; dx <= 2; ++dx)
         for (int dy = -2; dy <= 2; ++dy)
@@ -80,7 +88,9 @@ struct Oracle {
             const Eigen::Vector3d nearest = p.cwiseMax(lo).cwiseMin((lo.array() + c).matrix());
             if ((nearest - p).norm() > r) continue;
             const Eigen::Vector3d centre = (lo.array() + 0.5 * c).matrix();
-            if (map.state(centre, params.search_depth) == env::CellState::occupied) return kBlocked;
+            if (map.state(centre, params.safety_search_depth) == env::CellState::occupied) {
+              return kBlocked;
+            }
           }
     }
     return s == env::CellState::free ? kFree : kUnknown;
@@ -126,7 +136,7 @@ double pointsOf(const PeacockBunch& bunch, BunchStart start, int c) {
 
 class PeacockScorerTest : public ::testing::Test {
  protected:
-  PeacockParams params;
+  PeacockParams params = literalParams();
   PeacockBunch bunch{params, 0.5};
   env::OccupancyMap map{handMapParams()};
   // Leaf centres, so straight-line paths run through cell middles, not faces.
@@ -373,20 +383,24 @@ TEST_F(PeacockScorerTest, MatchesTheLiteralAlgorithmOnAClutteredMap) {
   const double yaw = 0.3;
   int nonzero = 0;
   for (const unsigned depth : {15u, 16u}) {
-    for (const bool safety : {false, true}) {
-      for (const auto mode :
-           {SecondStepOccupied::whole_candidate, SecondStepOccupied::branch_only}) {
-        for (const bool unknown_blocks : {false, true}) {
-          for (const BunchStart start : {BunchStart::cruise, BunchStart::rest}) {
-            PeacockParams p = params;
-            p.search_depth = depth;
-            p.safety_check = safety;
-            p.second_step_occupied = mode;
-            p.unknown_first_step_blocks = unknown_blocks;
-            SCOPED_TRACE(testing::Message() << depth << safety << static_cast<int>(mode)
-                                            << unknown_blocks << static_cast<int>(start));
-            const ScoreResult r = run(p, 0.35, {box}, yaw, start);  // compares with the oracle
-            nonzero += (r.matrix.array() > 0.0).count() > 0 ? 1 : 0;
+    for (const unsigned safety_depth : {15u, 16u}) {
+      for (const bool safety : {false, true}) {
+        for (const auto mode :
+             {SecondStepOccupied::whole_candidate, SecondStepOccupied::branch_only}) {
+          for (const bool unknown_blocks : {false, true}) {
+            for (const BunchStart start : {BunchStart::cruise, BunchStart::rest}) {
+              PeacockParams p = params;
+              p.search_depth = depth;
+              p.safety_search_depth = safety_depth;
+              p.safety_check = safety;
+              p.second_step_occupied = mode;
+              p.unknown_first_step_blocks = unknown_blocks;
+              SCOPED_TRACE(testing::Message()
+                           << depth << safety_depth << safety << static_cast<int>(mode)
+                           << unknown_blocks << static_cast<int>(start));
+              const ScoreResult r = run(p, 0.35, {box}, yaw, start);  // compares with the oracle
+              nonzero += (r.matrix.array() > 0.0).count() > 0 ? 1 : 0;
+            }
           }
         }
       }

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Reproduces the paper's Table 3 "Ours" row on the embedded maze: installs, builds, runs
+# Peacock in kinematic and dynamic mode (and the literal-paper variants), and writes
+# results/paper_reproduction.md beside the paper's numbers. Usage: scripts/reproduce.sh [OUT_DIR]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+out=${1:-"$root/out/reproduction"}
+"$root/scripts/install_deps.sh"
+"$root/scripts/build.sh" "$root/build"
+bench="$root/build/peacock-bench"
+scenario="$root/env/scenarios/paper_maze.yaml"
+mkdir -p "$out"
+
+# Planner variants: our defaults, and the paper's literal reading of Algorithm 1.
+printf '{}\n' >"$out/defaults.yaml"
+printf 'unknown_first_step_blocks: false\n' >"$out/literal.yaml"
+printf 'second_step_occupied: branch_only\n' >"$out/branch_only.yaml"
+
+rows=()
+for variant in defaults literal branch_only; do
+  for mode in kinematic dynamic; do
+    dir="$out/${variant}_${mode}"
+    "$bench" run --scenario "$scenario" --planner peacock --planner-params "$out/$variant.yaml" \
+      --mode "$mode" --seed 0 --out "$dir" >"$dir.log"
+    rows+=("$variant $mode $dir")
+  done
+done
+
+table="$out/paper_reproduction.md"
+{
+  echo "# Peacock on the paper maze: reproduction of Table 3"
+  echo
+  echo "Made by \`scripts/reproduce.sh\` at commit $(git -C "$root" rev-parse --short=12 HEAD 2>/dev/null || echo unknown); seed 0 (Peacock is deterministic)."
+  echo
+  echo "| Run | Status | Duration (s) | Flight length (m) | Avg. velocity (m/s) | Mapped volume (m^3) | Avg. rate of mapping (m^3/s) | Mapping efficiency (m^3/m) | Volume at 140.24 s (m^3) | Coverage | Tracking RMS / max (m) |"
+  echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+  echo "| Ours (paper) | arrived | 140.24 | 467.327 | 3.33 | 27,712.125 | 154.82 | 46.46 | 27,712.125 | – | – |"
+  echo "| MBP (paper) | arrived | 326.90 | 773.642 | 2.37 | 11,641.75 | 35.61 | 15.05 | – | – | – |"
+  for row in "${rows[@]}"; do
+    read -r variant mode dir <<<"$row"
+    python3 - "$dir/episode.json" "$variant" "$mode" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+t, e = r["table3"], r["extras"]
+print(f"| peacock {sys.argv[2]}, {sys.argv[3]} | {r['status']} at {r['end_time_s']:.2f} s | "
+      f"{t['duration_s']:.2f} | {t['flight_length_m']:.3f} | {t['average_velocity_mps']:.2f} | "
+      f"{t['mapped_volume_m3']:,.3f} | {t['average_rate_of_mapping_m3ps']:.2f} | "
+      f"{t['mapping_efficiency_m3pm']:.2f} | {e['mapped_volume_at_reference_time_m3']:,.3f} | "
+      f"{e['coverage']:.3f} | {e['tracking_error_rms_m']:.3f} / {e['tracking_error_max_m']:.3f} |")
+PY
+  done
+} >"$table.tmp"
+mv "$table.tmp" "$table"
+cat "$table"

@@ -1,23 +1,12 @@
 #include "bench/episode_files.hpp"
 
-#include <charconv>
-
 #include "metrics/atomic_file.hpp"
 #include "metrics/build_info.hpp"
 #include "metrics/episode_json.hpp"
 #include "metrics/mapping_collector.hpp"
+#include "metrics/number_format.hpp"
 
 namespace peacock::bench {
-namespace {
-
-void appendNumber(std::string& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
-
-}  // namespace
-
 std::string traceCsv(const std::vector<TraceSample>& trace) {
   std::string out = "time_s,x,y,z,vx,vy,vz,yaw,ref_x,ref_y,ref_z\n";
   for (const TraceSample& s : trace) {
@@ -34,7 +23,7 @@ std::string traceCsv(const std::vector<TraceSample>& trace) {
                              s.reference_position.z()};
     for (std::size_t i = 0; i < std::size(values); ++i) {
       if (i > 0) out += ',';
-      appendNumber(out, values[i]);
+      metrics::appendShortest(out, values[i]);
     }
     out += '\n';
   }

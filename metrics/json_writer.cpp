@@ -1,5 +1,7 @@
 #include "metrics/json_writer.hpp"
 
+#include "metrics/number_format.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -105,9 +107,7 @@ JsonWriter& JsonWriter::value(double number) {
     out_ += "null";
     return *this;
   }
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, number);
-  out_.append(buffer, result.ptr);
+  appendShortest(out_, number);
   return *this;
 }
 

@@ -1,6 +1,7 @@
 #include "metrics/mapping_collector.hpp"
 
-#include <charconv>
+#include "metrics/number_format.hpp"
+
 #include <string>
 
 namespace peacock::metrics {
@@ -30,24 +31,14 @@ void MappingCollector::finish(EpisodeRecord& record, EpisodeTiming& /*timing*/) 
   }
 }
 
-namespace {
-
-void appendNumber(std::string& out, double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
-
-}  // namespace
-
 std::string volumeSeriesCsv(const std::vector<FrameSample>& series) {
   std::string out = "time_s,mapped_volume_m3,mapped_volume_unbounded_m3\n";
   for (const FrameSample& sample : series) {
-    appendNumber(out, sample.time_s);
+    appendShortest(out, sample.time_s);
     out += ',';
-    appendNumber(out, sample.mapped_volume_m3);
+    appendShortest(out, sample.mapped_volume_m3);
     out += ',';
-    appendNumber(out, sample.mapped_volume_unbounded_m3);
+    appendShortest(out, sample.mapped_volume_unbounded_m3);
     out += '\n';
   }
   return out;

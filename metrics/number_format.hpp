@@ -1,0 +1,11 @@
+#pragma once
+
+#include <string>
+
+namespace peacock::metrics {
+
+/// Appends value in its shortest round-trip form (std::to_chars), the one number format of
+/// every result file, so equal values always give equal bytes.
+void appendShortest(std::string& out, double value);
+
+}  // namespace peacock::metrics

@@ -83,6 +83,8 @@ class Episode {
   std::string status_;
   std::string detail_;
   std::uint64_t collisions_ = 0;
+  env::ReferenceSample last_reference_;  // the tracked reference at the current time
+  bool has_reference_ = false;
 };
 
 void Episode::end(const std::string& status, const std::string& detail) {
@@ -130,6 +132,8 @@ bool Episode::step(const env::Trajectory& trajectory, double tau, bool counted) 
     sample.reference_jerk = ref_end.jerk;
     sample.reference_snap = ref_end.snap;
     flight_.onStep(sample);
+    last_reference_ = ref_end;
+    has_reference_ = true;
   }
   if (vehicle_.steps() % steps_per_frame_ == 0) sense(ref_end, counted);
   if (!counted) return true;

@@ -38,6 +38,10 @@ struct PlanRequest {
   const env::VehicleState& state;
   const env::OccupancyMap& map;
   double sim_time = 0.0;  // s since the end of take-off
+  // Where the previous plan's reference is now (null on the first cycle). In kinematic mode it
+  // equals the state; in dynamic mode a planner may anchor here to keep the reference
+  // continuous and leave the tracking error to the controller.
+  const env::ReferenceSample* reference = nullptr;
 };
 
 /// Counters a planner reports for each cycle; CPU time is measured by the runner.

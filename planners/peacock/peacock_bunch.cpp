@@ -71,6 +71,8 @@ PeacockBunch::PeacockBunch(const PeacockParams& params, double sample_spacing)
   branch_ = grid(branches_, params.branch_min_deg, params.branch_max_deg);
 
   const MinSnapBoundarySolver solver(period_);
+  // From rest, covering vT within T would peak near 2v; the rest bunch takes longer.
+  const MinSnapBoundarySolver rest_solver(params.rest_start_period_factor * period_);
   const std::size_t n = static_cast<std::size_t>(candidates());
   const std::size_t nb = n * static_cast<std::size_t>(branches_);
   for (auto& v : first_) v.reserve(n);
@@ -87,7 +89,9 @@ PeacockBunch::PeacockBunch(const PeacockParams& params, double sample_spacing)
   for (int start = 0; start < 2; ++start) {
     const BoundaryState from = firstStepStart(static_cast<BunchStart>(start));
     for (std::size_t c = 0; c < n; ++c) {
-      first_[start].push_back(solver.solve(from, firstStepEnd(static_cast<int>(c))));
+      const MinSnapBoundarySolver& first_solver =
+          static_cast<BunchStart>(start) == BunchStart::rest ? rest_solver : solver;
+      first_[start].push_back(first_solver.solve(from, firstStepEnd(static_cast<int>(c))));
       sample(first_[start].back(), first_points_[start]);
     }
   }

@@ -92,6 +92,10 @@ std::vector<ParamProblem> validate(const PeacockParams& p) {
   }
   requirePositive(out, "recovery_yaw_duration", p.recovery_yaw_duration);
   requirePositive(out, "recovery_brake_duration", p.recovery_brake_duration);
+  if (!std::isfinite(p.rest_start_period_factor) || p.rest_start_period_factor < 1.0) {
+    out.push_back({"rest_start_period_factor",
+                   "expected a number >= 1, got " + std::to_string(p.rest_start_period_factor)});
+  }
   if (p.max_consecutive_recoveries < 0) {
     out.push_back({"max_consecutive_recoveries", "expected an integer >= 0, got " +
                                                      std::to_string(p.max_consecutive_recoveries)});
@@ -132,6 +136,8 @@ PeacockParams peacockParamsFromYaml(env::YamlFields& fields) {
   fields.read("unknown_first_step_blocks", p.unknown_first_step_blocks);
   fields.read("flight_volume_check", p.flight_volume_check);
   fields.read("replan_lead_time", p.replan_lead_time);
+  fields.read("anchor_at_reference", p.anchor_at_reference);
+  fields.read("rest_start_period_factor", p.rest_start_period_factor);
   fields.read("recovery_yaw_step_deg", p.recovery_yaw_step_deg);
   fields.read("recovery_yaw_duration", p.recovery_yaw_duration);
   fields.read("recovery_brake_duration", p.recovery_brake_duration);

@@ -29,6 +29,10 @@ struct PeacockParams {
   int pitch_count = 9;           // Table 2 "Rows (theta_j) 9"
   double pitch_min_deg = -40.0;  // Table 2 [-40, 40]
   double pitch_max_deg = 40.0;
+  // The first step from rest (first cycle, after a recovery) lasts this many periods: covering
+  // vT from rest within T needs peak speeds near 2v and accelerations a dynamic vehicle
+  // cannot track (it fell 2 m behind and hit the ground). An addition; 1 = the same T.
+  double rest_start_period_factor = 2.0;
   int branch_count = 7;           // Table 2 "Branches 7"
   double branch_min_deg = -27.0;  // Table 2 [-27, 27], relative to the first step's heading
   double branch_max_deg = 27.0;
@@ -65,6 +69,11 @@ struct PeacockParams {
   bool flight_volume_check = true;
 
   // --- Receding horizon and recovery ---
+  // true: each plan starts from where the previous reference is now (position, velocity),
+  // so the chained reference stays continuous and the controller absorbs tracking error;
+  // false: from the vehicle's true state. Identical in kinematic mode. An addition: the paper
+  // does not say.
+  bool anchor_at_reference = true;
   double replan_lead_time = 0.0;  // s before the first step ends at which to replan (0: at its end)
   // When every candidate scores 0: brake to rest, then yaw in place by this step (positive =
   // counter-clockwise). 45 deg is less than the camera's 60 deg horizontal FoV, so consecutive

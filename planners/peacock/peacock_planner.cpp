@@ -140,7 +140,11 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
     result.message = "PeacockPlanner::plan called before setup";
     return result;
   }
-  const env::VehicleState& state = request.state;
+  env::VehicleState state = request.state;
+  if (params_.anchor_at_reference && request.reference != nullptr) {
+    state.position = request.reference->position;
+    state.velocity = request.reference->velocity;
+  }
   if (!state.position.allFinite() || !state.velocity.allFinite() || !std::isfinite(state.yaw)) {
     result.status = PlanStatus::failed;
     result.message = "PeacockPlanner::plan: non-finite vehicle state";
@@ -165,7 +169,7 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
     result.status = PlanStatus::ok;
     result.trajectory = env::Trajectory({bunch_->firstStep(last_start_, candidate)})
                             .transformed(anchor_yaw, state.position);
-    result.replan_after = params_.period - params_.replan_lead_time;
+    result.replan_after = result.trajectory.duration() - params_.replan_lead_time;
     return result;
   }
 

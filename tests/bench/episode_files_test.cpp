@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/unique_temp_path.hpp"
+
 #include <fstream>
 #include <sstream>
 
@@ -23,7 +25,7 @@ TEST(EpisodeFiles, WritesAllFiveFilesAndNoTemporaries) {
   EpisodeOutput output;
   output.record.status = "goal_reached";
   output.map = std::make_unique<env::OccupancyMap>(env::MapParams{});
-  const auto dir = std::filesystem::temp_directory_path() / "peacock_episode_files_test";
+  const auto dir = testing::uniqueTempPath("peacock_episode_files_test");
   std::filesystem::remove_all(dir);
   writeEpisodeFiles(dir, output);
   for (const char* name : {"episode.json", "timing.json", "volume.csv", "trace.csv", "map.bt"}) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "env/scenario.hpp"
+#include "tests/unique_temp_path.hpp"
 
 namespace peacock::bench::testing {
 
@@ -17,8 +18,7 @@ inline std::filesystem::path testDataDir() {
 class TempScenario {
  public:
   explicit TempScenario(const std::string& extra = "", const std::string& name = "scenario") {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("peacock_bench_test_" + name + "_" + std::to_string(counter_++));
+    dir_ = peacock::testing::uniqueTempPath("peacock_bench_test_" + name);
     std::filesystem::create_directories(dir_);
     path_ = dir_ / "scenario.yaml";
     std::ofstream(path_) << "name: wall_test\n"
@@ -33,7 +33,6 @@ class TempScenario {
   const std::filesystem::path& dir() const { return dir_; }
 
  private:
-  static inline int counter_ = 0;
   std::filesystem::path dir_;
   std::filesystem::path path_;
 };

@@ -6,14 +6,13 @@
 #include <fstream>
 
 #include "env/input_error.hpp"
+#include "tests/unique_temp_path.hpp"
 
 namespace peacock::bench {
 namespace {
 
 std::filesystem::path writeCsv(const std::string& text) {
-  static int counter = 0;
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("peacock_waypoints_" + std::to_string(counter++) + ".csv");
+  const auto path = testing::uniqueTempPath("peacock_waypoints", ".csv");
   std::ofstream(path) << text;
   return path;
 }

@@ -1,7 +1,9 @@
 #include "env/occupancy_map.hpp"
 
 #include <gtest/gtest.h>
+
 #include <octomap/OcTree.h>
+#include "tests/unique_temp_path.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -250,8 +252,7 @@ TEST(OccupancyMap, KnownVolumeClipsPrunedLeaves) {
 TEST(OccupancyMap, WriteBinaryRoundTrip) {
   OccupancyMap map{MapParams{}};
   map.insert(wallFrame());
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / "peacock_occupancy_map_test";
+  const std::filesystem::path dir = testing::uniqueTempPath("peacock_occupancy_map_test");
   std::filesystem::create_directories(dir);
   const std::filesystem::path file = dir / "map.bt";
   std::filesystem::remove(file);

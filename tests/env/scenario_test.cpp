@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "env/input_error.hpp"
+#include "tests/unique_temp_path.hpp"
 
 namespace peacock::env {
 namespace {
@@ -18,15 +19,13 @@ const std::filesystem::path kPaperMaze =
 class ScenarioFile {
  public:
   explicit ScenarioFile(const std::string& text)
-      : path_(std::filesystem::temp_directory_path() /
-              ("peacock_scenario_" + std::to_string(counter_++) + ".yaml")) {
+      : path_(testing::uniqueTempPath("peacock_scenario", ".yaml")) {
     std::ofstream(path_) << text;
   }
   ~ScenarioFile() { std::filesystem::remove(path_); }
   const std::filesystem::path& path() const { return path_; }
 
  private:
-  static inline int counter_ = 0;
   std::filesystem::path path_;
 };
 

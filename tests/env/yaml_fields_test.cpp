@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/unique_temp_path.hpp"
+
 #include <filesystem>
 #include <fstream>
 
@@ -102,7 +104,7 @@ TEST(YamlFields, ChildrenIndexTheirFields) {
 TEST(YamlFile, MissingAndMalformedFilesAreInputErrors) {
   EXPECT_EQ(errorOf([] { loadYamlFile("/nonexistent/x.yaml"); }),
             "/nonexistent/x.yaml: file not found or not a regular file");
-  const auto path = std::filesystem::temp_directory_path() / "peacock_yaml_fields_bad.yaml";
+  const auto path = testing::uniqueTempPath("peacock_yaml_fields_bad", ".yaml");
   std::ofstream(path) << "a: [1, 2\nb: 3\n";
   const std::string message = errorOf([&] { loadYamlFile(path.string()); });
   EXPECT_NE(message.find(path.string() + ":"), std::string::npos) << message;

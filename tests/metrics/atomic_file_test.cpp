@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/unique_temp_path.hpp"
+
 #include <fstream>
 #include <sstream>
 
@@ -16,7 +18,7 @@ std::string readAll(const std::filesystem::path& file) {
 }
 
 TEST(AtomicFile, WritesContentAndLeavesNoTemporary) {
-  const auto dir = std::filesystem::temp_directory_path() / "peacock_atomic_file_test";
+  const auto dir = testing::uniqueTempPath("peacock_atomic_file_test");
   std::filesystem::create_directories(dir);
   const auto file = dir / "result.json";
   writeFileAtomically(file, "first");

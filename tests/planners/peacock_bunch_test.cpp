@@ -55,7 +55,7 @@ TEST_F(PeacockBunchTest, FirstStepEndpointsHaveEq4AnglesAndDistanceVT) {
     for (int row = 0; row < 9; ++row) {
       for (int col = 0; col < 9; ++col) {
         const env::Trajectory t({bunch.firstStep(start, bunch.index(row, col))});
-        const Eigen::Vector3d end = t.sample(1.0).position;
+        const Eigen::Vector3d end = t.sample(t.duration()).position;
         EXPECT_NEAR(end.norm(), 5.0, 1e-9);
         EXPECT_NEAR(std::atan2(end.y(), end.x()), (-60 + 15 * row) * kDeg, 1e-9);
         EXPECT_NEAR(std::asin(end.z() / end.norm()), (-40 + 10 * col) * kDeg, 1e-9);
@@ -73,7 +73,9 @@ TEST_F(PeacockBunchTest, FirstStepBoundaryStates) {
     for (int c = 0; c < 81; ++c) {
       const env::Trajectory t({bunch.firstStep(start, c)});
       const env::ReferenceSample s0 = t.sample(0.0);
-      const env::ReferenceSample s1 = t.sample(1.0);
+      const env::ReferenceSample s1 = t.sample(t.duration());
+      // From rest the first step takes rest_start_period_factor (2) periods.
+      EXPECT_EQ(t.duration(), start == BunchStart::cruise ? 1.0 : 2.0);
       const double psi = bunch.yaw(c / 9);
       EXPECT_NEAR((s0.position).norm(), 0.0, 1e-12);
       EXPECT_NEAR((s0.velocity - Eigen::Vector3d(v0, 0, 0)).norm(), 0.0, 1e-9);
@@ -100,7 +102,7 @@ TEST_F(PeacockBunchTest, SecondStepsContinueTheFirstAndHoldAltitude) {
       EXPECT_NEAR((s0.velocity - end1.velocity).norm(), 0.0, 1e-9);
       EXPECT_NEAR((s0.acceleration - end1.acceleration).norm(), 0.0, 1e-9);
       EXPECT_NEAR((s0.jerk - end1.jerk).norm(), 0.0, 1e-9);
-      const env::ReferenceSample s1 = t.sample(1.0);
+      const env::ReferenceSample s1 = t.sample(t.duration());
       const double heading = psi + bunch.branchYaw(b);
       const Eigen::Vector3d step = s1.position - s0.position;
       EXPECT_NEAR(step.head<2>().norm(), 5.0, 1e-9);

@@ -40,6 +40,7 @@ TEST(PeacockParams, DefaultsAreTable2AndValid) {
   EXPECT_GT(p.score_unknown, p.score_free);
   EXPECT_EQ(p.second_step_occupied, SecondStepOccupied::whole_candidate);
   EXPECT_TRUE(p.safety_check);
+  EXPECT_TRUE(p.anchor_at_reference);
   EXPECT_TRUE(p.unknown_first_step_blocks);
   EXPECT_TRUE(p.flight_volume_check);
   EXPECT_EQ(p.replan_lead_time, 0.0);
@@ -106,6 +107,7 @@ safety_search_depth: 15
 unknown_first_step_blocks: false
 flight_volume_check: false
 replan_lead_time: 0.2
+anchor_at_reference: false
 recovery_yaw_step_deg: -30
 recovery_yaw_duration: 2
 recovery_brake_duration: 1.5
@@ -133,6 +135,7 @@ max_consecutive_recoveries: 12
   EXPECT_FALSE(p.unknown_first_step_blocks);
   EXPECT_FALSE(p.flight_volume_check);
   EXPECT_EQ(p.replan_lead_time, 0.2);
+  EXPECT_FALSE(p.anchor_at_reference);
   EXPECT_EQ(p.recovery_yaw_step_deg, -30.0);
   EXPECT_EQ(p.recovery_yaw_duration, 2.0);
   EXPECT_EQ(p.recovery_brake_duration, 1.5);

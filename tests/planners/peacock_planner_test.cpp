@@ -75,8 +75,8 @@ TEST_F(PeacockPlannerTest, FromRestReturnsTheBestFirstStepReAnchored) {
   const PlanResult r = planner.plan({s, map, 0.0});
   ASSERT_EQ(r.status, PlanStatus::ok) << r.message;
   EXPECT_EQ(planner.lastStart(), BunchStart::rest);
-  EXPECT_EQ(r.replan_after, 1.0);
-  EXPECT_EQ(r.trajectory.duration(), 1.0);
+  EXPECT_EQ(r.replan_after, 2.0);  // from rest: rest_start_period_factor x T
+  EXPECT_EQ(r.trajectory.duration(), 2.0);
   EXPECT_EQ(r.stats.candidates_evaluated, 81u);
   EXPECT_EQ(r.stats.map_lookups, planner.lastScore().lookups);
   EXPECT_GT(r.stats.map_lookups, 0u);
@@ -85,7 +85,7 @@ TEST_F(PeacockPlannerTest, FromRestReturnsTheBestFirstStepReAnchored) {
   const int best = planner.bunch().index(score.best_row, score.best_col);
   const Eigen::Matrix3d rz = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const env::ReferenceSample start = r.trajectory.sample(0.0);
-  const env::ReferenceSample end = r.trajectory.sample(1.0);
+  const env::ReferenceSample end = r.trajectory.sample(r.trajectory.duration());
   EXPECT_NEAR((start.position - position).norm(), 0.0, 1e-12);
   EXPECT_NEAR(start.velocity.norm(), 0.0, 1e-12);
   EXPECT_NEAR((end.position - (position + rz * planner.bunch().firstStepEnd(best).position)).norm(),
@@ -247,6 +247,29 @@ TEST_F(PeacockPlannerTest, IsDeterministic) {
                     .all());
   }
   EXPECT_EQ(ra.stats.map_lookups, rb.stats.map_lookups);
+}
+
+}  // namespace
+}  // namespace peacock::planners
+
+namespace peacock::planners {
+namespace {
+
+TEST_F(PeacockPlannerTest, AnchorsAtTheReferenceWhenGivenElseAtTheState) {
+  const env::VehicleState s = stateAt(position, yaw, 5.0);
+  env::ReferenceSample reference;
+  reference.position = position + Eigen::Vector3d(0.3, -0.2, 0.1);
+  reference.velocity = s.velocity;
+  for (const bool at_reference : {true, false}) {
+    PeacockParams p = literalParams();
+    p.anchor_at_reference = at_reference;
+    PeacockPlanner planner{p};
+    planner.setup(context());
+    const PlanResult r = planner.plan({s, map, 1.0, &reference});
+    ASSERT_EQ(r.status, PlanStatus::ok);
+    const Eigen::Vector3d expected = at_reference ? reference.position : position;
+    EXPECT_NEAR((r.trajectory.sample(0.0).position - expected).norm(), 0.0, 1e-9) << at_reference;
+  }
 }
 
 }  // namespace

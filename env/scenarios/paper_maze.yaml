@@ -8,10 +8,11 @@ model_paths: []
 # Mapped volume is counted inside the maze: 90 x 90 x 8 m (Table 2 "Dimension").
 map_bounds: {min: [-45, -45, 0], max: [45, 45, 8]}
 # Where the vehicle may fly: the maze (its walls are 8 m tall and open to the sky, so a
-# ceiling at 8 m keeps planners inside) plus the corridor past the exit to the goal region.
+# ceiling at 8 m keeps planners inside; the floor at 1 m keeps the 0.35 m vehicle off the
+# ground, which the forward camera rarely sees) plus the corridor past the exit to the goal.
 flight_volume:
-  - {min: [-45, -45, 0], max: [45, 45, 8]}
-  - {min: [45, -15, 0], max: [60, 15, 8]}
+  - {min: [-45, -45, 1.0], max: [45, 45, 8]}
+  - {min: [45, -15, 1.0], max: [60, 15, 8]}
 # "If it arrives at the final position, the algorithm stops": past the exit gap in the x = 45
 # outer wall (|y| < 15).
 goal_region: {min: [45, -15, 0], max: [60, 15, 8]}

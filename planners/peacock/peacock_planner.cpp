@@ -73,6 +73,7 @@ void PeacockPlanner::setup(const PlannerContext& context) {
   bunch_.emplace(params_, spacing);
   scorer_.emplace(params_, context.vehicle_radius, context.flight_volume);
   clearance_ = context.vehicle_radius + params_.safety_margin;
+  flight_volume_ = params_.flight_volume_check ? context.flight_volume : std::vector<env::Aabb>{};
   last_score_ = ScoreResult{};
   last_start_ = BunchStart::rest;
   recoveries_ = 0;
@@ -93,8 +94,14 @@ double PeacockPlanner::brakeDuration(const env::VehicleState& state,
   const double reach = 0.5 * nominal * speed + clearance_;
   const double step = 0.5 * map.params().resolution;
   double free_distance = reach;
+  const auto inside = [&](const Eigen::Vector3d& p) {
+    return flight_volume_.empty() ||
+           std::any_of(flight_volume_.begin(), flight_volume_.end(),
+                       [&](const env::Aabb& box) { return box.contains(p); });
+  };
   for (double d = step; d <= reach; d += step) {
-    if (map.state(state.position + d * direction, 16) != env::CellState::free) {
+    const Eigen::Vector3d p = state.position + d * direction;
+    if (!inside(p) || map.state(p, 16) != env::CellState::free) {
       free_distance = d;
       break;
     }

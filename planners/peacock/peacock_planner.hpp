@@ -45,7 +45,8 @@ class PeacockPlanner final : public Planner {
 
  private:
   // Seconds to brake from the current velocity so that the vehicle (radius + margin) stops
-  // before the first cell ahead that is not known free (recovery_brake_duration at most).
+  // before the first cell ahead that is not known free or leaves the flight volume
+  // (recovery_brake_duration at most).
   double brakeDuration(const env::VehicleState& state, const env::OccupancyMap& map) const;
   env::Trajectory stopTrajectory(const env::VehicleState& state, const env::OccupancyMap& map,
                                  double yaw_step, double hold) const;
@@ -53,7 +54,8 @@ class PeacockPlanner final : public Planner {
   PeacockParams params_;
   std::optional<PeacockBunch> bunch_;
   std::optional<PeacockScorer> scorer_;
-  double clearance_ = 0.0;  // vehicle radius + safety margin, m
+  double clearance_ = 0.0;                // vehicle radius + safety margin, m
+  std::vector<env::Aabb> flight_volume_;  // empty: no limit (or flight_volume_check off)
   ScoreResult last_score_;
   BunchStart last_start_ = BunchStart::rest;
   int recoveries_ = 0;

@@ -274,3 +274,32 @@ TEST_F(PeacockPlannerTest, AnchorsAtTheReferenceWhenGivenElseAtTheState) {
 
 }  // namespace
 }  // namespace peacock::planners
+
+namespace peacock::planners {
+namespace {
+
+TEST_F(PeacockPlannerTest, RecoveryBrakeStopsInsideTheFlightVolumeEvenWhenTheWayAheadIsFree) {
+  // Clear a cone of free space ahead, so only the flight volume limits the brake.
+  env::ScanFrame scan;
+  scan.origin = position;
+  for (int i = -3; i <= 3; ++i) {
+    for (int j = -3; j <= 3; ++j) {
+      const double a = yaw + 0.03 * i;
+      const Eigen::Vector3d direction(std::cos(a), std::sin(a), 0.03 * j);
+      scan.free_ray_ends.push_back(position + 16.0 * direction.normalized());
+    }
+  }
+  map.insert(scan);
+  const PlannerContext boxed = boxedIn(position);
+  PeacockPlanner planner{literalParams()};
+  planner.setup(boxed);
+  const PlanResult r = planner.plan({stateAt(position, yaw, 5.0), map, 0.0});
+  ASSERT_EQ(r.status, PlanStatus::recovery);
+  const double brake = r.trajectory.segments()[0].duration;
+  EXPECT_LT(brake, 1.0);
+  const Eigen::Vector3d rest = r.trajectory.sample(brake).position;
+  EXPECT_TRUE(boxed.flight_volume[0].contains(rest)) << rest.transpose();
+}
+
+}  // namespace
+}  // namespace peacock::planners

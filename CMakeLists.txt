@@ -33,6 +33,9 @@ if(PEACOCK_WERROR)
 endif()
 if(PEACOCK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # ASan instrumentation makes GCC 12 report false -Wmaybe-uninitialized inside libstdc++'s
+  # std::regex/std::function (seen in env/world_loader.cpp); the plain build keeps the warning.
+  list(APPEND PEACOCK_WARNINGS -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <vector>
 
 namespace peacock::env {
 
@@ -16,5 +18,10 @@ struct Aabb {
   double volume() const { return size().prod(); }
   bool valid() const { return (max.array() > min.array()).all(); }
 };
+
+/// True when p lies in at least one of the boxes (a union of boxes, e.g. a flight volume).
+inline bool insideAny(const std::vector<Aabb>& boxes, const Eigen::Vector3d& p) {
+  return std::any_of(boxes.begin(), boxes.end(), [&](const Aabb& box) { return box.contains(p); });
+}
 
 }  // namespace peacock::env

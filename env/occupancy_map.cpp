@@ -22,7 +22,14 @@ void requireProbability(double value, const char* field) {
   }
 }
 
-void validate(const MapParams& p) {
+octomap::point3d toPoint(const Eigen::Vector3d& v) {
+  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+}
+
+}  // namespace
+
+void MapParams::validate() const {
+  const MapParams& p = *this;
   if (!std::isfinite(p.resolution) || p.resolution <= 0.0) {
     throw InputError("", 0, "map.resolution",
                      "expected a finite number > 0, got " + std::to_string(p.resolution));
@@ -50,14 +57,8 @@ void validate(const MapParams& p) {
   }
 }
 
-octomap::point3d toPoint(const Eigen::Vector3d& v) {
-  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
-}
-
-}  // namespace
-
 OccupancyMap::OccupancyMap(const MapParams& params) : params_(params) {
-  validate(params_);
+  params_.validate();
   tree_ = std::make_unique<octomap::OcTree>(params_.resolution);
   tree_->setProbHit(params_.prob_hit);
   tree_->setProbMiss(params_.prob_miss);
@@ -84,6 +85,8 @@ void OccupancyMap::insert(const ScanFrame& frame) {
   octomap::KeySet occupied_cells;
   tree_->computeDiscreteUpdate(*cloud_, toPoint(frame.origin), free_cells, occupied_cells,
                                params_.max_range);
+  // Count in a pass of its own, before any update: updating one key creates inner nodes that
+  // would make a neighbouring, still unknown key look known to search().
   if (tracking_) {
     const double voxel = params_.resolution;
     const auto count = [&](const octomap::OcTreeKey& key) {

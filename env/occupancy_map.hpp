@@ -27,6 +27,9 @@ struct MapParams {
   double occupancy_threshold = 0.5;
   double max_range = 15.0;     // m, insertion range (camera depth range, Table 2)
   unsigned search_depth = 15;  // octree level for queries (Table 2: 15 of 16)
+
+  /// Throws InputError (field "map.<name>") for resolution <= 0, hit <= miss, ...
+  void validate() const;
 };
 
 /// One depth frame in the world frame, ready for insertion: hits are obstacle surface points

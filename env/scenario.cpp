@@ -48,7 +48,7 @@ void readMap(YamlFields fields, MapParams& map) {
   fields.read("max_range", map.max_range);
   fields.read("search_depth", map.search_depth);
   fields.finish();
-  validateAt(fields, "map", [&] { OccupancyMap validated(map); });
+  validateAt(fields, "map", [&] { map.validate(); });
 }
 
 void readCamera(YamlFields fields, DepthCameraParams& camera) {
@@ -108,10 +108,7 @@ void readController(YamlFields fields, Scenario& s) {
 }  // namespace
 
 bool Scenario::insideFlightVolume(const Eigen::Vector3d& p) const {
-  for (const Aabb& box : flight_volume) {
-    if (box.contains(p)) return true;
-  }
-  return false;
+  return insideAny(flight_volume, p);
 }
 
 Scenario loadScenario(const std::filesystem::path& file) {

@@ -94,14 +94,10 @@ double PeacockPlanner::brakeDuration(const env::VehicleState& state,
   const double reach = 0.5 * nominal * speed + clearance_;
   const double step = 0.5 * map.params().resolution;
   double free_distance = reach;
-  const auto inside = [&](const Eigen::Vector3d& p) {
-    return flight_volume_.empty() ||
-           std::any_of(flight_volume_.begin(), flight_volume_.end(),
-                       [&](const env::Aabb& box) { return box.contains(p); });
-  };
   for (double d = step; d <= reach; d += step) {
     const Eigen::Vector3d p = state.position + d * direction;
-    if (!inside(p) || map.state(p, 16) != env::CellState::free) {
+    if ((!flight_volume_.empty() && !env::insideAny(flight_volume_, p)) ||
+        map.state(p, 16) != env::CellState::free) {
       free_distance = d;
       break;
     }

@@ -72,11 +72,6 @@ PeacockScorer::PeacockScorer(const PeacockParams& params, double vehicle_radius,
       flight_volume_(params.flight_volume_check ? std::move(flight_volume)
                                                 : std::vector<env::Aabb>{}) {}
 
-bool PeacockScorer::inFlightVolume(const Eigen::Vector3d& p) const {
-  return std::any_of(flight_volume_.begin(), flight_volume_.end(),
-                     [&](const env::Aabb& box) { return box.contains(p); });
-}
-
 void PeacockScorer::CellGrid::reset(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
                                     double resolution) {
   // Cell size at depth d: resolution * 2^(16 - d), the same as OctoMap's key arithmetic.
@@ -128,7 +123,7 @@ PeacockScorer::Point PeacockScorer::classify(const env::OccupancyMap& map, const
   constexpr auto kOccupied =
       static_cast<std::uint8_t>(1 + static_cast<int>(env::CellState::occupied));
   ++r.points;
-  if (!flight_volume_.empty() && !inFlightVolume(p)) return Point::blocked;
+  if (!flight_volume_.empty() && !env::insideAny(flight_volume_, p)) return Point::blocked;
   const std::uint8_t state = cell(map, score_grid_, score_grid_.indexOf(p), r);
   if (state == kOccupied) return Point::blocked;
   if (state == kUnknown && first_step && params_.unknown_first_step_blocks) return Point::blocked;

@@ -90,7 +90,6 @@ class PeacockScorer {
                     ScoreResult& r);
   Point classify(const env::OccupancyMap& map, const Eigen::Vector3d& p, bool first_step,
                  ScoreResult& r);
-  bool inFlightVolume(const Eigen::Vector3d& p) const;
 
   PeacockParams params_;
   double safety_radius_;  // 0 when the safety check is off

@@ -44,7 +44,7 @@ class Episode {
         map_(std::make_unique<env::OccupancyMap>(s_.map)),
         vehicle_(s_.quadrotor, s_.controller, options.mode, restingState(s_)),
         yaw_(s_.start_yaw, s_.yaw),
-        mapping_(world.true_free_volume_m3, s_.reference_time) {
+        mapping_(world.true_free_volume_m3, world.observable_volume_m3, s_.reference_time) {
     map_->trackKnownVolume(s_.map_bounds);
     steps_per_frame_ = std::max<std::int64_t>(
         1, std::llround(1.0 / (s_.camera.rate_hz * s_.quadrotor.physics_step)));

@@ -1,10 +1,36 @@
 #include "bench/simulated_world.hpp"
 
+#include <cstdio>
+#include <sstream>
+#include <string>
+
 #include "env/free_volume.hpp"
 #include "env/input_error.hpp"
+#include "env/reachable_space.hpp"
 #include "env/world_loader.hpp"
 
 namespace peacock::bench {
+namespace {
+
+// Above this many cells a flood fill would take seconds and hundreds of MB; the checks that
+// need one are skipped (and say so) rather than run on a coarser grid that could close a
+// narrow passage and reject a valid scenario.
+constexpr double kMaxFloodCells = 64e6;
+
+env::Aabb boundingBox(const std::vector<env::Aabb>& boxes) {
+  env::Aabb box = boxes.front();
+  for (const env::Aabb& b : boxes) {
+    box.min = box.min.cwiseMin(b.min);
+    box.max = box.max.cwiseMax(b.max);
+  }
+  return box;
+}
+
+bool floodAffordable(const env::Aabb& box, double cell) {
+  return box.volume() / (cell * cell * cell) <= kMaxFloodCells;
+}
+
+}  // namespace
 
 SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario) {
   SimulatedWorld sim;
@@ -27,6 +53,43 @@ SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario) {
   }
   sim.true_free_volume_m3 =
       env::trueFreeVolume(sim.world, scenario.map_bounds, scenario.map.resolution);
+
+  const double cell = scenario.map.resolution;
+  // The goal must be reachable: flood the flight volume (without one, the box around the map
+  // bounds and the goal) from the hover point with the vehicle sphere. A goal behind walls
+  // would only ever give time_limit, so it is a scenario error, found before any flight.
+  const env::Aabb flight_box = boundingBox(
+      scenario.flight_volume.empty() ? std::vector{scenario.map_bounds, scenario.goal_region}
+                                     : scenario.flight_volume);
+  if (floodAffordable(flight_box, cell)) {
+    const env::ReachableSpace flight(flight_box, cell, hover, [&](const Eigen::Vector3d& c) {
+      return (scenario.flight_volume.empty() || env::insideAny(scenario.flight_volume, c)) &&
+             !sim.collision->sphereCollides(c, scenario.vehicle_radius);
+    });
+    sim.goal_reachability_checked = true;
+    if (!flight.reachesAny(scenario.goal_region)) {
+      std::ostringstream why;
+      why << "no point of it can be reached from the start: a flood fill of the flight volume "
+          << "on a " << cell << " m grid with the vehicle sphere (radius "
+          << scenario.vehicle_radius << " m) never enters it";
+      throw env::InputError(scenario.file, 0, "goal_region", why.str());
+    }
+  } else {
+    std::fprintf(stderr, "note: flight volume too large to check that the goal is reachable\n");
+  }
+  // The coverage reference: free space connected to the start through free cells and the
+  // obstacle cells around it; space behind closed walls can never be seen.
+  if (floodAffordable(scenario.map_bounds, cell)) {
+    const env::ReachableSpace connected(
+        scenario.map_bounds, cell, hover,
+        [&](const Eigen::Vector3d& c) { return !env::pointInsideAnyShape(sim.world, c); });
+    sim.connected_free_volume_m3 = connected.reachedVolumeIn(scenario.map_bounds);
+    sim.observable_volume_m3 =
+        sim.connected_free_volume_m3 + connected.surfaceVolumeIn(scenario.map_bounds);
+  } else {
+    sim.connected_free_volume_m3 = sim.true_free_volume_m3;
+    sim.observable_volume_m3 = sim.true_free_volume_m3;
+  }
   return sim;
 }
 

@@ -19,11 +19,19 @@ struct SimulatedWorld {
   std::unique_ptr<env::EmbreeScene> scene;
   std::unique_ptr<env::CollisionChecker> collision;
   double true_free_volume_m3 = 0.0;
+  // Free volume inside the map bounds connected to the start through free cells (a flood fill
+  // at the map resolution). Equals true_free_volume_m3 when every free cell is connected; the
+  // paper maze's walled-off middle hall is not.
+  double connected_free_volume_m3 = 0.0;
+  // connected_free_volume_m3 plus the obstacle cells that bound it: what a sensor could ever
+  // map (mapped volume counts occupied cells too), the coverage reference.
+  double observable_volume_m3 = 0.0;
+  bool goal_reachability_checked = false;  // false only for flight volumes too large to flood
 };
 
 /// Loads the scenario's world (model:// from the scenario's model paths, then GAZEBO_MODEL_PATH)
-/// and checks
-/// the scenario against it (the start must not be inside an obstacle). Throws InputError.
+/// and checks the scenario against it: the start must not be inside an obstacle, and the goal
+/// region must be reachable from the hover point within the flight volume. Throws InputError.
 SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario);
 
 }  // namespace peacock::bench

@@ -57,6 +57,7 @@ std::string episodeJson(const EpisodeRecord& r, const BuildInfo& build) {
   json.key("extras").beginObject();
   json.key("mapped_volume_unbounded_m3").value(r.mapped_volume_unbounded_m3);
   json.key("true_free_volume_m3").value(r.true_free_volume_m3);
+  json.key("observable_volume_m3").value(r.observable_volume_m3);
   json.key("coverage").value(r.coverage);
   json.key("reference_time_s").value(r.reference_time_s);
   json.key("mapped_volume_at_reference_time_m3").value(r.mapped_volume_at_reference_time_m3);

@@ -47,8 +47,11 @@ struct EpisodeRecord {
   // Extras.
   double mapped_volume_unbounded_m3 = 0.0;
   double true_free_volume_m3 = 0.0;  // from the world geometry, inside the map bounds
-  double coverage = 0.0;  // mapped volume / true free volume (can exceed 1 slightly: occupied cells
-                          // count as mapped)
+  // What a sensor could ever map: the free volume connected to the start through free cells,
+  // plus the obstacle cells that bound it (mapped volume counts occupied cells too).
+  double observable_volume_m3 = 0.0;
+  // mapped volume / observable volume (may differ from 1 by discretisation)
+  double coverage = 0.0;
   double mapped_volume_at_reference_time_m3 =
       0.0;  // at the paper's duration, for time-aligned comparison
   double reference_time_s = 0.0;

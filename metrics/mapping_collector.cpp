@@ -6,8 +6,11 @@
 
 namespace peacock::metrics {
 
-MappingCollector::MappingCollector(double true_free_volume_m3, double reference_time_s)
-    : true_free_volume_m3_(true_free_volume_m3), reference_time_s_(reference_time_s) {}
+MappingCollector::MappingCollector(double true_free_volume_m3, double observable_volume_m3,
+                                   double reference_time_s)
+    : true_free_volume_m3_(true_free_volume_m3),
+      observable_volume_m3_(observable_volume_m3),
+      reference_time_s_(reference_time_s) {}
 
 void MappingCollector::onFrame(const FrameSample& sample) { series_.push_back(sample); }
 
@@ -20,7 +23,8 @@ void MappingCollector::finish(EpisodeRecord& record, EpisodeTiming& /*timing*/) 
   t.mapping_efficiency_m3pm =
       t.flight_length_m > 0.0 ? t.mapped_volume_m3 / t.flight_length_m : 0.0;
   record.true_free_volume_m3 = true_free_volume_m3_;
-  record.coverage = true_free_volume_m3_ > 0.0 ? t.mapped_volume_m3 / true_free_volume_m3_ : 0.0;
+  record.observable_volume_m3 = observable_volume_m3_;
+  record.coverage = observable_volume_m3_ > 0.0 ? t.mapped_volume_m3 / observable_volume_m3_ : 0.0;
   record.frames = series_.size();
   // Last frame at or before the reference time (the episode may end before it).
   record.reference_time_s = reference_time_s_;

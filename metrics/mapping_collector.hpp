@@ -7,12 +7,15 @@
 namespace peacock::metrics {
 
 /// Mapped volume (bounded and unbounded), average rate of mapping, mapping efficiency,
-/// coverage of the true free volume, the volume at a reference time (the paper's duration,
+/// coverage of the observable volume, the volume at a reference time (the paper's duration,
 /// for a time-aligned comparison), and the volume-vs-time series (every frame).
 class MappingCollector final : public MetricCollector {
  public:
-  /// true_free_volume_m3: free volume inside the map bounds computed from the world geometry.
-  MappingCollector(double true_free_volume_m3, double reference_time_s);
+  /// true_free_volume_m3: free volume inside the map bounds computed from the world geometry;
+  /// observable_volume_m3: free volume connected to the start plus the obstacle cells bounding
+  /// it, the coverage reference.
+  MappingCollector(double true_free_volume_m3, double observable_volume_m3,
+                   double reference_time_s);
 
   void onFrame(const FrameSample& sample) override;
   /// Needs the flight collector's duration and length: call after FlightCollector::finish.
@@ -22,6 +25,7 @@ class MappingCollector final : public MetricCollector {
 
  private:
   double true_free_volume_m3_;
+  double observable_volume_m3_;
   double reference_time_s_;
   std::vector<FrameSample> series_;
 };

@@ -7,15 +7,17 @@ model_paths: []
 
 # Mapped volume is counted inside the maze: 90 x 90 x 8 m (Table 2 "Dimension").
 map_bounds: {min: [-45, -45, 0], max: [45, 45, 8]}
-# Where the vehicle may fly: the maze (its walls are 8 m tall and open to the sky, so a
-# ceiling at 8 m keeps planners inside; the floor at 1 m keeps the 0.35 m vehicle off the
-# ground, which the forward camera rarely sees) plus the corridor past the exit to the goal.
+# Where the vehicle may fly: the maze. Its walls are 8 m tall and open to the sky, so a ceiling
+# at 8 m keeps planners inside; the floor at 1 m keeps the 0.35 m vehicle off the ground, which
+# the forward camera rarely sees.
 flight_volume:
   - {min: [-45, -45, 1.0], max: [45, 45, 8]}
-  - {min: [45, -15, 1.0], max: [60, 15, 8]}
-# "If it arrives at the final position, the algorithm stops": past the exit gap in the x = 45
-# outer wall (|y| < 15).
-goal_region: {min: [45, -15, 0], max: [60, 15, 8]}
+# "If it arrives at the final position, the algorithm stops": the maze is one path (bottom row
+# east, second row west, west column north, fourth row east, top row west), and it ends in the
+# top-left bay behind the upper-blocked wall w205 at x = -30. The gap in the outer wall at
+# x = 45 is not the way out: it opens only onto the middle hall, which w14 closes off from the
+# path (README "Scenario file"; SimulatedWorld.PaperMazeGoalIsTheEndOfTheMazePathNotTheOuterGap).
+goal_region: {min: [-45, 30.4, 0], max: [-30.4, 45, 8]}
 
 # On the take-off pad (model "home" at x = y = -37.5), facing +x along the first corridor.
 start: {position: [-37.5, -37.5, 0.5], yaw_deg: 0}

@@ -54,7 +54,7 @@ TEST(Scenario, PaperMazeHasTable2Defaults) {
   EXPECT_TRUE(std::filesystem::exists(s.world_file));
   EXPECT_EQ(s.map_bounds.min, Eigen::Vector3d(-45, -45, 0));
   EXPECT_EQ(s.map_bounds.max, Eigen::Vector3d(45, 45, 8));
-  EXPECT_EQ(s.flight_volume.size(), 2u);
+  EXPECT_EQ(s.flight_volume.size(), 1u);
   EXPECT_EQ(s.start_position, Eigen::Vector3d(-37.5, -37.5, 0.5));
   EXPECT_EQ(s.takeoff_altitude, 2.0);
   EXPECT_EQ(s.camera.width, 640);
@@ -68,9 +68,13 @@ TEST(Scenario, PaperMazeHasTable2Defaults) {
   EXPECT_EQ(s.map.prob_miss, 0.35);
   EXPECT_EQ(s.map.search_depth, 15u);
   EXPECT_EQ(s.max_speed, 5.0);
-  EXPECT_TRUE(s.insideFlightVolume({50, 0, 2}));
-  EXPECT_FALSE(s.insideFlightVolume({50, 20, 2}));
+  EXPECT_TRUE(s.insideFlightVolume({-37.5, -37.5, 2}));
+  EXPECT_FALSE(s.insideFlightVolume({50, 0, 2}));  // past the outer gap: outside the maze
   EXPECT_FALSE(s.insideFlightVolume({0, 0, 9}));
+  EXPECT_FALSE(s.insideFlightVolume({0, 0, 0.5}));  // below the 1 m floor
+  // The goal: the bay at the end of the maze path, behind w205 at x = -30.
+  EXPECT_TRUE(s.goal_region.contains({-37.5, 37.5, 2}));
+  EXPECT_FALSE(s.goal_region.contains({-29, 37.5, 2}));
 }
 
 TEST(Scenario, MinimalFileTakesDefaultsAndFlightVolumeIsTheMapBounds) {

@@ -6,7 +6,8 @@ namespace peacock::metrics {
 namespace {
 
 TEST(MappingCollector, DerivesRateEfficiencyCoverageAndTimeAlignedVolume) {
-  MappingCollector collector(/*true_free_volume_m3=*/1000.0, /*reference_time_s=*/1.05);
+  MappingCollector collector(/*true_free_volume_m3=*/1200.0, /*observable_volume_m3=*/1000.0,
+                             /*reference_time_s=*/1.05);
   for (int i = 1; i <= 20; ++i) collector.onFrame({0.1 * i, 25.0 * i, 30.0 * i});
   EpisodeRecord record;
   record.table3.duration_s = 2.0;
@@ -17,13 +18,15 @@ TEST(MappingCollector, DerivesRateEfficiencyCoverageAndTimeAlignedVolume) {
   EXPECT_EQ(record.mapped_volume_unbounded_m3, 600.0);
   EXPECT_EQ(record.table3.average_rate_of_mapping_m3ps, 250.0);
   EXPECT_EQ(record.table3.mapping_efficiency_m3pm, 62.5);
-  EXPECT_EQ(record.coverage, 0.5);
+  EXPECT_EQ(record.true_free_volume_m3, 1200.0);
+  EXPECT_EQ(record.observable_volume_m3, 1000.0);
+  EXPECT_EQ(record.coverage, 0.5);  // of the observable volume
   EXPECT_EQ(record.frames, 20u);
   EXPECT_EQ(record.mapped_volume_at_reference_time_m3, 250.0);  // frame at t = 1.0
 }
 
 TEST(MappingCollector, SeriesCsvHasHeaderAndOneLinePerFrame) {
-  MappingCollector collector(0.0, 0.0);
+  MappingCollector collector(0.0, 0.0, 0.0);
   collector.onFrame({0.1, 1.5, 2.0});
   collector.onFrame({0.2, 3.0, 4.25});
   EXPECT_EQ(volumeSeriesCsv(collector.series()),

@@ -170,6 +170,7 @@ EpisodeOutput Episode::run() {
     context.goal_region = s_.goal_region;
     context.vehicle_radius = s_.vehicle_radius;
     context.max_speed = s_.max_speed;
+    context.max_acceleration = s_.max_acceleration;
     context.map_resolution = s_.map.resolution;
     context.seed = derivedSeed(options_.seed, kPlannerStream);
     planner_.setup(context);

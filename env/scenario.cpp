@@ -70,6 +70,7 @@ void readCamera(YamlFields fields, DepthCameraParams& camera) {
 void readVehicle(YamlFields fields, Scenario& s) {
   fields.read("radius", s.vehicle_radius);
   fields.read("max_speed", s.max_speed);
+  fields.read("max_acceleration", s.max_acceleration);
   double max_yaw_rate_deg = s.yaw.max_yaw_rate / kDegToRad;
   fields.read("max_yaw_rate_deg", max_yaw_rate_deg);
   s.yaw.max_yaw_rate = max_yaw_rate_deg * kDegToRad;
@@ -85,6 +86,8 @@ void readVehicle(YamlFields fields, Scenario& s) {
   fields.finish();
   if (!(s.vehicle_radius > 0.0)) fields.fail("radius", "expected a number > 0");
   if (!(s.max_speed > 0.0)) fields.fail("max_speed", "expected a number > 0");
+  if (!(s.max_acceleration > 0.0) || !std::isfinite(s.max_acceleration))
+    fields.fail("max_acceleration", "expected a finite number > 0 (m/s^2)");
   if (!(s.yaw.max_yaw_rate > 0.0)) fields.fail("max_yaw_rate_deg", "expected a number > 0");
   validateAt(fields, "quadrotor", [&] {
     const std::vector<InputError> found = q.problems();

@@ -32,7 +32,11 @@ struct Scenario {
   double reference_time = 140.24;  // s, the paper's duration: mapped volume is also reported there
   double vehicle_radius = 0.35;    // m, collision sphere
   double max_speed = 5.0;          // m/s, the same limit for every planner (Table 2)
-  YawPolicyParams yaw;             // the camera faces the direction of travel, rate-limited
+  // m/s^2, peak reference acceleration every planner must respect (not in the paper; see
+  // README "Choices"): 10 = 1 g, which an Iris-class vehicle with thrust-to-weight 2 tracks with
+  // thrust to spare for feedback (tilt <= 45 deg level, thrust never below zero).
+  double max_acceleration = 10.0;
+  YawPolicyParams yaw;  // the camera faces the direction of travel, rate-limited
   DepthCameraParams camera;
   MapParams map;
   QuadrotorParams quadrotor;

@@ -29,8 +29,9 @@ struct PlannerContext {
   env::Aabb goal_region;                 // reaching it ends the episode goal_reached
   double vehicle_radius = 0.35;          // m, collision sphere
   double max_speed = 5.0;                // m/s, same limit for every planner
-  double map_resolution = 0.5;           // m
-  std::uint64_t seed = 0;                // for planners that sample; derived from the episode seed
+  double max_acceleration = 10.0;  // m/s^2, peak reference acceleration, same for every planner
+  double map_resolution = 0.5;     // m
+  std::uint64_t seed = 0;          // for planners that sample; derived from the episode seed
 };
 
 /// Everything that changes between cycles. The map is read-only for the planner.

@@ -28,6 +28,7 @@ reference_time: 140.24 # s, the paper's duration; mapped volume is also reported
 vehicle:
   radius: 0.35    # m, collision sphere
   max_speed: 5.0  # m/s (Table 2, "Ours")
+  max_acceleration: 10.0  # m/s^2, peak reference acceleration for every planner (not in the paper)
 
 camera:           # Table 2
   width: 640

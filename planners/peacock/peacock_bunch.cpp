@@ -46,6 +46,25 @@ Eigen::Vector3d velocityAt(const env::PolynomialSegment& s, double t) {
   return s.coefficients * powers;
 }
 
+Eigen::Vector3d accelerationAt(const env::PolynomialSegment& s, double t) {
+  Eigen::Matrix<double, 8, 1> powers;
+  powers(0) = 0.0;
+  powers(1) = 0.0;
+  double tk = 1.0;
+  for (int k = 2; k < 8; ++k) {
+    powers(k) = static_cast<double>(k * (k - 1)) * tk;
+    tk *= t;
+  }
+  return s.coefficients * powers;
+}
+
+double peakAccelerationOf(const env::PolynomialSegment& s, int samples) {
+  double peak = 0.0;
+  for (int i = 0; i <= samples; ++i)
+    peak = std::max(peak, accelerationAt(s, s.duration * i / samples).norm());
+  return peak;
+}
+
 Eigen::Vector3d horizontal(double yaw) { return {std::cos(yaw), std::sin(yaw), 0.0}; }
 
 }  // namespace
@@ -76,6 +95,7 @@ PeacockBunch::PeacockBunch(const PeacockParams& params, double sample_spacing)
   const std::size_t n = static_cast<std::size_t>(candidates());
   const std::size_t nb = n * static_cast<std::size_t>(branches_);
   for (auto& v : first_) v.reserve(n);
+  for (auto& v : peak_acceleration_) v.reserve(n);
   second_.reserve(nb);
   for (auto& s : first_points_) {
     s.points.reserve(n * 12);
@@ -93,7 +113,25 @@ PeacockBunch::PeacockBunch(const PeacockParams& params, double sample_spacing)
           static_cast<BunchStart>(start) == BunchStart::rest ? rest_solver : solver;
       first_[start].push_back(first_solver.solve(from, firstStepEnd(static_cast<int>(c))));
       sample(first_[start].back(), first_points_[start]);
+      peak_acceleration_[start].push_back(
+          peakAccelerationOf(first_[start].back(), kAccelerationSamples));
     }
+  }
+  // Stopping paths: straight, so equal spacing in distance is exact.
+  const double stop_length = 0.5 * speed_ * params.recovery_brake_duration;
+  const int stop_points = std::max(1, static_cast<int>(std::ceil(stop_length / spacing_ - 1e-9)));
+  stopping_points_.points.reserve(n * static_cast<std::size_t>(stop_points));
+  stopping_points_.offsets.reserve(n + 1);
+  stopping_points_.offsets.push_back(0);
+  for (std::size_t c = 0; c < n; ++c) {
+    const BoundaryState end = firstStepEnd(static_cast<int>(c));
+    const Eigen::Vector3d direction = end.velocity.normalized();
+    for (int k = 1; k <= stop_points; ++k) {
+      const Eigen::Vector3d p = end.position + stop_length * k / stop_points * direction;
+      stopping_points_.points.push_back(p);
+      reach_xy_ = std::max(reach_xy_, p.head<2>().norm());  // the scorer's cache must cover it
+    }
+    stopping_points_.offsets.push_back(stopping_points_.points.size());
   }
   for (std::size_t c = 0; c < n; ++c) {
     const BoundaryState from = firstStepEnd(static_cast<int>(c));
@@ -144,6 +182,10 @@ std::span<const Eigen::Vector3d> PeacockBunch::firstStepPoints(BunchStart start,
 
 std::span<const Eigen::Vector3d> PeacockBunch::secondStepPoints(int candidate, int branch) const {
   return second_points_.of(static_cast<std::size_t>(candidate * branches_ + branch));
+}
+
+std::span<const Eigen::Vector3d> PeacockBunch::stoppingPoints(int candidate) const {
+  return stopping_points_.of(static_cast<std::size_t>(candidate));
 }
 
 std::size_t PeacockBunch::pointCount() const {

@@ -67,7 +67,19 @@ class PeacockBunch {
 
   std::span<const Eigen::Vector3d> firstStepPoints(BunchStart start, int candidate) const;
   std::span<const Eigen::Vector3d> secondStepPoints(int candidate, int branch) const;
+  /// Points of the straight stopping path beyond a first step's end: along its end velocity,
+  /// at the sample spacing (or less), up to v * recovery_brake_duration / 2 (how far the
+  /// recovery brake travels from cruise speed), end included. Shared by both starts.
+  std::span<const Eigen::Vector3d> stoppingPoints(int candidate) const;
   std::size_t pointCount() const;  // all points of one start's first steps + all second steps
+
+  /// Peak |acceleration| (m/s^2) of a first step, sampled at kAccelerationSamples + 1 evenly
+  /// spaced times including both ends. Body-frame yaw does not change it, so it holds for the
+  /// re-anchored world-frame step too.
+  double peakAcceleration(BunchStart start, int candidate) const {
+    return peak_acceleration_[static_cast<int>(start)][static_cast<std::size_t>(candidate)];
+  }
+  static constexpr int kAccelerationSamples = 64;
 
   /// Bounds of every sample point and trajectory: max horizontal distance from the origin and
   /// the z range (for sizing a local lookup cache).
@@ -92,6 +104,8 @@ class PeacockBunch {
   std::vector<env::PolynomialSegment> second_;    // candidate * branches + branch
   Samples first_points_[2];
   Samples second_points_;
+  Samples stopping_points_;
+  std::vector<double> peak_acceleration_[2];  // by BunchStart, per candidate
   double reach_xy_ = 0.0, min_z_ = 0.0, max_z_ = 0.0;
 };
 

@@ -92,6 +92,7 @@ std::vector<ParamProblem> validate(const PeacockParams& p) {
   }
   requirePositive(out, "recovery_yaw_duration", p.recovery_yaw_duration);
   requirePositive(out, "recovery_brake_duration", p.recovery_brake_duration);
+  requirePositive(out, "recovery_probe_range", p.recovery_probe_range);
   if (!std::isfinite(p.rest_start_period_factor) || p.rest_start_period_factor < 1.0) {
     out.push_back({"rest_start_period_factor",
                    "expected a number >= 1, got " + std::to_string(p.rest_start_period_factor)});
@@ -134,11 +135,17 @@ PeacockParams peacockParamsFromYaml(env::YamlFields& fields) {
   fields.read("safety_check", p.safety_check);
   fields.read("safety_margin", p.safety_margin);
   fields.read("unknown_first_step_blocks", p.unknown_first_step_blocks);
+  fields.read("unknown_in_safety_ball_blocks", p.unknown_in_safety_ball_blocks);
   fields.read("flight_volume_check", p.flight_volume_check);
+  fields.read("acceleration_check", p.acceleration_check);
+  fields.read("stopping_path_check", p.stopping_path_check);
   fields.read("replan_lead_time", p.replan_lead_time);
   fields.read("anchor_at_reference", p.anchor_at_reference);
   fields.read("rest_start_period_factor", p.rest_start_period_factor);
   fields.read("recovery_yaw_step_deg", p.recovery_yaw_step_deg);
+  fields.read("recovery_toward_unknown", p.recovery_toward_unknown);
+  fields.read("recovery_stop_first", p.recovery_stop_first);
+  fields.read("recovery_probe_range", p.recovery_probe_range);
   fields.read("recovery_yaw_duration", p.recovery_yaw_duration);
   fields.read("recovery_brake_duration", p.recovery_brake_duration);
   fields.read("max_consecutive_recoveries", p.max_consecutive_recoveries);

@@ -64,9 +64,25 @@ struct PeacockParams {
   // the paper, on by default because the literal reading (false) crashes into an unseen wall
   // within 2 s on the maze (README "Reproduction"; design.md saw the same).
   bool unknown_first_step_blocks = true;
+  // true: an unknown cell inside a first-step point's safety ball blocks it too. An ADDITION:
+  // a 0.8 m wall seen from one side leaves its far half unknown, and a vehicle later flying
+  // along that unseen face passed the occupied-only ball test and touched the wall.
+  bool unknown_in_safety_ball_blocks = true;
   // Points outside the union of PlannerContext::flight_volume boxes are blocked like occupied
   // ones (the maze is open to the sky). An empty flight volume means no limit.
   bool flight_volume_check = true;
+  // true: a candidate whose first step needs a peak acceleration above the scenario's
+  // vehicle.max_acceleration (PlannerContext::max_acceleration) is blocked. An ADDITION: with
+  // T = 1 s at 5 m/s the paper's bunch asks up to 33 m/s^2 (a 60 deg turn or a 40 deg climb
+  // within one second), which no real quadrotor tracks; the dynamic vehicle fell behind such
+  // references and hit the ground. Off reproduces the paper's bunch unfiltered.
+  bool acceleration_check = true;
+  // true: a candidate is blocked unless the straight stopping path beyond its first step (the
+  // recovery brake from cruise speed: v * recovery_brake_duration / 2 along the end velocity)
+  // passes the same tests as a first-step point; those points add nothing to the score. An
+  // ADDITION: a first step that ends at 5 m/s facing a wall 0.5 m away passes every point test
+  // yet leaves no way to stop, and the vehicle hit the wall on the next cycle.
+  bool stopping_path_check = true;
 
   // --- Receding horizon and recovery ---
   // true: each plan starts from where the previous reference is now (position, velocity),
@@ -79,6 +95,17 @@ struct PeacockParams {
   // counter-clockwise). 45 deg is less than the camera's 60 deg horizontal FoV, so consecutive
   // views overlap, and 8 steps make a full turn.
   double recovery_yaw_step_deg = 45.0;
+  // true: a vehicle still moving when every candidate scores 0 first only brakes to rest and
+  // re-plans from rest, yawing only if that also scores 0. An addition: the rest bunch's
+  // longer first step can turn up to 60 deg within max_acceleration, which the cruise bunch
+  // cannot, so a sharp corner costs a stop rather than a blind 45 deg yaw.
+  bool recovery_stop_first = true;
+  // true: the first yaw of a recovery turns toward the side (left or right half-plane within
+  // recovery_probe_range) with more unknown space in view, and later steps keep that sense;
+  // false: always counter-clockwise. An addition: with one fixed sense a vehicle at a corridor
+  // end that must turn clockwise turned the long way round, back into explored space.
+  bool recovery_toward_unknown = true;
+  double recovery_probe_range = 10.0;    // m
   double recovery_yaw_duration = 1.0;    // s per yaw step (peak rate 35/16 * step / duration)
   double recovery_brake_duration = 1.0;  // s to brake from the current velocity to rest
   // Consecutive recoveries after which a further all-zero cycle reports no_informative_move.

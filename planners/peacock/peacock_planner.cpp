@@ -71,12 +71,20 @@ void PeacockPlanner::setup(const PlannerContext& context) {
     spacing = context.map_resolution;
   }
   bunch_.emplace(params_, spacing);
-  scorer_.emplace(params_, context.vehicle_radius, context.flight_volume);
+  if (params_.acceleration_check &&
+      !(context.max_acceleration > 0.0 && std::isfinite(context.max_acceleration))) {
+    throw env::InputError(
+        "", 0, "max_acceleration",
+        "expected a finite number > 0 (m/s^2), got " + std::to_string(context.max_acceleration));
+  }
+  scorer_.emplace(params_, context.vehicle_radius, context.flight_volume, context.max_acceleration);
   clearance_ = context.vehicle_radius + params_.safety_margin;
   flight_volume_ = params_.flight_volume_check ? context.flight_volume : std::vector<env::Aabb>{};
   last_score_ = ScoreResult{};
   last_start_ = BunchStart::rest;
   recoveries_ = 0;
+  recovery_sense_ = 1;
+  braked_ = false;
 }
 
 const PeacockBunch& PeacockPlanner::bunch() const {
@@ -105,6 +113,27 @@ double PeacockPlanner::brakeDuration(const env::VehicleState& state,
   const double stop_within = std::max(free_distance - clearance_, 0.0);
   // Never shorter than a tenth of the nominal brake: a planner cannot brake instantly.
   return std::clamp(2.0 * stop_within / speed, 0.1 * nominal, nominal);
+}
+
+int PeacockPlanner::recoverySense(const env::VehicleState& state,
+                                  const env::OccupancyMap& map) const {
+  if (!params_.recovery_toward_unknown) return 1;
+  const double step = 0.5 * map.params().resolution;
+  int unknown[2] = {0, 0};  // left (+), right (-)
+  for (int side = 0; side < 2; ++side) {
+    for (int degrees = 45; degrees <= 135; degrees += 15) {
+      const double angle = state.yaw + (side == 0 ? 1.0 : -1.0) * degrees * kDegToRad;
+      const Eigen::Vector3d direction(std::cos(angle), std::sin(angle), 0.0);
+      for (double d = step; d <= params_.recovery_probe_range; d += step) {
+        const Eigen::Vector3d p = state.position + d * direction;
+        if (!flight_volume_.empty() && !env::insideAny(flight_volume_, p)) break;
+        const env::CellState cell = map.state(p, 16);
+        if (cell == env::CellState::occupied) break;
+        if (cell == env::CellState::unknown) ++unknown[side];
+      }
+    }
+  }
+  return unknown[1] > unknown[0] ? -1 : 1;
 }
 
 env::Trajectory PeacockPlanner::stopTrajectory(const env::VehicleState& state,
@@ -168,6 +197,7 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
 
   if (last_score_.max_score > 0.0) {
     recoveries_ = 0;
+    braked_ = false;
     const int candidate = bunch_->index(last_score_.best_row, last_score_.best_col);
     result.status = PlanStatus::ok;
     result.trajectory = env::Trajectory({bunch_->firstStep(last_start_, candidate)})
@@ -184,14 +214,24 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
     result.message = why + " after " + std::to_string(recoveries_) + " consecutive recoveries";
     return result;
   }
+  if (params_.recovery_stop_first && !braked_ && state.velocity.norm() > kAtRest) {
+    braked_ = true;  // once: a tracking residue must not turn into an endless brake loop
+    result.status = PlanStatus::recovery;
+    result.trajectory = stopTrajectory(state, request.map, 0.0, 0.0);
+    result.replan_after = result.trajectory.duration();
+    result.message = why + "; braking to re-plan from rest";
+    return result;
+  }
+  braked_ = false;
+  if (recoveries_ == 0) recovery_sense_ = recoverySense(state, request.map);
   ++recoveries_;
   result.status = PlanStatus::recovery;
-  result.trajectory =
-      stopTrajectory(state, request.map, params_.recovery_yaw_step_deg * kDegToRad, 0.0);
+  const double yaw_step = recovery_sense_ * params_.recovery_yaw_step_deg;
+  result.trajectory = stopTrajectory(state, request.map, yaw_step * kDegToRad, 0.0);
   result.replan_after = result.trajectory.duration();
   result.message = why + "; recovery " + std::to_string(recoveries_) + " of " +
                    std::to_string(params_.max_consecutive_recoveries) + ": yaw in place by " +
-                   std::to_string(params_.recovery_yaw_step_deg) + " deg";
+                   std::to_string(yaw_step) + " deg";
   return result;
 }
 

@@ -17,10 +17,13 @@ namespace peacock::planners {
 /// plan(): picks the bunch start from the vehicle's speed along its heading (>= v/2: cruise,
 /// else rest, i.e. the first cycle and after a recovery), scores, and returns the best first
 /// step re-anchored at the current position and yaw with replan_after = T - replan_lead_time.
-/// When every candidate scores 0 it returns a recovery (PlanStatus::recovery): brake from the
-/// current velocity to rest over recovery_brake_duration (skipped at rest), then yaw in place
+/// When every candidate scores 0 it returns a recovery (PlanStatus::recovery). A moving vehicle
+/// with recovery_stop_first only brakes to rest (once) and re-plans from rest. Otherwise: brake
+/// from the current velocity to rest over recovery_brake_duration (skipped at rest), then yaw in
+/// place
 /// by recovery_yaw_step_deg over recovery_yaw_duration (explicit yaw, rest-to-rest min-snap
-/// profile); replan_after = the whole manoeuvre. After max_consecutive_recoveries such cycles
+/// profile), in the sense recoverySense() picks at the first recovery of a sequence;
+/// replan_after = the whole manoeuvre. After max_consecutive_recoveries such cycles
 /// in a row, a further all-zero cycle returns no_informative_move (with a brake-or-hold
 /// trajectory, so a runner that keeps tracking stays put). Any move resets the count.
 class PeacockPlanner final : public Planner {
@@ -42,6 +45,11 @@ class PeacockPlanner final : public Planner {
   const ScoreResult& lastScore() const { return last_score_; }
   BunchStart lastStart() const { return last_start_; }
   int consecutiveRecoveries() const { return recoveries_; }
+  /// +1 (counter-clockwise) or -1: the side, left or right of the heading, with more unknown
+  /// cells in view (rays every 15 deg from 45 to 135 deg off the heading at the vehicle's
+  /// altitude, each stopped by the first occupied cell, the flight volume or
+  /// recovery_probe_range); ties, and recovery_toward_unknown = false, give +1.
+  int recoverySense(const env::VehicleState& state, const env::OccupancyMap& map) const;
 
  private:
   // Seconds to brake from the current velocity so that the vehicle (radius + margin) stops
@@ -59,6 +67,8 @@ class PeacockPlanner final : public Planner {
   ScoreResult last_score_;
   BunchStart last_start_ = BunchStart::rest;
   int recoveries_ = 0;
+  int recovery_sense_ = 1;
+  bool braked_ = false;  // the latest plan was a brake-only recovery (recovery_stop_first)
 };
 
 }  // namespace peacock::planners

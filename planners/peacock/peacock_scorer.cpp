@@ -66,9 +66,11 @@ BestCell selectBest(const Eigen::MatrixXd& scores) {
 }
 
 PeacockScorer::PeacockScorer(const PeacockParams& params, double vehicle_radius,
-                             std::vector<env::Aabb> flight_volume)
+                             std::vector<env::Aabb> flight_volume, double max_acceleration)
     : params_(params),
       safety_radius_(params.safety_check ? vehicle_radius + params.safety_margin : 0.0),
+      max_acceleration_(params.acceleration_check ? max_acceleration
+                                                  : std::numeric_limits<double>::infinity()),
       flight_volume_(params.flight_volume_check ? std::move(flight_volume)
                                                 : std::vector<env::Aabb>{}) {}
 
@@ -143,7 +145,10 @@ PeacockScorer::Point PeacockScorer::classify(const env::OccupancyMap& map, const
             const double gap = std::max({min - p(a), 0.0, p(a) - (min + size)});
             d2 += gap * gap;
           }
-          if (d2 <= radius2 && cell(map, safety_grid_, index, r) == kOccupied) {
+          if (d2 > radius2) continue;
+          const std::uint8_t near = cell(map, safety_grid_, index, r);
+          if (near == kOccupied ||
+              (near == kUnknown && first_step && params_.unknown_in_safety_ball_blocks)) {
             return Point::blocked;
           }
         }
@@ -189,6 +194,10 @@ ScoreResult PeacockScorer::score(const PeacockBunch& bunch, BunchStart start,
 
   for (int c = 0; c < bunch.candidates(); ++c) {
     ++r.candidates;
+    if (bunch.peakAcceleration(start, c) > max_acceleration_) {
+      ++r.infeasible;
+      continue;  // its matrix cell stays 0
+    }
     bool dead = false;
     double total = 0.0;
     for (const Eigen::Vector3d& p : bunch.firstStepPoints(start, c)) {
@@ -198,6 +207,14 @@ ScoreResult PeacockScorer::score(const PeacockBunch& bunch, BunchStart start,
         break;
       }
       total += cls == Point::free ? a : b;
+    }
+    if (!dead && params_.stopping_path_check) {
+      for (const Eigen::Vector3d& p : bunch.stoppingPoints(c)) {
+        if (classify(map, world(p), true, r) == Point::blocked) {
+          dead = true;
+          break;
+        }
+      }
     }
     for (int branch = 0; !dead && branch < bunch.branches(); ++branch) {
       double sum = 0.0;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "env/aabb.hpp"
@@ -22,6 +23,7 @@ struct ScoreResult {
   std::uint64_t cell_queries = 0;  // cell states needed (centre + safety ball), cached or not
   std::uint64_t points = 0;        // sample points classified
   std::uint64_t candidates = 0;    // first-step candidates scored
+  std::uint64_t infeasible = 0;    // of them, blocked by the acceleration check (no map lookups)
 };
 
 /// Cell of the score matrix picked by Algorithm 1 lines 10-13.
@@ -50,8 +52,14 @@ BestCell selectBest(const Eigen::MatrixXd& scores);
 /// Each body-frame point is rotated by the current yaw (about z only) and translated to the
 /// current position, then classified at params.search_depth:
 ///  - blocked: its cell is occupied, or an occupied cell intersects its safety ball (when
-///    safety_check), or it is outside the flight volume (when flight_volume_check and the
-///    volume is not empty), or it is an unknown first-step point with unknown_first_step_blocks;
+///    safety_check; for a first-step point also an unknown one with
+///    unknown_in_safety_ball_blocks), or it is outside the flight volume (when flight_volume_check
+///    and the volume is not empty), or it is an unknown first-step point with
+///    unknown_first_step_blocks;
+///  - a whole candidate is blocked when a point of its stopping path (stopping_path_check) is
+///    blocked by the first-step tests; these points add nothing to the score;
+///  - a whole candidate is blocked, before any lookup, when acceleration_check is on and its
+///    first step's peak acceleration exceeds max_acceleration;
 ///  - otherwise free (+a) or unknown (+b).
 /// A blocked first-step point sets its candidate to 0 for good. A blocked second-step point
 /// does the same (whole_candidate) or drops only that branch's sum (branch_only). Second-step
@@ -62,9 +70,11 @@ BestCell selectBest(const Eigen::MatrixXd& scores);
 /// by many points (all candidates start together) costs one octree search.
 class PeacockScorer {
  public:
-  /// vehicle_radius: PlannerContext::vehicle_radius (the ball is radius + safety_margin).
+  /// vehicle_radius: PlannerContext::vehicle_radius (the ball is radius + safety_margin);
+  /// max_acceleration: PlannerContext::max_acceleration, used when params.acceleration_check.
   PeacockScorer(const PeacockParams& params, double vehicle_radius,
-                std::vector<env::Aabb> flight_volume);
+                std::vector<env::Aabb> flight_volume,
+                double max_acceleration = std::numeric_limits<double>::infinity());
 
   ScoreResult score(const PeacockBunch& bunch, BunchStart start, const env::OccupancyMap& map,
                     const Eigen::Vector3d& position, double yaw);
@@ -92,7 +102,8 @@ class PeacockScorer {
                  ScoreResult& r);
 
   PeacockParams params_;
-  double safety_radius_;  // 0 when the safety check is off
+  double safety_radius_;     // 0 when the safety check is off
+  double max_acceleration_;  // +infinity when the acceleration check is off
   std::vector<env::Aabb> flight_volume_;
   // Per-cycle state (preallocated; reused across cycles): the scoring cells at search_depth
   // and the safety-ball cells at safety_search_depth.

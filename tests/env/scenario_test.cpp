@@ -68,6 +68,7 @@ TEST(Scenario, PaperMazeHasTable2Defaults) {
   EXPECT_EQ(s.map.prob_miss, 0.35);
   EXPECT_EQ(s.map.search_depth, 15u);
   EXPECT_EQ(s.max_speed, 5.0);
+  EXPECT_EQ(s.max_acceleration, 10.0);
   EXPECT_TRUE(s.insideFlightVolume({-37.5, -37.5, 2}));
   EXPECT_FALSE(s.insideFlightVolume({50, 0, 2}));  // past the outer gap: outside the maze
   EXPECT_FALSE(s.insideFlightVolume({0, 0, 9}));
@@ -105,6 +106,14 @@ TEST(Scenario, WrongTypeNamesField) {
 TEST(Scenario, NonPositiveResolutionIsRejected) {
   const std::string message = errorOf("map:\n  resolution: 0\n");
   EXPECT_NE(message.find(":6: field 'map.resolution'"), std::string::npos) << message;
+}
+
+TEST(Scenario, NonPositiveMaxAccelerationIsRejected) {
+  for (const char* value : {"0", "-3", ".inf"}) {
+    const std::string message =
+        errorOf(std::string("vehicle:\n  max_acceleration: ") + value + "\n");
+    EXPECT_NE(message.find("field 'vehicle.max_acceleration'"), std::string::npos) << message;
+  }
 }
 
 TEST(Scenario, FieldOfViewOf180IsRejected) {

@@ -192,6 +192,44 @@ TEST_F(PeacockBunchTest, ReachBoundsEveryPoint) {
   EXPECT_LT(bunch.horizontalReach(), 10.5);
 }
 
+TEST_F(PeacockBunchTest, StoppingPathsRunStraightAlongTheEndVelocity) {
+  const double length = 0.5 * 5.0 * params.recovery_brake_duration;  // v Tb / 2 = 2.5 m
+  for (int c = 0; c < bunch.candidates(); ++c) {
+    const BoundaryState end = bunch.firstStepEnd(c);
+    const Eigen::Vector3d direction = end.velocity.normalized();
+    const auto points = bunch.stoppingPoints(c);
+    ASSERT_EQ(points.size(), 5u) << c;  // 2.5 m at 0.5 m spacing, end included
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Eigen::Vector3d expected =
+          end.position + length * static_cast<double>(k + 1) / 5.0 * direction;
+      EXPECT_NEAR((points[k] - expected).norm(), 0.0, 1e-12) << c << "," << k;
+    }
+    EXPECT_LE(points.back().head<2>().norm(), bunch.horizontalReach() + 1e-12);
+  }
+}
+
+TEST_F(PeacockBunchTest, PeakAccelerationIsZeroStraightAheadAndMirrorSymmetric) {
+  EXPECT_LT(bunch.peakAcceleration(BunchStart::cruise, bunch.index(4, 4)), 1e-9);
+  // From rest the straight step accelerates 0 -> 5 m/s over 5 m in 2 s: a nonzero peak.
+  const double rest = bunch.peakAcceleration(BunchStart::rest, bunch.index(4, 4));
+  EXPECT_GT(rest, 2.5);  // at least the mean 5 m/s / 2 s
+  EXPECT_LT(rest, 10.0);
+  for (const BunchStart start : {BunchStart::cruise, BunchStart::rest}) {
+    for (int row = 0; row < 9; ++row) {
+      for (int col = 0; col < 9; ++col) {
+        const double a = bunch.peakAcceleration(start, bunch.index(row, col));
+        EXPECT_NEAR(a, bunch.peakAcceleration(start, bunch.index(8 - row, col)), 1e-9);
+        EXPECT_NEAR(a, bunch.peakAcceleration(start, bunch.index(row, 8 - col)), 1e-9);
+      }
+    }
+  }
+  // Sharper turns and steeper climbs need more.
+  EXPECT_GT(bunch.peakAcceleration(BunchStart::cruise, bunch.index(0, 4)),
+            bunch.peakAcceleration(BunchStart::cruise, bunch.index(2, 4)));
+  EXPECT_GT(bunch.peakAcceleration(BunchStart::cruise, bunch.index(4, 8)),
+            bunch.peakAcceleration(BunchStart::cruise, bunch.index(4, 6)));
+}
+
 TEST(PeacockBunch, SpacingAndPeriodScaleTheBunch) {
   PeacockParams p;
   p.speed = 2.0;

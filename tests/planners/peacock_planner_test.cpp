@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -13,10 +14,16 @@
 namespace peacock::planners {
 namespace {
 
-// The paper's literal reading (unknown first-step points do not block).
+// The paper's literal reading: none of the additions that block candidates or change the
+// recovery (tests of an addition switch it on).
 PeacockParams literalParams() {
   PeacockParams p;
   p.unknown_first_step_blocks = false;
+  p.unknown_in_safety_ball_blocks = false;
+  p.stopping_path_check = false;
+  p.acceleration_check = false;
+  p.recovery_stop_first = false;
+  p.recovery_toward_unknown = false;
   return p;
 }
 
@@ -299,6 +306,81 @@ TEST_F(PeacockPlannerTest, RecoveryBrakeStopsInsideTheFlightVolumeEvenWhenTheWay
   EXPECT_LT(brake, 1.0);
   const Eigen::Vector3d rest = r.trajectory.sample(brake).position;
   EXPECT_TRUE(boxed.flight_volume[0].contains(rest)) << rest.transpose();
+}
+
+}  // namespace
+}  // namespace peacock::planners
+
+namespace peacock::planners {
+namespace {
+
+TEST_F(PeacockPlannerTest, StopFirstBrakesToRestOnceThenYawsFromRest) {
+  PeacockParams p = literalParams();
+  p.recovery_stop_first = true;
+  PeacockPlanner planner{p};
+  planner.setup(boxedIn(position));
+  const PlanResult brake = planner.plan({stateAt(position, yaw, 5.0), map, 0.0});
+  ASSERT_EQ(brake.status, PlanStatus::recovery);
+  ASSERT_EQ(brake.trajectory.segments().size(), 1u);  // brake only, no yaw
+  EXPECT_EQ(planner.consecutiveRecoveries(), 0);      // not a yaw step
+  const env::ReferenceSample end = brake.trajectory.sample(brake.trajectory.duration());
+  EXPECT_NEAR(end.velocity.norm(), 0.0, 1e-9);
+  EXPECT_NEAR(end.yaw, yaw, 1e-12);
+  // Still (slightly) moving on the next cycle, e.g. a tracking residue: no second brake-only,
+  // the yaw recovery follows.
+  const PlanResult yaw_step = planner.plan({stateAt(end.position, yaw, 0.01), map, 1.0});
+  ASSERT_EQ(yaw_step.status, PlanStatus::recovery);
+  EXPECT_EQ(planner.consecutiveRecoveries(), 1);
+  EXPECT_NEAR(yaw_step.trajectory.sample(yaw_step.trajectory.duration()).yaw, yaw + 45 * kDeg,
+              1e-9);
+}
+
+TEST_F(PeacockPlannerTest, RecoveryTurnsTowardTheSideWithMoreUnknownSpace) {
+  // Known free space on the left (+y) of a vehicle facing +x; the right is unknown.
+  env::ScanFrame scan;
+  scan.origin = position;
+  for (int a = 20; a <= 160; a += 2) {
+    for (const double dz : {-0.2, 0.0, 0.2}) {
+      const Eigen::Vector3d direction(std::cos(a * kDeg), std::sin(a * kDeg), dz);
+      scan.free_ray_ends.push_back(position + 16.0 * direction.normalized());
+    }
+  }
+  map.insert(scan);
+  PeacockParams p = literalParams();
+  p.recovery_toward_unknown = true;
+  PeacockPlanner planner{p};
+  planner.setup(boxedIn(position));
+  EXPECT_EQ(planner.recoverySense(stateAt(position, 0.0, 0.0), map), -1);  // clockwise
+  // Facing -x, the same free space is on the right: counter-clockwise.
+  EXPECT_EQ(planner.recoverySense(stateAt(position, std::numbers::pi, 0.0), map), 1);
+  // The yaw recovery uses it: 0 -> -45 deg.
+  const PlanResult r = planner.plan({stateAt(position, 0.0, 0.0), map, 0.0});
+  ASSERT_EQ(r.status, PlanStatus::recovery);
+  EXPECT_NEAR(r.trajectory.sample(r.trajectory.duration()).yaw, -45 * kDeg, 1e-9);
+  // Option off: always counter-clockwise.
+  PeacockPlanner fixed{literalParams()};
+  fixed.setup(boxedIn(position));
+  EXPECT_EQ(fixed.recoverySense(stateAt(position, 0.0, 0.0), map), 1);
+}
+
+TEST_F(PeacockPlannerTest, AccelerationCheckKeepsTheChosenStepWithinTheLimit) {
+  PeacockParams p = literalParams();
+  p.acceleration_check = true;
+  PeacockPlanner planner{p};
+  PlannerContext c = context();
+  c.max_acceleration = 10.0;
+  planner.setup(c);
+  const PlanResult r = planner.plan({stateAt(position, yaw, 5.0), map, 0.0});
+  ASSERT_EQ(r.status, PlanStatus::ok);
+  EXPECT_EQ(planner.lastStart(), BunchStart::cruise);
+  EXPECT_GT(planner.lastScore().infeasible, 0u);
+  double peak = 0.0;
+  for (int k = 0; k <= 200; ++k)
+    peak =
+        std::max(peak, r.trajectory.sample(r.trajectory.duration() * k / 200).acceleration.norm());
+  EXPECT_LE(peak, 10.0 + 1e-9);
+  c.max_acceleration = 0.0;
+  EXPECT_THROW(planner.setup(c), env::InputError);
 }
 
 }  // namespace

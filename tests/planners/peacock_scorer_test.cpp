@@ -4,8 +4,10 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "env/occupancy_map.hpp"
@@ -14,11 +16,13 @@
 namespace peacock::planners {
 namespace {
 
-// The paper's literal reading (unknown first-step points do not block); tests that need the
-// addition switch it on.
+// The paper's literal reading (no unknown-space blocking, no stopping path); tests that need
+// an addition switch it on. (The acceleration check only acts with a finite limit.)
 PeacockParams literalParams() {
   PeacockParams p;
   p.unknown_first_step_blocks = false;
+  p.unknown_in_safety_ball_blocks = false;
+  p.stopping_path_check = false;
   return p;
 }
 
@@ -65,6 +69,7 @@ struct Oracle {
   PeacockParams params = literalParams();
   double vehicle_radius = 0.35;
   std::vector<env::Aabb> flight;
+  double max_acceleration = std::numeric_limits<double>::infinity();
 
   enum Cls { kFree, kUnknown, kBlocked };
 
@@ -88,9 +93,10 @@ struct Oracle {
             const Eigen::Vector3d nearest = p.cwiseMax(lo).cwiseMin((lo.array() + c).matrix());
             if ((nearest - p).norm() > r) continue;
             const Eigen::Vector3d centre = (lo.array() + 0.5 * c).matrix();
-            if (map.state(centre, params.safety_search_depth) == env::CellState::occupied) {
+            const env::CellState near = map.state(centre, params.safety_search_depth);
+            if (near == env::CellState::occupied) return kBlocked;
+            if (near == env::CellState::unknown && first && params.unknown_in_safety_ball_blocks)
               return kBlocked;
-            }
           }
     }
     return s == env::CellState::free ? kFree : kUnknown;
@@ -101,12 +107,16 @@ struct Oracle {
     const Eigen::Matrix3d rz = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     Eigen::MatrixXd m(bunch.rows(), bunch.cols());
     for (int c = 0; c < bunch.candidates(); ++c) {
-      bool zero = false;
+      bool zero = params.acceleration_check && bunch.peakAcceleration(start, c) > max_acceleration;
       double total = 0.0;
       for (const Eigen::Vector3d& p : bunch.firstStepPoints(start, c)) {
         const Cls k = classify(map, position + rz * p, true);
         if (k == kBlocked) zero = true;
         total += k == kFree ? params.score_free : (k == kUnknown ? params.score_unknown : 0.0);
+      }
+      if (params.stopping_path_check) {
+        for (const Eigen::Vector3d& p : bunch.stoppingPoints(c))
+          if (classify(map, position + rz * p, true) == kBlocked) zero = true;
       }
       for (int b = 0; b < bunch.branches(); ++b) {
         bool branch_zero = false;
@@ -143,10 +153,11 @@ class PeacockScorerTest : public ::testing::Test {
   Eigen::Vector3d position{0.25, 0.25, 2.25};
 
   ScoreResult run(const PeacockParams& p, double radius = 0.35, std::vector<env::Aabb> flight = {},
-                  double yaw = 0.0, BunchStart start = BunchStart::cruise) {
-    PeacockScorer scorer(p, radius, flight);
+                  double yaw = 0.0, BunchStart start = BunchStart::cruise,
+                  double max_acceleration = std::numeric_limits<double>::infinity()) {
+    PeacockScorer scorer(p, radius, flight, max_acceleration);
     ScoreResult r = scorer.score(bunch, start, map, position, yaw);
-    Oracle oracle{p, radius, flight};
+    Oracle oracle{p, radius, flight, max_acceleration};
     const Eigen::MatrixXd expected = oracle.score(bunch, start, map, position, yaw);
     EXPECT_TRUE((r.matrix.array() == expected.array()).all()) << "scorer\n"
                                                               << r.matrix << "\noracle\n"
@@ -354,6 +365,70 @@ TEST_F(PeacockScorerTest, UnknownFirstStepBlocksOption) {
   EXPECT_GT(known.max_score, 0.0);
 }
 
+TEST_F(PeacockScorerTest, AccelerationCheckBlocksCandidatesAboveTheLimit) {
+  PeacockParams p = params;
+  // Cruise: straight ahead needs no acceleration; 15 deg level about 6.6 m/s^2; 60 deg turns
+  // and 40 deg climbs over 20 (README "Choices").
+  const int straight = bunch.index(4, 4);
+  EXPECT_LT(bunch.peakAcceleration(BunchStart::cruise, straight), 1e-6);
+  EXPECT_GT(bunch.peakAcceleration(BunchStart::cruise, bunch.index(0, 4)), 20.0);
+  EXPECT_GT(bunch.peakAcceleration(BunchStart::cruise, bunch.index(4, 8)), 20.0);
+  const ScoreResult r = run(p, 0.35, {}, 0.0, BunchStart::cruise, 10.0);
+  int allowed = 0;
+  for (int c = 0; c < bunch.candidates(); ++c) {
+    const bool feasible = bunch.peakAcceleration(BunchStart::cruise, c) <= 10.0;
+    EXPECT_EQ(r.matrix(c / 9, c % 9) > 0.0, feasible) << c;
+    allowed += feasible ? 1 : 0;
+  }
+  EXPECT_EQ(r.infeasible, static_cast<std::uint64_t>(81 - allowed));
+  EXPECT_GT(allowed, 1);
+  // The rest bunch's longer first step keeps every candidate under 10 m/s^2.
+  EXPECT_EQ(run(p, 0.35, {}, 0.0, BunchStart::rest, 10.0).infeasible, 0u);
+  // Off: the limit is ignored.
+  p.acceleration_check = false;
+  EXPECT_EQ(run(p, 0.35, {}, 0.0, BunchStart::cruise, 10.0).infeasible, 0u);
+}
+
+TEST_F(PeacockScorerTest, StoppingPathMustBeClearBeyondTheFirstStep) {
+  PeacockParams p = params;
+  p.search_depth = 16;
+  p.safety_check = false;
+  // 1.5 m past the straight first step's end (5 m): on its 2.5 m stopping path, before the
+  // second steps' own points reach it only on the straight branch.
+  const std::span<const Eigen::Vector3d> stop = bunch.stoppingPoints(bunch.index(4, 4));
+  ASSERT_FALSE(stop.empty());
+  EXPECT_NEAR(stop.back().x(), 5.0 + 0.5 * 5.0 * p.recovery_brake_duration, 1e-9);
+  markOccupied(map, position + Eigen::Vector3d(6.5, 0.0, 0.0));
+  p.second_step_occupied = SecondStepOccupied::branch_only;
+  EXPECT_GT(run(p).matrix(4, 4), 0.0);  // only the straight branch is dropped
+  p.stopping_path_check = true;
+  EXPECT_EQ(run(p).matrix(4, 4), 0.0);  // no room to stop
+}
+
+TEST_F(PeacockScorerTest, UnknownCellInAFirstStepSafetyBallBlocksWhenAsked) {
+  PeacockParams p = params;
+  p.unknown_first_step_blocks = true;
+  p.search_depth = 16;
+  // Every 0.5 m cell around the first steps known free, except one unknown cell beside the
+  // straight path; second steps stay unknown.
+  markFreeBox(map, position + Eigen::Vector3d(-1, -6, -4), position + Eigen::Vector3d(8, 6, 4),
+              0.5);
+  env::OccupancyMap holed(handMapParams());
+  for (double x = -1; x <= 8; x += 0.5)
+    for (double y = -6; y <= 6; y += 0.5)
+      for (double z = -4; z <= 4; z += 0.5) {
+        const Eigen::Vector3d q = position + Eigen::Vector3d(x, y, z);
+        if ((q - (position + Eigen::Vector3d(3.0, 0.5, 0.0))).norm() > 0.1) markFree(holed, q);
+      }
+  std::swap(map, holed);
+  const double with_hole_off = run(p).matrix(4, 4);
+  EXPECT_GT(with_hole_off, 0.0);
+  p.unknown_in_safety_ball_blocks = true;
+  EXPECT_EQ(run(p).matrix(4, 4), 0.0);
+  std::swap(map, holed);  // no hole: passes
+  EXPECT_GT(run(p).matrix(4, 4), 0.0);
+}
+
 TEST_F(PeacockScorerTest, PointsAreRotatedByYawAndTranslated) {
   PeacockParams p = params;
   p.search_depth = 16;
@@ -389,17 +464,23 @@ TEST_F(PeacockScorerTest, MatchesTheLiteralAlgorithmOnAClutteredMap) {
              {SecondStepOccupied::whole_candidate, SecondStepOccupied::branch_only}) {
           for (const bool unknown_blocks : {false, true}) {
             for (const BunchStart start : {BunchStart::cruise, BunchStart::rest}) {
-              PeacockParams p = params;
-              p.search_depth = depth;
-              p.safety_search_depth = safety_depth;
-              p.safety_check = safety;
-              p.second_step_occupied = mode;
-              p.unknown_first_step_blocks = unknown_blocks;
-              SCOPED_TRACE(testing::Message()
-                           << depth << safety_depth << safety << static_cast<int>(mode)
-                           << unknown_blocks << static_cast<int>(start));
-              const ScoreResult r = run(p, 0.35, {box}, yaw, start);  // compares with the oracle
-              nonzero += (r.matrix.array() > 0.0).count() > 0 ? 1 : 0;
+              // The three later additions together, so the oracle checks them on the same map.
+              for (const bool additions : {false, true}) {
+                PeacockParams p = params;
+                p.search_depth = depth;
+                p.safety_search_depth = safety_depth;
+                p.safety_check = safety;
+                p.second_step_occupied = mode;
+                p.unknown_first_step_blocks = unknown_blocks;
+                p.unknown_in_safety_ball_blocks = additions;
+                p.stopping_path_check = additions;
+                const double limit = additions ? 10.0 : std::numeric_limits<double>::infinity();
+                SCOPED_TRACE(testing::Message()
+                             << depth << safety_depth << safety << static_cast<int>(mode)
+                             << unknown_blocks << static_cast<int>(start) << additions);
+                const ScoreResult r = run(p, 0.35, {box}, yaw, start, limit);  // vs the oracle
+                nonzero += (r.matrix.array() > 0.0).count() > 0 ? 1 : 0;
+              }
             }
           }
         }

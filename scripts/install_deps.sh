@@ -3,6 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build git time
+  python3  # scripts/reproduce.sh formats its table with it
   libeigen3-dev liboctomap-dev libompl-dev libfcl-dev
   libbenchmark-dev libgtest-dev libgmock-dev
   libsdformat-dev libembree-dev libyaml-cpp-dev libcli11-dev

@@ -11,13 +11,19 @@ bench="$root/build/peacock-bench"
 scenario="$root/env/scenarios/paper_maze.yaml"
 mkdir -p "$out"
 
-# Planner variants: our defaults, and the paper's literal reading of Algorithm 1.
+# Planner variants (README "Reproduction"): our defaults; the defaults without the acceleration
+# check (the paper's unfiltered bunch); the paper's literal Algorithm 1 (every addition that
+# blocks candidates or changes the recovery off; the safety ball and flight volume stay); and
+# the defaults with the other reading of an occupied second-step point.
 printf '{}\n' >"$out/defaults.yaml"
-printf 'unknown_first_step_blocks: false\n' >"$out/literal.yaml"
+printf 'acceleration_check: false\n' >"$out/no_acceleration_check.yaml"
+printf '%s\n' 'unknown_first_step_blocks: false' 'unknown_in_safety_ball_blocks: false' \
+  'stopping_path_check: false' 'acceleration_check: false' 'recovery_stop_first: false' \
+  'recovery_toward_unknown: false' >"$out/literal.yaml"
 printf 'second_step_occupied: branch_only\n' >"$out/branch_only.yaml"
 
 rows=()
-for variant in defaults literal branch_only; do
+for variant in defaults no_acceleration_check literal branch_only; do
   for mode in kinematic dynamic; do
     dir="$out/${variant}_${mode}"
     "$bench" run --scenario "$scenario" --planner peacock --planner-params "$out/$variant.yaml" \

@@ -59,10 +59,10 @@ Eigen::Vector3d accelerationAt(const env::PolynomialSegment& s, double t) {
 }
 
 double peakAccelerationOf(const env::PolynomialSegment& s, int samples) {
-  double peak = 0.0;
+  double peak2 = 0.0;  // squared: one square root instead of one per sample
   for (int i = 0; i <= samples; ++i)
-    peak = std::max(peak, accelerationAt(s, s.duration * i / samples).norm());
-  return peak;
+    peak2 = std::max(peak2, accelerationAt(s, s.duration * i / samples).squaredNorm());
+  return std::sqrt(peak2);
 }
 
 Eigen::Vector3d horizontal(double yaw) { return {std::cos(yaw), std::sin(yaw), 0.0}; }
@@ -106,16 +106,48 @@ PeacockBunch::PeacockBunch(const PeacockParams& params, double sample_spacing)
   second_points_.offsets.reserve(nb + 1);
   second_points_.offsets.push_back(0);
 
+  // First steps: with ranges symmetric about 0, candidate (row, col) is the mirror image of
+  // (rows-1-row, col) in y and of (row, cols-1-col) in z. Mirroring the boundary states mirrors
+  // the min-snap solution exactly (it is linear in them), so only the quarter with
+  // row <= rows-1-row and col <= cols-1-col is solved and sampled; the rest is negated copies.
+  const bool mirror_y = params.yaw_min_deg == -params.yaw_max_deg;
+  const bool mirror_z = params.pitch_min_deg == -params.pitch_max_deg;
   for (int start = 0; start < 2; ++start) {
     const BoundaryState from = firstStepStart(static_cast<BunchStart>(start));
-    for (std::size_t c = 0; c < n; ++c) {
-      const MinSnapBoundarySolver& first_solver =
-          static_cast<BunchStart>(start) == BunchStart::rest ? rest_solver : solver;
-      first_[start].push_back(first_solver.solve(from, firstStepEnd(static_cast<int>(c))));
-      sample(first_[start].back(), first_points_[start]);
+    const MinSnapBoundarySolver& first_solver =
+        static_cast<BunchStart>(start) == BunchStart::rest ? rest_solver : solver;
+    Samples& points = first_points_[start];
+    for (int c = 0; c < candidates(); ++c) {
+      const int row = c / cols_;
+      const int col = c % cols_;
+      const bool flip_y = mirror_y && rows_ - 1 - row < row;
+      const bool flip_z = mirror_z && cols_ - 1 - col < col;
+      if (!flip_y && !flip_z) {
+        first_[start].push_back(first_solver.solve(from, firstStepEnd(c)));
+        sample(first_[start].back(), points);
+        peak_acceleration_[start].push_back(
+            peakAccelerationOf(first_[start].back(), kAccelerationSamples));
+        continue;
+      }
+      const int source = index(flip_y ? rows_ - 1 - row : row, flip_z ? cols_ - 1 - col : col);
+      const Eigen::Vector3d sign(1.0, flip_y ? -1.0 : 1.0, flip_z ? -1.0 : 1.0);
+      env::PolynomialSegment s = first_[start][static_cast<std::size_t>(source)];
+      s.coefficients = sign.asDiagonal() * s.coefficients;
+      first_[start].push_back(std::move(s));
+      const std::span<const Eigen::Vector3d> mirrored = points.of(static_cast<std::size_t>(source));
+      const std::vector<Eigen::Vector3d> copy(mirrored.begin(), mirrored.end());
+      for (const Eigen::Vector3d& p : copy) {
+        points.points.push_back(sign.cwiseProduct(p));
+        noteExtent(points.points.back());
+      }
+      points.offsets.push_back(points.points.size());
       peak_acceleration_[start].push_back(
-          peakAccelerationOf(first_[start].back(), kAccelerationSamples));
+          peak_acceleration_[start][static_cast<std::size_t>(source)]);
     }
+  }
+  if (mirror_z) {  // the mirrored steps' time-grid positions, which only their sources noted
+    min_z_ = std::min(min_z_, -max_z_);
+    max_z_ = std::max(max_z_, -min_z_);
   }
   // Stopping paths: straight, so equal spacing in distance is exact.
   const double stop_length = 0.5 * speed_ * params.recovery_brake_duration;
@@ -133,12 +165,51 @@ PeacockBunch::PeacockBunch(const PeacockParams& params, double sample_spacing)
     }
     stopping_points_.offsets.push_back(stopping_points_.points.size());
   }
+  // Second steps: each is one of branch_count base shapes (start at the origin with velocity
+  // v along x, branch yaw psi_b) rotated by the candidate's heading psi_i and moved to its
+  // first step's end. The min-snap solution is linear in the boundary states, so the rotated
+  // solution is exactly the solution for rotated boundary states, and arc-length sampling is
+  // rotation-invariant: 7 solves and samplings instead of 567.
+  std::vector<env::PolynomialSegment> base(static_cast<std::size_t>(branches_));
+  Samples base_points;
+  base_points.offsets.push_back(0);
+  std::vector<Eigen::Vector3d> base_grid;  // time-grid positions, for the reach bounds
+  for (int b = 0; b < branches_; ++b) {
+    BoundaryState from;
+    from.velocity = Eigen::Vector3d(speed_, 0.0, 0.0);
+    BoundaryState to;
+    to.position = speed_ * period_ * horizontal(branchYaw(b));
+    to.velocity = speed_ * horizontal(branchYaw(b));
+    base[static_cast<std::size_t>(b)] = solver.solve(from, to);
+    sample(base[static_cast<std::size_t>(b)], base_points, &base_grid);
+  }
+  double base_reach = 0.0;
+  double base_min_z = 0.0;
+  double base_max_z = 0.0;
+  for (const Eigen::Vector3d& q : base_grid) {
+    base_reach = std::max(base_reach, q.head<2>().norm());
+    base_min_z = std::min(base_min_z, q.z());
+    base_max_z = std::max(base_max_z, q.z());
+  }
   for (std::size_t c = 0; c < n; ++c) {
-    const BoundaryState from = firstStepEnd(static_cast<int>(c));
+    const Eigen::Vector3d origin = firstStepEnd(static_cast<int>(c)).position;
+    const double psi = yaw(static_cast<int>(c) / cols_);
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    rotation.topLeftCorner<2, 2>() << std::cos(psi), -std::sin(psi), std::sin(psi), std::cos(psi);
     for (int b = 0; b < branches_; ++b) {
-      second_.push_back(solver.solve(from, secondStepEnd(static_cast<int>(c), b)));
-      sample(second_.back(), second_points_);
+      env::PolynomialSegment s = base[static_cast<std::size_t>(b)];
+      s.coefficients = rotation * s.coefficients;
+      s.coefficients.col(0) += origin;
+      second_.push_back(std::move(s));
+      for (const Eigen::Vector3d& p : base_points.of(static_cast<std::size_t>(b)))
+        second_points_.points.push_back(origin + rotation * p);
+      second_points_.offsets.push_back(second_points_.points.size());
     }
+    // Bounds by the triangle inequality (rotation keeps norms; z is not rotated): tight for
+    // the straight candidate, which is the farthest-reaching, and O(1) per candidate.
+    reach_xy_ = std::max(reach_xy_, origin.head<2>().norm() + base_reach);
+    min_z_ = std::min(min_z_, origin.z() + base_min_z);
+    max_z_ = std::max(max_z_, origin.z() + base_max_z);
   }
 }
 
@@ -192,7 +263,14 @@ std::size_t PeacockBunch::pointCount() const {
   return first_points_[0].points.size() + second_points_.points.size();
 }
 
-void PeacockBunch::sample(const env::PolynomialSegment& segment, Samples& out) {
+void PeacockBunch::noteExtent(const Eigen::Vector3d& p) {
+  reach_xy_ = std::max(reach_xy_, p.head<2>().norm());
+  min_z_ = std::min(min_z_, p.z());
+  max_z_ = std::max(max_z_, p.z());
+}
+
+void PeacockBunch::sample(const env::PolynomialSegment& segment, Samples& out,
+                          std::vector<Eigen::Vector3d>* grid_out) {
   // Cumulative chord length over a uniform time grid approximates arc length s(t).
   std::array<double, kArcIntervals + 1> length{};
   std::array<Eigen::Vector3d, kArcIntervals + 1> at;
@@ -202,10 +280,10 @@ void PeacockBunch::sample(const env::PolynomialSegment& segment, Samples& out) {
     at[i] = positionAt(segment, i * dt);
     length[i] = length[i - 1] + (at[i] - at[i - 1]).norm();
   }
-  for (const Eigen::Vector3d& p : at) {
-    reach_xy_ = std::max(reach_xy_, p.head<2>().norm());
-    min_z_ = std::min(min_z_, p.z());
-    max_z_ = std::max(max_z_, p.z());
+  if (grid_out != nullptr) {
+    grid_out->insert(grid_out->end(), at.begin(), at.end());
+  } else {
+    for (const Eigen::Vector3d& p : at) noteExtent(p);
   }
   const double total = length[kArcIntervals];
   const int n = std::max(1, static_cast<int>(std::ceil(total / spacing_ - 1e-9)));

@@ -95,7 +95,11 @@ class PeacockBunch {
       return {points.data() + offsets[k], offsets[k + 1] - offsets[k]};
     }
   };
-  void sample(const env::PolynomialSegment& segment, Samples& out);
+  // Appends segment's sample points to out; its time-grid positions go to grid_out when given
+  // (a base shape, transformed later), else into the reach bounds.
+  void sample(const env::PolynomialSegment& segment, Samples& out,
+              std::vector<Eigen::Vector3d>* grid_out = nullptr);
+  void noteExtent(const Eigen::Vector3d& p);
 
   int rows_, cols_, branches_;
   double period_, speed_, spacing_;

@@ -178,7 +178,9 @@ EpisodeOutput Episode::run() {
   }
   while (running) {
     const double cpu_start = threadCpuSeconds();
-    const planners::PlanResult plan = planner_.plan({vehicle_.state(), *map_, episodeTime()});
+    const planners::PlanRequest request{vehicle_.state(), *map_, episodeTime(),
+                                        has_reference_ ? &last_reference_ : nullptr};
+    const planners::PlanResult plan = planner_.plan(request);
     const double cpu = threadCpuSeconds() - cpu_start;
     planning_.onPlan({episodeTime(), cpu, plan.status == planners::PlanStatus::recovery,
                       plan.stats.candidates_evaluated, plan.stats.map_lookups});

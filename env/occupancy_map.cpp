@@ -161,10 +161,41 @@ double OccupancyMap::knownVolume() const {
 
 std::size_t OccupancyMap::nodeCount() const { return tree_->size(); }
 
-std::uint64_t OccupancyMap::hash() const {
+std::string OccupancyMap::serialized() const {
   std::stringstream stream;
   tree_->write(stream);
-  const std::string bytes = stream.str();
+  return stream.str();
+}
+
+OccupancyMap OccupancyMap::readFull(const std::filesystem::path& file, const MapParams& params) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string(), 0, "", "cannot open the map file");
+  std::unique_ptr<octomap::AbstractOcTree> read(octomap::AbstractOcTree::read(in));
+  auto* tree = dynamic_cast<octomap::OcTree*>(read.get());
+  if (tree == nullptr) {
+    throw InputError(file.string(), 0, "",
+                     "expected an OctoMap .ot file holding an OcTree (as written by serialized())");
+  }
+  OccupancyMap map(params);
+  if (tree->getResolution() != map.params_.resolution) {
+    throw InputError(file.string(), 0, "resolution",
+                     "the map's resolution " + std::to_string(tree->getResolution()) +
+                         " m differs from the expected " + std::to_string(map.params_.resolution) +
+                         " m");
+  }
+  read.release();
+  map.tree_.reset(tree);
+  // The file carries the tree's own sensor model; the params' one governs from now on.
+  map.tree_->setProbHit(map.params_.prob_hit);
+  map.tree_->setProbMiss(map.params_.prob_miss);
+  map.tree_->setClampingThresMin(map.params_.clamping_min);
+  map.tree_->setClampingThresMax(map.params_.clamping_max);
+  map.tree_->setOccupancyThres(map.params_.occupancy_threshold);
+  return map;
+}
+
+std::uint64_t OccupancyMap::hash() const {
+  const std::string bytes = serialized();
   std::uint64_t h = 14695981039346656037ULL;  // FNV-1a 64 offset basis
   for (const char c : bytes) {
     h ^= static_cast<unsigned char>(c);

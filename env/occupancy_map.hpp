@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "env/aabb.hpp"
@@ -79,6 +80,14 @@ class OccupancyMap {
   std::uint64_t hash() const;
   /// Writes a .bt file that octovis opens; written to a temporary name and renamed.
   void writeBinary(const std::filesystem::path& file) const;
+  /// The tree's full serialization (an OctoMap .ot stream, log-odds included): what hash()
+  /// hashes and readFull() reads back exactly.
+  std::string serialized() const;
+  /// A map read from an .ot file written from serialized(): the same tree (equal hash()), with
+  /// params for later inserts and lookups. Known-volume tracking is off. Throws InputError
+  /// naming the file when it cannot be read, is not an OcTree, or its resolution differs
+  /// from params.resolution (field "resolution").
+  static OccupancyMap readFull(const std::filesystem::path& file, const MapParams& params);
 
   const octomap::OcTree& tree() const { return *tree_; }
 

@@ -91,7 +91,9 @@ int flyCommand(const EpisodeArgs& args, const std::string& waypoints, double spe
 }
 
 int runCommand(const EpisodeArgs& args, const std::string& planner_name,
-               const std::string& params_file, std::ostream& out) {
+               const std::string& params_file, double snapshot_at, std::ostream& out) {
+  if (!(snapshot_at >= 0.0) && snapshot_at != -1.0)
+    throw env::InputError("", 0, "--snapshot-at", "expected a time >= 0 s");
   const SimulatedWorld world = prepareWorld(args);
   YAML::Node params_node;
   if (!params_file.empty()) params_node = env::loadYamlFile(params_file);
@@ -99,6 +101,7 @@ int runCommand(const EpisodeArgs& args, const std::string& planner_name,
   const std::unique_ptr<planners::Planner> planner = planners::createPlanner(planner_name, params);
   EpisodeOptions options = episodeOptions(args);
   options.planner_params_yaml = params_node ? YAML::Dump(params_node) : "{}";
+  options.snapshot_time = snapshot_at;
   const EpisodeOutput output = runEpisode(world, *planner, options);
   writeEpisodeFiles(args.out_dir, output);
   out << metrics::table3Markdown(
@@ -131,6 +134,10 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   addEpisodeOptions(*run, run_args);
   run->add_option("--planner", planner_name, "planner name");
   run->add_option("--planner-params", params_file, "planner parameter YAML");
+  double snapshot_at = -1.0;
+  run->add_option("--snapshot-at", snapshot_at,
+                  "also save the first planning cycle at or after this episode time (s) as "
+                  "snapshot.yaml + snapshot.ot, for benchmarks");
 
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
@@ -148,7 +155,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   }
   try {
     if (*fly) return flyCommand(fly_args, waypoints, speed, out);
-    return runCommand(run_args, planner_name, params_file, out);
+    return runCommand(run_args, planner_name, params_file, snapshot_at, out);
   } catch (const env::InputError& e) {
     err << "peacock-bench: bad input: " << e.what() << "\n";
     return env::kBadInputExitStatus;

@@ -38,6 +38,7 @@ void writeEpisodeFiles(const std::filesystem::path& dir, const EpisodeOutput& ou
   metrics::writeFileAtomically(dir / "volume.csv", metrics::volumeSeriesCsv(output.volume_series));
   metrics::writeFileAtomically(dir / "trace.csv", traceCsv(output.trace));
   output.map->writeBinary(dir / "map.bt");
+  if (output.snapshot) writePlanSnapshot(dir, *output.snapshot);
 }
 
 }  // namespace peacock::bench

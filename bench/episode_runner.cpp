@@ -8,6 +8,7 @@
 #include "env/depth_camera.hpp"
 #include "env/takeoff.hpp"
 #include "env/yaw_policy.hpp"
+#include "metrics/build_info.hpp"
 #include "metrics/flight_collector.hpp"
 #include "metrics/mapping_collector.hpp"
 #include "metrics/planning_collector.hpp"
@@ -63,6 +64,7 @@ class Episode {
   bool step(const env::Trajectory& trajectory, double tau, bool counted);
   void sense(const env::ReferenceSample& ref, bool counted);
   void end(const std::string& status, const std::string& detail);
+  PlanSnapshot capture(const planners::PlanRequest& request) const;
   double episodeTime() const { return vehicle_.time() - takeoff_end_s_; }
 
   const SimulatedWorld& world_;
@@ -85,7 +87,23 @@ class Episode {
   std::uint64_t collisions_ = 0;
   env::ReferenceSample last_reference_;  // the tracked reference at the current time
   bool has_reference_ = false;
+  std::optional<PlanSnapshot> snapshot_;
 };
+
+PlanSnapshot Episode::capture(const planners::PlanRequest& request) const {
+  PlanSnapshot s;
+  s.time_s = request.sim_time;
+  s.state = request.state;
+  s.has_reference = request.reference != nullptr;
+  if (s.has_reference) s.reference = *request.reference;
+  s.map_params = request.map.params();
+  s.map_serialized = request.map.serialized();
+  s.map_hash = request.map.hash();
+  s.source = s_.name + ", planner " + planner_.name() + ", " + toString(options_.mode) +
+             " mode, seed " + std::to_string(options_.seed) + ", commit " +
+             metrics::currentBuildInfo().git_commit;
+  return s;
+}
 
 void Episode::end(const std::string& status, const std::string& detail) {
   status_ = status;
@@ -180,6 +198,8 @@ EpisodeOutput Episode::run() {
     const double cpu_start = threadCpuSeconds();
     const planners::PlanRequest request{vehicle_.state(), *map_, episodeTime(),
                                         has_reference_ ? &last_reference_ : nullptr};
+    if (!snapshot_ && options_.snapshot_time >= 0.0 && episodeTime() >= options_.snapshot_time)
+      snapshot_ = capture(request);
     const planners::PlanResult plan = planner_.plan(request);
     const double cpu = threadCpuSeconds() - cpu_start;
     planning_.onPlan({episodeTime(), cpu, plan.status == planners::PlanStatus::recovery,
@@ -221,6 +241,7 @@ EpisodeOutput Episode::run() {
   out.volume_series = mapping_.series();
   out.trace = std::move(trace_);
   out.map = std::move(map_);
+  out.snapshot = std::move(snapshot_);
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall_start;
   out.timing.wall_time_s = wall.count();
   out.timing.real_time_factor = wall.count() > 0.0 ? vehicle_.time() / wall.count() : 0.0;

@@ -2,9 +2,11 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "bench/plan_snapshot.hpp"
 #include "bench/simulated_world.hpp"
 #include "env/occupancy_map.hpp"
 #include "env/vehicle_simulator.hpp"
@@ -28,6 +30,9 @@ struct EpisodeOptions {
   env::VehicleMode mode = env::VehicleMode::kinematic;
   std::uint64_t seed = 0;  // recorded; camera noise and sampling planners derive theirs from it
   std::string planner_params_yaml = "{}";  // recorded with the result
+  // s of episode time: the first planning cycle at or after it is captured as a PlanSnapshot
+  // (negative: never). Capturing reads the map only, so results are unchanged.
+  double snapshot_time = -1.0;
 };
 
 /// Everything an episode produces.
@@ -37,6 +42,7 @@ struct EpisodeOutput {
   std::vector<metrics::FrameSample> volume_series;
   std::vector<TraceSample> trace;
   std::unique_ptr<env::OccupancyMap> map;
+  std::optional<PlanSnapshot> snapshot;  // when EpisodeOptions::snapshot_time was reached
 };
 
 /// Runs one episode: take-off (not counted), then the plan / track / sense loop in sim time

@@ -10,13 +10,13 @@
 #include <random>
 #include <vector>
 
-#include "env/depth_camera.hpp"
-#include "env/embree_scene.hpp"
+#include "bench/plan_snapshot.hpp"
 #include "env/occupancy_map.hpp"
-#include "env/world_loader.hpp"
+#include "env/scenario.hpp"
 #include "planners/min_snap.hpp"
 #include "planners/peacock/peacock_bunch.hpp"
 #include "planners/peacock/peacock_params.hpp"
+#include "planners/peacock/peacock_planner.hpp"
 #include "planners/peacock/peacock_scorer.hpp"
 
 namespace peacock::planners {
@@ -56,44 +56,34 @@ void BM_MinSnapSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_MinSnapSolve);
 
-// Realistic map: the paper maze seen by the depth camera (default stride) along 40 frames of the
-// first corridor (the same deterministic flight as the occupancy-map benchmark).
-struct MazeMap {
-  env::OccupancyMap map{env::MapParams{}};
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  double yaw = 0.0;
-};
-
-const MazeMap& mazeMap() {
-  static const std::unique_ptr<MazeMap> maze = [] {
-    auto m = std::make_unique<MazeMap>();
-    const env::EmbreeScene scene(
-        env::loadWorld(PEACOCK_SOURCE_DIR "/env/worlds/peacock_maze.world"));
-    env::DepthCamera camera(env::DepthCameraParams{}, scene);
-    for (int i = 0; i < 40; ++i) {
-      m->position = Eigen::Vector3d(-37.5 + 0.8 * i, -37.5 + 1.5 * std::sin(0.5 * i), 2.0);
-      m->yaw = 0.6 * std::sin(0.35 * i);
-      const Eigen::Matrix3d rotation =
-          Eigen::AngleAxisd(m->yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      m->map.insert(camera.capture(m->position, rotation).scan);
-    }
-    return m;
-  }();
-  return *maze;
-}
-
+// One real planning cycle: the stored snapshot of the default dynamic maze episode at 60 s
+// (bench/data/maze_t60, made by scripts/make_bench_assets.sh), replayed through the planner
+// with the maze scenario's context. Cruise bunch, the map as the planner saw it then.
 void BM_PeacockScoreCycle(benchmark::State& state) {
-  const MazeMap& maze = mazeMap();
-  const PeacockParams params;  // paper settings: depth 15, safety ball on
-  const PeacockBunch bunch(params, 0.5);
-  PeacockScorer scorer(params, kVehicleRadius, {});
-  ScoreResult r;
+  const bench::LoadedPlanSnapshot snap =
+      bench::loadPlanSnapshot(PEACOCK_SOURCE_DIR "/bench/data/maze_t60/snapshot.yaml");
+  const env::Scenario maze = env::loadScenario(PEACOCK_SOURCE_DIR "/env/scenarios/paper_maze.yaml");
+  PlannerContext context;
+  context.map_bounds = maze.map_bounds;
+  context.flight_volume = maze.flight_volume;
+  context.goal_region = maze.goal_region;
+  context.vehicle_radius = maze.vehicle_radius;
+  context.max_speed = maze.max_speed;
+  context.max_acceleration = maze.max_acceleration;
+  context.map_resolution = maze.map.resolution;
+  PeacockPlanner planner{PeacockParams{}};  // paper settings plus our default additions
+  planner.setup(context);
+  const PlanRequest request{snap.snapshot.state, snap.map, snap.snapshot.time_s,
+                            snap.snapshot.has_reference ? &snap.snapshot.reference : nullptr};
+  PlanResult result;
   for (auto _ : state) {
-    r = scorer.score(bunch, BunchStart::cruise, maze.map, maze.position, maze.yaw);
-    benchmark::DoNotOptimize(r.best_row);
+    result = planner.plan(request);
+    benchmark::DoNotOptimize(result.trajectory);
   }
-  setCounters(state, r);
-  state.counters["map_nodes"] = static_cast<double>(maze.map.nodeCount());
+  if (result.status != PlanStatus::ok) state.SkipWithError("the stored cycle did not plan a move");
+  setCounters(state, planner.lastScore());
+  state.counters["infeasible"] = static_cast<double>(planner.lastScore().infeasible);
+  state.counters["map_nodes"] = static_cast<double>(snap.map.nodeCount());
 }
 BENCHMARK(BM_PeacockScoreCycle)->Unit(benchmark::kMicrosecond);
 

@@ -42,7 +42,8 @@ void appendKey(std::string& out, const char* key, const Eigen::Vector3d& value) 
 
 void writePlanSnapshot(const std::filesystem::path& dir, const PlanSnapshot& snapshot) {
   std::filesystem::create_directories(dir);
-  std::string yaml = "# One planning cycle's inputs (bench/plan_snapshot.hpp). Numbers round-trip.\n";
+  std::string yaml =
+      "# One planning cycle's inputs (bench/plan_snapshot.hpp). Numbers round-trip.\n";
   yaml += "source: \"" + snapshot.source + "\"\n";
   appendKey(yaml, "time_s", snapshot.time_s);
   appendKey(yaml, "position", snapshot.state.position);

@@ -107,6 +107,10 @@ TEST(Cli, BadWaypointsAndBadOptionsExitTwo) {
   r = cli(
       {"run", "--scenario", scenario.path().string(), "--mode", "fast", "--out", out_dir.string()});
   EXPECT_EQ(r.status, 2);
+  r = cli({"run", "--scenario", scenario.path().string(), "--snapshot-at", "-5", "--out",
+           out_dir.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--snapshot-at"), std::string::npos) << r.err;
   r = cli({"run", "--bogus"});
   EXPECT_EQ(r.status, 2);
   r = cli({});

@@ -152,6 +152,29 @@ TEST(EpisodeRunner, SameInputsGiveBitIdenticalResultsInBothModes) {
   }
 }
 
+TEST(EpisodeRunner, SnapshotCapturesOneCycleAndChangesNothing) {
+  const TempScenario file;
+  const SimulatedWorld world = loadSimulatedWorld(env::loadScenario(file.path()));
+  const env::Trajectory path = waypointTrajectory({{0, 0, 2}, {5, -5, 2}, {0, -8, 3}}, 2.5);
+  planners::ScriptedPlanner plain_planner(path), snap_planner(path);
+  EpisodeOptions options;
+  options.mode = env::VehicleMode::dynamic;
+  const EpisodeOutput plain = runEpisode(world, plain_planner, options);
+  options.snapshot_time = 1.5;
+  const EpisodeOutput snapped = runEpisode(world, snap_planner, options);
+  EXPECT_FALSE(plain.snapshot.has_value());
+  ASSERT_TRUE(snapped.snapshot.has_value());
+  EXPECT_EQ(snapped.record.map_hash, plain.record.map_hash);
+  EXPECT_EQ(snapped.record.end_time_s, plain.record.end_time_s);
+  const PlanSnapshot& s = *snapped.snapshot;
+  EXPECT_GE(s.time_s, 1.5);
+  EXPECT_TRUE(s.has_reference);
+  // The scripted planner's only later cycle comes when its path ends, so here the map then
+  // is the final one.
+  EXPECT_EQ(s.map_hash, snapped.record.map_hash);
+  EXPECT_FALSE(s.map_serialized.empty());
+}
+
 TEST(EpisodeRunner, DerivedSeedsAreDistinctPerStreamAndEpisode) {
   EXPECT_NE(derivedSeed(0, 1), derivedSeed(0, 2));
   EXPECT_NE(derivedSeed(0, 1), derivedSeed(1, 1));

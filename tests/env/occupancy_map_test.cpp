@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 
@@ -267,6 +268,37 @@ TEST(OccupancyMap, WriteBinaryRoundTrip) {
   const octomap::OcTreeNode* node = loaded.search(5.25, 0.25, 0.25);
   ASSERT_NE(node, nullptr);
   EXPECT_TRUE(loaded.isNodeOccupied(node));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(OccupancyMap, SerializedMapReadsBackAsTheSameTree) {
+  OccupancyMap map{MapParams{}};
+  map.insert(wallFrame());
+  const std::filesystem::path dir = testing::uniqueTempPath("peacock_occupancy_map_full");
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "map.ot";
+  std::ofstream(file, std::ios::binary) << map.serialized();
+  const OccupancyMap loaded = OccupancyMap::readFull(file, MapParams{});
+  EXPECT_EQ(loaded.hash(), map.hash());
+  EXPECT_EQ(loaded.nodeCount(), map.nodeCount());
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(5.25, 0.25, 0.25), Eigen::Vector3d(2.25, 0.25, 0.25),
+        Eigen::Vector3d(-3.25, 4.25, 0.25)})
+    for (const unsigned depth : {15u, 16u}) EXPECT_EQ(loaded.state(p, depth), map.state(p, depth));
+
+  // Another resolution, a missing file and a file that is not an .ot are InputErrors.
+  MapParams coarse;
+  coarse.resolution = 1.0;
+  try {
+    OccupancyMap::readFull(file, coarse);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "resolution");
+    EXPECT_EQ(e.file(), file.string());
+  }
+  EXPECT_THROW(OccupancyMap::readFull(dir / "missing.ot", MapParams{}), InputError);
+  std::ofstream(dir / "junk.ot") << "not an octree\n";
+  EXPECT_THROW(OccupancyMap::readFull(dir / "junk.ot", MapParams{}), InputError);
   std::filesystem::remove_all(dir);
 }
 

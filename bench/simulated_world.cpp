@@ -80,9 +80,10 @@ SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario) {
   // The coverage reference: free space connected to the start through free cells and the
   // obstacle cells around it; space behind closed walls can never be seen.
   if (floodAffordable(scenario.map_bounds, cell)) {
+    const env::ShapeContainment solid(sim.world);
     const env::ReachableSpace connected(
         scenario.map_bounds, cell, hover,
-        [&](const Eigen::Vector3d& c) { return !env::pointInsideAnyShape(sim.world, c); });
+        [&](const Eigen::Vector3d& c) { return !solid.contains(c); });
     sim.connected_free_volume_m3 = connected.reachedVolumeIn(scenario.map_bounds);
     sim.observable_volume_m3 =
         sim.connected_free_volume_m3 + connected.surfaceVolumeIn(scenario.map_bounds);

@@ -15,12 +15,7 @@
 namespace peacock::env {
 namespace {
 
-// A shape prepared for many point tests: world-to-shape transform and world bounds.
-struct PreparedShape {
-  const Shape* shape = nullptr;
-  Eigen::Isometry3d world_to_shape = Eigen::Isometry3d::Identity();
-  Aabb bounds;  // unbounded for planes
-};
+using PreparedShape = ShapeContainment::Prepared;
 
 // Closed point-in-shape test in the shape's own frame.
 bool insideLocal(const Shape& shape, const Eigen::Vector3d& q) {
@@ -95,6 +90,16 @@ Axis makeAxis(double lo, double hi, double cell) {
 }
 
 }  // namespace
+
+ShapeContainment::ShapeContainment(const World& world) {
+  shapes_.reserve(world.shapes.size());
+  for (const Shape& shape : world.shapes) shapes_.push_back(prepare(shape));
+}
+
+bool ShapeContainment::contains(const Eigen::Vector3d& p) const {
+  return std::any_of(shapes_.begin(), shapes_.end(),
+                     [&p](const Prepared& s) { return insidePrepared(s, p); });
+}
 
 bool pointInsideAnyShape(const World& world, const Eigen::Vector3d& p) {
   for (const Shape& shape : world.shapes)

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
 
 #include "env/aabb.hpp"
 #include "env/world.hpp"
@@ -10,6 +12,24 @@ namespace peacock::env {
 /// True when p lies inside or on the boundary of any collision shape of the world
 /// (analytic closed tests: box, cylinder, sphere; a plane is the halfspace behind its normal).
 bool pointInsideAnyShape(const World& world, const Eigen::Vector3d& p);
+
+/// The same test for many points: each shape's inverse pose and world bounds are prepared
+/// once, and a point is tested only against shapes whose bounds contain it. Keeps a pointer to
+/// the world's shapes: the World must outlive it.
+class ShapeContainment {
+ public:
+  explicit ShapeContainment(const World& world);
+  bool contains(const Eigen::Vector3d& p) const;
+
+  struct Prepared {
+    const Shape* shape = nullptr;
+    Eigen::Isometry3d world_to_shape = Eigen::Isometry3d::Identity();
+    Aabb bounds;  // unbounded for planes
+  };
+
+ private:
+  std::vector<Prepared> shapes_;
+};
 
 /// The true free volume (m^3) inside `bounds`, the reference for the coverage metric: the
 /// bounds are cut into cubes of edge `cell` starting at bounds.min (the last cell on an axis

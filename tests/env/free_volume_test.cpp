@@ -83,6 +83,12 @@ TEST(FreeVolume, PointInsideAnyShapeIsClosed) {
   EXPECT_FALSE(pointInsideAnyShape(w, {1 + 1e-12, 0, 0}));
   EXPECT_TRUE(pointInsideAnyShape(w, {0, 0, 0}));
   EXPECT_FALSE(pointInsideAnyShape(World{}, {0, 0, 0}));
+  // The prepared form agrees, point for point.
+  const ShapeContainment prepared(w);
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(1, 0.5, -1), Eigen::Vector3d(1 + 1e-12, 0, 0),
+                                   Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(3, 3, 3)})
+    EXPECT_EQ(prepared.contains(p), pointInsideAnyShape(w, p)) << p.transpose();
+  EXPECT_FALSE(ShapeContainment(World{}).contains({0, 0, 0}));
 }
 
 TEST(FreeVolume, RejectsBadCellAndBounds) {

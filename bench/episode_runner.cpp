@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "bench/planner_context.hpp"
 #include "env/depth_camera.hpp"
 #include "env/takeoff.hpp"
 #include "env/yaw_policy.hpp"
@@ -182,16 +183,7 @@ EpisodeOutput Episode::run() {
   takeoff_end_s_ = vehicle_.time();
 
   if (running) {
-    planners::PlannerContext context;
-    context.map_bounds = s_.map_bounds;
-    context.flight_volume = s_.flight_volume;
-    context.goal_region = s_.goal_region;
-    context.vehicle_radius = s_.vehicle_radius;
-    context.max_speed = s_.max_speed;
-    context.max_acceleration = s_.max_acceleration;
-    context.map_resolution = s_.map.resolution;
-    context.seed = derivedSeed(options_.seed, kPlannerStream);
-    planner_.setup(context);
+    planner_.setup(plannerContext(s_, derivedSeed(options_.seed, kPlannerStream)));
     sense(takeoff.trajectory().sample(vehicle_.time()), true);  // the map at t = 0
   }
   while (running) {

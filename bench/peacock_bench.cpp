@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bench/plan_snapshot.hpp"
+#include "bench/planner_context.hpp"
 #include "env/occupancy_map.hpp"
 #include "env/scenario.hpp"
 #include "planners/min_snap.hpp"
@@ -63,16 +64,8 @@ void BM_PeacockScoreCycle(benchmark::State& state) {
   const bench::LoadedPlanSnapshot snap =
       bench::loadPlanSnapshot(PEACOCK_SOURCE_DIR "/bench/data/maze_t60/snapshot.yaml");
   const env::Scenario maze = env::loadScenario(PEACOCK_SOURCE_DIR "/env/scenarios/paper_maze.yaml");
-  PlannerContext context;
-  context.map_bounds = maze.map_bounds;
-  context.flight_volume = maze.flight_volume;
-  context.goal_region = maze.goal_region;
-  context.vehicle_radius = maze.vehicle_radius;
-  context.max_speed = maze.max_speed;
-  context.max_acceleration = maze.max_acceleration;
-  context.map_resolution = maze.map.resolution;
   PeacockPlanner planner{PeacockParams{}};  // paper settings plus our default additions
-  planner.setup(context);
+  planner.setup(bench::plannerContext(maze, 0));
   const PlanRequest request{snap.snapshot.state, snap.map, snap.snapshot.time_s,
                             snap.snapshot.has_reference ? &snap.snapshot.reference : nullptr};
   PlanResult result;

@@ -1,0 +1,18 @@
+#include "bench/planner_context.hpp"
+
+namespace peacock::bench {
+
+planners::PlannerContext plannerContext(const env::Scenario& scenario, std::uint64_t seed) {
+  planners::PlannerContext context;
+  context.map_bounds = scenario.map_bounds;
+  context.flight_volume = scenario.flight_volume;
+  context.goal_region = scenario.goal_region;
+  context.vehicle_radius = scenario.vehicle_radius;
+  context.max_speed = scenario.max_speed;
+  context.max_acceleration = scenario.max_acceleration;
+  context.map_resolution = scenario.map.resolution;
+  context.seed = seed;
+  return context;
+}
+
+}  // namespace peacock::bench

@@ -1,0 +1,27 @@
+#include "bench/planner_context.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace peacock::bench {
+namespace {
+
+TEST(PlannerContext, CarriesTheScenarioLimitsAndBounds) {
+  const env::Scenario maze =
+      env::loadScenario(std::string(PEACOCK_SOURCE_DIR) + "/env/scenarios/paper_maze.yaml");
+  const planners::PlannerContext c = plannerContext(maze, 77);
+  EXPECT_EQ(c.map_bounds.min, maze.map_bounds.min);
+  EXPECT_EQ(c.map_bounds.max, maze.map_bounds.max);
+  ASSERT_EQ(c.flight_volume.size(), maze.flight_volume.size());
+  EXPECT_EQ(c.flight_volume[0].min, maze.flight_volume[0].min);
+  EXPECT_EQ(c.goal_region.max, maze.goal_region.max);
+  EXPECT_EQ(c.vehicle_radius, 0.35);
+  EXPECT_EQ(c.max_speed, 5.0);
+  EXPECT_EQ(c.max_acceleration, 10.0);
+  EXPECT_EQ(c.map_resolution, 0.5);
+  EXPECT_EQ(c.seed, 77u);
+}
+
+}  // namespace
+}  // namespace peacock::bench

@@ -4,9 +4,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <random>
 
 #include "bench/planner_context.hpp"
 #include "env/depth_camera.hpp"
+#include "env/input_error.hpp"
 #include "env/takeoff.hpp"
 #include "env/yaw_policy.hpp"
 #include "metrics/build_info.hpp"
@@ -19,6 +21,7 @@ namespace {
 
 constexpr std::uint64_t kCameraNoiseStream = 1;
 constexpr std::uint64_t kPlannerStream = 2;
+constexpr std::uint64_t kStartStream = 3;
 
 double threadCpuSeconds() {
   timespec ts{};
@@ -26,11 +29,29 @@ double threadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-env::VehicleState restingState(const env::Scenario& s) {
+// The start pose of this episode: the scenario's, moved by the seed's jitter. A jittered pose
+// inside an obstacle (at the start or at the hover point) is an InputError naming the seed.
+env::VehicleState startState(const SimulatedWorld& world, std::uint64_t seed) {
+  const env::Scenario& s = world.scenario;
   env::VehicleState state;
   state.position = s.start_position;
   state.yaw = s.start_yaw;
-  state.rotation = Eigen::AngleAxisd(s.start_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  if (s.start_jitter_position > 0.0 || s.start_jitter_yaw > 0.0) {
+    std::mt19937_64 rng(derivedSeed(seed, kStartStream));
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    state.position.x() += s.start_jitter_position * unit(rng);
+    state.position.y() += s.start_jitter_position * unit(rng);
+    state.yaw += s.start_jitter_yaw * unit(rng);
+    const Eigen::Vector3d hover(state.position.x(), state.position.y(), s.takeoff_altitude);
+    for (const Eigen::Vector3d& p : {state.position, hover}) {
+      if (const auto hit = world.collision->sphereCollides(p, s.vehicle_radius)) {
+        throw env::InputError(
+            s.file, 0, "start.jitter_position",
+            "seed " + std::to_string(seed) + " moves the start into obstacle '" + hit->model + "'");
+      }
+    }
+  }
+  state.rotation = Eigen::AngleAxisd(state.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return state;
 }
 
@@ -44,8 +65,9 @@ class Episode {
         options_(options),
         camera_(cameraParams(), *world.scene),
         map_(std::make_unique<env::OccupancyMap>(s_.map)),
-        vehicle_(s_.quadrotor, s_.controller, options.mode, restingState(s_)),
-        yaw_(s_.start_yaw, s_.yaw),
+        start_(startState(world, options.seed)),
+        vehicle_(s_.quadrotor, s_.controller, options.mode, start_),
+        yaw_(start_.yaw, s_.yaw),
         mapping_(world.true_free_volume_m3, world.observable_volume_m3, s_.reference_time) {
     map_->trackKnownVolume(s_.map_bounds);
     steps_per_frame_ = std::max<std::int64_t>(
@@ -75,6 +97,7 @@ class Episode {
   env::DepthCamera camera_;
   env::DepthFrame frame_;
   std::unique_ptr<env::OccupancyMap> map_;
+  env::VehicleState start_;
   env::VehicleSimulator vehicle_;
   env::YawPolicy yaw_;
   metrics::FlightCollector flight_;
@@ -220,6 +243,8 @@ EpisodeOutput Episode::run() {
   r.planner_params = options_.planner_params_yaml;
   r.mode = toString(options_.mode);
   r.seed = options_.seed;
+  r.start_position = start_.position;
+  r.start_yaw = start_.yaw;
   r.status = status_;
   r.status_detail = detail_;
   r.end_time_s = episodeTime();

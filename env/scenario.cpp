@@ -141,8 +141,16 @@ Scenario loadScenario(const std::filesystem::path& file) {
   start.require("position", s.start_position);
   double yaw_deg = 0.0;
   start.read("yaw_deg", yaw_deg);
+  start.read("jitter_position", s.start_jitter_position);
+  double jitter_yaw_deg = 0.0;
+  start.read("jitter_yaw_deg", jitter_yaw_deg);
   start.finish();
   s.start_yaw = yaw_deg * kDegToRad;
+  s.start_jitter_yaw = jitter_yaw_deg * kDegToRad;
+  if (!(s.start_jitter_position >= 0.0) || !std::isfinite(s.start_jitter_position))
+    start.fail("jitter_position", "expected a finite number >= 0 (m)");
+  if (!(jitter_yaw_deg >= 0.0 && jitter_yaw_deg <= 180.0))
+    start.fail("jitter_yaw_deg", "expected an angle in [0, 180] degrees");
 
   root.read("takeoff_altitude", s.takeoff_altitude);
   root.read("time_limit", s.time_limit);

@@ -27,6 +27,11 @@ struct Scenario {
   Aabb goal_region;                 // reaching it ends the episode goal_reached
   Eigen::Vector3d start_position = Eigen::Vector3d::Zero();  // on the ground (vehicle centre)
   double start_yaw = 0.0;                                    // rad
+  // Per-episode perturbation of the start, drawn from the episode seed: x and y uniform in
+  // +-start_jitter_position m, yaw in +-start_jitter_yaw rad. 0 (the default) = the fixed start,
+  // so the seed changes nothing for a deterministic planner; suites set it to spread episodes.
+  double start_jitter_position = 0.0;
+  double start_jitter_yaw = 0.0;
   double takeoff_altitude = 2.0;   // m above the start (paper Section 4: two metres)
   double time_limit = 400.0;       // s of episode time after take-off
   double reference_time = 140.24;  // s, the paper's duration: mapped volume is also reported there

@@ -30,6 +30,10 @@ std::string episodeJson(const EpisodeRecord& r, const BuildInfo& build) {
   json.endObject();
   json.key("mode").value(r.mode);
   json.key("seed").value(r.seed);
+  json.key("start_position_m").beginArray();
+  for (int i = 0; i < 3; ++i) json.value(r.start_position[i]);
+  json.endArray();
+  json.key("start_yaw_rad").value(r.start_yaw);
   json.key("build").beginObject();
   json.key("git_commit").value(build.git_commit);
   json.key("compiler").value(build.compiler);

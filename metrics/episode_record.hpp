@@ -33,6 +33,8 @@ struct EpisodeRecord {
   std::string planner_params;  // the effective parameters, as YAML text
   std::string mode;            // kinematic | dynamic
   std::uint64_t seed = 0;
+  Eigen::Vector3d start_position = Eigen::Vector3d::Zero();  // after the seed's jitter
+  double start_yaw = 0.0;                                    // rad, after the seed's jitter
 
   // How it ended.
   std::string

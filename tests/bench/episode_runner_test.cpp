@@ -175,6 +175,52 @@ TEST(EpisodeRunner, SnapshotCapturesOneCycleAndChangesNothing) {
   EXPECT_FALSE(s.map_serialized.empty());
 }
 
+TEST(EpisodeRunner, StartJitterMovesTheStartPerSeedWithinItsBounds) {
+  // TempScenario appends keys: a second start block would be a duplicate, so build the
+  // scenario and set the jitter directly.
+  const TempScenario file;
+  env::Scenario scenario = env::loadScenario(file.path());
+  const env::Trajectory hold = constantVelocity({0, 0, 2}, {0, 0, 0}, 0.5);
+  auto startOf = [&](const env::Scenario& s, std::uint64_t seed) {
+    const SimulatedWorld world = loadSimulatedWorld(s);
+    planners::ScriptedPlanner planner(hold);
+    EpisodeOptions options;
+    options.seed = seed;
+    const EpisodeOutput out = runEpisode(world, planner, options);
+    return std::pair{out.record.start_position, out.record.start_yaw};
+  };
+  // No jitter: every seed starts at the scenario's pose.
+  EXPECT_EQ(startOf(scenario, 1).first, scenario.start_position);
+  EXPECT_EQ(startOf(scenario, 2).second, scenario.start_yaw);
+
+  scenario.start_jitter_position = 0.5;
+  scenario.start_jitter_yaw = 0.2;
+  const auto a = startOf(scenario, 1);
+  const auto b = startOf(scenario, 2);
+  EXPECT_NE(a.first, b.first);
+  EXPECT_EQ(startOf(scenario, 1).first, a.first);  // same seed, same start
+  for (const auto& [p, yaw] : {a, b}) {
+    EXPECT_LE(std::abs(p.x() - scenario.start_position.x()), 0.5);
+    EXPECT_LE(std::abs(p.y() - scenario.start_position.y()), 0.5);
+    EXPECT_EQ(p.z(), scenario.start_position.z());
+    EXPECT_LE(std::abs(yaw - scenario.start_yaw), 0.2);
+  }
+
+  // A jitter that can reach the wall at x = 9.6 from x = 9: some seed lands inside it.
+  scenario.start_position.x() = 9.0;
+  scenario.start_jitter_position = 1.5;
+  int errors = 0;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    try {
+      startOf(scenario, seed);
+    } catch (const env::InputError& e) {
+      EXPECT_EQ(e.field(), "start.jitter_position");
+      ++errors;
+    }
+  }
+  EXPECT_GT(errors, 0);
+}
+
 TEST(EpisodeRunner, DerivedSeedsAreDistinctPerStreamAndEpisode) {
   EXPECT_NE(derivedSeed(0, 1), derivedSeed(0, 2));
   EXPECT_NE(derivedSeed(0, 1), derivedSeed(1, 1));

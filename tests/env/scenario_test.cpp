@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
+#include <string>
 
 #include "env/input_error.hpp"
 #include "tests/unique_temp_path.hpp"
@@ -113,6 +115,29 @@ TEST(Scenario, NonPositiveMaxAccelerationIsRejected) {
     const std::string message =
         errorOf(std::string("vehicle:\n  max_acceleration: ") + value + "\n");
     EXPECT_NE(message.find("field 'vehicle.max_acceleration'"), std::string::npos) << message;
+  }
+}
+
+TEST(Scenario, StartJitterIsReadAndChecked) {
+  const std::string head =
+      "world: /tmp/none.world\n"
+      "map_bounds: {min: [-45, -45, 0], max: [45, 45, 8]}\n"
+      "goal_region: {min: [45, -15, 0], max: [60, 15, 8]}\n";
+  const ScenarioFile good(head +
+                          "start: {position: [0, 0, 0.5], jitter_position: 0.5, "
+                          "jitter_yaw_deg: 90}\n");
+  const Scenario s = loadScenario(good.path());
+  EXPECT_EQ(s.start_jitter_position, 0.5);
+  EXPECT_NEAR(s.start_jitter_yaw, std::numbers::pi / 2, 1e-15);
+  EXPECT_EQ(loadScenario(kPaperMaze).start_jitter_position, 0.0);  // the fixed start
+  for (const std::string bad : {"jitter_position: -1", "jitter_yaw_deg: 200"}) {
+    const ScenarioFile file(head + "start: {position: [0, 0, 0.5], " + bad + "}\n");
+    try {
+      loadScenario(file.path());
+      FAIL() << "expected an InputError for " << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "start." + bad.substr(0, bad.find(':')));
+    }
   }
 }
 

@@ -4,15 +4,18 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <numbers>
 #include <ostream>
 
 #include "bench/episode_files.hpp"
 #include "bench/episode_runner.hpp"
 #include "bench/simulated_world.hpp"
+#include "bench/suite.hpp"
 #include "bench/waypoint_path.hpp"
 #include "env/input_error.hpp"
 #include "env/scenario.hpp"
 #include "env/yaml_fields.hpp"
+#include "metrics/suite_report.hpp"
 #include "metrics/table3_report.hpp"
 #include "planners/planner_registry.hpp"
 #include "planners/scripted_planner.hpp"
@@ -113,6 +116,60 @@ int runCommand(const EpisodeArgs& args, const std::string& planner_name,
   return 0;
 }
 
+// Options of the suite command.
+struct SuiteArgs {
+  std::string scenario;
+  std::vector<std::string> model_paths;
+  std::string planner = "peacock";
+  std::string params_file;
+  std::vector<std::string> modes = {"kinematic", "dynamic"};
+  int seeds = 10;
+  std::uint64_t first_seed = 0;
+  double start_jitter = -1.0;  // m; negative: the scenario's
+  double yaw_jitter = -1.0;    // deg; negative: the scenario's
+  std::string out_dir;
+};
+
+int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
+  if (args.seeds < 1) throw env::InputError("", 0, "--seeds", "expected at least 1 episode");
+  if (args.start_jitter < 0.0 && args.start_jitter != -1.0)
+    throw env::InputError("", 0, "--start-jitter", "expected a distance >= 0 m");
+  if ((args.yaw_jitter < 0.0 && args.yaw_jitter != -1.0) || args.yaw_jitter > 180.0)
+    throw env::InputError("", 0, "--yaw-jitter", "expected an angle in [0, 180] degrees");
+  env::Scenario scenario = env::loadScenario(args.scenario);
+  for (const std::string& path : args.model_paths) scenario.model_paths.emplace_back(path);
+  if (args.start_jitter >= 0.0) scenario.start_jitter_position = args.start_jitter;
+  if (args.yaw_jitter >= 0.0)
+    scenario.start_jitter_yaw = args.yaw_jitter * std::numbers::pi / 180.0;
+  const SimulatedWorld world = loadSimulatedWorld(scenario);
+
+  YAML::Node params_node;
+  if (!args.params_file.empty()) params_node = env::loadYamlFile(args.params_file);
+  const std::string params_label = args.params_file.empty() ? "--planner-params" : args.params_file;
+  {
+    env::YamlFields check(params_node, params_label);  // bad parameters fail before any flight
+    planners::createPlanner(args.planner, check);
+  }
+  SuiteSpec spec;
+  for (const std::string& mode : args.modes)
+    spec.modes.push_back(mode == "dynamic" ? env::VehicleMode::dynamic
+                                           : env::VehicleMode::kinematic);
+  for (int i = 0; i < args.seeds; ++i)
+    spec.seeds.push_back(args.first_seed + static_cast<std::uint64_t>(i));
+  spec.make_planner = [&] {
+    env::YamlFields fields(params_node, params_label);
+    return planners::createPlanner(args.planner, fields);
+  };
+  spec.planner_params_yaml = params_node ? YAML::Dump(params_node) : "{}";
+  if (scenario.start_jitter_position == 0.0 && scenario.start_jitter_yaw == 0.0) {
+    err << "note: the start jitter is 0, so a deterministic planner flies the same episode for "
+           "every seed (set --start-jitter / --yaw-jitter)\n";
+  }
+  const auto records = runSuite(world, spec, args.out_dir);
+  out << metrics::suiteMarkdown(records) << "results: " << args.out_dir << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -139,6 +196,28 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
                   "also save the first planning cycle at or after this episode time (s) as "
                   "snapshot.yaml + snapshot.ot, for benchmarks");
 
+  SuiteArgs suite_args;
+  CLI::App* suite = app.add_subcommand(
+      "suite", "run one planner over several seeds and vehicle modes; write a summary table");
+  suite
+      ->add_option("--scenario", suite_args.scenario,
+                   "scenario YAML (e.g. env/scenarios/paper_maze.yaml)")
+      ->required();
+  suite->add_option("--model-path", suite_args.model_paths,
+                    "extra folder to resolve model:// includes (repeatable)");
+  suite->add_option("--planner", suite_args.planner, "planner name");
+  suite->add_option("--planner-params", suite_args.params_file, "planner parameter YAML");
+  suite->add_option("--modes", suite_args.modes, "vehicle models (default: both)")
+      ->check(CLI::IsMember({"kinematic", "dynamic"}))
+      ->delimiter(',');
+  suite->add_option("--seeds", suite_args.seeds, "number of episodes per mode (default 10)");
+  suite->add_option("--first-seed", suite_args.first_seed, "seed of the first episode");
+  suite->add_option("--start-jitter", suite_args.start_jitter,
+                    "start x, y uniform in +-this many m (default: the scenario's)");
+  suite->add_option("--yaw-jitter", suite_args.yaw_jitter,
+                    "start yaw uniform in +-this many degrees (default: the scenario's)");
+  suite->add_option("--out", suite_args.out_dir, "output folder")->required();
+
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
     app.parse(reversed);
@@ -155,6 +234,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   }
   try {
     if (*fly) return flyCommand(fly_args, waypoints, speed, out);
+    if (*suite) return suiteCommand(suite_args, out, err);
     return runCommand(run_args, planner_name, params_file, snapshot_at, out);
   } catch (const env::InputError& e) {
     err << "peacock-bench: bad input: " << e.what() << "\n";

@@ -118,6 +118,32 @@ TEST(Cli, BadWaypointsAndBadOptionsExitTwo) {
   EXPECT_FALSE(std::filesystem::exists(out_dir));
 }
 
+TEST(Cli, SuiteRunsSeedsAndModesAndRejectsBadOptions) {
+  const TempScenario scenario("time_limit: 15\n");
+  const auto out_dir = scenario.dir() / "suite";
+  CliResult r = cli(
+      {"suite", "--scenario", scenario.path().string(), "--seeds", "0", "--out", out_dir.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--seeds"), std::string::npos) << r.err;
+  const auto params = writeFile(scenario.dir(), "p.yaml", "speeed: 3\n");
+  r = cli({"suite", "--scenario", scenario.path().string(), "--planner-params", params.string(),
+           "--out", out_dir.string()});
+  EXPECT_EQ(r.status, 2);  // before any flight
+  EXPECT_NE(r.err.find("speeed"), std::string::npos) << r.err;
+  r = cli({"suite", "--scenario", scenario.path().string(), "--modes", "kinematic,fast", "--out",
+           out_dir.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_FALSE(std::filesystem::exists(out_dir));
+
+  // A short real suite (at most 15 s of flight per episode).
+  r = cli({"suite", "--scenario", scenario.path().string(), "--modes", "kinematic", "--seeds", "2",
+           "--start-jitter", "0.3", "--out", out_dir.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("| peacock, kinematic | 2 |"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(out_dir / "suite.md"));
+  EXPECT_TRUE(std::filesystem::exists(out_dir / "kinematic" / "seed_1" / "episode.json"));
+}
+
 TEST(Cli, ExecutableExitsTwoOnBadInput) {
   const std::string command =
       std::string(PEACOCK_BENCH_EXE) +

@@ -1,0 +1,30 @@
+#include "bench/suite.hpp"
+
+#include "bench/episode_files.hpp"
+#include "bench/episode_runner.hpp"
+#include "metrics/atomic_file.hpp"
+#include "metrics/suite_report.hpp"
+
+namespace peacock::bench {
+
+std::vector<metrics::EpisodeRecord> runSuite(const SimulatedWorld& world, const SuiteSpec& spec,
+                                             const std::filesystem::path& out_dir) {
+  std::vector<metrics::EpisodeRecord> records;
+  for (const env::VehicleMode mode : spec.modes) {
+    for (const std::uint64_t seed : spec.seeds) {
+      const std::unique_ptr<planners::Planner> planner = spec.make_planner();
+      EpisodeOptions options;
+      options.mode = mode;
+      options.seed = seed;
+      options.planner_params_yaml = spec.planner_params_yaml;
+      const EpisodeOutput output = runEpisode(world, *planner, options);
+      writeEpisodeFiles(out_dir / toString(mode) / ("seed_" + std::to_string(seed)), output);
+      records.push_back(output.record);
+    }
+  }
+  metrics::writeFileAtomically(out_dir / "suite.md", metrics::suiteMarkdown(records));
+  metrics::writeFileAtomically(out_dir / "suite.csv", metrics::suiteCsv(records));
+  return records;
+}
+
+}  // namespace peacock::bench

@@ -56,5 +56,18 @@ print(f"| peacock {sys.argv[2]}, {sys.argv[3]} | {r['status']} at {r['end_time_s
 PY
   done
 } >"$table.tmp"
+
+# The same defaults from 10 perturbed starts per mode (x, y within 1 m, yaw within 10 deg of
+# the pad's pose; each seed draws its own), so one lucky or unlucky episode is not the result.
+"$bench" suite --scenario "$scenario" --planner peacock --seeds 10 --start-jitter 1.0 \
+  --yaw-jitter 10 --out "$out/suite" >"$out/suite.log"
+{
+  echo
+  echo "## Peacock defaults from 10 perturbed starts per mode"
+  echo
+  echo "\`peacock-bench suite --seeds 10 --start-jitter 1.0 --yaw-jitter 10\` (seeds 0-9)."
+  echo
+  cat "$out/suite/suite.md"
+} >>"$table.tmp"
 mv "$table.tmp" "$table"
 cat "$table"

@@ -46,9 +46,10 @@ SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario) {
   for (const auto& [point, field] : {std::pair{scenario.start_position, "start.position"},
                                      std::pair{hover, "takeoff_altitude"}}) {
     if (const auto hit = sim.collision->sphereCollides(point, scenario.vehicle_radius)) {
-      throw env::InputError(scenario.file, 0, field,
-                            "the vehicle (radius " + std::to_string(scenario.vehicle_radius) +
-                                " m) would be inside obstacle '" + hit->model + "'");
+      std::ostringstream why;
+      why << "the vehicle (radius " << scenario.vehicle_radius << " m) would be inside obstacle '"
+          << hit->model << "'";
+      throw env::InputError(scenario.file, 0, field, why.str());
     }
   }
   sim.true_free_volume_m3 =

@@ -3,6 +3,8 @@
 #include <yaml-cpp/yaml.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <ostream>
@@ -94,9 +96,10 @@ int flyCommand(const EpisodeArgs& args, const std::string& waypoints, double spe
 }
 
 int runCommand(const EpisodeArgs& args, const std::string& planner_name,
-               const std::string& params_file, double snapshot_at, std::ostream& out) {
-  if (!(snapshot_at >= 0.0) && snapshot_at != -1.0)
-    throw env::InputError("", 0, "--snapshot-at", "expected a time >= 0 s");
+               const std::string& params_file, double snapshot_at, std::ostream& out,
+               std::ostream& err) {
+  if (!std::isfinite(snapshot_at) || (snapshot_at < 0.0 && snapshot_at != -1.0))
+    throw env::InputError("", 0, "--snapshot-at", "expected a finite time >= 0 s");
   const SimulatedWorld world = prepareWorld(args);
   YAML::Node params_node;
   if (!params_file.empty()) params_node = env::loadYamlFile(params_file);
@@ -107,6 +110,10 @@ int runCommand(const EpisodeArgs& args, const std::string& planner_name,
   options.snapshot_time = snapshot_at;
   const EpisodeOutput output = runEpisode(world, *planner, options);
   writeEpisodeFiles(args.out_dir, output);
+  if (snapshot_at >= 0.0 && !output.snapshot) {
+    err << "note: the episode ended before a planning cycle at or after --snapshot-at "
+        << snapshot_at << " s: no snapshot written\n";
+  }
   out << metrics::table3Markdown(
       {{planner_name + " (" + args.mode + ", seed " + std::to_string(args.seed) + ")",
         output.record.table3},
@@ -132,8 +139,8 @@ struct SuiteArgs {
 
 int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
   if (args.seeds < 1) throw env::InputError("", 0, "--seeds", "expected at least 1 episode");
-  if (args.start_jitter < 0.0 && args.start_jitter != -1.0)
-    throw env::InputError("", 0, "--start-jitter", "expected a distance >= 0 m");
+  if (!std::isfinite(args.start_jitter) || (args.start_jitter < 0.0 && args.start_jitter != -1.0))
+    throw env::InputError("", 0, "--start-jitter", "expected a finite distance >= 0 m");
   if ((args.yaw_jitter < 0.0 && args.yaw_jitter != -1.0) || args.yaw_jitter > 180.0)
     throw env::InputError("", 0, "--yaw-jitter", "expected an angle in [0, 180] degrees");
   env::Scenario scenario = env::loadScenario(args.scenario);
@@ -151,9 +158,13 @@ int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
     planners::createPlanner(args.planner, check);
   }
   SuiteSpec spec;
-  for (const std::string& mode : args.modes)
-    spec.modes.push_back(mode == "dynamic" ? env::VehicleMode::dynamic
-                                           : env::VehicleMode::kinematic);
+  for (const std::string& mode : args.modes) {
+    const env::VehicleMode m =
+        mode == "dynamic" ? env::VehicleMode::dynamic : env::VehicleMode::kinematic;
+    if (std::find(spec.modes.begin(), spec.modes.end(), m) != spec.modes.end())
+      throw env::InputError("", 0, "--modes", "mode '" + mode + "' is listed twice");
+    spec.modes.push_back(m);
+  }
   for (int i = 0; i < args.seeds; ++i)
     spec.seeds.push_back(args.first_seed + static_cast<std::uint64_t>(i));
   spec.make_planner = [&] {
@@ -161,9 +172,10 @@ int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
     return planners::createPlanner(args.planner, fields);
   };
   spec.planner_params_yaml = params_node ? YAML::Dump(params_node) : "{}";
-  if (scenario.start_jitter_position == 0.0 && scenario.start_jitter_yaw == 0.0) {
-    err << "note: the start jitter is 0, so a deterministic planner flies the same episode for "
-           "every seed (set --start-jitter / --yaw-jitter)\n";
+  if (scenario.start_jitter_position == 0.0 && scenario.start_jitter_yaw == 0.0 &&
+      scenario.camera.noise_stddev == 0.0) {
+    err << "note: start jitter and camera noise are 0, so a deterministic planner flies the same "
+           "episode for every seed (set --start-jitter / --yaw-jitter)\n";
   }
   const auto records = runSuite(world, spec, args.out_dir);
   out << metrics::suiteMarkdown(records) << "results: " << args.out_dir << "\n";
@@ -235,7 +247,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   try {
     if (*fly) return flyCommand(fly_args, waypoints, speed, out);
     if (*suite) return suiteCommand(suite_args, out, err);
-    return runCommand(run_args, planner_name, params_file, snapshot_at, out);
+    return runCommand(run_args, planner_name, params_file, snapshot_at, out, err);
   } catch (const env::InputError& e) {
     err << "peacock-bench: bad input: " << e.what() << "\n";
     return env::kBadInputExitStatus;

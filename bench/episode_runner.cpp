@@ -29,9 +29,9 @@ double threadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// The start pose of this episode: the scenario's, moved by the seed's jitter. A jittered pose
-// inside an obstacle (at the start or at the hover point) is an InputError naming the seed.
-env::VehicleState startState(const SimulatedWorld& world, std::uint64_t seed) {
+}  // namespace
+
+env::VehicleState episodeStart(const SimulatedWorld& world, std::uint64_t seed) {
   const env::Scenario& s = world.scenario;
   env::VehicleState state;
   state.position = s.start_position;
@@ -43,17 +43,24 @@ env::VehicleState startState(const SimulatedWorld& world, std::uint64_t seed) {
     state.position.y() += s.start_jitter_position * unit(rng);
     state.yaw += s.start_jitter_yaw * unit(rng);
     const Eigen::Vector3d hover(state.position.x(), state.position.y(), s.takeoff_altitude);
+    const std::string which = "seed " + std::to_string(seed) + " moves the start ";
     for (const Eigen::Vector3d& p : {state.position, hover}) {
-      if (const auto hit = world.collision->sphereCollides(p, s.vehicle_radius)) {
-        throw env::InputError(
-            s.file, 0, "start.jitter_position",
-            "seed " + std::to_string(seed) + " moves the start into obstacle '" + hit->model + "'");
-      }
+      if (const auto hit = world.collision->sphereCollides(p, s.vehicle_radius))
+        throw env::InputError(s.file, 0, "start.jitter_position",
+                              which + "into obstacle '" + hit->model + "'");
     }
+    if (!s.insideFlightVolume(hover))
+      throw env::InputError(s.file, 0, "start.jitter_position",
+                            which + "so that the hover point leaves the flight volume");
+    if (world.flight_reach && !world.flight_reach->reachedNear(hover))
+      throw env::InputError(s.file, 0, "start.jitter_position",
+                            which + "out of the space connected to the goal");
   }
   state.rotation = Eigen::AngleAxisd(state.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return state;
 }
+
+namespace {
 
 // The episode's mutable state and the pieces it steps; one instance per episode.
 class Episode {
@@ -65,7 +72,7 @@ class Episode {
         options_(options),
         camera_(cameraParams(), *world.scene),
         map_(std::make_unique<env::OccupancyMap>(s_.map)),
-        start_(startState(world, options.seed)),
+        start_(episodeStart(world, options.seed)),
         vehicle_(s_.quadrotor, s_.controller, options.mode, start_),
         yaw_(start_.yaw, s_.yaw),
         mapping_(world.true_free_volume_m3, world.observable_volume_m3, s_.reference_time) {

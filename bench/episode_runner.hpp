@@ -54,6 +54,12 @@ EpisodeOutput runEpisode(const SimulatedWorld& world, planners::Planner& planner
 
 const char* toString(env::VehicleMode mode);
 
+/// The start pose of an episode with this seed: the scenario's, moved by its start jitter.
+/// Throws InputError (field start.jitter_position, naming the seed) when the jittered start or
+/// hover point is inside an obstacle, the hover point leaves the flight volume, or it is not
+/// in the space the goal check flooded.
+env::VehicleState episodeStart(const SimulatedWorld& world, std::uint64_t seed);
+
 /// Derives an independent stream seed from the episode seed (SplitMix64), so adding a random
 /// source never shifts another's numbers.
 std::uint64_t derivedSeed(std::uint64_t episode_seed, std::uint64_t stream);

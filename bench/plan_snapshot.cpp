@@ -44,7 +44,16 @@ void writePlanSnapshot(const std::filesystem::path& dir, const PlanSnapshot& sna
   std::filesystem::create_directories(dir);
   std::string yaml =
       "# One planning cycle's inputs (bench/plan_snapshot.hpp). Numbers round-trip.\n";
-  yaml += "source: \"" + snapshot.source + "\"\n";
+  yaml += "source: \"";
+  for (const char c : snapshot.source) {  // a YAML double-quoted scalar
+    if (c == '\n') {
+      yaml += "\\n";
+      continue;
+    }
+    if (c == '"' || c == '\\') yaml += '\\';
+    yaml += c;
+  }
+  yaml += "\"\n";
   appendKey(yaml, "time_s", snapshot.time_s);
   appendKey(yaml, "position", snapshot.state.position);
   appendKey(yaml, "velocity", snapshot.state.velocity);

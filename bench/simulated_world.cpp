@@ -1,6 +1,9 @@
 #include "bench/simulated_world.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -56,23 +59,29 @@ SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario) {
       env::trueFreeVolume(sim.world, scenario.map_bounds, scenario.map.resolution);
 
   const double cell = scenario.map.resolution;
+  const env::ShapeContainment solid(sim.world);
   // The goal must be reachable: flood the flight volume (without one, the box around the map
-  // bounds and the goal) from the hover point with the vehicle sphere. A goal behind walls
-  // would only ever give time_limit, so it is a scenario error, found before any flight.
+  // bounds and the goal) from the hover point. A goal behind walls would only ever give
+  // time_limit, so it is a scenario error, found before any flight. Cell centres carry the
+  // vehicle sphere shrunk by half a cell diagonal (a point once that is <= 0): a real path
+  // keeps within that of some centre, so a flyable scenario is never rejected; a passage
+  // slightly narrower than the vehicle may pass the check and show up in flight instead.
+  const double flood_radius = std::max(0.0, scenario.vehicle_radius - 0.5 * std::sqrt(3.0) * cell);
   const env::Aabb flight_box = boundingBox(
       scenario.flight_volume.empty() ? std::vector{scenario.map_bounds, scenario.goal_region}
                                      : scenario.flight_volume);
   if (floodAffordable(flight_box, cell)) {
-    const env::ReachableSpace flight(flight_box, cell, hover, [&](const Eigen::Vector3d& c) {
-      return (scenario.flight_volume.empty() || env::insideAny(scenario.flight_volume, c)) &&
-             !sim.collision->sphereCollides(c, scenario.vehicle_radius);
-    });
-    sim.goal_reachability_checked = true;
-    if (!flight.reachesAny(scenario.goal_region)) {
+    sim.flight_reach = std::make_shared<const env::ReachableSpace>(
+        flight_box, cell, hover, [&](const Eigen::Vector3d& c) {
+          if (!scenario.flight_volume.empty() && !env::insideAny(scenario.flight_volume, c))
+            return false;
+          return flood_radius > 0.0 ? !sim.collision->sphereCollides(c, flood_radius)
+                                    : !solid.contains(c);
+        });
+    if (!sim.flight_reach->reachesAny(scenario.goal_region)) {
       std::ostringstream why;
       why << "no point of it can be reached from the start: a flood fill of the flight volume "
-          << "on a " << cell << " m grid with the vehicle sphere (radius "
-          << scenario.vehicle_radius << " m) never enters it";
+          << "on a " << cell << " m grid never enters it";
       throw env::InputError(scenario.file, 0, "goal_region", why.str());
     }
   } else {
@@ -81,7 +90,6 @@ SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario) {
   // The coverage reference: free space connected to the start through free cells and the
   // obstacle cells around it; space behind closed walls can never be seen.
   if (floodAffordable(scenario.map_bounds, cell)) {
-    const env::ShapeContainment solid(sim.world);
     const env::ReachableSpace connected(
         scenario.map_bounds, cell, hover,
         [&](const Eigen::Vector3d& c) { return !solid.contains(c); });
@@ -89,6 +97,8 @@ SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario) {
     sim.observable_volume_m3 =
         sim.connected_free_volume_m3 + connected.surfaceVolumeIn(scenario.map_bounds);
   } else {
+    std::fprintf(stderr,
+                 "note: map bounds too large to flood; coverage is of the whole free volume\n");
     sim.connected_free_volume_m3 = sim.true_free_volume_m3;
     sim.observable_volume_m3 = sim.true_free_volume_m3;
   }

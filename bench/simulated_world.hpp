@@ -4,6 +4,7 @@
 
 #include "env/collision_checker.hpp"
 #include "env/embree_scene.hpp"
+#include "env/reachable_space.hpp"
 #include "env/scenario.hpp"
 #include "env/world.hpp"
 
@@ -26,7 +27,9 @@ struct SimulatedWorld {
   // connected_free_volume_m3 plus the obstacle cells that bound it: what a sensor could ever
   // map (mapped volume counts occupied cells too), the coverage reference.
   double observable_volume_m3 = 0.0;
-  bool goal_reachability_checked = false;  // false only for flight volumes too large to flood
+  // The flight volume reached from the hover point (null for flight volumes too large to
+  // flood, when the goal check is skipped): jittered starts must lie in it too.
+  std::shared_ptr<const env::ReachableSpace> flight_reach;
 };
 
 /// Loads the scenario's world (model:// from the scenario's model paths, then GAZEBO_MODEL_PATH)

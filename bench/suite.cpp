@@ -2,6 +2,7 @@
 
 #include "bench/episode_files.hpp"
 #include "bench/episode_runner.hpp"
+#include "bench/planner_context.hpp"
 #include "metrics/atomic_file.hpp"
 #include "metrics/suite_report.hpp"
 
@@ -9,6 +10,11 @@ namespace peacock::bench {
 
 std::vector<metrics::EpisodeRecord> runSuite(const SimulatedWorld& world, const SuiteSpec& spec,
                                              const std::filesystem::path& out_dir) {
+  // Bad input fails before any flight: every seed's start, and the planner against the
+  // scenario (setup checks the context).
+  for (const std::uint64_t seed : spec.seeds) episodeStart(world, seed);
+  spec.make_planner()->setup(plannerContext(world.scenario, 0));
+
   std::vector<metrics::EpisodeRecord> records;
   for (const env::VehicleMode mode : spec.modes) {
     for (const std::uint64_t seed : spec.seeds) {

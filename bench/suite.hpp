@@ -22,7 +22,8 @@ struct SuiteSpec {
   std::string planner_params_yaml = "{}";  // recorded with every episode
 };
 
-/// Runs the suite in order (mode-major, then seed), writing each episode's files to
+/// Checks every seed's start and the planner's setup first (InputError before any flight),
+/// then runs the suite in order (mode-major, then seed), writing each episode's files to
 /// out_dir/<mode>/seed_<N>/ (writeEpisodeFiles), then out_dir/suite.md (suiteMarkdown) and
 /// out_dir/suite.csv. Deterministic: the same spec and world give the same records.
 std::vector<metrics::EpisodeRecord> runSuite(const SimulatedWorld& world, const SuiteSpec& spec,

@@ -86,6 +86,14 @@ std::optional<std::size_t> ReachableSpace::indexOf(const Eigen::Vector3d& p) con
   return static_cast<std::size_t>(i + nx_ * (j + ny_ * k));
 }
 
+bool ReachableSpace::reachedNear(const Eigen::Vector3d& p) const {
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (reached(p + cell_ * Eigen::Vector3d(dx, dy, dz))) return true;
+  return false;
+}
+
 bool ReachableSpace::reached(const Eigen::Vector3d& p) const {
   const auto index = indexOf(p);
   return index && marks_[*index] == kReached;

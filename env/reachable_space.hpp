@@ -17,8 +17,9 @@ namespace peacock::env {
 /// free volume connected to the start (the coverage reference): a world may hold space that
 /// no path from the start enters, such as the paper maze's walled-off middle hall.
 ///
-/// The grid covers `bounds` with cubes of edge `cell` from bounds.min (cells whose centre lies
-/// past bounds.max are not part of it). A wall thinner than one cell may fall between two cell
+/// The grid covers `bounds` with whole cubes of edge `cell` from bounds.min: a partial last
+/// cell on an axis is left out, so volumes come out low when the bounds are not a whole
+/// number of cells (the maze's are). A wall thinner than one cell may fall between two cell
 /// centres and let the flood through, so choose cell below the thinnest obstacle.
 /// Deterministic: the result depends only on the inputs, not on traversal order.
 class ReachableSpace {
@@ -36,6 +37,9 @@ class ReachableSpace {
   std::size_t reachedCount() const { return reached_count_; }
   /// Whether the cell containing p (inside the grid) was reached.
   bool reached(const Eigen::Vector3d& p) const;
+  /// Whether the cell containing p or one of its 26 neighbours was reached (p may sit closer
+  /// to a wall than its own cell centre may).
+  bool reachedNear(const Eigen::Vector3d& p) const;
   /// Whether any reached cell has its centre inside box.
   bool reachesAny(const Aabb& box) const;
   /// Total volume (m^3) of the reached cells whose centre is inside box.

@@ -214,7 +214,8 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
     result.message = why + " after " + std::to_string(recoveries_) + " consecutive recoveries";
     return result;
   }
-  if (params_.recovery_stop_first && !braked_ && state.velocity.norm() > kAtRest) {
+  if (params_.recovery_stop_first && recoveries_ == 0 && !braked_ &&
+      state.velocity.norm() > kAtRest) {
     braked_ = true;  // once: a tracking residue must not turn into an endless brake loop
     result.status = PlanStatus::recovery;
     result.trajectory = stopTrajectory(state, request.map, 0.0, 0.0);
@@ -222,7 +223,6 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
     result.message = why + "; braking to re-plan from rest";
     return result;
   }
-  braked_ = false;
   if (recoveries_ == 0) recovery_sense_ = recoverySense(state, request.map);
   ++recoveries_;
   result.status = PlanStatus::recovery;

@@ -219,6 +219,25 @@ TEST(EpisodeRunner, StartJitterMovesTheStartPerSeedWithinItsBounds) {
     }
   }
   EXPECT_GT(errors, 0);
+
+  // A hover point outside the flight volume is refused too.
+  scenario = env::loadScenario(file.path());
+  env::Aabb narrow;
+  narrow.min = {-0.2, -10, 1};
+  narrow.max = {20, 10, 8};
+  scenario.flight_volume = {narrow};
+  scenario.start_jitter_position = 1.0;
+  const SimulatedWorld boxed = loadSimulatedWorld(scenario);
+  int outside = 0;
+  for (std::uint64_t seed = 0; seed < 8; ++seed) {
+    try {
+      episodeStart(boxed, seed);
+    } catch (const env::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("flight volume"), std::string::npos) << e.what();
+      ++outside;
+    }
+  }
+  EXPECT_GT(outside, 0);
 }
 
 TEST(EpisodeRunner, DerivedSeedsAreDistinctPerStreamAndEpisode) {

@@ -25,7 +25,7 @@ TEST(SimulatedWorld, LoadsShapesAndTrueFreeVolume) {
 TEST(SimulatedWorld, ConnectedFreeVolumeLeavesOutSpaceBehindWalls) {
   const TempScenario file;
   const SimulatedWorld world = loadSimulatedWorld(env::loadScenario(file.path()));
-  EXPECT_TRUE(world.goal_reachability_checked);
+  EXPECT_NE(world.flight_reach, nullptr);
   // The 40 m wall cuts the bounds in two; the start side has cell centres x = -4.75 .. 9.25
   // (29 columns) of 40 x 16 cells of 0.125 m^3, the far side (9 columns) is not connected.
   EXPECT_DOUBLE_EQ(world.connected_free_volume_m3, 29 * 40 * 16 * 0.125);
@@ -61,7 +61,7 @@ TEST(SimulatedWorld, PaperMazeGoalIsTheEndOfTheMazePathNotTheOuterGap) {
   env::Scenario scenario =
       env::loadScenario(std::string(PEACOCK_SOURCE_DIR) + "/env/scenarios/paper_maze.yaml");
   const SimulatedWorld maze = loadSimulatedWorld(scenario);
-  EXPECT_TRUE(maze.goal_reachability_checked);
+  EXPECT_NE(maze.flight_reach, nullptr);
   // The middle hall (75 x 30 x 8 m less its walls) is not part of the connected free volume.
   EXPECT_LT(maze.connected_free_volume_m3, maze.true_free_volume_m3 - 17000.0);
   EXPECT_GT(maze.connected_free_volume_m3, 40000.0);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "bench/waypoint_path.hpp"
+#include "env/input_error.hpp"
 #include "planners/scripted_planner.hpp"
 #include "tests/bench/test_scenarios.hpp"
 
@@ -30,7 +31,7 @@ TEST(Suite, RunsEveryModeAndSeedAndWritesTheTables) {
   const std::filesystem::path out = file.dir() / "suite";
   const auto records = runSuite(world, spec, out);
   ASSERT_EQ(records.size(), 4u);
-  EXPECT_EQ(made, 4);  // a fresh planner per episode
+  EXPECT_EQ(made, 5);  // one to check the setup, then a fresh planner per episode
   EXPECT_EQ(records[0].mode, "kinematic");
   EXPECT_EQ(records[0].seed, 4u);
   EXPECT_EQ(records[3].mode, "dynamic");
@@ -43,6 +44,24 @@ TEST(Suite, RunsEveryModeAndSeedAndWritesTheTables) {
   text << md.rdbuf();
   EXPECT_NE(text.str().find("| scripted, kinematic | 2 |"), std::string::npos) << text.str();
   EXPECT_TRUE(std::filesystem::exists(out / "suite.csv"));
+}
+
+TEST(Suite, ABadSeedFailsBeforeAnyFlight) {
+  const testing::TempScenario file;
+  env::Scenario scenario = env::loadScenario(file.path());
+  scenario.start_position.x() = 9.0;  // 0.6 m from the wall at x = 9.6
+  scenario.start_jitter_position = 1.5;
+  const SimulatedWorld world = loadSimulatedWorld(scenario);
+  SuiteSpec spec;
+  spec.modes = {env::VehicleMode::kinematic};
+  for (std::uint64_t seed = 0; seed < 8; ++seed) spec.seeds.push_back(seed);
+  spec.make_planner = [] {
+    return std::make_unique<planners::ScriptedPlanner>(
+        waypointTrajectory({{9, 0, 2}, {8, 0, 2}}, 1.0));
+  };
+  const std::filesystem::path out = file.dir() / "suite";
+  EXPECT_THROW(runSuite(world, spec, out), env::InputError);
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace

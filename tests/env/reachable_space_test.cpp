@@ -35,6 +35,9 @@ TEST(ReachableSpace, WallStopsTheFlood) {
   EXPECT_EQ(space.reachedVolumeIn(box({0, 0, 0}, {10, 10, 1})), 40.0);
   EXPECT_EQ(space.reachedVolumeIn(box({0, 0, 0}, {2, 10, 1})), 20.0);
   EXPECT_EQ(space.surfaceVolumeIn(box({0, 0, 0}, {10, 10, 1})), 10.0);  // the wall's cells
+  EXPECT_FALSE(space.reached({4.9, 5.5, 0.5}));
+  EXPECT_TRUE(space.reachedNear({4.9, 5.5, 0.5}));   // beside a reached cell
+  EXPECT_FALSE(space.reachedNear({6.5, 5.5, 0.5}));  // two cells past the wall
 }
 
 TEST(ReachableSpace, GapLetsTheFloodThrough) {

@@ -230,6 +230,49 @@ TEST_F(PeacockBunchTest, PeakAccelerationIsZeroStraightAheadAndMirrorSymmetric) 
             bunch.peakAcceleration(BunchStart::cruise, bunch.index(4, 6)));
 }
 
+// The precompute solves a quarter of the first steps and seven base second steps, and mirrors
+// or rotates the rest: every step must equal a direct solve of its own boundary states, for a
+// symmetric grid (mirrored) and an asymmetric one (all solved directly).
+void expectEveryStepIsItsDirectSolve(const PeacockParams& p) {
+  const PeacockBunch b(p, 0.5);
+  const MinSnapBoundarySolver cruise(p.period);
+  const MinSnapBoundarySolver rest(p.rest_start_period_factor * p.period);
+  for (int c = 0; c < b.candidates(); ++c) {
+    for (const BunchStart start : {BunchStart::cruise, BunchStart::rest}) {
+      const env::PolynomialSegment direct = (start == BunchStart::rest ? rest : cruise)
+                                                .solve(b.firstStepStart(start), b.firstStepEnd(c));
+      EXPECT_LT((b.firstStep(start, c).coefficients - direct.coefficients).cwiseAbs().maxCoeff(),
+                1e-9)
+          << c;
+    }
+    for (int branch = 0; branch < b.branches(); ++branch) {
+      const BoundaryState from = b.firstStepEnd(c);
+      const env::PolynomialSegment direct = cruise.solve(from, b.secondStepEnd(c, branch));
+      EXPECT_LT((b.secondStep(c, branch).coefficients - direct.coefficients).cwiseAbs().maxCoeff(),
+                1e-9)
+          << c << "," << branch;
+    }
+    // Every point lies within the reach bounds the scorer's cache is sized by.
+    auto inside = [&](const Eigen::Vector3d& q) {
+      return q.head<2>().norm() <= b.horizontalReach() + 1e-9 && q.z() >= b.minZ() - 1e-9 &&
+             q.z() <= b.maxZ() + 1e-9;
+    };
+    for (const Eigen::Vector3d& q : b.stoppingPoints(c)) EXPECT_TRUE(inside(q)) << c;
+    for (int branch = 0; branch < b.branches(); ++branch)
+      for (const Eigen::Vector3d& q : b.secondStepPoints(c, branch)) EXPECT_TRUE(inside(q)) << c;
+  }
+}
+
+TEST(PeacockBunch, MirroredAndRotatedStepsEqualDirectSolves) {
+  expectEveryStepIsItsDirectSolve(PeacockParams{});
+  PeacockParams asymmetric;
+  asymmetric.yaw_min_deg = -60;
+  asymmetric.yaw_max_deg = 30;
+  asymmetric.pitch_min_deg = -10;
+  asymmetric.pitch_max_deg = 40;
+  expectEveryStepIsItsDirectSolve(asymmetric);
+}
+
 TEST(PeacockBunch, SpacingAndPeriodScaleTheBunch) {
   PeacockParams p;
   p.speed = 2.0;

@@ -333,6 +333,10 @@ TEST_F(PeacockPlannerTest, StopFirstBrakesToRestOnceThenYawsFromRest) {
   EXPECT_EQ(planner.consecutiveRecoveries(), 1);
   EXPECT_NEAR(yaw_step.trajectory.sample(yaw_step.trajectory.duration()).yaw, yaw + 45 * kDeg,
               1e-9);
+  // Later in the same sequence a residue does not bring the brake-only step back either.
+  const PlanResult next = planner.plan({stateAt(end.position, yaw, 0.01), map, 2.0});
+  ASSERT_EQ(next.status, PlanStatus::recovery);
+  EXPECT_EQ(planner.consecutiveRecoveries(), 2);
 }
 
 TEST_F(PeacockPlannerTest, RecoveryTurnsTowardTheSideWithMoreUnknownSpace) {

@@ -118,10 +118,7 @@ void BM_PeacockScoreVsMapSize(benchmark::State& state) {
   // Algorithm 1 as printed (Table 2 settings, safety ball on): the additions that block on
   // unknown space would cut candidates short on this sparse map, and how many points each
   // size scores would then swamp the search cost the benchmark is after.
-  PeacockParams params;
-  params.unknown_first_step_blocks = false;
-  params.unknown_in_safety_ball_blocks = false;
-  params.stopping_path_check = false;
+  const PeacockParams params = literalAlgorithm1Params();
   const PeacockBunch bunch(params, 0.5);
   PeacockScorer scorer(params, kVehicleRadius, {});
   const Eigen::Vector3d position(0.0, 0.0, 4.0);

@@ -57,6 +57,17 @@ const char* toString(SecondStepOccupied mode) {
   return "unknown";
 }
 
+PeacockParams literalAlgorithm1Params() {
+  PeacockParams p;
+  p.unknown_first_step_blocks = false;
+  p.unknown_in_safety_ball_blocks = false;
+  p.stopping_path_check = false;
+  p.acceleration_check = false;
+  p.recovery_stop_first = false;
+  p.recovery_toward_unknown = false;
+  return p;
+}
+
 std::vector<ParamProblem> validate(const PeacockParams& p) {
   std::vector<ParamProblem> out;
   requirePositive(out, "speed", p.speed);

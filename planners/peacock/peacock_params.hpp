@@ -113,6 +113,13 @@ struct PeacockParams {
   int max_consecutive_recoveries = 8;
 };
 
+/// The paper's literal Algorithm 1: the defaults with every addition that blocks candidates or
+/// changes the recovery switched off (unknown first-step points, unknown cells in safety balls,
+/// the stopping path, the acceleration check, stop-first and toward-unknown recovery). The
+/// safety ball and the flight volume stay on: without them the vehicle leaves the maze or
+/// clips walls at once. scripts/reproduce.sh's "literal" variant is the same set.
+PeacockParams literalAlgorithm1Params();
+
 /// One problem found by validate(): the field (YAML key) and what was expected.
 struct ParamProblem {
   std::string field;

@@ -48,6 +48,23 @@ TEST(PeacockParams, DefaultsAreTable2AndValid) {
   EXPECT_TRUE(validate(p).empty());
 }
 
+TEST(PeacockParams, LiteralAlgorithm1SwitchesOffTheAdditionsOnly) {
+  const PeacockParams literal = literalAlgorithm1Params();
+  EXPECT_FALSE(literal.unknown_first_step_blocks);
+  EXPECT_FALSE(literal.unknown_in_safety_ball_blocks);
+  EXPECT_FALSE(literal.stopping_path_check);
+  EXPECT_FALSE(literal.acceleration_check);
+  EXPECT_FALSE(literal.recovery_stop_first);
+  EXPECT_FALSE(literal.recovery_toward_unknown);
+  EXPECT_TRUE(literal.safety_check);
+  EXPECT_TRUE(literal.flight_volume_check);
+  const PeacockParams defaults;
+  EXPECT_EQ(literal.speed, defaults.speed);
+  EXPECT_EQ(literal.search_depth, defaults.search_depth);
+  EXPECT_EQ(literal.second_step_occupied, defaults.second_step_occupied);
+  EXPECT_TRUE(validate(literal).empty());
+}
+
 TEST(PeacockParams, ValidateReportsEveryProblem) {
   PeacockParams p;
   p.speed = 0.0;

@@ -14,18 +14,8 @@
 namespace peacock::planners {
 namespace {
 
-// The paper's literal reading: none of the additions that block candidates or change the
-// recovery (tests of an addition switch it on).
-PeacockParams literalParams() {
-  PeacockParams p;
-  p.unknown_first_step_blocks = false;
-  p.unknown_in_safety_ball_blocks = false;
-  p.stopping_path_check = false;
-  p.acceleration_check = false;
-  p.recovery_stop_first = false;
-  p.recovery_toward_unknown = false;
-  return p;
-}
+// The paper's literal reading; tests of an addition switch it on.
+PeacockParams literalParams() { return literalAlgorithm1Params(); }
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 

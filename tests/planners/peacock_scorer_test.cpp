@@ -16,15 +16,8 @@
 namespace peacock::planners {
 namespace {
 
-// The paper's literal reading (no unknown-space blocking, no stopping path); tests that need
-// an addition switch it on. (The acceleration check only acts with a finite limit.)
-PeacockParams literalParams() {
-  PeacockParams p;
-  p.unknown_first_step_blocks = false;
-  p.unknown_in_safety_ball_blocks = false;
-  p.stopping_path_check = false;
-  return p;
-}
+// The paper's literal reading; tests that need an addition switch it on.
+PeacockParams literalParams() { return literalAlgorithm1Params(); }
 
 // --- Hand-built maps through ScanFrames -------------------------------------------------------
 // With max_range 0.3 m (< one 0.5 m leaf from its centre to beyond the next face), a frame whose
@@ -367,6 +360,7 @@ TEST_F(PeacockScorerTest, UnknownFirstStepBlocksOption) {
 
 TEST_F(PeacockScorerTest, AccelerationCheckBlocksCandidatesAboveTheLimit) {
   PeacockParams p = params;
+  p.acceleration_check = true;
   // Cruise: straight ahead needs no acceleration; 15 deg level about 6.6 m/s^2; 60 deg turns
   // and 40 deg climbs over 20 (README "Choices").
   const int straight = bunch.index(4, 4);
@@ -474,6 +468,7 @@ TEST_F(PeacockScorerTest, MatchesTheLiteralAlgorithmOnAClutteredMap) {
                 p.unknown_first_step_blocks = unknown_blocks;
                 p.unknown_in_safety_ball_blocks = additions;
                 p.stopping_path_check = additions;
+                p.acceleration_check = additions;
                 const double limit = additions ? 10.0 : std::numeric_limits<double>::infinity();
                 SCOPED_TRACE(testing::Message()
                              << depth << safety_depth << safety << static_cast<int>(mode)

@@ -129,7 +129,7 @@ PlanSnapshot Episode::capture(const planners::PlanRequest& request) const {
   if (s.has_reference) s.reference = *request.reference;
   s.map_params = request.map.params();
   s.map_serialized = request.map.serialized();
-  s.map_hash = request.map.hash();
+  s.map_hash = env::OccupancyMap::hashOf(s.map_serialized);  // one serialization, not two
   s.source = s_.name + ", planner " + planner_.name() + ", " + toString(options_.mode) +
              " mode, seed " + std::to_string(options_.seed) + ", commit " +
              metrics::currentBuildInfo().git_commit;

@@ -194,8 +194,9 @@ OccupancyMap OccupancyMap::readFull(const std::filesystem::path& file, const Map
   return map;
 }
 
-std::uint64_t OccupancyMap::hash() const {
-  const std::string bytes = serialized();
+std::uint64_t OccupancyMap::hash() const { return hashOf(serialized()); }
+
+std::uint64_t OccupancyMap::hashOf(std::string_view bytes) {
   std::uint64_t h = 14695981039346656037ULL;  // FNV-1a 64 offset basis
   for (const char c : bytes) {
     h ^= static_cast<unsigned char>(c);

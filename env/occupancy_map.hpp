@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "env/aabb.hpp"
@@ -78,6 +79,8 @@ class OccupancyMap {
   std::size_t nodeCount() const;
   /// FNV-1a hash of the tree's full serialization (log-odds included), for determinism tests.
   std::uint64_t hash() const;
+  /// hash() of a map from its serialized() bytes, for a caller that already has them.
+  static std::uint64_t hashOf(std::string_view serialized);
   /// Writes a .bt file that octovis opens; written to a temporary name and renamed.
   void writeBinary(const std::filesystem::path& file) const;
   /// The tree's full serialization (an OctoMap .ot stream, log-odds included): what hash()

@@ -48,10 +48,16 @@ void addEpisodeOptions(CLI::App& command, EpisodeArgs& args) {
       ->required();
 }
 
+// The scenario file with the command line's extra model:// folders.
+env::Scenario loadScenarioWith(const std::string& file,
+                               const std::vector<std::string>& model_paths) {
+  env::Scenario scenario = env::loadScenario(file);
+  for (const std::string& path : model_paths) scenario.model_paths.emplace_back(path);
+  return scenario;
+}
+
 SimulatedWorld prepareWorld(const EpisodeArgs& args) {
-  env::Scenario scenario = env::loadScenario(args.scenario);
-  for (const std::string& path : args.model_paths) scenario.model_paths.emplace_back(path);
-  return loadSimulatedWorld(scenario);
+  return loadSimulatedWorld(loadScenarioWith(args.scenario, args.model_paths));
 }
 
 EpisodeOptions episodeOptions(const EpisodeArgs& args) {
@@ -143,8 +149,7 @@ int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
     throw env::InputError("", 0, "--start-jitter", "expected a finite distance >= 0 m");
   if ((args.yaw_jitter < 0.0 && args.yaw_jitter != -1.0) || args.yaw_jitter > 180.0)
     throw env::InputError("", 0, "--yaw-jitter", "expected an angle in [0, 180] degrees");
-  env::Scenario scenario = env::loadScenario(args.scenario);
-  for (const std::string& path : args.model_paths) scenario.model_paths.emplace_back(path);
+  env::Scenario scenario = loadScenarioWith(args.scenario, args.model_paths);
   if (args.start_jitter >= 0.0) scenario.start_jitter_position = args.start_jitter;
   if (args.yaw_jitter >= 0.0)
     scenario.start_jitter_yaw = args.yaw_jitter * std::numbers::pi / 180.0;
@@ -153,10 +158,6 @@ int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
   YAML::Node params_node;
   if (!args.params_file.empty()) params_node = env::loadYamlFile(args.params_file);
   const std::string params_label = args.params_file.empty() ? "--planner-params" : args.params_file;
-  {
-    env::YamlFields check(params_node, params_label);  // bad parameters fail before any flight
-    planners::createPlanner(args.planner, check);
-  }
   SuiteSpec spec;
   for (const std::string& mode : args.modes) {
     const env::VehicleMode m =
@@ -167,6 +168,7 @@ int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
   }
   for (int i = 0; i < args.seeds; ++i)
     spec.seeds.push_back(args.first_seed + static_cast<std::uint64_t>(i));
+  // runSuite makes one planner and sets it up before any flight: bad parameters fail there.
   spec.make_planner = [&] {
     env::YamlFields fields(params_node, params_label);
     return planners::createPlanner(args.planner, fields);

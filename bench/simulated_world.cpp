@@ -73,8 +73,7 @@ SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario) {
   if (floodAffordable(flight_box, cell)) {
     sim.flight_reach = std::make_shared<const env::ReachableSpace>(
         flight_box, cell, hover, [&](const Eigen::Vector3d& c) {
-          if (!scenario.flight_volume.empty() && !env::insideAny(scenario.flight_volume, c))
-            return false;
+          if (!env::withinFlightVolume(scenario.flight_volume, c)) return false;
           return flood_radius > 0.0 ? !sim.collision->sphereCollides(c, flood_radius)
                                     : !solid.contains(c);
         });

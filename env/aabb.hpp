@@ -24,4 +24,10 @@ inline bool insideAny(const std::vector<Aabb>& boxes, const Eigen::Vector3d& p) 
   return std::any_of(boxes.begin(), boxes.end(), [&](const Aabb& box) { return box.contains(p); });
 }
 
+/// True when p may be flown to under the flight volume `boxes`: inside one of them, or
+/// anywhere when the volume is empty (no limit, as PlannerContext and the params allow).
+inline bool withinFlightVolume(const std::vector<Aabb>& boxes, const Eigen::Vector3d& p) {
+  return boxes.empty() || insideAny(boxes, p);
+}
+
 }  // namespace peacock::env

@@ -104,8 +104,7 @@ double PeacockPlanner::brakeDuration(const env::VehicleState& state,
   double free_distance = reach;
   for (double d = step; d <= reach; d += step) {
     const Eigen::Vector3d p = state.position + d * direction;
-    if ((!flight_volume_.empty() && !env::insideAny(flight_volume_, p)) ||
-        map.state(p, 16) != env::CellState::free) {
+    if (!env::withinFlightVolume(flight_volume_, p) || map.state(p, 16) != env::CellState::free) {
       free_distance = d;
       break;
     }
@@ -126,7 +125,7 @@ int PeacockPlanner::recoverySense(const env::VehicleState& state,
       const Eigen::Vector3d direction(std::cos(angle), std::sin(angle), 0.0);
       for (double d = step; d <= params_.recovery_probe_range; d += step) {
         const Eigen::Vector3d p = state.position + d * direction;
-        if (!flight_volume_.empty() && !env::insideAny(flight_volume_, p)) break;
+        if (!env::withinFlightVolume(flight_volume_, p)) break;
         const env::CellState cell = map.state(p, 16);
         if (cell == env::CellState::occupied) break;
         if (cell == env::CellState::unknown) ++unknown[side];

@@ -125,7 +125,7 @@ PeacockScorer::Point PeacockScorer::classify(const env::OccupancyMap& map, const
   constexpr auto kOccupied =
       static_cast<std::uint8_t>(1 + static_cast<int>(env::CellState::occupied));
   ++r.points;
-  if (!flight_volume_.empty() && !env::insideAny(flight_volume_, p)) return Point::blocked;
+  if (!env::withinFlightVolume(flight_volume_, p)) return Point::blocked;
   const std::uint8_t state = cell(map, score_grid_, score_grid_.indexOf(p), r);
   if (state == kOccupied) return Point::blocked;
   if (state == kUnknown && first_step && params_.unknown_first_step_blocks) return Point::blocked;

@@ -5,26 +5,19 @@
 namespace peacock::env {
 namespace {
 
-Aabb box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  Aabb b;
-  b.min = lo;
-  b.max = hi;
-  return b;
-}
-
 TEST(Aabb, ContainsIsClosedAndVolumeClampsEmptyBoxes) {
-  const Aabb b = box({0, 0, 0}, {2, 3, 4});
+  const Aabb b = Aabb{{0, 0, 0}, {2, 3, 4}};
   EXPECT_TRUE(b.contains({0, 3, 4}));  // on the boundary
   EXPECT_FALSE(b.contains({2.0001, 1, 1}));
   EXPECT_EQ(b.volume(), 24.0);
   EXPECT_TRUE(b.valid());
-  const Aabb flat = box({0, 0, 0}, {2, 0, 4});
+  const Aabb flat = Aabb{{0, 0, 0}, {2, 0, 4}};
   EXPECT_FALSE(flat.valid());
-  EXPECT_EQ(box({1, 1, 1}, {0, 2, 2}).volume(), 0.0);
+  EXPECT_EQ((Aabb{{1, 1, 1}, {0, 2, 2}}.volume()), 0.0);
 }
 
 TEST(Aabb, UnionsAndTheUnlimitedEmptyFlightVolume) {
-  const std::vector<Aabb> two = {box({0, 0, 0}, {1, 1, 1}), box({5, 5, 5}, {6, 6, 6})};
+  const std::vector<Aabb> two = {Aabb{{0, 0, 0}, {1, 1, 1}}, Aabb{{5, 5, 5}, {6, 6, 6}}};
   EXPECT_TRUE(insideAny(two, {5.5, 5.5, 5.5}));
   EXPECT_FALSE(insideAny(two, {3, 3, 3}));
   EXPECT_FALSE(insideAny({}, {0, 0, 0}));  // an empty union holds nothing

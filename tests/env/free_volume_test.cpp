@@ -21,28 +21,21 @@ Shape box(const Eigen::Vector3d& size, const Eigen::Vector3d& at, double yaw = 0
   return s;
 }
 
-Aabb bounds(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  Aabb b;
-  b.min = lo;
-  b.max = hi;
-  return b;
-}
-
 TEST(FreeVolume, OneBoxInBounds) {
   // 10 x 10 x 4 bounds, 1 m cells (400). The box spans x [3.9, 6.1], y [3.4, 6.6],
   // z [-0.1, 2.1]: cell centres x 4.5, 5.5; y 3.5 .. 6.5 (4); z 0.5, 1.5 -> 16 cells.
   World w;
   w.shapes = {box({2.2, 3.2, 2.2}, {5, 5, 1})};
-  EXPECT_EQ(trueFreeVolume(w, bounds({0, 0, 0}, {10, 10, 4}), 1.0), 400.0 - 16.0);
+  EXPECT_EQ(trueFreeVolume(w, Aabb{{0, 0, 0}, {10, 10, 4}}, 1.0), 400.0 - 16.0);
   // Half-metre cells: x centres 4.25 .. 5.75 (4), y 3.75 .. 6.25 (6), z 0.25 .. 1.75 (4).
-  EXPECT_EQ(trueFreeVolume(w, bounds({0, 0, 0}, {10, 10, 4}), 0.5), 400.0 - 96 * 0.125);
+  EXPECT_EQ(trueFreeVolume(w, Aabb{{0, 0, 0}, {10, 10, 4}}, 0.5), 400.0 - 96 * 0.125);
 }
 
 TEST(FreeVolume, RotatedBoxSphereCylinderAndPlane) {
   World w;
   // A 3 x 0.6 x 0.6 bar at cell centre (5.5, 5.5, 0.5) turned 90 deg: cells (5.5, 4.5..6.5).
   w.shapes = {box({3, 0.6, 0.6}, {5.5, 5.5, 0.5}, std::numbers::pi / 2)};
-  const Aabb b = bounds({0, 0, 0}, {10, 10, 2});
+  const Aabb b = Aabb{{0, 0, 0}, {10, 10, 2}};
   EXPECT_EQ(trueFreeVolume(w, b, 1.0), 200.0 - 3.0);
 
   // A sphere r = 1.2 on a cell centre covers it and its 6 face neighbours (diagonals 1.41).
@@ -50,7 +43,7 @@ TEST(FreeVolume, RotatedBoxSphereCylinderAndPlane) {
   ball.type = ShapeType::sphere;
   ball.radius = 1.2;
   ball.pose = Eigen::Translation3d(2.5, 2.5, 2.5) * Eigen::Isometry3d::Identity();
-  EXPECT_EQ(trueFreeVolume(World{"", {ball}}, bounds({0, 0, 0}, {5, 5, 5}), 1.0), 125.0 - 7.0);
+  EXPECT_EQ(trueFreeVolume(World{"", {ball}}, Aabb{{0, 0, 0}, {5, 5, 5}}, 1.0), 125.0 - 7.0);
 
   // A flat cylinder r = 1.05, length 0.9 on a cell centre: one layer, centre + 4 neighbours.
   Shape post;
@@ -58,22 +51,22 @@ TEST(FreeVolume, RotatedBoxSphereCylinderAndPlane) {
   post.radius = 1.05;
   post.length = 0.9;
   post.pose = Eigen::Translation3d(2.5, 2.5, 2.5) * Eigen::Isometry3d::Identity();
-  EXPECT_EQ(trueFreeVolume(World{"", {post}}, bounds({0, 0, 0}, {5, 5, 5}), 1.0), 125.0 - 5.0);
+  EXPECT_EQ(trueFreeVolume(World{"", {post}}, Aabb{{0, 0, 0}, {5, 5, 5}}, 1.0), 125.0 - 5.0);
 
   // A plane at z = 1 facing up: everything with centre z <= 1 is solid (one layer of four).
   Shape ground;
   ground.type = ShapeType::plane;
   ground.pose = Eigen::Translation3d(0, 0, 1) * Eigen::Isometry3d::Identity();
-  EXPECT_EQ(trueFreeVolume(World{"", {ground}}, bounds({0, 0, 0}, {3, 3, 4}), 1.0), 27.0);
+  EXPECT_EQ(trueFreeVolume(World{"", {ground}}, Aabb{{0, 0, 0}, {3, 3, 4}}, 1.0), 27.0);
 }
 
 TEST(FreeVolume, ClipsTheLastCell) {
   // 2.5 m along x with 1 m cells: widths 1, 1, 0.5; an empty world is all free.
-  EXPECT_EQ(trueFreeVolume(World{}, bounds({0, 0, 0}, {2.5, 1, 1}), 1.0), 2.5);
+  EXPECT_EQ(trueFreeVolume(World{}, Aabb{{0, 0, 0}, {2.5, 1, 1}}, 1.0), 2.5);
   // A box over x >= 2.1 holds only the clipped cell's centre (2.25).
   World w;
   w.shapes = {box({0.8, 2, 2}, {2.5, 0.5, 0.5})};
-  EXPECT_EQ(trueFreeVolume(w, bounds({0, 0, 0}, {2.5, 1, 1}), 1.0), 2.0);
+  EXPECT_EQ(trueFreeVolume(w, Aabb{{0, 0, 0}, {2.5, 1, 1}}, 1.0), 2.0);
 }
 
 TEST(FreeVolume, PointInsideAnyShapeIsClosed) {
@@ -92,7 +85,7 @@ TEST(FreeVolume, PointInsideAnyShapeIsClosed) {
 }
 
 TEST(FreeVolume, RejectsBadCellAndBounds) {
-  const Aabb good = bounds({0, 0, 0}, {1, 1, 1});
+  const Aabb good = Aabb{{0, 0, 0}, {1, 1, 1}};
   try {
     trueFreeVolume(World{}, good, 0.0);
     FAIL();
@@ -100,7 +93,7 @@ TEST(FreeVolume, RejectsBadCellAndBounds) {
     EXPECT_EQ(e.field(), "cell");
   }
   try {
-    trueFreeVolume(World{}, bounds({0, 0, 0}, {1, 0, 1}), 0.5);
+    trueFreeVolume(World{}, Aabb{{0, 0, 0}, {1, 0, 1}}, 0.5);
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "bounds");
@@ -115,7 +108,7 @@ constexpr double kMazeFreeVolume = 481040 * 0.125;  // 60,130 m^3
 
 TEST(FreeVolumeMaze, TrueFreeVolumeOfThePaperMaze) {
   const World maze = loadWorld(PEACOCK_SOURCE_DIR "/env/worlds/peacock_maze.world", {});
-  const Aabb map = bounds({-45, -45, 0}, {45, 45, 8});
+  const Aabb map = Aabb{{-45, -45, 0}, {45, 45, 8}};
   const double free = trueFreeVolume(maze, map, 0.5);
   // Exit and corridors are free, walls are not.
   EXPECT_FALSE(pointInsideAnyShape(maze, {45, 0, 4}));

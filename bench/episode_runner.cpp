@@ -225,7 +225,8 @@ EpisodeOutput Episode::run() {
     const planners::PlanResult plan = planner_.plan(request);
     const double cpu = threadCpuSeconds() - cpu_start;
     planning_.onPlan({episodeTime(), cpu, plan.status == planners::PlanStatus::recovery,
-                      plan.stats.candidates_evaluated, plan.stats.map_lookups});
+                      plan.stats.candidates_evaluated, plan.stats.map_lookups,
+                      plan.stats.counters});
     if (plan.status == planners::PlanStatus::no_informative_move) {
       end("exploration_complete", plan.message);
       break;

@@ -11,6 +11,8 @@ planners::PlannerContext plannerContext(const env::Scenario& scenario, std::uint
   context.max_speed = scenario.max_speed;
   context.max_acceleration = scenario.max_acceleration;
   context.map_resolution = scenario.map.resolution;
+  context.max_yaw_rate = scenario.yaw.max_yaw_rate;
+  context.camera = scenario.camera;
   context.seed = seed;
   return context;
 }

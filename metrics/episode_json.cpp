@@ -76,6 +76,15 @@ std::string episodeJson(const EpisodeRecord& r, const BuildInfo& build) {
   json.key("candidates_evaluated").value(r.candidates_evaluated);
   json.key("map_lookups").value(r.map_lookups);
   json.key("map_hash").value(r.map_hash);
+  json.key("planner_counters").beginObject();
+  for (const CounterSummary& counter : r.planner_counters) {
+    json.key(counter.name).beginObject();
+    json.key("total").value(counter.total);
+    json.key("mean").value(counter.mean);
+    json.key("max").value(counter.max);
+    json.endObject();
+  }
+  json.endObject();
   json.endObject();
   json.endObject();
   return json.str();

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace peacock::metrics {
 
@@ -21,6 +22,15 @@ struct Summary {
   double mean = 0.0;
   double p50 = 0.0;
   double p99 = 0.0;
+  double max = 0.0;
+};
+
+/// A planner-specific per-cycle counter over the episode's cycles. Cycles that do not report
+/// it count as 0 in the mean.
+struct CounterSummary {
+  std::string name;
+  double total = 0.0;
+  double mean = 0.0;  // total / cycles
   double max = 0.0;
 };
 
@@ -68,6 +78,7 @@ struct EpisodeRecord {
   std::uint64_t candidates_evaluated = 0;
   std::uint64_t map_lookups = 0;
   std::uint64_t map_hash = 0;
+  std::vector<CounterSummary> planner_counters;  // sorted by name
 };
 
 /// Measured costs of one episode. Kept apart from EpisodeRecord (and written to its own

@@ -2,6 +2,9 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "metrics/episode_record.hpp"
 
@@ -32,6 +35,7 @@ struct PlanSample {
   bool recovery = false;
   std::uint64_t candidates_evaluated = 0;
   std::uint64_t map_lookups = 0;
+  std::vector<std::pair<std::string, double>> counters;  // planner-specific, by name
 };
 
 /// Observes an episode and fills its part of the record. The runner calls every hook; a

@@ -11,6 +11,12 @@ void PlanningCollector::onPlan(const PlanSample& sample) {
   recoveries_ += sample.recovery ? 1 : 0;
   candidates_ += sample.candidates_evaluated;
   lookups_ += sample.map_lookups;
+  for (const auto& [name, value] : sample.counters) {
+    Accumulated& counter = counters_[name];
+    counter.total += value;
+    counter.max = counter.seen ? std::max(counter.max, value) : value;
+    counter.seen = true;
+  }
 }
 
 void PlanningCollector::finish(EpisodeRecord& record, EpisodeTiming& timing) const {
@@ -18,6 +24,11 @@ void PlanningCollector::finish(EpisodeRecord& record, EpisodeTiming& timing) con
   record.recoveries = recoveries_;
   record.candidates_evaluated = candidates_;
   record.map_lookups = lookups_;
+  record.planner_counters.clear();
+  for (const auto& [name, counter] : counters_) {
+    const double mean = cpu_ms_.empty() ? 0.0 : counter.total / static_cast<double>(cpu_ms_.size());
+    record.planner_counters.push_back({name, counter.total, mean, counter.max});
+  }
   timing.planning_cpu_ms = summarize(cpu_ms_);
 }
 

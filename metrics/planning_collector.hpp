@@ -1,12 +1,15 @@
 #pragma once
 
+#include <map>
+#include <string>
 #include <vector>
 
 #include "metrics/metric_collector.hpp"
 
 namespace peacock::metrics {
 
-/// Planning cycles, recoveries, candidates and map lookups (deterministic), and the thread
+/// Planning cycles, recoveries, candidates, map lookups and the planner's own counters
+/// (deterministic), and the thread
 /// CPU time per cycle summarised as mean, p50, p99 and max (measured, goes to the timing).
 class PlanningCollector final : public MetricCollector {
  public:
@@ -18,6 +21,12 @@ class PlanningCollector final : public MetricCollector {
   std::uint64_t recoveries_ = 0;
   std::uint64_t candidates_ = 0;
   std::uint64_t lookups_ = 0;
+  struct Accumulated {
+    double total = 0.0;
+    double max = 0.0;
+    bool seen = false;
+  };
+  std::map<std::string, Accumulated> counters_;  // ordered: the record lists them by name
 };
 
 /// Mean and nearest-rank percentiles of values (empty: all zero).

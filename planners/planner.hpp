@@ -3,9 +3,11 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "env/aabb.hpp"
+#include "env/depth_camera.hpp"
 #include "env/occupancy_map.hpp"
 #include "env/trajectory.hpp"
 #include "env/vehicle_state.hpp"
@@ -31,7 +33,11 @@ struct PlannerContext {
   double max_speed = 5.0;                // m/s, same limit for every planner
   double max_acceleration = 10.0;  // m/s^2, peak reference acceleration, same for every planner
   double map_resolution = 0.5;     // m
-  std::uint64_t seed = 0;          // for planners that sample; derived from the episode seed
+  double max_yaw_rate = 3.141592653589793;  // rad/s, the yaw policy's rate limit
+  // The scenario's camera (FoV, range, mount): planners that compute visibility gains use this
+  // sensor model rather than assuming one.
+  env::DepthCameraParams camera;
+  std::uint64_t seed = 0;  // for planners that sample; derived from the episode seed
 };
 
 /// Everything that changes between cycles. The map is read-only for the planner.
@@ -49,6 +55,9 @@ struct PlanRequest {
 struct PlanStats {
   std::uint64_t candidates_evaluated = 0;
   std::uint64_t map_lookups = 0;
+  // Planner-specific counters of this cycle, by name (tree_nodes, rays_cast, frontier_cells,
+  // best_gain, ...). The runner records each as total, mean and max over the episode's cycles.
+  std::vector<std::pair<std::string, double>> counters;
 };
 
 struct PlanResult {

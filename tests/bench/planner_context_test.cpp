@@ -21,6 +21,10 @@ TEST(PlannerContext, CarriesTheScenarioLimitsAndBounds) {
   EXPECT_EQ(c.max_acceleration, 10.0);
   EXPECT_EQ(c.map_resolution, 0.5);
   EXPECT_EQ(c.seed, 77u);
+  EXPECT_EQ(c.max_yaw_rate, maze.yaw.max_yaw_rate);
+  EXPECT_EQ(c.camera.hfov_deg, 60.0);  // the sensor model for visibility gains
+  EXPECT_EQ(c.camera.vfov_deg, 45.0);
+  EXPECT_EQ(c.camera.max_range, 15.0);
 }
 
 }  // namespace

@@ -37,6 +37,14 @@ TEST(EpisodeJson, EqualRecordsGiveIdenticalText) {
             episodeJson(other, currentBuildInfo()));
 }
 
+TEST(EpisodeJson, ListsPlannerCountersByName) {
+  EpisodeRecord r = sampleRecord();
+  r.planner_counters = {{"tree_nodes", 40.0, 20.0, 30.0}};
+  const std::string json = episodeJson(r, currentBuildInfo());
+  EXPECT_NE(json.find("\"tree_nodes\": {"), std::string::npos);
+  EXPECT_NE(json.find("\"max\": 30"), std::string::npos);
+}
+
 TEST(TimingJson, HasCpuSummaryAndRealTimeFactor) {
   EpisodeTiming timing;
   timing.planning_cpu_ms = {1.0, 0.5, 3.0, 4.0};

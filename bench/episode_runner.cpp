@@ -231,6 +231,10 @@ EpisodeOutput Episode::run() {
       end("exploration_complete", plan.message);
       break;
     }
+    if (plan.status == planners::PlanStatus::no_feasible_move) {
+      end("no_feasible_move", plan.message);
+      break;
+    }
     if (plan.status == planners::PlanStatus::failed || plan.trajectory.empty()) {
       end("planner_failed", plan.message.empty() ? "no trajectory" : plan.message);
       break;

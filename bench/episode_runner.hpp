@@ -47,8 +47,8 @@ struct EpisodeOutput {
 
 /// Runs one episode: take-off (not counted), then the plan / track / sense loop in sim time
 /// with a fixed physics step, until goal_reached, crashed, time_limit, exploration_complete,
-/// planner_failed or diverged. Owns the loop and the clock; every other piece is called by it.
-/// Deterministic: the wall clock only feeds EpisodeTiming.
+/// no_feasible_move, planner_failed or diverged. Owns the loop and the clock; every other piece is
+/// called by it. Deterministic: the wall clock only feeds EpisodeTiming.
 EpisodeOutput runEpisode(const SimulatedWorld& world, planners::Planner& planner,
                          const EpisodeOptions& options);
 

@@ -47,8 +47,8 @@ struct EpisodeRecord {
   double start_yaw = 0.0;                                    // rad, after the seed's jitter
 
   // How it ended.
-  std::string
-      status;  // goal_reached, crashed, time_limit, exploration_complete, planner_failed, diverged
+  std::string status;  // goal_reached, crashed, time_limit, exploration_complete, no_feasible_move,
+                       // planner_failed, diverged
   std::string status_detail;
   double end_time_s = 0.0;
   Eigen::Vector3d end_position = Eigen::Vector3d::Zero();

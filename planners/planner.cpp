@@ -10,6 +10,8 @@ const char* toString(PlanStatus status) {
       return "recovery";
     case PlanStatus::no_informative_move:
       return "no_informative_move";
+    case PlanStatus::no_feasible_move:
+      return "no_feasible_move";
     case PlanStatus::failed:
       return "failed";
   }

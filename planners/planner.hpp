@@ -19,7 +19,10 @@ enum class PlanStatus {
   ok,                   // trajectory is a move to track
   recovery,             // trajectory is a recovery manoeuvre (e.g. yaw in place)
   no_informative_move,  // nothing left worth exploring: the episode ends exploration_complete
-  failed,               // the planner could not produce anything: planner_failed
+  // Informative moves may exist but every candidate is infeasible (blocked, over a limit):
+  // the episode ends no_feasible_move, which tables count apart from exploration_complete.
+  no_feasible_move,
+  failed,  // the planner could not produce anything: planner_failed
 };
 
 const char* toString(PlanStatus status);

@@ -97,6 +97,20 @@ TEST(EpisodeRunner, FinishedScriptIsExplorationCompleteAndTakeoffIsNotCounted) {
   EXPECT_EQ(out.volume_series.front().time_s, 0.0);
 }
 
+TEST(EpisodeRunner, NoFeasibleMoveIsItsOwnOutcomeNotExplorationComplete) {
+  const TempScenario file;
+  const SimulatedWorld world = loadSimulatedWorld(env::loadScenario(file.path()));
+  FunctionPlanner planner([](const planners::PlanRequest&) {
+    planners::PlanResult result;
+    result.status = planners::PlanStatus::no_feasible_move;
+    result.message = "81 candidates blocked";
+    return result;
+  });
+  const EpisodeOutput out = runEpisode(world, planner, {});
+  EXPECT_EQ(out.record.status, "no_feasible_move");
+  EXPECT_EQ(out.record.status_detail, "81 candidates blocked");
+}
+
 TEST(EpisodeRunner, FailedPlannerEndsPlannerFailed) {
   const TempScenario file;
   const SimulatedWorld world = loadSimulatedWorld(env::loadScenario(file.path()));

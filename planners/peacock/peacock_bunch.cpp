@@ -65,6 +65,13 @@ double peakAccelerationOf(const env::PolynomialSegment& s, int samples) {
   return std::sqrt(peak2);
 }
 
+double peakSpeedOf(const env::PolynomialSegment& s, int samples) {
+  double peak2 = 0.0;
+  for (int i = 0; i <= samples; ++i)
+    peak2 = std::max(peak2, velocityAt(s, s.duration * i / samples).squaredNorm());
+  return std::sqrt(peak2);
+}
+
 Eigen::Vector3d horizontal(double yaw) { return {std::cos(yaw), std::sin(yaw), 0.0}; }
 
 }  // namespace
@@ -96,6 +103,7 @@ PeacockBunch::PeacockBunch(const PeacockParams& params, double sample_spacing)
   const std::size_t nb = n * static_cast<std::size_t>(branches_);
   for (auto& v : first_) v.reserve(n);
   for (auto& v : peak_acceleration_) v.reserve(n);
+  for (auto& v : peak_speed_) v.reserve(n);
   second_.reserve(nb);
   for (auto& s : first_points_) {
     s.points.reserve(n * 12);
@@ -127,6 +135,7 @@ PeacockBunch::PeacockBunch(const PeacockParams& params, double sample_spacing)
         sample(first_[start].back(), points);
         peak_acceleration_[start].push_back(
             peakAccelerationOf(first_[start].back(), kAccelerationSamples));
+        peak_speed_[start].push_back(peakSpeedOf(first_[start].back(), kAccelerationSamples));
         continue;
       }
       const int source = index(flip_y ? rows_ - 1 - row : row, flip_z ? cols_ - 1 - col : col);
@@ -143,6 +152,7 @@ PeacockBunch::PeacockBunch(const PeacockParams& params, double sample_spacing)
       points.offsets.push_back(points.points.size());
       peak_acceleration_[start].push_back(
           peak_acceleration_[start][static_cast<std::size_t>(source)]);
+      peak_speed_[start].push_back(peak_speed_[start][static_cast<std::size_t>(source)]);
     }
   }
   if (mirror_z) {  // the mirrored steps' time-grid positions, which only their sources noted

@@ -80,6 +80,11 @@ class PeacockBunch {
     return peak_acceleration_[static_cast<int>(start)][static_cast<std::size_t>(candidate)];
   }
   static constexpr int kAccelerationSamples = 64;
+  /// Peak speed (m/s) of a first step, sampled at the same times. A minimum-snap step that
+  /// turns or climbs overshoots its boundary speeds, so this can exceed v (and max_speed).
+  double peakSpeed(BunchStart start, int candidate) const {
+    return peak_speed_[static_cast<int>(start)][static_cast<std::size_t>(candidate)];
+  }
 
   /// Bounds of every sample point and trajectory: max horizontal distance from the origin and
   /// the z range (for sizing a local lookup cache).
@@ -110,6 +115,7 @@ class PeacockBunch {
   Samples second_points_;
   Samples stopping_points_;
   std::vector<double> peak_acceleration_[2];  // by BunchStart, per candidate
+  std::vector<double> peak_speed_[2];         // by BunchStart, per candidate
   double reach_xy_ = 0.0, min_z_ = 0.0, max_z_ = 0.0;
 };
 

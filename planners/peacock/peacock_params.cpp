@@ -63,6 +63,7 @@ PeacockParams literalAlgorithm1Params() {
   p.unknown_in_safety_ball_blocks = false;
   p.stopping_path_check = false;
   p.acceleration_check = false;
+  p.speed_check = false;
   p.recovery_stop_first = false;
   p.recovery_toward_unknown = false;
   return p;
@@ -90,11 +91,6 @@ std::vector<ParamProblem> validate(const PeacockParams& p) {
                                         ") (Algorithm 1: b > a), got " + str(p.score_unknown)});
   }
   requireNonNegative(out, "safety_margin", p.safety_margin);
-  if (!std::isfinite(p.replan_lead_time) || p.replan_lead_time < 0.0 ||
-      (std::isfinite(p.period) && p.period > 0.0 && p.replan_lead_time >= p.period)) {
-    out.push_back(
-        {"replan_lead_time", "expected a number in [0, period), got " + str(p.replan_lead_time)});
-  }
   if (!std::isfinite(p.recovery_yaw_step_deg) || p.recovery_yaw_step_deg == 0.0 ||
       std::abs(p.recovery_yaw_step_deg) > 180.0) {
     out.push_back(
@@ -149,8 +145,8 @@ PeacockParams peacockParamsFromYaml(env::YamlFields& fields) {
   fields.read("unknown_in_safety_ball_blocks", p.unknown_in_safety_ball_blocks);
   fields.read("flight_volume_check", p.flight_volume_check);
   fields.read("acceleration_check", p.acceleration_check);
+  fields.read("speed_check", p.speed_check);
   fields.read("stopping_path_check", p.stopping_path_check);
-  fields.read("replan_lead_time", p.replan_lead_time);
   fields.read("anchor_at_reference", p.anchor_at_reference);
   fields.read("rest_start_period_factor", p.rest_start_period_factor);
   fields.read("recovery_yaw_step_deg", p.recovery_yaw_step_deg);

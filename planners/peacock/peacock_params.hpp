@@ -77,6 +77,12 @@ struct PeacockParams {
   // within one second), which no real quadrotor tracks; the dynamic vehicle fell behind such
   // references and hit the ground. Off reproduces the paper's bunch unfiltered.
   bool acceleration_check = true;
+  // true: a candidate whose first step's peak speed exceeds the scenario's vehicle.max_speed
+  // (PlannerContext::max_speed) is blocked. An ADDITION: the nominal speed v <= max_speed is
+  // checked at setup, but a minimum-snap first step that turns or climbs overshoots v between
+  // its ends (up to 5.35 m/s among the candidates within 10 m/s^2 at v = 5 m/s, 8.5 m/s
+  // without the acceleration check). Off reproduces the paper's bunch unfiltered.
+  bool speed_check = true;
   // true: a candidate is blocked unless the straight stopping path beyond its first step (the
   // recovery brake from cruise speed: v * recovery_brake_duration / 2 along the end velocity)
   // passes the same tests as a first-step point; those points add nothing to the score. An
@@ -90,7 +96,9 @@ struct PeacockParams {
   // false: from the vehicle's true state. Identical in kinematic mode. An addition: the paper
   // does not say.
   bool anchor_at_reference = true;
-  double replan_lead_time = 0.0;  // s before the first step ends at which to replan (0: at its end)
+  // (There is no replan lead time: replanning before a first step ends would start the next
+  // step from the boundary state of the old one, not from where the reference is, and the
+  // reference jumped at every switch. Each plan is tracked to its end.)
   // When every candidate scores 0: brake to rest, then yaw in place by this step (positive =
   // counter-clockwise). 45 deg is less than the camera's 60 deg horizontal FoV, so consecutive
   // views overlap, and 8 steps make a full turn.
@@ -115,9 +123,9 @@ struct PeacockParams {
 
 /// The paper's literal Algorithm 1: the defaults with every addition that blocks candidates or
 /// changes the recovery switched off (unknown first-step points, unknown cells in safety balls,
-/// the stopping path, the acceleration check, stop-first and toward-unknown recovery). The
-/// safety ball and the flight volume stay on: without them the vehicle leaves the maze or
-/// clips walls at once. scripts/reproduce.sh's "literal" variant is the same set.
+/// the stopping path, the acceleration and speed checks, stop-first and toward-unknown recovery).
+/// The safety ball and the flight volume stay on: without them the vehicle leaves the maze or clips
+/// walls at once. scripts/reproduce.sh's "literal" variant is the same set.
 PeacockParams literalAlgorithm1Params();
 
 /// One problem found by validate(): the field (YAML key) and what was expected.

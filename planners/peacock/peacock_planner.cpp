@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
@@ -15,6 +16,41 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kAtRest = 1e-3;  // m/s below which no brake segment is needed
+
+// Peak |acceleration| of the brake from speed 1 to rest over 1 s (distance 1/2, zero
+// acceleration and jerk at both ends); it scales as speed / duration. About 1.875.
+double unitBrakePeakAcceleration() {
+  BoundaryState from;
+  from.velocity = Eigen::Vector3d::UnitX();
+  BoundaryState to;
+  to.position = Eigen::Vector3d(0.5, 0.0, 0.0);
+  const env::Trajectory brake({minSnapSegment(from, to, 1.0)});
+  double peak = 0.0;
+  constexpr int kSamples = 1000;
+  for (int i = 0; i <= kSamples; ++i)
+    peak = std::max(peak, brake.sample(static_cast<double>(i) / kSamples).acceleration.norm());
+  return peak;
+}
+
+// The counts of candidates killed by each rule, for the plan's counters and messages.
+std::vector<std::pair<std::string, double>> killCounters(const KillCounts& k) {
+  return {{"killed_acceleration", static_cast<double>(k.acceleration)},
+          {"killed_speed", static_cast<double>(k.speed)},
+          {"killed_flight_volume", static_cast<double>(k.flight_volume)},
+          {"killed_first_step_occupied", static_cast<double>(k.first_step_occupied)},
+          {"killed_first_step_unknown", static_cast<double>(k.first_step_unknown)},
+          {"killed_stopping_path", static_cast<double>(k.stopping_path)},
+          {"killed_second_step", static_cast<double>(k.second_step)}};
+}
+
+std::string describeKills(const KillCounts& k) {
+  std::string s;
+  for (const auto& [name, value] : killCounters(k)) {
+    if (!s.empty()) s += ", ";
+    s += std::to_string(static_cast<std::uint64_t>(value)) + " " + name.substr(7);
+  }
+  return s;
+}
 
 std::string describe(const std::vector<ParamProblem>& problems) {
   std::string s;
@@ -77,8 +113,13 @@ void PeacockPlanner::setup(const PlannerContext& context) {
         "", 0, "max_acceleration",
         "expected a finite number > 0 (m/s^2), got " + std::to_string(context.max_acceleration));
   }
-  scorer_.emplace(params_, context.vehicle_radius, context.flight_volume, context.max_acceleration);
+  scorer_.emplace(params_, context.vehicle_radius, context.flight_volume, context.max_acceleration,
+                  context.max_speed);
+  max_acceleration_ = context.max_acceleration > 0.0 && std::isfinite(context.max_acceleration)
+                          ? context.max_acceleration
+                          : std::numeric_limits<double>::infinity();
   clearance_ = context.vehicle_radius + params_.safety_margin;
+  brake_peak_per_unit_ = unitBrakePeakAcceleration();
   flight_volume_ = params_.flight_volume_check ? context.flight_volume : std::vector<env::Aabb>{};
   last_score_ = ScoreResult{};
   last_start_ = BunchStart::rest;
@@ -110,8 +151,11 @@ double PeacockPlanner::brakeDuration(const env::VehicleState& state,
     }
   }
   const double stop_within = std::max(free_distance - clearance_, 0.0);
-  // Never shorter than a tenth of the nominal brake: a planner cannot brake instantly.
-  return std::clamp(2.0 * stop_within / speed, 0.1 * nominal, nominal);
+  // Never shorter than the acceleration limit allows (the brake peaks near 1.875 v / Tb:
+  // 0.94 s from 5 m/s at 10 m/s^2, 2.3 m, inside the stopping path the scorer keeps clear),
+  // nor than a tenth of the nominal brake.
+  const double shortest = brake_peak_per_unit_ * speed / max_acceleration_;
+  return std::max(shortest, std::clamp(2.0 * stop_within / speed, 0.1 * nominal, nominal));
 }
 
 int PeacockPlanner::recoverySense(const env::VehicleState& state,
@@ -193,6 +237,7 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
   last_score_ = scorer_->score(*bunch_, last_start_, request.map, state.position, anchor_yaw);
   result.stats.candidates_evaluated = last_score_.candidates;
   result.stats.map_lookups = last_score_.lookups;
+  result.stats.counters = killCounters(last_score_.killed);
 
   if (last_score_.max_score > 0.0) {
     recoveries_ = 0;
@@ -201,16 +246,22 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
     result.status = PlanStatus::ok;
     result.trajectory = env::Trajectory({bunch_->firstStep(last_start_, candidate)})
                             .transformed(anchor_yaw, state.position);
-    result.replan_after = result.trajectory.duration() - params_.replan_lead_time;
+    result.replan_after = result.trajectory.duration();
     return result;
   }
 
-  const std::string why = "all " + std::to_string(last_score_.candidates) + " candidates scored 0";
+  // Every candidate killed by a rule means nothing feasible; a feasible candidate that
+  // scores 0 means nothing informative (only with score_free = 0 and no unknown point).
+  const bool all_killed = last_score_.killed.total() == last_score_.candidates;
+  const std::string why = "all " + std::to_string(last_score_.candidates) +
+                          " candidates scored 0 (killed: " + describeKills(last_score_.killed) +
+                          ")";
   if (recoveries_ >= params_.max_consecutive_recoveries) {
-    result.status = PlanStatus::no_informative_move;
+    result.status = all_killed ? PlanStatus::no_feasible_move : PlanStatus::no_informative_move;
     result.trajectory = stopTrajectory(state, request.map, 0.0, params_.period);
     result.replan_after = result.trajectory.duration();
-    result.message = why + " after " + std::to_string(recoveries_) + " consecutive recoveries";
+    result.message = (all_killed ? "no feasible move: " : "no informative move: ") + why +
+                     " after " + std::to_string(recoveries_) + " consecutive recoveries";
     return result;
   }
   if (params_.recovery_stop_first && recoveries_ == 0 && !braked_ &&

@@ -16,7 +16,7 @@ namespace peacock::planners {
 ///
 /// plan(): picks the bunch start from the vehicle's speed along its heading (>= v/2: cruise,
 /// else rest, i.e. the first cycle and after a recovery), scores, and returns the best first
-/// step re-anchored at the current position and yaw with replan_after = T - replan_lead_time.
+/// step re-anchored at the current position and yaw with replan_after = its whole duration.
 /// When every candidate scores 0 it returns a recovery (PlanStatus::recovery). A moving vehicle
 /// with recovery_stop_first only brakes to rest (once) and re-plans from rest. Otherwise: brake
 /// from the current velocity to rest over recovery_brake_duration (skipped at rest), then yaw in
@@ -24,8 +24,12 @@ namespace peacock::planners {
 /// by recovery_yaw_step_deg over recovery_yaw_duration (explicit yaw, rest-to-rest min-snap
 /// profile), in the sense recoverySense() picks at the first recovery of a sequence;
 /// replan_after = the whole manoeuvre. After max_consecutive_recoveries such cycles
-/// in a row, a further all-zero cycle returns no_informative_move (with a brake-or-hold
-/// trajectory, so a runner that keeps tracking stays put). Any move resets the count.
+/// in a row, a further all-zero cycle returns no_feasible_move when every candidate of that
+/// cycle was killed by a rule (the counts by rule are in the message), else no_informative_move
+/// (with a brake-or-hold trajectory, so a runner that keeps tracking stays put). Any move resets
+/// the count. Every cycle reports the candidates killed by each rule as PlanStats::counters
+/// (killed_acceleration, killed_speed, ...). The recovery brake never asks more than the
+/// context's max_acceleration.
 class PeacockPlanner final : public Planner {
  public:
   /// Throws std::invalid_argument listing every problem of validate(params).
@@ -63,6 +67,8 @@ class PeacockPlanner final : public Planner {
   std::optional<PeacockBunch> bunch_;
   std::optional<PeacockScorer> scorer_;
   double clearance_ = 0.0;                // vehicle radius + safety margin, m
+  double max_acceleration_ = 0.0;         // the context's limit (+infinity when not given)
+  double brake_peak_per_unit_ = 0.0;      // brake's peak acceleration x duration / speed
   std::vector<env::Aabb> flight_volume_;  // empty: no limit (or flight_volume_check off)
   ScoreResult last_score_;
   BunchStart last_start_ = BunchStart::rest;

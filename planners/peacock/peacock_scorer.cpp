@@ -66,11 +66,15 @@ BestCell selectBest(const Eigen::MatrixXd& scores) {
 }
 
 PeacockScorer::PeacockScorer(const PeacockParams& params, double vehicle_radius,
-                             std::vector<env::Aabb> flight_volume, double max_acceleration)
+                             std::vector<env::Aabb> flight_volume, double max_acceleration,
+                             double max_speed)
     : params_(params),
       safety_radius_(params.safety_check ? vehicle_radius + params.safety_margin : 0.0),
       max_acceleration_(params.acceleration_check ? max_acceleration
                                                   : std::numeric_limits<double>::infinity()),
+      // A straight step flies at exactly v; the tolerance keeps rounding from blocking it.
+      max_speed_(params.speed_check ? max_speed * (1.0 + 1e-9)
+                                    : std::numeric_limits<double>::infinity()),
       flight_volume_(params.flight_volume_check ? std::move(flight_volume)
                                                 : std::vector<env::Aabb>{}) {}
 
@@ -125,10 +129,11 @@ PeacockScorer::Point PeacockScorer::classify(const env::OccupancyMap& map, const
   constexpr auto kOccupied =
       static_cast<std::uint8_t>(1 + static_cast<int>(env::CellState::occupied));
   ++r.points;
-  if (!env::withinFlightVolume(flight_volume_, p)) return Point::blocked;
+  if (!env::withinFlightVolume(flight_volume_, p)) return Point::outside;
   const std::uint8_t state = cell(map, score_grid_, score_grid_.indexOf(p), r);
-  if (state == kOccupied) return Point::blocked;
-  if (state == kUnknown && first_step && params_.unknown_first_step_blocks) return Point::blocked;
+  if (state == kOccupied) return Point::occupied;
+  if (state == kUnknown && first_step && params_.unknown_first_step_blocks)
+    return Point::unknown_blocked;
   if (safety_radius_ > 0.0) {
     const double radius2 = safety_radius_ * safety_radius_;
     const double size = safety_grid_.cell_size;
@@ -147,10 +152,9 @@ PeacockScorer::Point PeacockScorer::classify(const env::OccupancyMap& map, const
           }
           if (d2 > radius2) continue;
           const std::uint8_t near = cell(map, safety_grid_, index, r);
-          if (near == kOccupied ||
-              (near == kUnknown && first_step && params_.unknown_in_safety_ball_blocks)) {
-            return Point::blocked;
-          }
+          if (near == kOccupied) return Point::occupied;
+          if (near == kUnknown && first_step && params_.unknown_in_safety_ball_blocks)
+            return Point::unknown_blocked;
         }
       }
     }
@@ -196,41 +200,51 @@ ScoreResult PeacockScorer::score(const PeacockBunch& bunch, BunchStart start,
     ++r.candidates;
     if (bunch.peakAcceleration(start, c) > max_acceleration_) {
       ++r.infeasible;
+      ++r.killed.acceleration;
       continue;  // its matrix cell stays 0
     }
-    bool dead = false;
+    if (bunch.peakSpeed(start, c) > max_speed_) {
+      ++r.killed.speed;
+      continue;
+    }
+    std::uint64_t* killed_by = nullptr;  // the rule that killed this candidate, if any
+    const auto firstStepRule = [&](Point cls) {
+      if (cls == Point::outside) return &r.killed.flight_volume;
+      return cls == Point::occupied ? &r.killed.first_step_occupied : &r.killed.first_step_unknown;
+    };
     double total = 0.0;
     for (const Eigen::Vector3d& p : bunch.firstStepPoints(start, c)) {
       const Point cls = classify(map, world(p), true, r);
-      if (cls == Point::blocked) {
-        dead = true;
+      if (blocked(cls)) {
+        killed_by = firstStepRule(cls);
         break;
       }
       total += cls == Point::free ? a : b;
     }
-    if (!dead && params_.stopping_path_check) {
+    if (killed_by == nullptr && params_.stopping_path_check) {
       for (const Eigen::Vector3d& p : bunch.stoppingPoints(c)) {
-        if (classify(map, world(p), true, r) == Point::blocked) {
-          dead = true;
+        if (blocked(classify(map, world(p), true, r))) {
+          killed_by = &r.killed.stopping_path;
           break;
         }
       }
     }
-    for (int branch = 0; !dead && branch < bunch.branches(); ++branch) {
+    for (int branch = 0; killed_by == nullptr && branch < bunch.branches(); ++branch) {
       double sum = 0.0;
       bool branch_dead = false;
       for (const Eigen::Vector3d& p : bunch.secondStepPoints(c, branch)) {
         const Point cls = classify(map, world(p), false, r);
-        if (cls == Point::blocked) {
+        if (blocked(cls)) {
           branch_dead = true;
-          dead = whole;
+          if (whole) killed_by = &r.killed.second_step;
           break;
         }
         sum += cls == Point::free ? a : b;
       }
       if (!branch_dead) total += sum;
     }
-    r.matrix(c / bunch.cols(), c % bunch.cols()) = dead ? 0.0 : total;
+    if (killed_by != nullptr) ++*killed_by;
+    r.matrix(c / bunch.cols(), c % bunch.cols()) = killed_by != nullptr ? 0.0 : total;
   }
 
   const BestCell best = selectBest(r.matrix);

@@ -12,6 +12,24 @@
 
 namespace peacock::planners {
 
+/// Candidates of one cycle killed, by the first rule that killed each. A candidate that no rule
+/// killed is feasible; it scores 0 only if it has nothing worth a point (score_free = 0 and
+/// every point known free).
+struct KillCounts {
+  std::uint64_t acceleration = 0;         // first step's peak acceleration over the limit
+  std::uint64_t speed = 0;                // first step's peak speed over max_speed
+  std::uint64_t flight_volume = 0;        // a first-step point outside the flight volume
+  std::uint64_t first_step_occupied = 0;  // a first-step point occupied or near an occupied cell
+  std::uint64_t first_step_unknown = 0;   // a first-step point unknown or near an unknown cell
+  std::uint64_t stopping_path = 0;        // a point of the stopping path beyond the first step
+  std::uint64_t second_step = 0;          // a blocked second-step point (whole_candidate only)
+
+  std::uint64_t total() const {
+    return acceleration + speed + flight_volume + first_step_occupied + first_step_unknown +
+           stopping_path + second_step;
+  }
+};
+
 /// Result of one Algorithm 1 cycle.
 struct ScoreResult {
   Eigen::MatrixXd matrix;  // rows x cols = yaw x pitch (Eq. 4 indices i, j)
@@ -24,6 +42,7 @@ struct ScoreResult {
   std::uint64_t points = 0;        // sample points classified
   std::uint64_t candidates = 0;    // first-step candidates scored
   std::uint64_t infeasible = 0;    // of them, blocked by the acceleration check (no map lookups)
+  KillCounts killed;  // of them, killed by each rule (infeasible = killed.acceleration)
 };
 
 /// Cell of the score matrix picked by Algorithm 1 lines 10-13.
@@ -59,22 +78,28 @@ BestCell selectBest(const Eigen::MatrixXd& scores);
 ///  - a whole candidate is blocked when a point of its stopping path (stopping_path_check) is
 ///    blocked by the first-step tests; these points add nothing to the score;
 ///  - a whole candidate is blocked, before any lookup, when acceleration_check is on and its
-///    first step's peak acceleration exceeds max_acceleration;
+///    first step's peak acceleration exceeds max_acceleration, or when speed_check is on and
+///    its first step's peak speed exceeds max_speed;
 ///  - otherwise free (+a) or unknown (+b).
 /// A blocked first-step point sets its candidate to 0 for good. A blocked second-step point
 /// does the same (whole_candidate) or drops only that branch's sum (branch_only). Second-step
 /// points add to their parent first step. Points of an already-zeroed candidate are skipped:
-/// they cannot change its score, so results equal the literal loop over every point.
+/// they cannot change its score, so the scores equal those of a loop over every point that
+/// keeps a killed candidate at 0. (Algorithm 1 as printed resets the score to 0 and keeps
+/// adding the candidate's later points; README "Choices" names that third reading.)
+/// ScoreResult::killed counts each killed candidate under the first rule that killed it.
 ///
 /// Cell states are cached per cycle in a dense local grid around the vehicle, so a cell shared
 /// by many points (all candidates start together) costs one octree search.
 class PeacockScorer {
  public:
   /// vehicle_radius: PlannerContext::vehicle_radius (the ball is radius + safety_margin);
-  /// max_acceleration: PlannerContext::max_acceleration, used when params.acceleration_check.
+  /// max_acceleration: PlannerContext::max_acceleration, used when params.acceleration_check;
+  /// max_speed: PlannerContext::max_speed, used when params.speed_check.
   PeacockScorer(const PeacockParams& params, double vehicle_radius,
                 std::vector<env::Aabb> flight_volume,
-                double max_acceleration = std::numeric_limits<double>::infinity());
+                double max_acceleration = std::numeric_limits<double>::infinity(),
+                double max_speed = std::numeric_limits<double>::infinity());
 
   ScoreResult score(const PeacockBunch& bunch, BunchStart start, const env::OccupancyMap& map,
                     const Eigen::Vector3d& position, double yaw);
@@ -82,7 +107,9 @@ class PeacockScorer {
   double safetyRadius() const { return safety_radius_; }
 
  private:
-  enum class Point : std::uint8_t { free, unknown, blocked };
+  // A point is free, unknown (both score), or blocked by one of three causes.
+  enum class Point : std::uint8_t { free, unknown, outside, occupied, unknown_blocked };
+  static bool blocked(Point p) { return p != Point::free && p != Point::unknown; }
   // Dense per-cycle cache of cell states at one octree depth around the vehicle.
   // Cache values: 0 = not looked up yet, else 1 + CellState.
   struct CellGrid {
@@ -104,6 +131,7 @@ class PeacockScorer {
   PeacockParams params_;
   double safety_radius_;     // 0 when the safety check is off
   double max_acceleration_;  // +infinity when the acceleration check is off
+  double max_speed_;         // +infinity when the speed check is off
   std::vector<env::Aabb> flight_volume_;
   // Per-cycle state (preallocated; reused across cycles): the scoring cells at search_depth
   // and the safety-ball cells at safety_search_depth.

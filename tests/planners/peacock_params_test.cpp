@@ -43,7 +43,8 @@ TEST(PeacockParams, DefaultsAreTable2AndValid) {
   EXPECT_TRUE(p.anchor_at_reference);
   EXPECT_TRUE(p.unknown_first_step_blocks);
   EXPECT_TRUE(p.flight_volume_check);
-  EXPECT_EQ(p.replan_lead_time, 0.0);
+  EXPECT_TRUE(p.acceleration_check);
+  EXPECT_TRUE(p.speed_check);
   EXPECT_EQ(p.max_consecutive_recoveries, 8);
   EXPECT_TRUE(validate(p).empty());
 }
@@ -54,6 +55,7 @@ TEST(PeacockParams, LiteralAlgorithm1SwitchesOffTheAdditionsOnly) {
   EXPECT_FALSE(literal.unknown_in_safety_ball_blocks);
   EXPECT_FALSE(literal.stopping_path_check);
   EXPECT_FALSE(literal.acceleration_check);
+  EXPECT_FALSE(literal.speed_check);
   EXPECT_FALSE(literal.recovery_stop_first);
   EXPECT_FALSE(literal.recovery_toward_unknown);
   EXPECT_TRUE(literal.safety_check);
@@ -92,12 +94,10 @@ TEST(PeacockParams, ValidateReportsEveryProblem) {
   EXPECT_EQ(problems.size(), 13u);
 }
 
-TEST(PeacockParams, LeadTimeMustBeShorterThanThePeriod) {
-  PeacockParams p;
-  p.replan_lead_time = 1.0;
-  EXPECT_TRUE(hasProblem(validate(p), "replan_lead_time"));
-  p.replan_lead_time = 0.25;
-  EXPECT_TRUE(validate(p).empty());
+TEST(PeacockParams, ReplanLeadTimeIsNoLongerAnOption) {
+  // It made the reference jump at every switch (the next step started from the old step's
+  // end state, not from where the reference was): removed, so the key is unknown.
+  EXPECT_THROW(fromYaml("replan_lead_time: 0.2\n"), env::InputError);
 }
 
 TEST(PeacockParams, ReadsEveryKeyFromYaml) {
@@ -123,7 +123,7 @@ safety_margin: 0.2
 safety_search_depth: 15
 unknown_first_step_blocks: false
 flight_volume_check: false
-replan_lead_time: 0.2
+speed_check: false
 anchor_at_reference: false
 recovery_yaw_step_deg: -30
 recovery_yaw_duration: 2
@@ -151,7 +151,7 @@ max_consecutive_recoveries: 12
   EXPECT_EQ(p.safety_margin, 0.2);
   EXPECT_FALSE(p.unknown_first_step_blocks);
   EXPECT_FALSE(p.flight_volume_check);
-  EXPECT_EQ(p.replan_lead_time, 0.2);
+  EXPECT_FALSE(p.speed_check);
   EXPECT_FALSE(p.anchor_at_reference);
   EXPECT_EQ(p.recovery_yaw_step_deg, -30.0);
   EXPECT_EQ(p.recovery_yaw_duration, 2.0);

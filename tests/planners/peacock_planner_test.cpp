@@ -94,16 +94,15 @@ TEST_F(PeacockPlannerTest, FromRestReturnsTheBestFirstStepReAnchored) {
   EXPECT_FALSE(start.explicit_yaw);
 }
 
-TEST_F(PeacockPlannerTest, AtCruiseSpeedUsesTheCruiseBunchAndLeadTime) {
+TEST_F(PeacockPlannerTest, AtCruiseSpeedUsesTheCruiseBunchTrackedToItsEnd) {
   PeacockParams p = literalParams();
-  p.replan_lead_time = 0.25;
   PeacockPlanner planner{p};
   planner.setup(context());
   const env::VehicleState s = stateAt(position, yaw, 4.8);  // tracking error: still cruise
   const PlanResult r = planner.plan({s, map, 3.0});
   ASSERT_EQ(r.status, PlanStatus::ok);
   EXPECT_EQ(planner.lastStart(), BunchStart::cruise);
-  EXPECT_EQ(r.replan_after, 0.75);
+  EXPECT_EQ(r.replan_after, 1.0);  // the whole step: the next one starts where it ends
   const env::ReferenceSample start = r.trajectory.sample(0.0);
   EXPECT_NEAR((start.velocity - 5.0 * Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0)).norm(), 0.0,
               1e-9);
@@ -157,7 +156,7 @@ TEST_F(PeacockPlannerTest, RecoveryBrakesThenYawsInPlace) {
   EXPECT_NEAR(r.trajectory.sample(brake + 0.5).yaw, yaw + 22.5 * kDeg, 1e-9);  // symmetric
 }
 
-TEST_F(PeacockPlannerTest, RecoveriesUpToTheLimitThenNoInformativeMoveThenResetOnAMove) {
+TEST_F(PeacockPlannerTest, RecoveriesUpToTheLimitThenNoFeasibleMoveThenResetOnAMove) {
   PeacockPlanner planner{literalParams()};
   planner.setup(boxedIn(position));
   double heading = yaw;
@@ -172,8 +171,10 @@ TEST_F(PeacockPlannerTest, RecoveriesUpToTheLimitThenNoInformativeMoveThenResetO
   }
   EXPECT_NEAR(heading, yaw + 2 * std::numbers::pi, 1e-9);  // one full turn
   const PlanResult done = planner.plan({stateAt(position, heading, 0.0), map, 0.0});
-  EXPECT_EQ(done.status, PlanStatus::no_informative_move);
-  EXPECT_FALSE(done.message.empty());
+  // Every candidate leaves the flight volume: nothing is feasible, which is not the same as
+  // nothing informative.
+  EXPECT_EQ(done.status, PlanStatus::no_feasible_move);
+  EXPECT_NE(done.message.find("81 flight_volume"), std::string::npos) << done.message;
   ASSERT_FALSE(done.trajectory.empty());
   EXPECT_NEAR((done.trajectory.sample(done.trajectory.duration()).position - position).norm(), 0.0,
               1e-12);
@@ -208,7 +209,75 @@ TEST_F(PeacockPlannerTest, AMoveResetsTheRecoveryCount) {
   PeacockPlanner immediate{none};
   immediate.setup(boxedIn(position));
   EXPECT_EQ(immediate.plan({stateAt(position, yaw, 0.0), map, 0.0}).status,
-            PlanStatus::no_informative_move);
+            PlanStatus::no_feasible_move);
+}
+
+// Every cell at a 1 m stride in [lo, hi] known free (a 0.3 m insertion range clears one voxel,
+// and each 1 m cell at search depth 15 then reads free).
+void markFreeBox(env::OccupancyMap& map, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  for (double x = lo.x(); x <= hi.x(); x += 1.0)
+    for (double y = lo.y(); y <= hi.y(); y += 1.0)
+      for (double z = lo.z(); z <= hi.z(); z += 1.0) {
+        env::ScanFrame f;
+        f.origin = ((Eigen::Vector3d(x, y, z) / 0.5).array().floor() + 0.5) * 0.5;
+        f.free_ray_ends = {f.origin + Eigen::Vector3d(100.0, 0.0, 0.0)};
+        map.insert(f);
+      }
+}
+
+TEST_F(PeacockPlannerTest, NoInformativeMoveWhenFeasibleCandidatesScoreZero) {
+  // Known free all round and free points worth nothing: every candidate is feasible, none is
+  // informative.
+  env::MapParams short_range;
+  short_range.max_range = 0.3;
+  env::OccupancyMap known{short_range};
+  markFreeBox(known, position - Eigen::Vector3d(12, 12, 5), position + Eigen::Vector3d(12, 12, 5));
+  PeacockParams p = literalParams();
+  p.score_free = 0.0;
+  p.max_consecutive_recoveries = 0;
+  PeacockPlanner planner{p};
+  planner.setup(context());
+  const PlanResult r = planner.plan({stateAt(position, yaw, 0.0), known, 0.0});
+  EXPECT_EQ(r.status, PlanStatus::no_informative_move) << r.message;
+  EXPECT_EQ(planner.lastScore().killed.total(), 0u);
+}
+
+TEST_F(PeacockPlannerTest, EveryCycleReportsTheCandidatesKilledByEachRule) {
+  PeacockPlanner planner{literalParams()};
+  planner.setup(boxedIn(position));
+  const PlanResult r = planner.plan({stateAt(position, yaw, 0.0), map, 0.0});
+  const auto value = [&](const std::string& name) {
+    for (const auto& [key, v] : r.stats.counters)
+      if (key == name) return v;
+    ADD_FAILURE() << "no counter " << name;
+    return -1.0;
+  };
+  EXPECT_EQ(value("killed_flight_volume"), 81.0);
+  for (const char* other :
+       {"killed_acceleration", "killed_speed", "killed_first_step_occupied",
+        "killed_first_step_unknown", "killed_stopping_path", "killed_second_step"})
+    EXPECT_EQ(value(other), 0.0) << other;
+  EXPECT_NE(r.message.find("killed: 0 acceleration, 0 speed, 81 flight_volume"), std::string::npos)
+      << r.message;
+}
+
+TEST_F(PeacockPlannerTest, RecoveryBrakeNeverAsksMoreThanMaxAcceleration) {
+  // Defaults on an empty map at 5 m/s: every candidate is killed (unknown first steps), and the
+  // cell just ahead is unknown, so the brake would be cut to a tenth of a second (about
+  // 94 m/s^2); the acceleration limit keeps it at 1.875 v / a_max or longer.
+  PeacockPlanner planner{PeacockParams{}};
+  PlannerContext c = context();
+  c.max_acceleration = 10.0;
+  planner.setup(c);
+  const PlanResult r = planner.plan({stateAt(position, yaw, 5.0), map, 0.0});
+  ASSERT_EQ(r.status, PlanStatus::recovery) << r.message;
+  double peak = 0.0;
+  for (int k = 0; k <= 2000; ++k)
+    peak =
+        std::max(peak, r.trajectory.sample(r.trajectory.duration() * k / 2000).acceleration.norm());
+  EXPECT_LE(peak, 10.0 * (1.0 + 1e-6));
+  EXPECT_GT(peak, 9.9);  // no longer than it must be
+  EXPECT_NEAR(r.trajectory.duration(), 1.875 * 5.0 / 10.0, 0.01);
 }
 
 TEST_F(PeacockPlannerTest, SetupRejectsAContextThatContradictsTheParams) {
@@ -287,13 +356,20 @@ TEST_F(PeacockPlannerTest, RecoveryBrakeStopsInsideTheFlightVolumeEvenWhenTheWay
     }
   }
   map.insert(scan);
-  const PlannerContext boxed = boxedIn(position);
+  // +-2.2 m: room to stop from 5 m/s within 10 m/s^2 (2.34 m along the 30 deg heading), so the
+  // brake is shortened by the volume yet not below the acceleration limit's 0.94 s.
+  PlannerContext boxed = context();
+  env::Aabb box;
+  box.min = position.array() - 2.2;
+  box.max = position.array() + 2.2;
+  boxed.flight_volume = {box};
   PeacockPlanner planner{literalParams()};
   planner.setup(boxed);
   const PlanResult r = planner.plan({stateAt(position, yaw, 5.0), map, 0.0});
   ASSERT_EQ(r.status, PlanStatus::recovery);
   const double brake = r.trajectory.segments()[0].duration;
   EXPECT_LT(brake, 1.0);
+  EXPECT_GE(brake, 1.875 * 5.0 / 10.0 - 1e-9);
   const Eigen::Vector3d rest = r.trajectory.sample(brake).position;
   EXPECT_TRUE(boxed.flight_volume[0].contains(rest)) << rest.transpose();
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -381,6 +382,88 @@ TEST_F(PeacockScorerTest, AccelerationCheckBlocksCandidatesAboveTheLimit) {
   // Off: the limit is ignored.
   p.acceleration_check = false;
   EXPECT_EQ(run(p, 0.35, {}, 0.0, BunchStart::cruise, 10.0).infeasible, 0u);
+}
+
+// Peak speed of a first step, sampled far more densely than the bunch's own 65 samples.
+double densePeakSpeed(const env::PolynomialSegment& step) {
+  const env::Trajectory t({step});
+  double peak = 0.0;
+  for (int k = 0; k <= 2000; ++k)
+    peak = std::max(peak, t.sample(step.duration * k / 2000).velocity.norm());
+  return peak;
+}
+
+TEST_F(PeacockScorerTest, SpeedCheckKeepsEveryScoringCandidateWithinMaxSpeed) {
+  PeacockParams p = params;
+  p.acceleration_check = true;
+  for (const BunchStart start : {BunchStart::cruise, BunchStart::rest}) {
+    // Without the speed check, candidates within 10 m/s^2 still overshoot 5 m/s.
+    PeacockScorer unchecked(p, 0.35, {}, 10.0, 5.0);
+    const ScoreResult loose = unchecked.score(bunch, start, map, position, 0.0);
+    double worst = 0.0;
+    for (int c = 0; c < bunch.candidates(); ++c) {
+      if (loose.matrix(c / 9, c % 9) > 0.0)
+        worst = std::max(worst, densePeakSpeed(bunch.firstStep(start, c)));
+    }
+    if (start == BunchStart::cruise) {
+      EXPECT_GT(worst, 5.2);
+    }
+
+    PeacockParams checked_params = p;
+    checked_params.speed_check = true;
+    PeacockScorer checked(checked_params, 0.35, {}, 10.0, 5.0);
+    const ScoreResult r = checked.score(bunch, start, map, position, 0.0);
+    int scoring = 0;
+    for (int c = 0; c < bunch.candidates(); ++c) {
+      const double peak = bunch.peakSpeed(start, c);
+      EXPECT_NEAR(peak, densePeakSpeed(bunch.firstStep(start, c)), 0.01) << c;
+      if (r.matrix(c / 9, c % 9) == 0.0) continue;
+      ++scoring;
+      EXPECT_LE(densePeakSpeed(bunch.firstStep(start, c)), 5.0 + 1e-3) << c;
+    }
+    EXPECT_GT(scoring, 0);  // straight ahead always stays at v
+    EXPECT_GT(bunch.peakSpeed(start, bunch.index(4, 4)), 4.999);
+    EXPECT_EQ(r.killed.speed + r.killed.acceleration + static_cast<std::uint64_t>(scoring), 81u);
+  }
+}
+
+TEST_F(PeacockScorerTest, KillCountsNameTheFirstRuleThatKilledEachCandidate) {
+  // All unknown: unknown first-step points kill everything.
+  PeacockParams p = params;
+  p.unknown_first_step_blocks = true;
+  ScoreResult r = run(p);
+  EXPECT_EQ(r.killed.first_step_unknown, 81u);
+  EXPECT_EQ(r.killed.total(), 81u);
+  // A flight volume around the vehicle only: every first step leaves it.
+  env::Aabb box;
+  box.min = position.array() - 1.0;
+  box.max = position.array() + 1.0;
+  r = run(params, 0.35, {box});
+  EXPECT_EQ(r.killed.flight_volume, 81u);
+  EXPECT_EQ(r.killed.total(), 81u);
+  // The acceleration check counts before any point is looked at.
+  PeacockParams accel = params;
+  accel.acceleration_check = true;
+  r = run(accel, 0.35, {}, 0.0, BunchStart::cruise, 10.0);
+  EXPECT_EQ(r.killed.acceleration, r.infeasible);
+  EXPECT_EQ(r.killed.total(), r.infeasible);
+  // An occupied cell on the straight branch of the straight candidate: with whole_candidate it
+  // is a second-step kill, with branch_only no kill at all.
+  PeacockParams deep = params;
+  deep.search_depth = 16;
+  deep.safety_check = false;
+  markOccupied(map, position + Eigen::Vector3d(7.5, 0.0, 0.0));
+  r = run(deep);
+  EXPECT_GE(r.killed.second_step, 1u);
+  EXPECT_EQ(r.matrix(4, 4), 0.0);
+  EXPECT_EQ(r.killed.total(), r.killed.second_step);
+  deep.second_step_occupied = SecondStepOccupied::branch_only;
+  EXPECT_EQ(run(deep).killed.total(), 0u);
+  // An occupied first-step point.
+  markOccupied(map, position + Eigen::Vector3d(3.0, 0.0, 0.0));
+  r = run(deep);
+  EXPECT_GE(r.killed.first_step_occupied, 1u);
+  EXPECT_EQ(r.killed.total(), r.killed.first_step_occupied);
 }
 
 TEST_F(PeacockScorerTest, StoppingPathMustBeClearBeyondTheFirstStep) {

@@ -71,7 +71,7 @@ void writePlanSnapshot(const std::filesystem::path& dir, const PlanSnapshot& sna
   appendKey(yaml, "clamping_max", m.clamping_max, "  ");
   appendKey(yaml, "occupancy_threshold", m.occupancy_threshold, "  ");
   appendKey(yaml, "max_range", m.max_range, "  ");
-  yaml += "  search_depth: " + std::to_string(m.search_depth) + "\n";
+  yaml += std::string("  range_model: ") + env::toString(m.range_model) + "\n";
   yaml += std::string("map_file: ") + kMapFile + "\n";
   yaml += "map_hash: " + std::to_string(snapshot.map_hash) + "\n";
   // The map first: a reader that finds the YAML finds its map too.
@@ -103,7 +103,13 @@ LoadedPlanSnapshot loadPlanSnapshot(const std::filesystem::path& yaml_file) {
     map.require("clamping_max", s.map_params.clamping_max);
     map.require("occupancy_threshold", s.map_params.occupancy_threshold);
     map.require("max_range", s.map_params.max_range);
-    map.require("search_depth", s.map_params.search_depth);
+    std::string range_model = env::toString(s.map_params.range_model);
+    map.read("range_model", range_model);  // absent in older snapshots: the default
+    if (range_model == "depth") {
+      s.map_params.range_model = env::RangeModel::depth;
+    } else if (range_model != "euclidean") {
+      map.fail("range_model", "expected euclidean or depth, got '" + range_model + "'");
+    }
     map.finish();
   }
   std::string map_file;

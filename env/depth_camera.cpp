@@ -118,6 +118,7 @@ void DepthCamera::capture(const Eigen::Vector3d& position, const Eigen::Matrix3d
 
   const Eigen::Vector3d origin = position + body_rotation * params_.mount_translation;
   out.scan.origin = origin;
+  out.scan.axis = body_rotation * params_.mount_rotation * Eigen::Vector3d::UnitX();
   const Eigen::Matrix3f rot = (body_rotation * params_.mount_rotation).cast<float>();
   const float org[3] = {static_cast<float>(origin.x()), static_cast<float>(origin.y()),
                         static_cast<float>(origin.z())};

@@ -53,8 +53,10 @@ struct DepthFrame {
   /// Row-major, row 0 at the top of the image, column 0 at its left; z-depth in metres,
   /// NaN where there was no hit, or the hit was outside [min_range, max_range].
   std::vector<float> depth;
-  /// World-frame points: hits in range, and free-ray ends beyond max range for misses and
-  /// too-far returns. Pixels closer than min_range contribute nothing.
+  /// World-frame points: hits with z-depth in range, and free-ray ends beyond max range for
+  /// misses and too-far returns; scan.axis is the optical axis. Pixels closer than min_range
+  /// contribute nothing. Whether a hit marks its cell occupied is the map's range model's
+  /// call (MapParams::range_model): by Euclidean distance, corner hits can fall beyond it.
   ScanFrame scan;
 
   float at(int row, int col) const {

@@ -26,7 +26,47 @@ octomap::point3d toPoint(const Eigen::Vector3d& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
 }
 
+// What computeDiscreteUpdate does, with the range measured along the optical axis: each end
+// point is discretised to its cell (once per cell), a hit within max_range clears the ray to
+// its cell centre and marks the cell occupied; any other ray is cleared up to depth max_range.
+void depthUpdate(octomap::OcTree& tree, const ScanFrame& frame, double max_range,
+                 octomap::KeySet& free_cells, octomap::KeySet& occupied_cells) {
+  const Eigen::Vector3d axis = frame.axis.normalized();
+  const octomap::point3d origin = toPoint(frame.origin);
+  octomap::KeySet hit_cells;
+  octomap::KeySet cleared_ends;
+  octomap::KeyRay ray;
+  const auto clearTo = [&](const octomap::point3d& end) {
+    if (tree.computeRayKeys(origin, end, ray)) free_cells.insert(ray.begin(), ray.end());
+  };
+  // A ray beyond max_range: cleared to the cell holding its end at depth max_range.
+  const auto clearTruncated = [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d along = p - frame.origin;
+    const double depth = along.dot(axis);
+    if (!(depth > 0.0)) return;  // not in front of the camera: nothing to clear
+    octomap::OcTreeKey key;
+    if (!tree.coordToKeyChecked(toPoint(frame.origin + (max_range / depth) * along), key)) return;
+    if (cleared_ends.insert(key).second) clearTo(tree.keyToCoord(key));
+  };
+  for (const Eigen::Vector3d& p : frame.hits) {
+    if ((p - frame.origin).dot(axis) > max_range) {
+      clearTruncated(p);
+      continue;
+    }
+    octomap::OcTreeKey key;
+    if (!tree.coordToKeyChecked(toPoint(p), key)) continue;
+    if (!hit_cells.insert(key).second) continue;
+    clearTo(tree.keyToCoord(key));
+    occupied_cells.insert(key);
+  }
+  for (const Eigen::Vector3d& p : frame.free_ray_ends) clearTruncated(p);
+}
+
 }  // namespace
+
+const char* toString(RangeModel model) {
+  return model == RangeModel::depth ? "depth" : "euclidean";
+}
 
 void MapParams::validate() const {
   const MapParams& p = *this;
@@ -51,10 +91,6 @@ void MapParams::validate() const {
     throw InputError("", 0, "map.max_range",
                      "expected a finite number > 0, got " + std::to_string(p.max_range));
   }
-  if (p.search_depth < 1 || p.search_depth > 16) {
-    throw InputError("", 0, "map.search_depth",
-                     "expected an octree depth in 1..16, got " + std::to_string(p.search_depth));
-  }
 }
 
 OccupancyMap::OccupancyMap(const MapParams& params) : params_(params) {
@@ -73,18 +109,24 @@ OccupancyMap::OccupancyMap(OccupancyMap&&) noexcept = default;
 OccupancyMap& OccupancyMap::operator=(OccupancyMap&&) noexcept = default;
 
 void OccupancyMap::insert(const ScanFrame& frame) {
-  // Free-ray ends lie beyond max_range, so OctoMap truncates those rays at max_range and marks
-  // no endpoint occupied; hits within range mark their endpoint cell occupied.
-  cloud_->clear();
-  cloud_->reserve(frame.hits.size() + frame.free_ray_ends.size());
-  for (const auto& p : frame.hits) cloud_->push_back(toPoint(p));
-  for (const auto& p : frame.free_ray_ends) cloud_->push_back(toPoint(p));
-  // What insertPointCloud(..., discretize = true) does (one ray per end cell instead of per
-  // point: 24-36x faster, design.md), with the newly known voxels counted on the way.
   octomap::KeySet free_cells;
   octomap::KeySet occupied_cells;
-  tree_->computeDiscreteUpdate(*cloud_, toPoint(frame.origin), free_cells, occupied_cells,
-                               params_.max_range);
+  if (params_.range_model == RangeModel::depth) {
+    depthUpdate(*tree_, frame, params_.max_range, free_cells, occupied_cells);
+  } else {
+    // Free-ray ends lie beyond max_range, so OctoMap truncates those rays at max_range and
+    // marks no endpoint occupied. A hit marks its cell occupied only if the cell centre lies
+    // within max_range of the origin: hits near the image corners can be within the camera's
+    // depth range and still beyond it (RangeModel::euclidean).
+    cloud_->clear();
+    cloud_->reserve(frame.hits.size() + frame.free_ray_ends.size());
+    for (const auto& p : frame.hits) cloud_->push_back(toPoint(p));
+    for (const auto& p : frame.free_ray_ends) cloud_->push_back(toPoint(p));
+    // What insertPointCloud(..., discretize = true) does (one ray per end cell instead of per
+    // point: 24-36x faster, design.md), with the newly known voxels counted below.
+    tree_->computeDiscreteUpdate(*cloud_, toPoint(frame.origin), free_cells, occupied_cells,
+                                 params_.max_range);
+  }
   // Count in a pass of its own, before any update: updating one key creates inner nodes that
   // would make a neighbouring, still unknown key look known to search().
   if (tracking_) {
@@ -116,9 +158,7 @@ void OccupancyMap::trackKnownVolume(const Aabb& bounds) {
   tracked_volume_unbounded_ = knownVolume();
 }
 
-CellState OccupancyMap::state(const Eigen::Vector3d& p) const {
-  return state(p, params_.search_depth);
-}
+CellState OccupancyMap::state(const Eigen::Vector3d& p) const { return state(p, 16); }
 
 CellState OccupancyMap::state(const Eigen::Vector3d& p, unsigned depth) const {
   if (depth < 1 || depth > 16) {

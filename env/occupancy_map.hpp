@@ -19,6 +19,21 @@ namespace peacock::env {
 
 enum class CellState { unknown, free, occupied };
 
+/// How the map measures a ray's range against MapParams::max_range.
+enum class RangeModel {
+  // Distance from the sensor origin, as OctoMap's insertPointCloud(maxrange) and the paper's
+  // octomap_server do: a camera hit near the image corners (its ray up to 1.23 x longer than
+  // its depth at 60 x 45 deg) can lie beyond max_range although its depth is within it; it
+  // then only clears its ray and its cell is never marked occupied.
+  euclidean,
+  // Depth along the camera's optical axis (ScanFrame::axis), as a depth camera clips: every
+  // hit whose depth is within max_range marks its cell occupied, and rays are cleared up to
+  // that depth.
+  depth,
+};
+
+const char* toString(RangeModel model);
+
 /// OctoMap settings; defaults are the paper's Table 2.
 struct MapParams {
   double resolution = 0.5;       // m (Table 2)
@@ -27,18 +42,21 @@ struct MapParams {
   double clamping_min = 0.1192;  // OctoMap's default clamping thresholds
   double clamping_max = 0.971;
   double occupancy_threshold = 0.5;
-  double max_range = 15.0;     // m, insertion range (camera depth range, Table 2)
-  unsigned search_depth = 15;  // octree level for queries (Table 2: 15 of 16)
+  double max_range = 15.0;  // m, insertion range (Table 2), measured as range_model says
+  // euclidean: the paper's pipeline (a depth camera into octomap_server), see RangeModel.
+  RangeModel range_model = RangeModel::euclidean;
 
   /// Throws InputError (field "map.<name>") for resolution <= 0, hit <= miss, ...
   void validate() const;
 };
 
 /// One depth frame in the world frame, ready for insertion: hits are obstacle surface points
-/// within range; free_ray_ends are points beyond max_range on rays that hit nothing (OctoMap
-/// then clears the ray up to max_range and marks no endpoint occupied).
+/// the sensor measured; free_ray_ends are points beyond max_range on rays that hit nothing (the
+/// map clears such a ray up to max_range and marks no endpoint occupied).
 struct ScanFrame {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  // Unit optical axis in the world frame: the direction RangeModel::depth measures along.
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
   std::vector<Eigen::Vector3d> hits;
   std::vector<Eigen::Vector3d> free_ray_ends;
 };
@@ -54,10 +72,12 @@ class OccupancyMap {
 
   const MapParams& params() const { return params_; }
 
-  /// Inserts one frame (discretized insertion, see README for why).
+  /// Inserts one frame (discretized insertion, see README for why): each end point stands for
+  /// its cell centre; a hit marks its cell occupied if within max_range by range_model, and
+  /// otherwise, like a free-ray end, only clears its ray up to max_range.
   void insert(const ScanFrame& frame);
 
-  /// State of the cell containing p at the configured search depth.
+  /// State of the cell containing p at the finest depth (16: one voxel).
   CellState state(const Eigen::Vector3d& p) const;
   /// State of the cell containing p at the given octree depth (1..16).
   CellState state(const Eigen::Vector3d& p, unsigned depth) const;

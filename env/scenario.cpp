@@ -46,7 +46,15 @@ void readMap(YamlFields fields, MapParams& map) {
   fields.read("clamping_max", map.clamping_max);
   fields.read("occupancy_threshold", map.occupancy_threshold);
   fields.read("max_range", map.max_range);
-  fields.read("search_depth", map.search_depth);
+  std::string range_model = toString(map.range_model);
+  fields.read("range_model", range_model);
+  if (range_model == "euclidean") {
+    map.range_model = RangeModel::euclidean;
+  } else if (range_model == "depth") {
+    map.range_model = RangeModel::depth;
+  } else {
+    fields.fail("range_model", "expected euclidean or depth, got '" + range_model + "'");
+  }
   fields.finish();
   validateAt(fields, "map", [&] { map.validate(); });
 }

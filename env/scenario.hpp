@@ -32,7 +32,7 @@ struct Scenario {
   // so the seed changes nothing for a deterministic planner; suites set it to spread episodes.
   double start_jitter_position = 0.0;
   double start_jitter_yaw = 0.0;
-  double takeoff_altitude = 2.0;   // m above the start (paper Section 4: two metres)
+  double takeoff_altitude = 2.0;   // m, world z of the hover point (Section 4: two metres)
   double time_limit = 400.0;       // s of episode time after take-off
   double reference_time = 140.24;  // s, the paper's duration: mapped volume is also reported there
   double vehicle_radius = 0.35;    // m, collision sphere

@@ -45,4 +45,7 @@ map:              # Table 2
   prob_hit: 0.65
   prob_miss: 0.35
   max_range: 15
-  search_depth: 15
+  # How max_range is measured: euclidean (distance from the camera, as the paper's
+  # octomap_server does; hits near the image corners beyond 15 m only clear their ray) or
+  # depth (along the optical axis, as the camera clips). README "Scenario file".
+  range_model: euclidean

@@ -82,7 +82,14 @@ TEST_F(PlanSnapshotTest, RoundTripsExactly) {
   EXPECT_EQ(s.source, "test");
   EXPECT_EQ(s.map_hash, snapshot_.map_hash);
   EXPECT_EQ(loaded.map.hash(), snapshot_.map_hash);
-  EXPECT_EQ(s.map_params.search_depth, 15u);
+  EXPECT_EQ(s.map_params.range_model, env::RangeModel::euclidean);
+}
+
+TEST_F(PlanSnapshotTest, RangeModelRoundTrips) {
+  snapshot_.map_params.range_model = env::RangeModel::depth;
+  writePlanSnapshot(dir_, snapshot_);
+  EXPECT_EQ(loadPlanSnapshot(dir_ / "snapshot.yaml").snapshot.map_params.range_model,
+            env::RangeModel::depth);
 }
 
 TEST_F(PlanSnapshotTest, WithoutReference) {

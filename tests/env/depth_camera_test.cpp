@@ -93,6 +93,29 @@ TEST(DepthCamera, DepthIsZDepthToAWall) {
   for (const auto& hit : frame.scan.hits) ASSERT_NEAR(hit.x(), 9.5, 1e-3);
 }
 
+TEST(DepthCamera, RangeModelDecidesWhetherAWallWithinDepthRangeIsMapped) {
+  // A wall 14 m ahead: every pixel's z-depth is within the 15 m range, but corner rays are
+  // up to 17.2 m long. By Euclidean range most hits only clear their ray; by depth, each marks
+  // its cell occupied.
+  const EmbreeScene scene(wallWorld(14.0));
+  DepthCamera camera(smallParams(), scene);
+  const DepthFrame frame = camera.capture({0.1, 0.1, 2.1}, Eigen::Matrix3d::Identity());
+  ASSERT_EQ(frame.scan.hits.size(), 160u * 120u);
+  const DepthFrame turned = camera.capture({0.1, 0.1, 2.1}, yaw(0.3));
+  EXPECT_NEAR((turned.scan.axis - yaw(0.3) * Eigen::Vector3d::UnitX()).norm(), 0.0, 1e-12);
+  const auto occupied = [&](RangeModel model) {
+    MapParams params;
+    params.range_model = model;
+    OccupancyMap map(params);
+    map.insert(frame.scan);
+    int n = 0;
+    for (const Eigen::Vector3d& p : frame.scan.hits) n += map.state(p, 16) == CellState::occupied;
+    return n;
+  };
+  EXPECT_LT(occupied(RangeModel::euclidean), static_cast<int>(frame.scan.hits.size()) / 2);
+  EXPECT_EQ(occupied(RangeModel::depth), static_cast<int>(frame.scan.hits.size()));
+}
+
 TEST(DepthCamera, OffCentrePixelsOfAYawedCamera) {
   // Yawed 20 deg to the left, the wall is oblique: pixel (r, c) with world direction
   // w = R d (d.x = 1) meets x = 9.5 at t = 9.5 / w.x, and t is its z-depth.

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include "env/input_error.hpp"
@@ -35,8 +36,8 @@ TEST(OccupancyMapParams, DefaultsAreTable2) {
   EXPECT_EQ(params.resolution, 0.5);
   EXPECT_EQ(params.prob_hit, 0.65);
   EXPECT_EQ(params.prob_miss, 0.35);
-  EXPECT_EQ(params.search_depth, 15u);
   EXPECT_EQ(params.max_range, 15.0);
+  EXPECT_EQ(params.range_model, RangeModel::euclidean);
   EXPECT_NO_THROW(OccupancyMap{params});
 }
 
@@ -106,18 +107,6 @@ TEST(OccupancyMapParams, RejectsBadMaxRange) {
   EXPECT_EQ(fieldOfError(p), "map.max_range");
 }
 
-TEST(OccupancyMapParams, RejectsBadSearchDepth) {
-  MapParams p;
-  p.search_depth = 0;
-  EXPECT_EQ(fieldOfError(p), "map.search_depth");
-  p.search_depth = 17;
-  EXPECT_EQ(fieldOfError(p), "map.search_depth");
-  p.search_depth = 16;
-  EXPECT_EQ(fieldOfError(p), "<no error>");
-  p.search_depth = 1;
-  EXPECT_EQ(fieldOfError(p), "<no error>");
-}
-
 // A wall of hits at x = 5.25 in front of the origin, plus one no-hit ray along -y.
 ScanFrame wallFrame() {
   ScanFrame frame;
@@ -171,21 +160,97 @@ TEST(OccupancyMap, StateAtDepth15And16) {
   const Eigen::Vector3d next_to_hit(2.75, 0.75, 0.75);  // unknown voxel, parent holds the hit
   EXPECT_EQ(map.state(next_to_hit, 16), CellState::unknown);
   EXPECT_EQ(map.state(next_to_hit, 15), CellState::occupied);
-  EXPECT_EQ(map.state(next_to_hit), CellState::occupied);  // search_depth defaults to 15
+  EXPECT_EQ(map.state(next_to_hit), CellState::unknown);  // without a depth: the voxel
   const Eigen::Vector3d next_to_free(1.75, 0.75, 0.75);
   EXPECT_EQ(map.state(next_to_free, 16), CellState::unknown);
   EXPECT_EQ(map.state(next_to_free, 15), CellState::free);
   EXPECT_EQ(map.state(Eigen::Vector3d(2.25, 0.25, 0.25), 16), CellState::occupied);
   EXPECT_EQ(map.state(Eigen::Vector3d(3.25, 0.25, 0.25), 15), CellState::unknown);
 
-  MapParams deep;
-  deep.search_depth = 16;
-  OccupancyMap map16{deep};
-  map16.insert(lineFrame());
-  EXPECT_EQ(map16.state(next_to_hit), CellState::unknown);
-
   EXPECT_THROW(map.state(next_to_hit, 0), InputError);
   EXPECT_THROW(map.state(next_to_hit, 17), InputError);
+}
+
+// A flat wall 14 m ahead seen by the default camera geometry (60 x 45 deg): every ray's hit
+// has z-depth 14 (within 15 m), but rays near the corners are up to 1.23 x longer.
+ScanFrame flatWallFrame(double depth) {
+  ScanFrame frame;
+  frame.origin = Eigen::Vector3d(0.1, 0.1, 0.1);
+  frame.axis = Eigen::Vector3d::UnitX();
+  const double tan_h = std::tan(30.0 * std::numbers::pi / 180.0);
+  const double tan_v = std::tan(22.5 * std::numbers::pi / 180.0);
+  for (int row = 0; row < 120; ++row) {
+    for (int col = 0; col < 160; ++col) {
+      const double right = ((col + 0.5) / 80.0 - 1.0) * tan_h;
+      const double down = ((row + 0.5) / 60.0 - 1.0) * tan_v;
+      frame.hits.push_back(frame.origin + depth * Eigen::Vector3d(1.0, -right, -down));
+    }
+  }
+  return frame;
+}
+
+int occupiedHits(const OccupancyMap& map, const ScanFrame& frame) {
+  int n = 0;
+  for (const Eigen::Vector3d& p : frame.hits) n += map.state(p, 16) == CellState::occupied;
+  return n;
+}
+
+TEST(OccupancyMapRangeModel, EuclideanLosesCornerHitsOfAWallWithinDepthRange) {
+  const ScanFrame frame = flatWallFrame(14.0);
+  OccupancyMap map{MapParams{}};
+  map.insert(frame);
+  const int occupied = occupiedHits(map, frame);
+  // The centre of the image is within 15 m, the corners are not (14 x 1.23 = 17.2 m).
+  EXPECT_GT(occupied, 0);
+  EXPECT_LT(occupied, static_cast<int>(frame.hits.size()) / 2);
+  EXPECT_EQ(map.state(frame.hits.front(), 16), CellState::unknown);  // a corner: never occupied
+}
+
+TEST(OccupancyMapRangeModel, DepthMarksEveryHitWithinDepthRangeOccupied) {
+  const ScanFrame frame = flatWallFrame(14.0);
+  MapParams params;
+  params.range_model = RangeModel::depth;
+  OccupancyMap map{params};
+  map.insert(frame);
+  EXPECT_EQ(occupiedHits(map, frame), static_cast<int>(frame.hits.size()));
+  // Rays are cleared in front of the wall, corners included.
+  const Eigen::Vector3d before_corner = frame.origin + 0.9 * (frame.hits.front() - frame.origin);
+  EXPECT_EQ(map.state(before_corner, 16), CellState::free);
+  EXPECT_EQ(map.state(frame.origin + Eigen::Vector3d(14.5, 0.0, 0.0), 16), CellState::unknown);
+}
+
+TEST(OccupancyMapRangeModel, DepthClearsRaysBeyondRangeUpToTheDepthLimitOnly) {
+  const ScanFrame frame = flatWallFrame(16.0);  // beyond 15 m everywhere
+  MapParams params;
+  params.range_model = RangeModel::depth;
+  OccupancyMap map{params};
+  map.insert(frame);
+  EXPECT_EQ(occupiedHits(map, frame), 0);
+  // Along a corner ray: free at depth 14, unknown at depth 15.6 (past the limit).
+  const Eigen::Vector3d corner = (frame.hits.front() - frame.origin) / 16.0;
+  EXPECT_EQ(map.state(frame.origin + 14.0 * corner, 16), CellState::free);
+  EXPECT_EQ(map.state(frame.origin + 15.6 * corner, 16), CellState::unknown);
+  // A free-ray end is treated the same way, whatever its distance.
+  ScanFrame miss;
+  miss.origin = frame.origin;
+  miss.free_ray_ends.push_back(frame.origin + 40.0 * corner);
+  OccupancyMap map2{params};
+  map2.insert(miss);
+  EXPECT_EQ(map2.state(frame.origin + 14.0 * corner, 16), CellState::free);
+  EXPECT_EQ(map2.state(frame.origin + 15.6 * corner, 16), CellState::unknown);
+  for (auto it = map2.tree().begin_leafs(); it != map2.tree().end_leafs(); ++it)
+    EXPECT_FALSE(map2.tree().isNodeOccupied(*it));
+}
+
+TEST(OccupancyMapRangeModel, ModelsAgreeOnTheOpticalAxis) {
+  // The straight-ahead line: depth and distance coincide, so both give the same map.
+  MapParams depth;
+  depth.range_model = RangeModel::depth;
+  OccupancyMap a{MapParams{}};
+  OccupancyMap b{depth};
+  a.insert(lineFrame());
+  b.insert(lineFrame());
+  EXPECT_EQ(a.hash(), b.hash());
 }
 
 TEST(OccupancyMap, KnownVolumeOfALineOfCells) {

@@ -68,7 +68,7 @@ TEST(Scenario, PaperMazeHasTable2Defaults) {
   EXPECT_EQ(s.map.resolution, 0.5);
   EXPECT_EQ(s.map.prob_hit, 0.65);
   EXPECT_EQ(s.map.prob_miss, 0.35);
-  EXPECT_EQ(s.map.search_depth, 15u);
+  EXPECT_EQ(s.map.range_model, RangeModel::euclidean);
   EXPECT_EQ(s.max_speed, 5.0);
   EXPECT_EQ(s.max_acceleration, 10.0);
   EXPECT_TRUE(s.insideFlightVolume({-37.5, -37.5, 2}));
@@ -96,6 +96,22 @@ TEST(Scenario, UnknownKeyNamesLineAndField) {
   const std::string message = errorOf("map: {resolution: 0.5, resolutoin: 1}\n");
   EXPECT_NE(message.find(":5: field 'map.resolutoin': unknown key"), std::string::npos) << message;
   EXPECT_NE(errorOf("speed: 3\n").find(":5: field 'speed': unknown key"), std::string::npos);
+}
+
+TEST(Scenario, MapSearchDepthIsNotAScenarioKey) {
+  // The planner's search_depth is the one that scores; a scenario key that changed nothing is
+  // an unknown key rather than a silent no-op.
+  const std::string message = errorOf("map: {search_depth: 10}\n");
+  EXPECT_NE(message.find("field 'map.search_depth': unknown key"), std::string::npos) << message;
+}
+
+TEST(Scenario, RangeModelIsReadAndChecked) {
+  const ScenarioFile file(kMinimal + "map: {range_model: depth}\n");
+  EXPECT_EQ(loadScenario(file.path()).map.range_model, RangeModel::depth);
+  const std::string message = errorOf("map: {range_model: radial}\n");
+  EXPECT_NE(message.find("field 'map.range_model': expected euclidean or depth, got 'radial'"),
+            std::string::npos)
+      << message;
 }
 
 TEST(Scenario, WrongTypeNamesField) {

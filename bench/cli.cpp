@@ -83,7 +83,11 @@ void printSummary(const EpisodeOutput& output, const std::string& out_dir, std::
                 static_cast<unsigned long long>(r.cycles),
                 static_cast<unsigned long long>(r.recoveries),
                 static_cast<unsigned long long>(r.frames), output.timing.real_time_factor);
-  out << line << "results: " << out_dir << "\n";
+  out << line;
+  if (!r.reference_time_reached)  // the volume above is the end's, not the reference time's
+    out << "note: the episode ended before t = " << r.reference_time_s
+        << " s: there is no volume at the reference time\n";
+  out << "results: " << out_dir << "\n";
 }
 
 int flyCommand(const EpisodeArgs& args, const std::string& waypoints, double speed,

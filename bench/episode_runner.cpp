@@ -166,11 +166,7 @@ bool Episode::step(const env::Trajectory& trajectory, double tau, bool counted) 
     end("diverged", "the vehicle state became non-finite or ran away");
     return false;
   }
-  if (const auto hit = world_.collision->sphereCollides(state.position, s_.vehicle_radius)) {
-    ++collisions_;
-    end("crashed", "collision with '" + hit->model + "'");
-    return false;
-  }
+  // The step that ends in a collision is flown, so it counts before the crash ends the episode.
   if (counted) {
     metrics::StepSample sample;
     sample.time_s = episodeTime();
@@ -183,6 +179,11 @@ bool Episode::step(const env::Trajectory& trajectory, double tau, bool counted) 
     flight_.onStep(sample);
     last_reference_ = ref_end;
     has_reference_ = true;
+  }
+  if (const auto hit = world_.collision->sphereCollides(state.position, s_.vehicle_radius)) {
+    ++collisions_;
+    end("crashed", "collision with '" + hit->model + "'");
+    return false;
   }
   if (vehicle_.steps() % steps_per_frame_ == 0) sense(ref_end, counted);
   if (!counted) return true;
@@ -217,11 +218,12 @@ EpisodeOutput Episode::run() {
     sense(takeoff.trajectory().sample(vehicle_.time()), true);  // the map at t = 0
   }
   while (running) {
-    const double cpu_start = threadCpuSeconds();
     const planners::PlanRequest request{vehicle_.state(), *map_, episodeTime(),
                                         has_reference_ ? &last_reference_ : nullptr};
+    // Captured before the CPU clock starts: serialising the map is not planning time.
     if (!snapshot_ && options_.snapshot_time >= 0.0 && episodeTime() >= options_.snapshot_time)
       snapshot_ = capture(request);
+    const double cpu_start = threadCpuSeconds();
     const planners::PlanResult plan = planner_.plan(request);
     const double cpu = threadCpuSeconds() - cpu_start;
     planning_.onPlan({episodeTime(), cpu, plan.status == planners::PlanStatus::recovery,

@@ -64,7 +64,13 @@ std::string episodeJson(const EpisodeRecord& r, const BuildInfo& build) {
   json.key("observable_volume_m3").value(r.observable_volume_m3);
   json.key("coverage").value(r.coverage);
   json.key("reference_time_s").value(r.reference_time_s);
-  json.key("mapped_volume_at_reference_time_m3").value(r.mapped_volume_at_reference_time_m3);
+  json.key("reference_time_reached").value(r.reference_time_reached);
+  json.key("mapped_volume_at_reference_time_m3");
+  if (r.reference_time_reached) {
+    json.value(r.mapped_volume_at_reference_time_m3);
+  } else {
+    json.null();  // the episode ended earlier: there is no volume at that time
+  }
   json.key("tracking_error_rms_m").value(r.tracking_error_rms_m);
   json.key("tracking_error_max_m").value(r.tracking_error_max_m);
   json.key("control_effort_jerk_sq").value(r.control_effort_jerk_sq);

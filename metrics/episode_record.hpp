@@ -40,7 +40,8 @@ struct EpisodeRecord {
   std::string scenario_file;
   std::string scenario_name;
   std::string planner;
-  std::string planner_params;  // the effective parameters, as YAML text
+  std::string planner_params;  // the parameters as the user gave them (YAML text; defaults not
+                               // filled in: "{}" means every default)
   std::string mode;            // kinematic | dynamic
   std::uint64_t seed = 0;
   Eigen::Vector3d start_position = Eigen::Vector3d::Zero();  // after the seed's jitter
@@ -67,6 +68,9 @@ struct EpisodeRecord {
   double mapped_volume_at_reference_time_m3 =
       0.0;  // at the paper's duration, for time-aligned comparison
   double reference_time_s = 0.0;
+  // false when the episode ended before reference_time: the volume above is then the volume
+  // at its end, not at the reference time, and episode.json writes null for it.
+  bool reference_time_reached = false;
   double tracking_error_rms_m = 0.0;
   double tracking_error_max_m = 0.0;
   double control_effort_jerk_sq = 0.0;  // integral of |jerk|^2 of the reference, m^2/s^5

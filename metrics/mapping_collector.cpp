@@ -26,8 +26,9 @@ void MappingCollector::finish(EpisodeRecord& record, EpisodeTiming& /*timing*/) 
   record.observable_volume_m3 = observable_volume_m3_;
   record.coverage = observable_volume_m3_ > 0.0 ? t.mapped_volume_m3 / observable_volume_m3_ : 0.0;
   record.frames = series_.size();
-  // Last frame at or before the reference time (the episode may end before it).
+  // Last frame at or before the reference time; an episode that ended before it has none.
   record.reference_time_s = reference_time_s_;
+  record.reference_time_reached = t.duration_s >= reference_time_s_;
   record.mapped_volume_at_reference_time_m3 = 0.0;
   for (const FrameSample& sample : series_) {
     if (sample.time_s > reference_time_s_) break;

@@ -65,8 +65,9 @@ std::string suiteMarkdown(const std::vector<EpisodeRecord>& records) {
     if (std::find(groups.begin(), groups.end(), groupOf(r)) == groups.end())
       groups.push_back(groupOf(r));
 
-  std::string out = "| Planner, mode | Episodes | Goal reached | Crashed | Other |";
-  std::string rule = "|---|---:|---:|---:|---:|";
+  std::string out =
+      "| Planner, mode | Episodes | Goal reached | Crashed | No feasible move | Other |";
+  std::string rule = "|---|---:|---:|---:|---:|---:|";
   for (const Column& c : columns()) {
     out += std::string(" ") + c.title + " |";
     rule += "---:|";
@@ -82,9 +83,11 @@ std::string suiteMarkdown(const std::vector<EpisodeRecord>& records) {
     };
     const auto reached = count("goal_reached");
     const auto crashed = count("crashed");
+    const auto stuck = count("no_feasible_move");  // apart from exploration_complete
     const auto n = static_cast<long>(members.size());
     out += "| " + group + " | " + std::to_string(n) + " | " + std::to_string(reached) + " | " +
-           std::to_string(crashed) + " | " + std::to_string(n - reached - crashed) + " |";
+           std::to_string(crashed) + " | " + std::to_string(stuck) + " | " +
+           std::to_string(n - reached - crashed - stuck) + " |";
     for (const Column& c : columns()) {
       std::vector<double> values;
       for (const EpisodeRecord* r : members) values.push_back(c.value(*r));

@@ -18,9 +18,9 @@ struct Spread {
 Spread spreadOf(std::vector<double> values);
 
 /// A suite's results as Markdown: for each (planner, mode) group, in order of first
-/// appearance, the episode count, how many reached the goal, crashed or ended otherwise, and
-/// median [min, max] of each Table 3 column, the volume at the reference time and coverage
-/// over all its episodes; then one line per episode.
+/// appearance, the episode count, how many reached the goal, crashed, found no feasible move or
+/// ended otherwise, and median [min, max] of each Table 3 column, the volume at the reference time
+/// and coverage over all its episodes; then one line per episode.
 std::string suiteMarkdown(const std::vector<EpisodeRecord>& records);
 
 /// One CSV line per episode: planner,mode,seed,status,end_time_s, the Table 3 columns,

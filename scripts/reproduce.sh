@@ -18,16 +18,24 @@ mkdir -p "$out"
 printf '{}\n' >"$out/defaults.yaml"
 printf 'acceleration_check: false\n' >"$out/no_acceleration_check.yaml"
 printf '%s\n' 'unknown_first_step_blocks: false' 'unknown_in_safety_ball_blocks: false' \
-  'stopping_path_check: false' 'acceleration_check: false' 'recovery_stop_first: false' \
-  'recovery_toward_unknown: false' >"$out/literal.yaml"
+  'stopping_path_check: false' 'acceleration_check: false' 'speed_check: false' \
+  'recovery_stop_first: false' 'recovery_toward_unknown: false' >"$out/literal.yaml"
 printf 'second_step_occupied: branch_only\n' >"$out/branch_only.yaml"
+# The defaults with the map's range measured along the optical axis (map.range_model: depth)
+# instead of from the camera (euclidean, the paper's octomap_server): a scenario variant.
+cp "$out/defaults.yaml" "$out/depth_range.yaml"
+sed -e "s|^world: .*|world: $root/env/worlds/peacock_maze.world|" \
+  -e 's|^  range_model: euclidean|  range_model: depth|' "$scenario" >"$out/paper_maze_depth_range.yaml"
+grep -q '^  range_model: depth' "$out/paper_maze_depth_range.yaml"
 
 rows=()
-for variant in defaults no_acceleration_check literal branch_only; do
+for variant in defaults no_acceleration_check literal branch_only depth_range; do
+  variant_scenario=$scenario
+  [ "$variant" = depth_range ] && variant_scenario="$out/paper_maze_depth_range.yaml"
   for mode in kinematic dynamic; do
     dir="$out/${variant}_${mode}"
-    "$bench" run --scenario "$scenario" --planner peacock --planner-params "$out/$variant.yaml" \
-      --mode "$mode" --seed 0 --out "$dir" >"$dir.log"
+    "$bench" run --scenario "$variant_scenario" --planner peacock \
+      --planner-params "$out/$variant.yaml" --mode "$mode" --seed 0 --out "$dir" >"$dir.log"
     rows+=("$variant $mode $dir")
   done
 done
@@ -40,7 +48,7 @@ table="$out/paper_reproduction.md"
   echo
   echo "| Run | Status | Duration (s) | Flight length (m) | Avg. velocity (m/s) | Mapped volume (m^3) | Avg. rate of mapping (m^3/s) | Mapping efficiency (m^3/m) | Volume at 140.24 s (m^3) | Coverage | Tracking RMS / max (m) |"
   echo "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
-  echo "| Ours (paper) | arrived | 140.24 | 467.327 | 3.33 | 27,712.125 | 154.82 | 46.46 | 27,712.125 | – | – |"
+  echo "| Ours (paper), as printed | arrived | 140.24 | 467.327 | 3.33 | 27,712.125 (implied 21,712)* | 154.82 | 46.46 | 27,712.125 (implied 21,712)* | – | – |"
   echo "| MBP (paper) | arrived | 326.90 | 773.642 | 2.37 | 11,641.75 | 35.61 | 15.05 | – | – | – |"
   for row in "${rows[@]}"; do
     read -r variant mode dir <<<"$row"
@@ -48,13 +56,19 @@ table="$out/paper_reproduction.md"
 import json, sys
 r = json.load(open(sys.argv[1]))
 t, e = r["table3"], r["extras"]
+v = e["mapped_volume_at_reference_time_m3"]  # null when the episode ended before that time
+at_ref = "– (ended earlier)" if v is None else f"{v:,.3f}"
 print(f"| peacock {sys.argv[2]}, {sys.argv[3]} | {r['status']} at {r['end_time_s']:.2f} s | "
       f"{t['duration_s']:.2f} | {t['flight_length_m']:.3f} | {t['average_velocity_mps']:.2f} | "
       f"{t['mapped_volume_m3']:,.3f} | {t['average_rate_of_mapping_m3ps']:.2f} | "
-      f"{t['mapping_efficiency_m3pm']:.2f} | {e['mapped_volume_at_reference_time_m3']:,.3f} | "
+      f"{t['mapping_efficiency_m3pm']:.2f} | {at_ref} | "
       f"{e['coverage']:.3f} | {e['tracking_error_rms_m']:.3f} / {e['tracking_error_max_m']:.3f} |")
 PY
   done
+  echo
+  echo "* The paper's \"Ours\" row is inconsistent with itself: its rate of mapping and its efficiency"
+  echo "both imply 21,712 m^3 (154.82 x 140.24 = 21,712.0; 46.46 x 467.327 = 21,712.0), not the"
+  echo "printed 27,712.125. The MBP row is consistent (35.61 x 326.90 = 11,640.9)."
 } >"$table.tmp"
 
 # The same defaults from 10 perturbed starts per mode (x, y within 1 m, yaw within 10 deg of

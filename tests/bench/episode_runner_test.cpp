@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <functional>
 
 #include "bench/waypoint_path.hpp"
@@ -9,6 +10,7 @@
 #include "metrics/build_info.hpp"
 #include "metrics/episode_json.hpp"
 #include "planners/min_snap.hpp"
+#include "planners/peacock/peacock_planner.hpp"
 #include "planners/scripted_planner.hpp"
 #include "tests/bench/test_scenarios.hpp"
 
@@ -65,6 +67,72 @@ TEST(EpisodeRunner, KinematicCrashHappensWithinOneStepOfAnalyticContact) {
   EXPECT_NEAR(out.record.end_time_s, 4.625, 0.002 + 1e-9);
   EXPECT_GE(out.record.end_time_s, 4.625);
   EXPECT_EQ(out.record.collisions, 1u);
+}
+
+TEST(EpisodeRunner, TheStepThatEndsInACrashCountsInTheDuration) {
+  const EpisodeOutput out =
+      runScripted("", constantVelocity({0, 0, 2}, {2, 0, 0}, 10.0), env::VehicleMode::kinematic);
+  ASSERT_EQ(out.record.status, "crashed");
+  EXPECT_EQ(out.record.table3.duration_s, out.record.end_time_s);
+}
+
+TEST(EpisodeRunner, VolumeAtTheReferenceTimeIsNullWhenTheEpisodeEndedEarlier) {
+  // A crash at 4.6 s, before the paper's 140.24 s: there is no volume "at 140.24 s".
+  const EpisodeOutput crash =
+      runScripted("", constantVelocity({0, 0, 2}, {2, 0, 0}, 10.0), env::VehicleMode::kinematic);
+  EXPECT_FALSE(crash.record.reference_time_reached);
+  const std::string json = metrics::episodeJson(crash.record, metrics::currentBuildInfo());
+  EXPECT_NE(json.find("\"mapped_volume_at_reference_time_m3\": null"), std::string::npos) << json;
+  // With the reference time at 1 s the same flight passes it.
+  const EpisodeOutput passed =
+      runScripted("reference_time: 1\n", constantVelocity({0, 0, 2}, {2, 0, 0}, 10.0),
+                  env::VehicleMode::kinematic);
+  EXPECT_TRUE(passed.record.reference_time_reached);
+  EXPECT_GT(passed.record.mapped_volume_at_reference_time_m3, 0.0);
+  EXPECT_LE(passed.record.mapped_volume_at_reference_time_m3,
+            passed.record.table3.mapped_volume_m3);
+}
+
+// The tree field (env/scenarios/tree_field.yaml): 1.6 m gaps between trunks all round the start.
+EpisodeOutput treeField(const planners::PeacockParams& params) {
+  const SimulatedWorld world = loadSimulatedWorld(env::loadScenario(
+      std::filesystem::path(PEACOCK_SOURCE_DIR) / "env/scenarios/tree_field.yaml"));
+  planners::PeacockPlanner planner(params);
+  return runEpisode(world, planner, {});
+}
+
+double counterTotal(const metrics::EpisodeRecord& r, const std::string& name) {
+  for (const metrics::CounterSummary& c : r.planner_counters)
+    if (c.name == name) return c.total;
+  return -1.0;
+}
+
+TEST(EpisodeRunner, TreeFieldEndsNoFeasibleMoveNotExplorationComplete) {
+  // At the paper's search depth 15 a 1 m cell between trunks 1.6 m apart always holds a trunk
+  // voxel, so every first step is blocked; after a full turn the episode ends
+  // no_feasible_move, with 0 m flown.
+  const EpisodeOutput stuck = treeField(planners::PeacockParams{});
+  EXPECT_EQ(stuck.record.status, "no_feasible_move") << stuck.record.status_detail;
+  EXPECT_NE(stuck.record.status_detail.find("first_step_occupied"), std::string::npos);
+  EXPECT_EQ(stuck.record.table3.flight_length_m, 0.0);
+  EXPECT_GT(counterTotal(stuck.record, "killed_first_step_occupied"), 0.0);
+}
+
+TEST(EpisodeRunner, TreeFieldAtVoxelDepthWholeCandidateIsStuckWhereBranchOnlyFlies) {
+  // Scoring 0.5 m voxels, the lanes are open, but every candidate has a branch through a
+  // trunk (or an unseen first step): the literal whole-candidate rule kills all of them.
+  planners::PeacockParams voxels;
+  voxels.search_depth = 16;
+  const EpisodeOutput stuck = treeField(voxels);
+  EXPECT_EQ(stuck.record.status, "no_feasible_move") << stuck.record.status_detail;
+  EXPECT_EQ(stuck.record.table3.flight_length_m, 0.0);
+  EXPECT_GT(counterTotal(stuck.record, "killed_second_step"), 0.0);
+  // Dropping only the blocked branch leaves the straight lane: the vehicle crosses the field.
+  voxels.second_step_occupied = planners::SecondStepOccupied::branch_only;
+  const EpisodeOutput flew = treeField(voxels);
+  EXPECT_EQ(flew.record.status, "goal_reached") << flew.record.status_detail;
+  EXPECT_GT(flew.record.table3.flight_length_m, 30.0);
+  EXPECT_EQ(counterTotal(flew.record, "killed_second_step"), 0.0);
 }
 
 TEST(EpisodeRunner, GoalRegionEndsTheEpisode) {

@@ -23,6 +23,17 @@ TEST(MappingCollector, DerivesRateEfficiencyCoverageAndTimeAlignedVolume) {
   EXPECT_EQ(record.coverage, 0.5);  // of the observable volume
   EXPECT_EQ(record.frames, 20u);
   EXPECT_EQ(record.mapped_volume_at_reference_time_m3, 250.0);  // frame at t = 1.0
+  EXPECT_TRUE(record.reference_time_reached);
+}
+
+TEST(MappingCollector, AnEpisodeEndingBeforeTheReferenceTimeDidNotReachIt) {
+  MappingCollector collector(1200.0, 1000.0, /*reference_time_s=*/140.24);
+  for (int i = 1; i <= 32; ++i) collector.onFrame({0.1 * i, 25.0 * i, 30.0 * i});
+  EpisodeRecord record;
+  record.table3.duration_s = 3.2;  // e.g. a crash
+  EpisodeTiming timing;
+  collector.finish(record, timing);
+  EXPECT_FALSE(record.reference_time_reached);
 }
 
 TEST(MappingCollector, SeriesCsvHasHeaderAndOneLinePerFrame) {

@@ -41,16 +41,24 @@ TEST(SuiteReport, MarkdownGroupsByPlannerAndModeAndCountsOutcomes) {
       record("dynamic", 0, "goal_reached", 150.0, 600.0),
   };
   const std::string md = suiteMarkdown(records);
-  EXPECT_NE(md.find("| peacock, kinematic | 3 | 1 | 1 | 1 | 100.00 [20.00, 400.00] |"),
+  EXPECT_NE(md.find("| Goal reached | Crashed | No feasible move | Other |"), std::string::npos);
+  EXPECT_NE(md.find("| peacock, kinematic | 3 | 1 | 1 | 0 | 1 | 100.00 [20.00, 400.00] |"),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| peacock, dynamic | 1 | 1 | 0 | 0 | 150.00 [150.00, 150.00] |"),
+  EXPECT_NE(md.find("| peacock, dynamic | 1 | 1 | 0 | 0 | 0 | 150.00 [150.00, 150.00] |"),
             std::string::npos)
       << md;
   EXPECT_LT(md.find("peacock, kinematic"), md.find("peacock, dynamic"));  // first appearance
   EXPECT_NE(md.find("| peacock, kinematic | 1 | crashed | 20.00 | 100 | 0.100 |"),
             std::string::npos)
       << md;
+}
+
+TEST(SuiteReport, NoFeasibleMoveIsCountedApartFromOtherEndings) {
+  const std::string md = suiteMarkdown({record("kinematic", 0, "no_feasible_move", 8.0, 50.0),
+                                        record("kinematic", 1, "exploration_complete", 9.0, 60.0),
+                                        record("kinematic", 2, "no_feasible_move", 8.0, 50.0)});
+  EXPECT_NE(md.find("| peacock, kinematic | 3 | 0 | 0 | 2 | 1 |"), std::string::npos) << md;
 }
 
 TEST(SuiteReport, CsvHasAHeaderAndOneLinePerEpisode) {

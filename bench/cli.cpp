@@ -69,25 +69,27 @@ EpisodeOptions episodeOptions(const EpisodeArgs& args) {
 
 void printSummary(const EpisodeOutput& output, const std::string& out_dir, std::ostream& out) {
   const metrics::EpisodeRecord& r = output.record;
-  char line[512];
+  char at_reference[96];
+  if (r.reference_time_reached) {
+    std::snprintf(at_reference, sizeof at_reference, "%.1f m^3 at t = %.2f s",
+                  r.mapped_volume_at_reference_time_m3, r.reference_time_s);
+  } else {  // there is no volume at a time the episode did not reach
+    std::snprintf(at_reference, sizeof at_reference, "no volume at t = %.2f s (ended earlier)",
+                  r.reference_time_s);
+  }
+  char line[640];
   std::snprintf(line, sizeof line,
                 "status: %s (%s) at t = %.2f s, position (%.2f, %.2f, %.2f)\n"
-                "mapped volume: %.1f m^3 in bounds (%.1f unbounded), coverage %.3f, "
-                "%.1f m^3 at t = %.2f s\n"
+                "mapped volume: %.1f m^3 in bounds (%.1f unbounded), coverage %.3f, %s\n"
                 "tracking error: rms %.4f m, max %.4f m; cycles %llu, recoveries %llu; "
                 "frames %llu; real-time factor %.1f\n",
                 r.status.c_str(), r.status_detail.c_str(), r.end_time_s, r.end_position.x(),
                 r.end_position.y(), r.end_position.z(), r.table3.mapped_volume_m3,
-                r.mapped_volume_unbounded_m3, r.coverage, r.mapped_volume_at_reference_time_m3,
-                r.reference_time_s, r.tracking_error_rms_m, r.tracking_error_max_m,
-                static_cast<unsigned long long>(r.cycles),
+                r.mapped_volume_unbounded_m3, r.coverage, at_reference, r.tracking_error_rms_m,
+                r.tracking_error_max_m, static_cast<unsigned long long>(r.cycles),
                 static_cast<unsigned long long>(r.recoveries),
                 static_cast<unsigned long long>(r.frames), output.timing.real_time_factor);
-  out << line;
-  if (!r.reference_time_reached)  // the volume above is the end's, not the reference time's
-    out << "note: the episode ended before t = " << r.reference_time_s
-        << " s: there is no volume at the reference time\n";
-  out << "results: " << out_dir << "\n";
+  out << line << "results: " << out_dir << "\n";
 }
 
 int flyCommand(const EpisodeArgs& args, const std::string& waypoints, double speed,

@@ -52,7 +52,7 @@ struct PeacockParams {
   SecondStepOccupied second_step_occupied = SecondStepOccupied::whole_candidate;
 
   // --- Safety (additions to the paper; design.md explains why each is needed) ---
-  // A point is blocked if any occupied cell at search_depth intersects the ball of radius
+  // A point is blocked if any occupied cell at safety_search_depth intersects the ball of radius
   // vehicle_radius + safety_margin around it (exact cell-ball test, not just the centre line).
   bool safety_check = true;
   double safety_margin = 0.1;  // m, added to PlannerContext::vehicle_radius

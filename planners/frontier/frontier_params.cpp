@@ -1,0 +1,145 @@
+#include "planners/frontier/frontier_params.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace peacock::planners {
+namespace {
+
+using Problems = std::vector<FrontierParamProblem>;
+
+void requirePositive(Problems& out, const char* field, double v) {
+  if (!std::isfinite(v) || v <= 0.0) {
+    out.push_back({field, "expected a finite number > 0, got " + std::to_string(v)});
+  }
+}
+
+void requireNonNegative(Problems& out, const char* field, double v) {
+  if (!std::isfinite(v) || v < 0.0) {
+    out.push_back({field, "expected a finite number >= 0, got " + std::to_string(v)});
+  }
+}
+
+void requireAtLeast(Problems& out, const char* field, int v, int least) {
+  if (v < least) {
+    out.push_back(
+        {field, "expected an integer >= " + std::to_string(least) + ", got " + std::to_string(v)});
+  }
+}
+
+void requireFraction(Problems& out, const char* field, double v) {
+  if (!std::isfinite(v) || v <= 0.0 || v > 1.0) {
+    out.push_back({field, "expected a number in (0, 1], got " + std::to_string(v)});
+  }
+}
+
+}  // namespace
+
+const char* toString(TargetChoice choice) {
+  switch (choice) {
+    case TargetChoice::nearest:
+      return "nearest";
+    case TargetChoice::fuel_cost:
+      return "fuel_cost";
+  }
+  return "unknown";
+}
+
+std::vector<FrontierParamProblem> validate(const FrontierParams& p) {
+  Problems out;
+  requireAtLeast(out, "cluster_min_cells", p.cluster_min_cells, 1);
+  requirePositive(out, "cluster_split_distance", p.cluster_split_distance);
+  requirePositive(out, "viewpoint_radius_min", p.viewpoint_radius_min);
+  requirePositive(out, "viewpoint_radius_max", p.viewpoint_radius_max);
+  if (std::isfinite(p.viewpoint_radius_min) && std::isfinite(p.viewpoint_radius_max) &&
+      p.viewpoint_radius_min > p.viewpoint_radius_max) {
+    out.push_back({"viewpoint_radius_min",
+                   "expected viewpoint_radius_min <= viewpoint_radius_max"
+                   ", got " +
+                       std::to_string(p.viewpoint_radius_min) + " > " +
+                       std::to_string(p.viewpoint_radius_max)});
+  }
+  requireAtLeast(out, "viewpoint_radius_count", p.viewpoint_radius_count, 1);
+  requireAtLeast(out, "viewpoint_angle_count", p.viewpoint_angle_count, 1);
+  requireAtLeast(out, "viewpoint_yaw_count", p.viewpoint_yaw_count, 1);
+  requireAtLeast(out, "min_visible_cells", p.min_visible_cells, 0);
+  requireAtLeast(out, "viewpoints_per_cluster", p.viewpoints_per_cluster, 1);
+  requireFraction(out, "viewpoint_decay", p.viewpoint_decay);
+  requireNonNegative(out, "clearance", p.clearance);
+  requireNonNegative(out, "w_dir", p.w_dir);
+  requireAtLeast(out, "max_path_attempts", p.max_path_attempts, 1);
+  if (p.path_planner != "rrtconnect" && p.path_planner != "rrtstar") {
+    out.push_back({"path_planner", "expected rrtconnect or rrtstar, got '" + p.path_planner + "'"});
+  }
+  requireAtLeast(out, "path_iterations", p.path_iterations, 1);
+  requirePositive(out, "check_interval", p.check_interval);
+  requireNonNegative(out, "replan_time_to_end", p.replan_time_to_end);
+  requirePositive(out, "replan_period", p.replan_period);
+  requireFraction(out, "covered_fraction", p.covered_fraction);
+  requireNonNegative(out, "covered_min_time", p.covered_min_time);
+  requireNonNegative(out, "blacklist_duration", p.blacklist_duration);
+  requireNonNegative(out, "blacklist_radius", p.blacklist_radius);
+  requireAtLeast(out, "max_failed_cycles", p.max_failed_cycles, 1);
+  requirePositive(out, "hold_duration", p.hold_duration);
+  if (!std::isfinite(p.recovery_yaw_step_deg) || p.recovery_yaw_step_deg == 0.0 ||
+      std::abs(p.recovery_yaw_step_deg) > 180.0) {
+    out.push_back(
+        {"recovery_yaw_step_deg", "expected a non-zero angle in [-180, 180] degrees, got " +
+                                      std::to_string(p.recovery_yaw_step_deg)});
+  }
+  requireAtLeast(out, "max_start_recoveries", p.max_start_recoveries, 0);
+  return out;
+}
+
+FrontierParams frontierParamsFromYaml(env::YamlFields& fields) {
+  FrontierParams p;
+  fields.read("cluster_min_cells", p.cluster_min_cells);
+  fields.read("cluster_split_distance", p.cluster_split_distance);
+  fields.read("viewpoint_radius_min", p.viewpoint_radius_min);
+  fields.read("viewpoint_radius_max", p.viewpoint_radius_max);
+  fields.read("viewpoint_radius_count", p.viewpoint_radius_count);
+  fields.read("viewpoint_angle_count", p.viewpoint_angle_count);
+  fields.read("viewpoint_yaw_count", p.viewpoint_yaw_count);
+  fields.read("min_visible_cells", p.min_visible_cells);
+  fields.read("viewpoints_per_cluster", p.viewpoints_per_cluster);
+  fields.read("viewpoint_decay", p.viewpoint_decay);
+  fields.read("clearance", p.clearance);
+  std::string choice = toString(p.target_choice);
+  fields.read("target_choice", choice);
+  if (choice == "nearest") {
+    p.target_choice = TargetChoice::nearest;
+  } else if (choice == "fuel_cost") {
+    p.target_choice = TargetChoice::fuel_cost;
+  } else {
+    fields.fail("target_choice", "expected nearest or fuel_cost, got '" + choice + "'");
+  }
+  fields.read("w_dir", p.w_dir);
+  fields.read("max_path_attempts", p.max_path_attempts);
+  fields.read("path_planner", p.path_planner);
+  fields.read("path_iterations", p.path_iterations);
+  fields.read("check_interval", p.check_interval);
+  fields.read("replan_time_to_end", p.replan_time_to_end);
+  fields.read("replan_period", p.replan_period);
+  fields.read("covered_fraction", p.covered_fraction);
+  fields.read("covered_min_time", p.covered_min_time);
+  fields.read("blacklist_duration", p.blacklist_duration);
+  fields.read("blacklist_radius", p.blacklist_radius);
+  fields.read("max_failed_cycles", p.max_failed_cycles);
+  fields.read("hold_duration", p.hold_duration);
+  fields.read("recovery_yaw_step_deg", p.recovery_yaw_step_deg);
+  fields.read("max_start_recoveries", p.max_start_recoveries);
+  fields.finish();
+
+  const Problems problems = validate(p);
+  if (!problems.empty()) {
+    std::string message;
+    for (const FrontierParamProblem& problem : problems) {
+      if (!message.empty()) message += "; ";
+      message += fields.fieldName(problem.field) + ": " + problem.message;
+    }
+    fields.fail(problems.front().field, message);
+  }
+  return p;
+}
+
+}  // namespace peacock::planners

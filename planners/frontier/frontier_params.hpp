@@ -1,0 +1,98 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "env/yaml_fields.hpp"
+
+namespace peacock::planners {
+
+/// How the next target viewpoint is chosen among the clusters' viewpoints.
+enum class TargetChoice {
+  nearest,    // classic frontier exploration (Yamauchi 1997): the shortest path
+  fuel_cost,  // FUEL's greedy cost (Zhou et al. 2021, Eq. 6 without the tour):
+              // max(path length / v_max + w_dir * heading change, yaw change / yaw-rate limit)
+};
+
+const char* toString(TargetChoice choice);
+
+/// Parameters of the frontier baseline. Defaults are FUEL's published configuration
+/// (fuel_planner/exploration_manager/launch/algorithm.xml: 0.1 m map, 4.5 m sensing range),
+/// scaled to this benchmark's 0.5 m map and 15 m camera where a length or a cell count depends
+/// on them; README "Frontier baseline" gives each source. YAML keys are exactly the field names.
+struct FrontierParams {
+  // --- Clusters ---
+  // Smallest cluster kept, in cells. FUEL cluster_min = 100 cells of a 0.1 m map: a frontier is
+  // a surface, so that is 1 m^2, which is 4 cells of 0.5 m.
+  int cluster_min_cells = 4;
+  // m: a cluster with a cell farther than this (horizontally) from its mean is split in two
+  // along its principal horizontal axis, recursively. FUEL cluster_size_xy = 2 m.
+  double cluster_split_distance = 2.0;
+
+  // --- Viewpoints (rings around the cluster mean, at its height) ---
+  // m, the ring radii. FUEL candidate_rmin/rmax = 1.5/2.5 m with a 4.5 m sensing range; scaled
+  // by the camera range ratio 15 / 4.5, so a cluster fills the same share of the view.
+  double viewpoint_radius_min = 5.0;
+  double viewpoint_radius_max = 8.3;
+  int viewpoint_radius_count = 4;  // FUEL candidate_rnum = 3 steps: 4 radii, ends included
+  int viewpoint_angle_count = 24;  // FUEL candidate_dphi = 15 deg
+  // Headings tried per viewpoint position (evenly spaced, plus the mean direction to the
+  // cluster, which is FUEL's only one); the one seeing most cluster cells is kept.
+  int viewpoint_yaw_count = 24;
+  // A viewpoint must see more than this many cluster cells. FUEL min_visib_num = 15 cells of
+  // its 0.3 m down-sampled cluster; scaled by area to 0.5 m cells: 15 * (0.3 / 0.5)^2 = 5.4.
+  int min_visible_cells = 5;
+  // Per cluster, the best viewpoints kept as targets: at most this many, each seeing at least
+  // viewpoint_decay times the best one's count. FUEL top_view_num = 15, max_decay = 0.8.
+  int viewpoints_per_cluster = 15;
+  double viewpoint_decay = 0.8;
+  // m added to the vehicle radius for viewpoints and paths (planners/common ValidityParams).
+  double clearance = 0.1;
+
+  // --- Target choice and path ---
+  TargetChoice target_choice = TargetChoice::fuel_cost;
+  double w_dir = 1.5;  // s/rad, FUEL exploration/w_dir
+  // OMPL planners tried per cycle at most (cheapest lower bound first); each failure
+  // blacklists its viewpoint.
+  int max_path_attempts = 6;
+  std::string path_planner = "rrtconnect";  // "rrtconnect" or "rrtstar" (planners/common)
+  int path_iterations = 2000;               // OMPL iteration budget per attempt
+
+  // --- Replanning (FUEL fsm thresholds) ---
+  double check_interval = 0.5;      // s between plan() calls while a trajectory is followed
+  double replan_time_to_end = 0.5;  // s: replan when less remains (FUEL thresh_replan1)
+  double replan_period = 1.5;       // s: replan at least this often (FUEL thresh_replan3)
+  // Replan when this share of the target cluster's cells stopped being frontier, once the
+  // trajectory has run covered_min_time. FUEL min_view_finish_fraction = 0.2, thresh_replan2.
+  double covered_fraction = 0.2;
+  double covered_min_time = 0.5;
+
+  // --- Failure handling (additions: FUEL retries forever) ---
+  double blacklist_duration = 30.0;  // s a viewpoint that no path reached stays excluded
+  double blacklist_radius = 1.0;     // m around it
+  // Consecutive cycles in which no path to any target was found before the episode ends
+  // planner_failed; between them the vehicle holds for hold_duration.
+  int max_failed_cycles = 10;
+  double hold_duration = 0.5;
+  // When the vehicle's own position is not valid for the path planner (unknown cells in its
+  // safety sphere: right after take-off the space behind the camera was never seen), it yaws
+  // in place by this step to see it; after max_start_recoveries in a row, planner_failed.
+  double recovery_yaw_step_deg = 90.0;
+  int max_start_recoveries = 8;
+};
+
+/// One problem found by validate(): the field (YAML key) and what was expected.
+struct FrontierParamProblem {
+  std::string field;
+  std::string message;
+};
+
+/// Every problem with params (empty when valid).
+std::vector<FrontierParamProblem> validate(const FrontierParams& params);
+
+/// Reads every field of FrontierParams from fields (absent keys keep the defaults), rejects
+/// unknown keys (fields.finish()) and invalid values (InputError naming the first bad field and
+/// listing every problem).
+FrontierParams frontierParamsFromYaml(env::YamlFields& fields);
+
+}  // namespace peacock::planners

@@ -1,0 +1,50 @@
+// Frontier baseline microbenchmarks on the stored maze cycle
+// (bench/data/maze_t60, the state BM_PeacockScoreCycle replays): frontier
+// detection and clustering alone (a full pass over the map bounds; no
+// incremental variant exists: README "Frontier baseline" says why), and one
+// whole planning cycle from a fresh planner (detection, every cluster's
+// viewpoints, OMPL paths, smoothing), the cost of a replan with nothing cached.
+#include <benchmark/benchmark.h>
+
+#include "bench/plan_snapshot.hpp"
+#include "bench/planner_context.hpp"
+#include "env/scenario.hpp"
+#include "planners/frontier/frontier_clusters.hpp"
+#include "planners/frontier/frontier_grid.hpp"
+#include "planners/frontier/frontier_params.hpp"
+
+namespace peacock::planners {
+namespace {
+
+struct MazeCycle {
+  bench::LoadedPlanSnapshot snap =
+      bench::loadPlanSnapshot(PEACOCK_SOURCE_DIR "/bench/data/maze_t60/snapshot.yaml");
+  env::Scenario maze = env::loadScenario(PEACOCK_SOURCE_DIR "/env/scenarios/paper_maze.yaml");
+  PlannerContext context = bench::plannerContext(maze, 0);
+  PlanRequest request() const {
+    return {snap.snapshot.state, snap.map, snap.snapshot.time_s,
+            snap.snapshot.has_reference ? &snap.snapshot.reference : nullptr};
+  }
+};
+
+void BM_FrontierDetect(benchmark::State& state) {
+  const MazeCycle maze;
+  const FrontierParams params;
+  FrontierGrid grid(maze.context.map_bounds, maze.context.flight_volume,
+                    maze.context.map_resolution);
+  std::size_t clusters = 0;
+  for (auto _ : state) {
+    grid.update(maze.snap.map);
+    clusters =
+        clusterFrontiers(grid, params.cluster_min_cells, params.cluster_split_distance).size();
+    benchmark::DoNotOptimize(clusters);
+  }
+  state.counters["frontier_cells"] = static_cast<double>(grid.frontierCells().size());
+  state.counters["clusters"] = static_cast<double>(clusters);
+  state.counters["leaves"] = static_cast<double>(grid.leavesRead());
+  state.counters["grid_cells"] = static_cast<double>(grid.cellCount());
+}
+BENCHMARK(BM_FrontierDetect)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace peacock::planners

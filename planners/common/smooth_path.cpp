@@ -1,0 +1,176 @@
+#include "planners/common/smooth_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "env/yaw_policy.hpp"
+
+namespace peacock::planners::common {
+namespace {
+
+constexpr double kLimitMargin = 0.98;   // scale until peaks are within 98% of the limits
+constexpr int kSamplesPerSegment = 64;  // peak check resolution
+constexpr int kMaxScalings = 60;
+constexpr double kMinSegmentTime = 0.05;  // s, for (near) zero-length legs
+
+// Rest-to-rest time of a trapezoidal (or triangular) speed profile over distance d.
+double trapezoidTime(double d, double v, double a) {
+  if (d * a <= v * v) return 2.0 * std::sqrt(d / a);
+  return d / v + v / a;
+}
+
+struct Peaks {
+  double speed = 0.0;
+  double acceleration = 0.0;
+};
+
+Peaks segmentPeaks(const env::PolynomialSegment& s) {
+  Peaks peaks;
+  for (int i = 0; i <= kSamplesPerSegment; ++i) {
+    const double t = s.duration * i / kSamplesPerSegment;
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    Eigen::Vector3d a = Eigen::Vector3d::Zero();
+    for (int k = 1; k < env::PolynomialSegment::kCoefficients; ++k) {
+      v += k * s.coefficients.col(k) * std::pow(t, k - 1);
+      if (k >= 2) a += k * (k - 1) * s.coefficients.col(k) * std::pow(t, k - 2);
+    }
+    peaks.speed = std::max(peaks.speed, v.norm());
+    peaks.acceleration = std::max(peaks.acceleration, a.norm());
+  }
+  return peaks;
+}
+
+// Coefficients of q(tau) = p(t0 + tau) for p(t) = sum c_k t^k (degree <= 7).
+Eigen::Matrix<double, 1, 8> shifted(const Eigen::Matrix<double, 1, 8>& c, double t0) {
+  Eigen::Matrix<double, 1, 8> out = Eigen::Matrix<double, 1, 8>::Zero();
+  for (int k = 0; k < 8; ++k) {
+    double binomial = 1.0;  // C(k, j)
+    for (int j = 0; j <= k; ++j) {
+      out[j] += c[k] * binomial * std::pow(t0, k - j);
+      binomial = binomial * (k - j) / (j + 1);
+    }
+  }
+  return out;
+}
+
+std::vector<env::PolynomialSegment> solveSegments(const std::vector<Eigen::Vector3d>& points,
+                                                  const BoundaryState& start,
+                                                  const std::vector<double>& times) {
+  const std::size_t n = times.size();
+  std::vector<BoundaryState> states{start};
+  for (std::size_t i = 1; i <= n; ++i) {
+    BoundaryState waypoint;
+    waypoint.position = points[i];
+    states.push_back(waypoint);
+  }
+  for (std::size_t i = 1; i < n; ++i) {
+    const Eigen::Vector3d in = points[i] - points[i - 1];
+    const Eigen::Vector3d out = points[i + 1] - points[i];
+    if (in.norm() < 1e-9 || out.norm() < 1e-9) continue;
+    const Eigen::Vector3d bisector = in.normalized() + out.normalized();
+    if (bisector.norm() < 1e-9) continue;  // reversal: stop at the waypoint
+    const double cos_half_turn = bisector.norm() / 2.0;
+    const double speed = 0.5 * (in.norm() / times[i - 1] + out.norm() / times[i]);
+    states[i].velocity = bisector.normalized() * speed * cos_half_turn;
+  }
+  std::vector<env::PolynomialSegment> segments;
+  segments.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    segments.push_back(minSnapSegment(states[i], states[i + 1], times[i]));
+  }
+  return segments;
+}
+
+}  // namespace
+
+MotionLimits limitsOf(const PlannerContext& context) {
+  return {context.max_speed, context.max_acceleration, context.max_yaw_rate};
+}
+
+env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
+                           const BoundaryState& start, double start_yaw,
+                           std::optional<double> final_yaw, const MotionLimits& limits) {
+  if (waypoints.empty()) throw std::invalid_argument("smoothPath: no waypoints");
+  if (!(limits.max_speed > 0.0) || !(limits.max_acceleration > 0.0) ||
+      !(limits.max_yaw_rate > 0.0) || !std::isfinite(limits.max_speed) ||
+      !std::isfinite(limits.max_acceleration) || !std::isfinite(limits.max_yaw_rate)) {
+    throw std::invalid_argument("smoothPath: limits must be finite and > 0");
+  }
+  if (!start.position.allFinite() || !start.velocity.allFinite() ||
+      !start.acceleration.allFinite() || !start.jerk.allFinite() || !std::isfinite(start_yaw) ||
+      (final_yaw && !std::isfinite(*final_yaw))) {
+    throw std::invalid_argument("smoothPath: non-finite start or yaw");
+  }
+  std::vector<Eigen::Vector3d> points{start.position};
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    if (!waypoints[i].allFinite()) throw std::invalid_argument("smoothPath: non-finite waypoint");
+    if (i == 0 && (waypoints[0] - start.position).norm() < 1e-6 && waypoints.size() > 1) continue;
+    points.push_back(waypoints[i]);
+  }
+  const std::size_t legs = points.size() - 1;
+  std::vector<double> times(legs);
+  for (std::size_t i = 0; i < legs; ++i) {
+    times[i] = std::max(kMinSegmentTime, trapezoidTime((points[i + 1] - points[i]).norm(),
+                                                       limits.max_speed, limits.max_acceleration));
+  }
+  // The yaw turn needs T >= (15/8) |turn| / max_yaw_rate.
+  const double turn = final_yaw ? env::wrapAngle(*final_yaw - start_yaw) : 0.0;
+  const double yaw_time = 15.0 / 8.0 * std::abs(turn) / (kLimitMargin * limits.max_yaw_rate);
+  double total = 0.0;
+  for (double t : times) total += t;
+  if (total < yaw_time) {
+    for (double& t : times) t *= yaw_time / total;
+  }
+
+  std::vector<env::PolynomialSegment> segments = solveSegments(points, start, times);
+  for (int round = 0; round < kMaxScalings; ++round) {
+    Peaks peaks;
+    for (const env::PolynomialSegment& s : segments) {
+      const Peaks p = segmentPeaks(s);
+      peaks.speed = std::max(peaks.speed, p.speed);
+      peaks.acceleration = std::max(peaks.acceleration, p.acceleration);
+    }
+    const double speed_ratio = peaks.speed / (kLimitMargin * limits.max_speed);
+    const double accel_ratio = peaks.acceleration / (kLimitMargin * limits.max_acceleration);
+    const double factor = std::max({speed_ratio, std::sqrt(accel_ratio), 1.0});
+    if (factor <= 1.0) break;
+    // At least 5% per round: the start state does not scale with time, so ratios overshoot.
+    for (double& t : times) t *= std::max(factor, 1.05);
+    segments = solveSegments(points, start, times);
+  }
+
+  if (final_yaw) {
+    total = 0.0;
+    for (const env::PolynomialSegment& s : segments) total += s.duration;
+    // yaw(t) = start_yaw + turn * (10 u^3 - 15 u^4 + 6 u^5), u = t / total.
+    Eigen::Matrix<double, 1, 8> global = Eigen::Matrix<double, 1, 8>::Zero();
+    global[0] = start_yaw;
+    global[3] = 10.0 * turn / std::pow(total, 3);
+    global[4] = -15.0 * turn / std::pow(total, 4);
+    global[5] = 6.0 * turn / std::pow(total, 5);
+    double t0 = 0.0;
+    for (env::PolynomialSegment& s : segments) {
+      s.explicit_yaw = true;
+      s.yaw_coefficients = shifted(global, t0);
+      t0 += s.duration;
+    }
+  }
+  return env::Trajectory(std::move(segments));
+}
+
+TrajectoryPeaks samplePeaks(const env::Trajectory& trajectory, double dt) {
+  TrajectoryPeaks peaks;
+  const double duration = trajectory.duration();
+  const int steps = static_cast<int>(std::ceil(duration / dt));
+  for (int i = 0; i <= steps; ++i) {
+    const env::ReferenceSample s = trajectory.sample(std::min(duration, i * dt));
+    peaks.speed = std::max(peaks.speed, s.velocity.norm());
+    peaks.acceleration = std::max(peaks.acceleration, s.acceleration.norm());
+    if (s.explicit_yaw) peaks.yaw_rate = std::max(peaks.yaw_rate, std::abs(s.yaw_rate));
+  }
+  return peaks;
+}
+
+}  // namespace peacock::planners::common

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "env/trajectory.hpp"
+#include "planners/min_snap.hpp"
+#include "planners/planner.hpp"
+
+namespace peacock::planners::common {
+
+struct MotionLimits {
+  double max_speed = 5.0;                   // m/s
+  double max_acceleration = 10.0;           // m/s^2
+  double max_yaw_rate = 3.141592653589793;  // rad/s
+};
+
+MotionLimits limitsOf(const PlannerContext& context);
+
+/// Minimum-snap piecewise trajectory (one planners/min_snap degree-7 segment per waypoint
+/// pair) from `start` through the waypoints, ending at rest at the last one. A first waypoint
+/// within 1e-6 m of start.position is skipped (callers may pass the branch root).
+///
+/// Interior waypoints: velocity along the bisector of the two legs, of magnitude the mean of
+/// the two legs' average speeds times the cosine of half the turn (zero for a reversal), zero
+/// acceleration and jerk; each segment's boundary states are shared, so position, velocity,
+/// acceleration and jerk are continuous at every joint by construction.
+///
+/// Time: each leg gets the rest-to-rest trapezoidal time for the limits; then all times are
+/// scaled up together until the peak speed and acceleration (sampled, 64 samples per segment,
+/// with 2% margin) are within the limits, and until the yaw turn fits the yaw-rate limit.
+///
+/// Yaw: with final_yaw, explicit yaw over the whole trajectory from start_yaw to final_yaw the
+/// short way round, a quintic smoothstep in time (rest to rest, peak rate 15/8 turn / T);
+/// without it, the segments leave yaw to the yaw policy (face the direction of travel).
+///
+/// Throws std::invalid_argument on empty waypoints, non-finite input or non-positive limits.
+env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
+                           const BoundaryState& start, double start_yaw,
+                           std::optional<double> final_yaw, const MotionLimits& limits);
+
+/// Peak speed and acceleration of a trajectory sampled every dt seconds (tests, planners).
+struct TrajectoryPeaks {
+  double speed = 0.0;
+  double acceleration = 0.0;
+  double yaw_rate = 0.0;  // explicit-yaw segments only
+};
+TrajectoryPeaks samplePeaks(const env::Trajectory& trajectory, double dt);
+
+}  // namespace peacock::planners::common

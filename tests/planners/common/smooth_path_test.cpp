@@ -1,0 +1,126 @@
+#include "planners/common/smooth_path.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "env/yaw_policy.hpp"
+
+namespace peacock::planners::common {
+namespace {
+
+const MotionLimits kLimits{5.0, 10.0, 2.0};
+
+void expectWithinLimits(const env::Trajectory& t, const MotionLimits& limits) {
+  const TrajectoryPeaks peaks = samplePeaks(t, 1e-3);
+  EXPECT_LE(peaks.speed, limits.max_speed);
+  EXPECT_LE(peaks.acceleration, limits.max_acceleration);
+  EXPECT_LE(peaks.yaw_rate, limits.max_yaw_rate);
+}
+
+void expectContinuousJoints(const env::Trajectory& t) {
+  double joint = 0.0;
+  for (std::size_t i = 0; i + 1 < t.segments().size(); ++i) {
+    joint += t.segments()[i].duration;
+    const env::ReferenceSample before = t.sample(joint - 1e-9);
+    const env::ReferenceSample after = t.sample(joint + 1e-9);
+    EXPECT_LT((before.position - after.position).norm(), 1e-6);
+    EXPECT_LT((before.velocity - after.velocity).norm(), 1e-6);
+    EXPECT_LT((before.acceleration - after.acceleration).norm(), 1e-5);
+    EXPECT_NEAR(before.yaw, after.yaw, 1e-6);
+  }
+}
+
+void expectEndsAtRest(const env::Trajectory& t, const Eigen::Vector3d& last) {
+  const env::ReferenceSample end = t.sample(t.duration());
+  EXPECT_LT((end.position - last).norm(), 1e-9);
+  EXPECT_LT(end.velocity.norm(), 1e-9);
+  EXPECT_LT(end.acceleration.norm(), 1e-9);
+}
+
+TEST(SmoothPath, StraightLineFromRestStaysWithinTheLimitsAndEndsAtRest) {
+  BoundaryState start;
+  start.position = {1.0, 2.0, 3.0};
+  const std::vector<Eigen::Vector3d> waypoints{{11.0, 2.0, 3.0}};
+  const env::Trajectory t = smoothPath(waypoints, start, 0.0, std::nullopt, kLimits);
+  expectWithinLimits(t, kLimits);
+  expectEndsAtRest(t, waypoints.back());
+  EXPECT_LT((t.sample(0.0).position - start.position).norm(), 1e-12);
+  EXPECT_FALSE(t.segments().front().explicit_yaw);
+  // Not needlessly slow: the peak speed or acceleration is close to its limit.
+  const TrajectoryPeaks peaks = samplePeaks(t, 1e-3);
+  EXPECT_TRUE(peaks.speed > 0.9 * kLimits.max_speed ||
+              peaks.acceleration > 0.9 * kLimits.max_acceleration);
+}
+
+TEST(SmoothPath, AMovingStartAndSeveralTurnsAreContinuousAndWithinTheLimits) {
+  BoundaryState start;
+  start.position = {0.0, 0.0, 1.0};
+  start.velocity = {3.0, 1.0, 0.0};
+  start.acceleration = {1.0, -2.0, 0.5};
+  const std::vector<Eigen::Vector3d> waypoints{
+      {0.0, 0.0, 1.0}, {2.0, 0.5, 1.0}, {3.0, 3.0, 1.5}, {1.0, 4.0, 1.5}, {1.0, 4.0, 3.0}};
+  const env::Trajectory t = smoothPath(waypoints, start, 0.3, 2.5, kLimits);
+  EXPECT_EQ(t.segments().size(), 4u);  // the first waypoint is the start itself
+  const env::ReferenceSample s0 = t.sample(0.0);
+  EXPECT_LT((s0.position - start.position).norm(), 1e-12);
+  EXPECT_LT((s0.velocity - start.velocity).norm(), 1e-9);
+  EXPECT_LT((s0.acceleration - start.acceleration).norm(), 1e-9);
+  EXPECT_NEAR(s0.yaw, 0.3, 1e-12);
+  expectWithinLimits(t, kLimits);
+  expectContinuousJoints(t);
+  expectEndsAtRest(t, waypoints.back());
+  // Each waypoint is passed at its joint.
+  double joint = 0.0;
+  for (std::size_t i = 0; i < t.segments().size(); ++i) {
+    joint += t.segments()[i].duration;
+    EXPECT_LT((t.sample(joint).position - waypoints[i + 1]).norm(), 1e-9);
+  }
+  EXPECT_NEAR(env::wrapAngle(t.sample(t.duration()).yaw - 2.5), 0.0, 1e-9);
+}
+
+TEST(SmoothPath, AYawTurnLongerThanTheFlightLengthensTheTrajectory) {
+  BoundaryState start;
+  const std::vector<Eigen::Vector3d> waypoints{{0.5, 0.0, 0.0}};
+  const MotionLimits slow_yaw{5.0, 10.0, 0.5};
+  // From 3.0 to -3.0 the short way is 0.28 rad through pi, not 6 rad back.
+  const env::Trajectory shortway = smoothPath(waypoints, start, 3.0, -3.0, slow_yaw);
+  EXPECT_NEAR(env::wrapAngle(shortway.sample(shortway.duration()).yaw), -3.0, 1e-9);
+  EXPECT_LT(std::abs(shortway.sample(shortway.duration()).yaw - 3.0), 0.3);
+  const env::Trajectory turn = smoothPath(waypoints, start, 0.0, 3.0, slow_yaw);
+  EXPECT_GE(turn.duration(), 15.0 / 8.0 * 3.0 / 0.5);
+  expectWithinLimits(turn, slow_yaw);
+  expectEndsAtRest(turn, waypoints.back());
+}
+
+TEST(SmoothPath, AReversalStopsAtTheWaypoint) {
+  BoundaryState start;
+  const std::vector<Eigen::Vector3d> waypoints{{3.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  const env::Trajectory t = smoothPath(waypoints, start, 0.0, std::nullopt, kLimits);
+  EXPECT_LT(t.sample(t.segments().front().duration).velocity.norm(), 1e-9);
+  expectWithinLimits(t, kLimits);
+}
+
+TEST(SmoothPath, RejectsBadInput) {
+  BoundaryState start;
+  EXPECT_THROW(smoothPath({}, start, 0.0, std::nullopt, kLimits), std::invalid_argument);
+  EXPECT_THROW(smoothPath({{1, 0, 0}}, start, 0.0, std::nullopt, {0.0, 1.0, 1.0}),
+               std::invalid_argument);
+  EXPECT_THROW(smoothPath({{std::nan(""), 0, 0}}, start, 0.0, std::nullopt, kLimits),
+               std::invalid_argument);
+}
+
+TEST(SmoothPath, LimitsComeFromTheContext) {
+  PlannerContext c;
+  c.max_speed = 2.0;
+  c.max_acceleration = 3.0;
+  c.max_yaw_rate = 0.7;
+  const MotionLimits l = limitsOf(c);
+  EXPECT_EQ(l.max_speed, 2.0);
+  EXPECT_EQ(l.max_acceleration, 3.0);
+  EXPECT_EQ(l.max_yaw_rate, 0.7);
+}
+
+}  // namespace
+}  // namespace peacock::planners::common

@@ -12,6 +12,7 @@
 #include "planners/frontier/frontier_clusters.hpp"
 #include "planners/frontier/frontier_grid.hpp"
 #include "planners/frontier/frontier_params.hpp"
+#include "planners/frontier/frontier_planner.hpp"
 
 namespace peacock::planners {
 namespace {
@@ -45,6 +46,22 @@ void BM_FrontierDetect(benchmark::State& state) {
   state.counters["grid_cells"] = static_cast<double>(grid.cellCount());
 }
 BENCHMARK(BM_FrontierDetect)->Unit(benchmark::kMicrosecond);
+
+void BM_FrontierCycle(benchmark::State& state) {
+  const MazeCycle maze;
+  const PlanRequest request = maze.request();
+  PlanResult result;
+  for (auto _ : state) {
+    FrontierPlanner planner{FrontierParams{}};
+    planner.setup(maze.context);
+    result = planner.plan(request);
+    benchmark::DoNotOptimize(result.trajectory);
+  }
+  if (result.status != PlanStatus::ok) state.SkipWithError("the stored cycle did not plan a move");
+  for (const auto& [name, value] : result.stats.counters) state.counters[name] = value;
+  state.counters["map_lookups"] = static_cast<double>(result.stats.map_lookups);
+}
+BENCHMARK(BM_FrontierCycle)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace peacock::planners

@@ -1,15 +1,18 @@
 #include "planners/planner_registry.hpp"
 
 #include "env/input_error.hpp"
+#include "planners/frontier/frontier_params.hpp"
+#include "planners/frontier/frontier_planner.hpp"
 #include "planners/peacock/peacock_params.hpp"
 #include "planners/peacock/peacock_planner.hpp"
 
 namespace peacock::planners {
 
-std::vector<std::string> plannerNames() { return {"peacock"}; }
+std::vector<std::string> plannerNames() { return {"peacock", "frontier"}; }
 
 std::unique_ptr<Planner> createPlanner(const std::string& name, env::YamlFields& params) {
   if (name == "peacock") return std::make_unique<PeacockPlanner>(peacockParamsFromYaml(params));
+  if (name == "frontier") return std::make_unique<FrontierPlanner>(frontierParamsFromYaml(params));
   std::string known;
   for (const std::string& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
   throw env::InputError(params.file(), 0, "planner",

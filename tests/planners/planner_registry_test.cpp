@@ -6,13 +6,26 @@
 #include <string>
 
 #include "env/input_error.hpp"
+#include "planners/frontier/frontier_planner.hpp"
 #include "planners/peacock/peacock_planner.hpp"
 
 namespace peacock::planners {
 namespace {
 
-TEST(PlannerRegistry, ListsPeacock) {
-  EXPECT_EQ(plannerNames(), std::vector<std::string>{"peacock"});
+TEST(PlannerRegistry, ListsPeacockAndFrontier) {
+  EXPECT_EQ(plannerNames(), (std::vector<std::string>{"peacock", "frontier"}));
+}
+
+TEST(PlannerRegistry, CreatesFrontierWithItsParameters) {
+  env::YamlFields fields(YAML::Load("target_choice: nearest\ncluster_min_cells: 8\n"),
+                         "scenario.yaml", "planner.params");
+  const std::unique_ptr<Planner> planner = createPlanner("frontier", fields);
+  ASSERT_NE(planner, nullptr);
+  EXPECT_EQ(planner->name(), "frontier");
+  const auto* frontier = dynamic_cast<const FrontierPlanner*>(planner.get());
+  ASSERT_NE(frontier, nullptr);
+  EXPECT_EQ(frontier->params().target_choice, TargetChoice::nearest);
+  EXPECT_EQ(frontier->params().cluster_min_cells, 8);
 }
 
 TEST(PlannerRegistry, CreatesPeacockWithItsParameters) {

@@ -1,0 +1,441 @@
+#include "planners/frontier/frontier_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "env/input_error.hpp"
+#include "planners/common/ompl_space.hpp"
+#include "planners/common/smooth_path.hpp"
+#include "planners/frontier/frontier_target_cost.hpp"
+#include "planners/frontier/trajectory_tail.hpp"
+#include "planners/min_snap.hpp"
+
+namespace peacock::planners {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kAtRest = 1e-3;                    // m/s
+constexpr double kViewTakenYaw = 10.0 * kDegToRad;  // a target this close in yaw and position...
+
+std::string describe(const std::vector<FrontierParamProblem>& problems) {
+  std::string s;
+  for (const FrontierParamProblem& p : problems) {
+    if (!s.empty()) s += "; ";
+    s += p.field + ": " + p.message;
+  }
+  return s;
+}
+
+void requirePositive(const char* field, double v) {
+  if (!std::isfinite(v) || v <= 0.0) {
+    throw env::InputError("", 0, field, "expected a finite number > 0, got " + std::to_string(v));
+  }
+}
+
+double pathLength(const std::vector<Eigen::Vector3d>& path) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return length;
+}
+
+// Position p held with explicit yaw from yaw0 to yaw0 + delta, rest to rest.
+env::PolynomialSegment yawSegment(const Eigen::Vector3d& p, double yaw0, double delta,
+                                  double duration) {
+  BoundaryState from, to;
+  from.position.x() = yaw0;
+  to.position.x() = yaw0 + delta;
+  const env::PolynomialSegment profile = minSnapSegment(from, to, duration);
+  env::PolynomialSegment s;
+  s.duration = duration;
+  s.coefficients.col(0) = p;
+  s.explicit_yaw = true;
+  s.yaw_coefficients = profile.coefficients.row(0);
+  return s;
+}
+
+}  // namespace
+
+FrontierPlanner::FrontierPlanner(const FrontierParams& params) : params_(params) {
+  const std::vector<FrontierParamProblem> problems = validate(params_);
+  if (!problems.empty()) {
+    throw std::invalid_argument("FrontierPlanner: " + describe(problems));
+  }
+}
+
+void FrontierPlanner::setup(const PlannerContext& context) {
+  requirePositive("map_resolution", context.map_resolution);
+  requirePositive("max_speed", context.max_speed);
+  requirePositive("max_acceleration", context.max_acceleration);
+  requirePositive("max_yaw_rate", context.max_yaw_rate);
+  if (!std::isfinite(context.vehicle_radius) || context.vehicle_radius < 0.0) {
+    throw env::InputError(
+        "", 0, "vehicle_radius",
+        "expected a finite number >= 0, got " + std::to_string(context.vehicle_radius));
+  }
+  if (!context.map_bounds.valid()) {
+    throw env::InputError("", 0, "map_bounds", "expected min < max on every axis");
+  }
+  context_ = context;
+  grid_.emplace(context.map_bounds, context.flight_volume, context.map_resolution);
+  common::ValidityParams validity;
+  validity.clearance = params_.clearance;
+  validity.unknown_is_blocked = true;
+  validity_.emplace(context, validity);
+  validity.unknown_is_blocked = false;
+  occupied_validity_.emplace(context, validity);
+  frustum_ = common::Frustum::fromCamera(context.camera, context.camera.max_range);
+  blacklist_ = FrontierBlacklist(params_.blacklist_radius, params_.blacklist_duration);
+  clusters_.clear();
+  cache_.clear();
+  next_cache_.clear();
+  trajectory_ = env::Trajectory();
+  trajectory_start_ = 0.0;
+  target_.reset();
+  target_cells_.clear();
+  replan_reason_.clear();
+  cycle_ = 0;
+  failed_cycles_ = 0;
+  start_recoveries_ = 0;
+}
+
+FrontierPlanner::Start FrontierPlanner::startOf(const PlanRequest& request) const {
+  Start start;
+  if (request.reference != nullptr) {
+    start.boundary.position = request.reference->position;
+    start.boundary.velocity = request.reference->velocity;
+    start.boundary.acceleration = request.reference->acceleration;
+    start.boundary.jerk = request.reference->jerk;
+    start.yaw = request.reference->explicit_yaw ? request.reference->yaw : request.state.yaw;
+  } else {
+    start.boundary.position = request.state.position;
+    start.boundary.velocity = request.state.velocity;
+    start.yaw = request.state.yaw;
+  }
+  return start;
+}
+
+std::string FrontierPlanner::replanReason(const PlanRequest& request, double elapsed) const {
+  if (trajectory_.empty()) return "no plan";
+  if (trajectory_.duration() - elapsed < params_.replan_time_to_end)
+    return "trajectory nearly done";
+  if (elapsed >= params_.covered_min_time && !target_cells_.empty()) {
+    std::size_t gone = 0;
+    for (std::size_t i : target_cells_) gone += grid_->isFrontier(i) ? 0 : 1;
+    if (static_cast<double>(gone) >=
+        params_.covered_fraction * static_cast<double>(target_cells_.size())) {
+      return "target covered";
+    }
+  }
+  if (elapsed >= params_.replan_period) return "periodic";
+  // An occupied cell on the rest of the path (unknown cells pass: the path was
+  // planned through known free space, and smoothing may graze unknown ones it
+  // already accepted).
+  const double step = 0.5 * context_.map_resolution / context_.max_speed;
+  for (double t = elapsed; t <= trajectory_.duration(); t += step) {
+    if (!occupied_validity_->positionValid(request.map, trajectory_.sample(t).position)) {
+      return "path blocked";
+    }
+  }
+  return "";
+}
+
+const std::vector<Viewpoint>& FrontierPlanner::viewpointsOf(const FrontierCluster& cluster,
+                                                            const env::OccupancyMap& map,
+                                                            PlanStats& stats) {
+  for (CachedViewpoints& cached : cache_) {
+    if (cached.cells == cluster.cells) {
+      next_cache_.push_back(std::move(cached));
+      cached.cells.clear();  // moved from: never matches again this cycle
+      return next_cache_.back().viewpoints;
+    }
+  }
+  ViewpointSearch search = findViewpoints(cluster, map, *validity_, *frustum_, params_);
+  stats.map_lookups += search.map_lookups;
+  for (auto& [name, value] : stats.counters) {
+    if (name == "viewpoints_evaluated") value += static_cast<double>(search.positions_evaluated);
+    if (name == "rays_cast") value += static_cast<double>(search.rays_cast);
+  }
+  next_cache_.push_back({cluster.cells, std::move(search.viewpoints)});
+  return next_cache_.back().viewpoints;
+}
+
+std::optional<env::Trajectory> FrontierPlanner::smoothTrajectory(
+    const std::vector<Eigen::Vector3d>& path, const Start& start, double final_yaw,
+    const env::OccupancyMap& map) const {
+  const common::MotionLimits limits = common::limitsOf(context_);
+  const double step = 0.5 * context_.map_resolution / context_.max_speed;
+  auto valid = [&](const env::Trajectory& t) {
+    for (double s = 0.0; s <= t.duration() + 0.5 * step; s += step) {
+      if (!validity_->positionValid(map, t.sample(s).position)) return false;
+    }
+    return true;
+  };
+  // smoothPath from the reference's full state; if it cannot (it throws when a start
+  // acceleration near the limit keeps it from meeting the limits by slowing down), from the
+  // same position and velocity with zero acceleration and jerk.
+  auto smooth = [&](const std::vector<Eigen::Vector3d>& points, const BoundaryState& from,
+                    double yaw0, double yaw1) -> std::optional<env::Trajectory> {
+    try {
+      return common::smoothPath(points, from, yaw0, yaw1, limits);
+    } catch (const std::invalid_argument&) {
+    }
+    BoundaryState calm = from;
+    calm.acceleration.setZero();
+    calm.jerk.setZero();
+    try {
+      return common::smoothPath(points, calm, yaw0, yaw1, limits);
+    } catch (const std::invalid_argument&) {
+      return std::nullopt;
+    }
+  };
+  std::optional<env::Trajectory> whole = smooth(path, start.boundary, start.yaw, final_yaw);
+  if (whole && valid(*whole)) return whole;
+  // Stop-and-go: at rest at every waypoint, so each leg after the first is a straight motion
+  // OMPL already checked.
+  env::Trajectory legs;
+  BoundaryState from = start.boundary;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const bool last = i + 1 == path.size();
+    const std::optional<env::Trajectory> leg =
+        smooth({path[i]}, from, start.yaw, last ? final_yaw : start.yaw);
+    if (!leg) return std::nullopt;
+    legs = legs.empty() ? *leg : legs.concatenated(*leg);
+    from = BoundaryState{};
+    from.position = legs.sample(legs.duration()).position;
+  }
+  if (!legs.empty() && valid(legs)) return legs;
+  return std::nullopt;
+}
+
+PlanResult FrontierPlanner::keepOrHold(const Start& start, double elapsed, PlanResult result,
+                                       const std::string& why) {
+  result.message = why;
+  if (!trajectory_.empty()) {
+    env::Trajectory tail = trajectoryTail(trajectory_, elapsed);
+    if (!tail.empty()) {
+      result.status = PlanStatus::ok;
+      result.replan_after = std::min(params_.check_interval, tail.duration());
+      result.trajectory = std::move(tail);
+      return result;
+    }
+  }
+  trajectory_ = env::Trajectory();
+  target_cells_.clear();
+  result.status = PlanStatus::recovery;
+  const Eigen::Vector3d& p = start.boundary.position;
+  const Eigen::Vector3d& v = start.boundary.velocity;
+  if (v.norm() > kAtRest) {
+    // Brake along the current velocity (stopping distance v^2 / a, within the
+    // limits).
+    const Eigen::Vector3d stop = p + v * v.norm() / context_.max_acceleration;
+    result.trajectory = common::smoothPath({stop}, start.boundary, start.yaw, start.yaw,
+                                           common::limitsOf(context_));
+  } else {
+    result.trajectory = env::Trajectory({yawSegment(p, start.yaw, 0.0, params_.hold_duration)});
+  }
+  result.replan_after = result.trajectory.duration();
+  return result;
+}
+
+PlanResult FrontierPlanner::plan(const PlanRequest& request) {
+  PlanResult result;
+  if (!grid_ || !validity_ || !frustum_) {
+    result.status = PlanStatus::failed;
+    result.message = "FrontierPlanner::plan called before setup";
+    return result;
+  }
+  ++cycle_;
+  replan_reason_.clear();
+  const Start start = startOf(request);
+  if (!start.boundary.position.allFinite() || !start.boundary.velocity.allFinite() ||
+      !std::isfinite(start.yaw)) {
+    result.status = PlanStatus::failed;
+    result.message = "FrontierPlanner::plan: non-finite vehicle state";
+    return result;
+  }
+  const double now = request.sim_time;
+  const std::uint64_t lookups_before = validity_->lookups() + occupied_validity_->lookups();
+
+  grid_->update(request.map);
+  clusters_ = clusterFrontiers(*grid_, params_.cluster_min_cells, params_.cluster_split_distance);
+  PlanStats& stats = result.stats;
+  stats.counters = {{"frontier_cells", static_cast<double>(grid_->frontierCells().size())},
+                    {"clusters", static_cast<double>(clusters_.size())},
+                    {"viewpoints_evaluated", 0.0},
+                    {"rays_cast", 0.0},
+                    {"path_attempts", 0.0},
+                    {"path_iteration_budget", 0.0},
+                    {"replanned", 0.0}};
+  auto counter = [&](const char* name) -> double& {
+    for (auto& [n, value] : stats.counters)
+      if (n == name) return value;
+    throw std::logic_error("FrontierPlanner: no counter " + std::string(name));
+  };
+  stats.map_lookups = grid_->leavesRead();
+  auto finish = [&](PlanResult& r) {
+    r.stats.map_lookups += validity_->lookups() + occupied_validity_->lookups() - lookups_before;
+    return r;
+  };
+
+  const double elapsed = now - trajectory_start_;
+  const std::string why = replanReason(request, elapsed);
+  if (why.empty()) {
+    result.status = PlanStatus::ok;
+    result.trajectory = trajectoryTail(trajectory_, elapsed);
+    result.replan_after = std::min(params_.check_interval, result.trajectory.duration());
+    return finish(result);
+  }
+  replan_reason_ = why;
+  counter("replanned") = 1.0;
+  blacklist_.expire(now);
+
+  // Viewpoints of every cluster; candidates are those not blacklisted.
+  struct Candidate {
+    std::size_t cluster;
+    Viewpoint viewpoint;
+    double bound;  // the cost with the straight distance for the path length
+  };
+  std::vector<Candidate> candidates;
+  std::size_t dormant = 0, blacklisted = 0;
+  next_cache_.clear();
+  const common::MotionLimits limits = common::limitsOf(context_);
+  for (std::size_t c = 0; c < clusters_.size(); ++c) {
+    const std::vector<Viewpoint>& viewpoints = viewpointsOf(clusters_[c], request.map, stats);
+    if (viewpoints.empty()) ++dormant;
+    for (const Viewpoint& vp : viewpoints) {
+      if (blacklist_.contains(vp.position, now)) {
+        ++blacklisted;
+        continue;
+      }
+      // A view already taken whose cells are still frontier: the visibility
+      // estimate was wrong (e.g. a ray through unknown space), so do not come
+      // back to it.
+      if ((vp.position - start.boundary.position).norm() <= params_.blacklist_radius &&
+          yawDifference(vp.yaw, start.yaw) < kViewTakenYaw) {
+        blacklist_.add(vp.position, now);
+        ++blacklisted;
+        continue;
+      }
+      TargetCostInput in{start.boundary.position, start.boundary.velocity, start.yaw, vp.position,
+                         vp.yaw};
+      const double bound =
+          targetCost(params_.target_choice, in, (vp.position - start.boundary.position).norm(),
+                     limits.max_speed, limits.max_yaw_rate, params_.w_dir);
+      candidates.push_back({c, vp, bound});
+    }
+  }
+  cache_.swap(next_cache_);
+  stats.candidates_evaluated = candidates.size();
+
+  if (candidates.empty()) {
+    result = keepOrHold(start, elapsed, std::move(result), "");
+    result.status = PlanStatus::no_informative_move;
+    result.message = "no reachable cluster with a valid viewpoint left (" +
+                     std::to_string(clusters_.size()) + " clusters, " + std::to_string(dormant) +
+                     " without a valid viewpoint, " + std::to_string(blacklisted) +
+                     " viewpoints blacklisted as unreachable)";
+    return finish(result);
+  }
+
+  if (!validity_->positionValid(request.map, start.boundary.position)) {
+    // Unknown cells in the vehicle's own sphere (never seen: behind the camera
+    // at take-off).
+    if (start.boundary.velocity.norm() > kAtRest ||
+        start_recoveries_ >= params_.max_start_recoveries) {
+      if (start.boundary.velocity.norm() <= kAtRest) {
+        result.status = PlanStatus::failed;
+        result.message =
+            "the vehicle's position stays invalid for path "
+            "planning (unknown or "
+            "occupied cells within radius + clearance) after " +
+            std::to_string(start_recoveries_) + " yaw recoveries";
+        return finish(result);
+      }
+      result = keepOrHold(start, elapsed, std::move(result), "start invalid; braking");
+      return finish(result);
+    }
+    ++start_recoveries_;
+    trajectory_ = env::Trajectory();
+    target_cells_.clear();
+    const double step = params_.recovery_yaw_step_deg * kDegToRad;
+    // A rest-to-rest degree-7 profile peaks at 35/16 of the mean rate.
+    const double duration = 35.0 / 16.0 * std::abs(step) / context_.max_yaw_rate * 1.05;
+    result.status = PlanStatus::recovery;
+    result.trajectory =
+        env::Trajectory({yawSegment(start.boundary.position, start.yaw, step, duration)});
+    result.replan_after = duration;
+    result.message = "start position not in known free space; yaw recovery " +
+                     std::to_string(start_recoveries_) + " of " +
+                     std::to_string(params_.max_start_recoveries);
+    return finish(result);
+  }
+
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; });
+  const ompl::base::SpaceInformationPtr si = common::makeSpaceInformation(
+      context_, *validity_, request.map, common::derivedSeed(context_.seed, cycle_ * 64));
+  common::PathPlanOptions options;
+  options.planner = params_.path_planner;
+  options.iterations = static_cast<unsigned>(params_.path_iterations);
+
+  double best_cost = std::numeric_limits<double>::infinity();
+  std::optional<env::Trajectory> best_trajectory;
+  const Candidate* best = nullptr;
+  int attempts = 0, unreachable = 0;
+  for (const Candidate& candidate : candidates) {
+    if (attempts >= params_.max_path_attempts || candidate.bound >= best_cost) break;
+    if (!validity_->positionValid(request.map, candidate.viewpoint.position)) continue;
+    ++attempts;
+    const std::vector<Eigen::Vector3d> path = common::planPath(
+        si, start.boundary.position, candidate.viewpoint.position, options,
+        common::derivedSeed(context_.seed, cycle_ * 64 + 1 + static_cast<std::uint64_t>(attempts)));
+    std::optional<env::Trajectory> trajectory;
+    if (!path.empty())
+      trajectory = smoothTrajectory(path, start, candidate.viewpoint.yaw, request.map);
+    if (!trajectory) {
+      blacklist_.add(candidate.viewpoint.position, now);
+      ++unreachable;
+      continue;
+    }
+    TargetCostInput in{start.boundary.position, start.boundary.velocity, start.yaw,
+                       candidate.viewpoint.position, candidate.viewpoint.yaw};
+    const double cost = targetCost(params_.target_choice, in, pathLength(path), limits.max_speed,
+                                   limits.max_yaw_rate, params_.w_dir);
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = &candidate;
+      best_trajectory = std::move(trajectory);
+    }
+  }
+  counter("path_attempts") = attempts;
+  counter("path_iteration_budget") = static_cast<double>(attempts) * params_.path_iterations;
+
+  if (best == nullptr) {
+    ++failed_cycles_;
+    const std::string why_not = "no path to any of " + std::to_string(attempts) +
+                                " targets tried (" + std::to_string(candidates.size()) +
+                                " candidates; " + std::to_string(unreachable) + " blacklisted now)";
+    if (failed_cycles_ >= params_.max_failed_cycles) {
+      result.status = PlanStatus::failed;
+      result.message = why_not + " in " + std::to_string(failed_cycles_) + " consecutive cycles";
+      return finish(result);
+    }
+    result = keepOrHold(start, elapsed, std::move(result), why_not);
+    return finish(result);
+  }
+  failed_cycles_ = 0;
+  start_recoveries_ = 0;
+  trajectory_ = std::move(*best_trajectory);
+  trajectory_start_ = now;
+  target_ = best->viewpoint;
+  target_cells_ = clusters_[best->cluster].cells;
+  result.status = PlanStatus::ok;
+  result.trajectory = trajectory_;
+  result.replan_after = std::min(params_.check_interval, trajectory_.duration());
+  return finish(result);
+}
+
+}  // namespace peacock::planners

@@ -22,10 +22,6 @@ struct MazeCycle {
       bench::loadPlanSnapshot(PEACOCK_SOURCE_DIR "/bench/data/maze_t60/snapshot.yaml");
   env::Scenario maze = env::loadScenario(PEACOCK_SOURCE_DIR "/env/scenarios/paper_maze.yaml");
   PlannerContext context = bench::plannerContext(maze, 0);
-  PlanRequest request() const {
-    return {snap.snapshot.state, snap.map, snap.snapshot.time_s,
-            snap.snapshot.has_reference ? &snap.snapshot.reference : nullptr};
-  }
 };
 
 void BM_FrontierDetect(benchmark::State& state) {
@@ -47,9 +43,15 @@ void BM_FrontierDetect(benchmark::State& state) {
 }
 BENCHMARK(BM_FrontierDetect)->Unit(benchmark::kMicrosecond);
 
+// The snapshot's map and position, but at rest: the stored state (Peacock at 5 m/s over
+// w105, heading into unknown space) leaves no smooth stop in known free space, so from it the
+// planner rightly plans no move (it holds); from rest it does the whole replan.
 void BM_FrontierCycle(benchmark::State& state) {
   const MazeCycle maze;
-  const PlanRequest request = maze.request();
+  env::VehicleState at_rest = maze.snap.snapshot.state;
+  at_rest.velocity.setZero();
+  at_rest.acceleration.setZero();
+  const PlanRequest request{at_rest, maze.snap.map, maze.snap.snapshot.time_s, nullptr};
   PlanResult result;
   for (auto _ : state) {
     FrontierPlanner planner{FrontierParams{}};
@@ -57,7 +59,9 @@ void BM_FrontierCycle(benchmark::State& state) {
     result = planner.plan(request);
     benchmark::DoNotOptimize(result.trajectory);
   }
-  if (result.status != PlanStatus::ok) state.SkipWithError("the stored cycle did not plan a move");
+  if (result.status != PlanStatus::ok) {
+    state.SkipWithError(("the stored cycle did not plan a move: " + result.message).c_str());
+  }
   for (const auto& [name, value] : result.stats.counters) state.counters[name] = value;
   state.counters["map_lookups"] = static_cast<double>(result.stats.map_lookups);
 }

@@ -268,6 +268,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
                     {"rays_cast", 0.0},
                     {"path_attempts", 0.0},
                     {"path_iteration_budget", 0.0},
+                    {"paths_not_smoothable", 0.0},
                     {"replanned", 0.0}};
   auto counter = [&](const char* name) -> double& {
     for (auto& [n, value] : stats.counters)
@@ -384,7 +385,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
   double best_cost = std::numeric_limits<double>::infinity();
   std::optional<env::Trajectory> best_trajectory;
   const Candidate* best = nullptr;
-  int attempts = 0, unreachable = 0;
+  int attempts = 0, unreachable = 0, unsmoothable = 0;
   for (const Candidate& candidate : candidates) {
     if (attempts >= params_.max_path_attempts || candidate.bound >= best_cost) break;
     if (!validity_->positionValid(request.map, candidate.viewpoint.position)) continue;
@@ -392,12 +393,17 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
     const std::vector<Eigen::Vector3d> path = common::planPath(
         si, start.boundary.position, candidate.viewpoint.position, options,
         common::derivedSeed(context_.seed, cycle_ * 64 + 1 + static_cast<std::uint64_t>(attempts)));
-    std::optional<env::Trajectory> trajectory;
-    if (!path.empty())
-      trajectory = smoothTrajectory(path, start, candidate.viewpoint.yaw, request.map);
-    if (!trajectory) {
+    if (path.empty()) {
       blacklist_.add(candidate.viewpoint.position, now);
       ++unreachable;
+      continue;
+    }
+    // A path that cannot be smoothed from the current state (at speed, braking would leave
+    // known free space) says nothing about reachability: no blacklisting, just not now.
+    std::optional<env::Trajectory> trajectory =
+        smoothTrajectory(path, start, candidate.viewpoint.yaw, request.map);
+    if (!trajectory) {
+      ++unsmoothable;
       continue;
     }
     TargetCostInput in{start.boundary.position, start.boundary.velocity, start.yaw,
@@ -411,13 +417,16 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
     }
   }
   counter("path_attempts") = attempts;
+  counter("paths_not_smoothable") = unsmoothable;
   counter("path_iteration_budget") = static_cast<double>(attempts) * params_.path_iterations;
 
   if (best == nullptr) {
     ++failed_cycles_;
     const std::string why_not = "no path to any of " + std::to_string(attempts) +
                                 " targets tried (" + std::to_string(candidates.size()) +
-                                " candidates; " + std::to_string(unreachable) + " blacklisted now)";
+                                " candidates; " + std::to_string(unreachable) +
+                                " unreachable, blacklisted; " + std::to_string(unsmoothable) +
+                                " paths not smoothable from the current state)";
     if (failed_cycles_ >= params_.max_failed_cycles) {
       result.status = PlanStatus::failed;
       result.message = why_not + " in " + std::to_string(failed_cycles_) + " consecutive cycles";

@@ -66,6 +66,7 @@ std::vector<FrontierParamProblem> validate(const FrontierParams& p) {
   requireAtLeast(out, "viewpoints_per_cluster", p.viewpoints_per_cluster, 1);
   requireFraction(out, "viewpoint_decay", p.viewpoint_decay);
   requireNonNegative(out, "clearance", p.clearance);
+  requireNonNegative(out, "viewpoint_clearance", p.viewpoint_clearance);
   requireNonNegative(out, "w_dir", p.w_dir);
   requireAtLeast(out, "max_path_attempts", p.max_path_attempts, 1);
   if (p.path_planner != "rrtconnect" && p.path_planner != "rrtstar") {
@@ -104,6 +105,7 @@ FrontierParams frontierParamsFromYaml(env::YamlFields& fields) {
   fields.read("viewpoints_per_cluster", p.viewpoints_per_cluster);
   fields.read("viewpoint_decay", p.viewpoint_decay);
   fields.read("clearance", p.clearance);
+  fields.read("viewpoint_clearance", p.viewpoint_clearance);
   std::string choice = toString(p.target_choice);
   fields.read("target_choice", choice);
   if (choice == "nearest") {

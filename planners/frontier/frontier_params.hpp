@@ -46,8 +46,16 @@ struct FrontierParams {
   // viewpoint_decay times the best one's count. FUEL top_view_num = 15, max_decay = 0.8.
   int viewpoints_per_cluster = 15;
   double viewpoint_decay = 0.8;
-  // m added to the vehicle radius for viewpoints and paths (planners/common ValidityParams).
+  // m added to the vehicle radius for paths and the start (planners/common ValidityParams;
+  // 0.1 as Peacock's safety margin).
   double clearance = 0.1;
+  // m added to the vehicle radius for viewpoints, where the vehicle comes to rest. An addition:
+  // with 0.1 a viewpoint 0.25 m above the top of wall w102 passed (a 0.8 m wall off the 0.5 m
+  // lattice: rays through the 10 cm strips beside it left its top cells free in the map) and
+  // the vehicle hit the wall. 0.35 (a 0.7 m sphere) reaches a second cell layer. Paths keep
+  // `clearance`: a larger one makes the start invalid right after take-off (cells above and
+  // below the vehicle that the 45 deg camera never sees).
+  double viewpoint_clearance = 0.35;
 
   // --- Target choice and path ---
   TargetChoice target_choice = TargetChoice::fuel_cost;

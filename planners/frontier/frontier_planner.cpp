@@ -86,6 +86,9 @@ void FrontierPlanner::setup(const PlannerContext& context) {
   validity_.emplace(context, validity);
   validity.unknown_is_blocked = false;
   occupied_validity_.emplace(context, validity);
+  validity.unknown_is_blocked = true;
+  validity.clearance = params_.viewpoint_clearance;
+  viewpoint_validity_.emplace(context, validity);
   frustum_ = common::Frustum::fromCamera(context.camera, context.camera.max_range);
   blacklist_ = FrontierBlacklist(params_.blacklist_radius, params_.blacklist_duration);
   clusters_.clear();
@@ -152,7 +155,7 @@ const std::vector<Viewpoint>& FrontierPlanner::viewpointsOf(const FrontierCluste
       return next_cache_.back().viewpoints;
     }
   }
-  ViewpointSearch search = findViewpoints(cluster, map, *validity_, *frustum_, params_);
+  ViewpointSearch search = findViewpoints(cluster, map, *viewpoint_validity_, *frustum_, params_);
   stats.map_lookups += search.map_lookups;
   for (auto& [name, value] : stats.counters) {
     if (name == "viewpoints_evaluated") value += static_cast<double>(search.positions_evaluated);
@@ -257,7 +260,8 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
     return result;
   }
   const double now = request.sim_time;
-  const std::uint64_t lookups_before = validity_->lookups() + occupied_validity_->lookups();
+  const std::uint64_t lookups_before =
+      validity_->lookups() + occupied_validity_->lookups() + viewpoint_validity_->lookups();
 
   grid_->update(request.map);
   clusters_ = clusterFrontiers(*grid_, params_.cluster_min_cells, params_.cluster_split_distance);
@@ -277,7 +281,8 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
   };
   stats.map_lookups = grid_->leavesRead();
   auto finish = [&](PlanResult& r) {
-    r.stats.map_lookups += validity_->lookups() + occupied_validity_->lookups() - lookups_before;
+    r.stats.map_lookups += validity_->lookups() + occupied_validity_->lookups() +
+                           viewpoint_validity_->lookups() - lookups_before;
     return r;
   };
 
@@ -388,7 +393,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
   int attempts = 0, unreachable = 0, unsmoothable = 0;
   for (const Candidate& candidate : candidates) {
     if (attempts >= params_.max_path_attempts || candidate.bound >= best_cost) break;
-    if (!validity_->positionValid(request.map, candidate.viewpoint.position)) continue;
+    if (!viewpoint_validity_->positionValid(request.map, candidate.viewpoint.position)) continue;
     ++attempts;
     const std::vector<Eigen::Vector3d> path = common::planPath(
         si, start.boundary.position, candidate.viewpoint.position, options,

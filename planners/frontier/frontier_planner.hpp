@@ -80,8 +80,9 @@ class FrontierPlanner final : public Planner {
   FrontierParams params_;
   PlannerContext context_;
   std::optional<FrontierGrid> grid_;
-  std::optional<common::VehicleValidity> validity_;           // unknown blocks: paths, viewpoints
-  std::optional<common::VehicleValidity> occupied_validity_;  // unknown passes: "path blocked"
+  std::optional<common::VehicleValidity> validity_;            // unknown blocks: paths, viewpoints
+  std::optional<common::VehicleValidity> occupied_validity_;   // unknown passes: "path blocked"
+  std::optional<common::VehicleValidity> viewpoint_validity_;  // viewpoint_clearance
   std::optional<common::Frustum> frustum_;
   FrontierBlacklist blacklist_{1.0, 30.0};
   std::vector<FrontierCluster> clusters_;

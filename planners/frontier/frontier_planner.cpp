@@ -10,7 +10,6 @@
 #include "planners/common/ompl_space.hpp"
 #include "planners/common/smooth_path.hpp"
 #include "planners/frontier/frontier_target_cost.hpp"
-#include "planners/frontier/trajectory_tail.hpp"
 #include "planners/min_snap.hpp"
 
 namespace peacock::planners {
@@ -176,22 +175,13 @@ std::optional<env::Trajectory> FrontierPlanner::smoothTrajectory(
     }
     return true;
   };
-  // smoothPath from the reference's full state; if it cannot (it throws when a start
-  // acceleration near the limit keeps it from meeting the limits by slowing down), from the
-  // same position and velocity with zero acceleration and jerk.
+  // smoothPath from the reference's full state, so the reference stays continuous.
   auto smooth = [&](const std::vector<Eigen::Vector3d>& points, const BoundaryState& from,
                     double yaw0, double yaw1) -> std::optional<env::Trajectory> {
     try {
       return common::smoothPath(points, from, yaw0, yaw1, limits);
     } catch (const std::invalid_argument&) {
-    }
-    BoundaryState calm = from;
-    calm.acceleration.setZero();
-    calm.jerk.setZero();
-    try {
-      return common::smoothPath(points, calm, yaw0, yaw1, limits);
-    } catch (const std::invalid_argument&) {
-      return std::nullopt;
+      return std::nullopt;  // e.g. a non-finite segment: treat as not smoothable
     }
   };
   std::optional<env::Trajectory> whole = smooth(path, start.boundary, start.yaw, final_yaw);
@@ -216,14 +206,11 @@ std::optional<env::Trajectory> FrontierPlanner::smoothTrajectory(
 PlanResult FrontierPlanner::keepOrHold(const Start& start, double elapsed, PlanResult result,
                                        const std::string& why) {
   result.message = why;
-  if (!trajectory_.empty()) {
-    env::Trajectory tail = trajectoryTail(trajectory_, elapsed);
-    if (!tail.empty()) {
-      result.status = PlanStatus::ok;
-      result.replan_after = std::min(params_.check_interval, tail.duration());
-      result.trajectory = std::move(tail);
-      return result;
-    }
+  if (!trajectory_.empty() && elapsed < trajectory_.duration() - 1e-6) {
+    result.status = PlanStatus::ok;
+    result.trajectory = common::trajectoryFrom(trajectory_, elapsed);
+    result.replan_after = std::min(params_.check_interval, result.trajectory.duration());
+    return result;
   }
   trajectory_ = env::Trajectory();
   target_cells_.clear();
@@ -290,7 +277,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
   const std::string why = replanReason(request, elapsed);
   if (why.empty()) {
     result.status = PlanStatus::ok;
-    result.trajectory = trajectoryTail(trajectory_, elapsed);
+    result.trajectory = common::trajectoryFrom(trajectory_, elapsed);
     result.replan_after = std::min(params_.check_interval, result.trajectory.duration());
     return finish(result);
   }

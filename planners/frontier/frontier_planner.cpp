@@ -132,9 +132,8 @@ std::string FrontierPlanner::replanReason(const PlanRequest& request, double ela
     }
   }
   if (elapsed >= params_.replan_period) return "periodic";
-  // An occupied cell on the rest of the path (unknown cells pass: the path was
-  // planned through known free space, and smoothing may graze unknown ones it
-  // already accepted).
+  // The rest of the path was in known free space when planned; a known cell never becomes
+  // unknown again, so only a cell turned occupied can block it.
   const double step = 0.5 * context_.map_resolution / context_.max_speed;
   for (double t = elapsed; t <= trajectory_.duration(); t += step) {
     if (!occupied_validity_->positionValid(request.map, trajectory_.sample(t).position)) {

@@ -66,6 +66,8 @@ class FrontierPlanner final : public Planner {
   };
   Start startOf(const PlanRequest& request) const;
   std::string replanReason(const PlanRequest& request, double elapsed) const;
+  // The cluster's viewpoints, from the previous cycle's cache when its cells are the same, else
+  // computed; moved into next_cache_. The reference is valid until the next call.
   const std::vector<Viewpoint>& viewpointsOf(const FrontierCluster& cluster,
                                              const env::OccupancyMap& map, PlanStats& stats);
   // smoothPath through the OMPL path if every sample keeps the vehicle sphere
@@ -81,7 +83,7 @@ class FrontierPlanner final : public Planner {
   PlannerContext context_;
   std::optional<FrontierGrid> grid_;
   std::optional<common::VehicleValidity> validity_;            // unknown blocks: paths, viewpoints
-  std::optional<common::VehicleValidity> occupied_validity_;   // unknown passes: "path blocked"
+  std::optional<common::VehicleValidity> occupied_validity_;   // "path blocked": occupied only
   std::optional<common::VehicleValidity> viewpoint_validity_;  // viewpoint_clearance
   std::optional<common::Frustum> frustum_;
   FrontierBlacklist blacklist_{1.0, 30.0};

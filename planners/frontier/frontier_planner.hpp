@@ -82,7 +82,7 @@ class FrontierPlanner final : public Planner {
   FrontierParams params_;
   PlannerContext context_;
   std::optional<FrontierGrid> grid_;
-  std::optional<common::VehicleValidity> validity_;            // unknown blocks: paths, viewpoints
+  std::optional<common::VehicleValidity> validity_;            // unknown blocks: paths, the start
   std::optional<common::VehicleValidity> occupied_validity_;   // "path blocked": occupied only
   std::optional<common::VehicleValidity> viewpoint_validity_;  // viewpoint_clearance
   std::optional<common::Frustum> frustum_;

@@ -3,13 +3,19 @@
 #include "env/input_error.hpp"
 #include "planners/peacock/peacock_params.hpp"
 #include "planners/peacock/peacock_planner.hpp"
+#include "planners/rrt/rrt_params.hpp"
+#include "planners/rrt/rrt_planner.hpp"
 
 namespace peacock::planners {
 
-std::vector<std::string> plannerNames() { return {"peacock"}; }
+std::vector<std::string> plannerNames() { return {"peacock", "rrt", "rrtstar"}; }
 
 std::unique_ptr<Planner> createPlanner(const std::string& name, env::YamlFields& params) {
   if (name == "peacock") return std::make_unique<PeacockPlanner>(peacockParamsFromYaml(params));
+  if (name == "rrt") return std::make_unique<RrtPlanner>(rrtParamsFromYaml(params), TreeKind::rrt);
+  if (name == "rrtstar") {
+    return std::make_unique<RrtPlanner>(rrtParamsFromYaml(params), TreeKind::rrtstar);
+  }
   std::string known;
   for (const std::string& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
   throw env::InputError(params.file(), 0, "planner",

@@ -11,8 +11,8 @@
 namespace peacock::planners {
 namespace {
 
-TEST(PlannerRegistry, ListsPeacock) {
-  EXPECT_EQ(plannerNames(), std::vector<std::string>{"peacock"});
+TEST(PlannerRegistry, ListsPeacockRrtAndRrtStar) {
+  EXPECT_EQ(plannerNames(), (std::vector<std::string>{"peacock", "rrt", "rrtstar"}));
 }
 
 TEST(PlannerRegistry, CreatesPeacockWithItsParameters) {

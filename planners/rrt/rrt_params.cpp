@@ -1,0 +1,86 @@
+#include "planners/rrt/rrt_params.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace peacock::planners {
+namespace {
+
+void requirePositive(std::vector<ParamProblem>& out, const char* field, double v) {
+  if (!std::isfinite(v) || v <= 0.0) {
+    out.push_back({field, "expected a finite number > 0, got " + std::to_string(v)});
+  }
+}
+
+void requireNonNegative(std::vector<ParamProblem>& out, const char* field, double v) {
+  if (!std::isfinite(v) || v < 0.0) {
+    out.push_back({field, "expected a finite number >= 0, got " + std::to_string(v)});
+  }
+}
+
+void requireAtLeastOne(std::vector<ParamProblem>& out, const char* field, int v) {
+  if (v < 1) out.push_back({field, "expected an integer >= 1, got " + std::to_string(v)});
+}
+
+}  // namespace
+
+std::vector<ParamProblem> validate(const RrtParams& p) {
+  std::vector<ParamProblem> out;
+  requirePositive(out, "extension_range", p.extension_range);
+  requireAtLeastOne(out, "initial_nodes", p.initial_nodes);
+  requireAtLeastOne(out, "cutoff_nodes", p.cutoff_nodes);
+  if (p.initial_nodes >= 1 && p.cutoff_nodes < p.initial_nodes) {
+    out.push_back({"cutoff_nodes", "expected cutoff_nodes >= initial_nodes (" +
+                                       std::to_string(p.initial_nodes) + "), got " +
+                                       std::to_string(p.cutoff_nodes)});
+  }
+  requireAtLeastOne(out, "max_samples", p.max_samples);
+  requireNonNegative(out, "clearance", p.clearance);
+  requireNonNegative(out, "motion_step", p.motion_step);
+  requirePositive(out, "gain_range", p.gain_range);
+  requireNonNegative(out, "gain_unknown", p.gain_unknown);
+  requireNonNegative(out, "gain_free", p.gain_free);
+  requireNonNegative(out, "gain_occupied", p.gain_occupied);
+  if (std::isfinite(p.gain_unknown) && std::isfinite(p.gain_free) &&
+      std::isfinite(p.gain_occupied) && p.gain_unknown + p.gain_free + p.gain_occupied <= 0.0) {
+    out.push_back({"gain_unknown", "expected at least one gain weight > 0, all are 0"});
+  }
+  requireNonNegative(out, "lambda", p.lambda);
+  requireNonNegative(out, "execute_length", p.execute_length);
+  requireNonNegative(out, "replan_lead_time", p.replan_lead_time);
+  requirePositive(out, "rewire_factor", p.rewire_factor);
+  return out;
+}
+
+RrtParams rrtParamsFromYaml(env::YamlFields& fields) {
+  RrtParams p;
+  fields.read("extension_range", p.extension_range);
+  fields.read("initial_nodes", p.initial_nodes);
+  fields.read("cutoff_nodes", p.cutoff_nodes);
+  fields.read("max_samples", p.max_samples);
+  fields.read("clearance", p.clearance);
+  fields.read("motion_step", p.motion_step);
+  fields.read("gain_range", p.gain_range);
+  fields.read("gain_unknown", p.gain_unknown);
+  fields.read("gain_free", p.gain_free);
+  fields.read("gain_occupied", p.gain_occupied);
+  fields.read("lambda", p.lambda);
+  fields.read("execute_length", p.execute_length);
+  fields.read("replan_lead_time", p.replan_lead_time);
+  fields.read("anchor_at_reference", p.anchor_at_reference);
+  fields.read("rewire_factor", p.rewire_factor);
+  fields.finish();
+
+  const std::vector<ParamProblem> problems = validate(p);
+  if (!problems.empty()) {
+    std::string message;
+    for (const ParamProblem& problem : problems) {
+      if (!message.empty()) message += "; ";
+      message += fields.fieldName(problem.field) + ": " + problem.message;
+    }
+    fields.fail(problems.front().field, message);
+  }
+  return p;
+}
+
+}  // namespace peacock::planners

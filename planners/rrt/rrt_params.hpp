@@ -1,0 +1,69 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "env/yaml_fields.hpp"
+#include "planners/peacock/peacock_params.hpp"  // ParamProblem
+
+namespace peacock::planners {
+
+/// Parameters of the RRT / RRT* receding-horizon next-best-view baselines (Bircher et al.,
+/// "Receding Horizon Next-Best-View Planner for 3D Exploration", ICRA 2016, and its released
+/// nbvplanner; RRT* as in ETH's mav_active_3d_planning). NBVP's interface_nbvp_rotors
+/// exploration.yaml was set for 0.2 m/s and a 5 m sensor; the lengths below are scaled to the
+/// scenario's 5 m/s and 15 m camera (README "RRT and RRT* baselines" gives the sweep behind them).
+/// YAML keys are exactly the field names.
+struct RrtParams {
+  // --- Tree ---
+  // m, longest edge. NBVP tree/extension_range 1.0, mav_active_3d_planning max_extension_range
+  // 1.5; scaled with the sensor range (5 -> 15 m): 3 m.
+  double extension_range = 3.0;
+  // Nodes the tree must have before the best branch is taken (NBVP tree/initial_iterations:
+  // its counter counts nodes added, re-inserted ones included, not samples drawn).
+  int initial_nodes = 15;
+  // Nodes beyond which, with no positive gain yet, the planner reports no_informative_move
+  // (NBVP tree/cuttoff_iterations).
+  int cutoff_nodes = 200;
+  // Samples drawn per cycle at most (an ADDITION: NBVP samples until it has the nodes, which
+  // never ends when no edge can be grown; this bounds the cycle by a count).
+  int max_samples = 5000;
+  // m added to PlannerContext::vehicle_radius for the tree's vehicle sphere (NBVP checks a
+  // 0.5 x 0.5 x 0.3 m box plus a 0.5 m overshoot; we check the scenario's sphere plus this).
+  double clearance = 0.1;
+  // m between checked points along an edge; 0 = half the map resolution.
+  double motion_step = 0.0;
+
+  // --- Gain (NBVP gain/*) ---
+  // m, radius of the gain volume inside the camera frustum. NBVP gain/range 1.5 with a 5 m
+  // sensor; scaled x3 with the 15 m camera: 4.5 m.
+  double gain_range = 4.5;
+  double gain_unknown = 1.0;   // NBVP gain/unmapped
+  double gain_free = 0.0;      // NBVP gain/free
+  double gain_occupied = 0.0;  // NBVP gain/occupied
+  // 1/m, NBVP gain/degressive_coeff: value(n) = value(parent) + gain(n) * exp(-lambda * d(n)).
+  double lambda = 0.5;
+
+  // --- Execution ---
+  // m of the best branch flown per cycle; 0 = its first edge, as NBVP executes.
+  double execute_length = 0.0;
+  // s before the end of the executed trajectory at which the next cycle plans (0: NBVP's
+  // stop at each executed node; > 0 plans from the moving reference).
+  double replan_lead_time = 0.0;
+  // true: plan from the previous plan's reference (position and derivatives), so the reference
+  // stays continuous in dynamic mode; false: from the measured state.
+  bool anchor_at_reference = true;
+
+  // --- RRT* only ---
+  // OMPL RRTstar's rewire factor (OMPL default 1.1); neighbours are the r-nearest, r no larger
+  // than extension_range (mav_active_3d_planning: max_rewire_range 1.6 for 1.5 m extension).
+  double rewire_factor = 1.1;
+};
+
+std::vector<ParamProblem> validate(const RrtParams& params);
+
+/// Reads every key of `fields` (an unknown key is an error), then validate(); throws
+/// env::InputError naming the file, line and field on a problem.
+RrtParams rrtParamsFromYaml(env::YamlFields& fields);
+
+}  // namespace peacock::planners

@@ -1,0 +1,278 @@
+#include "planners/rrt/rrt_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <numbers>
+#include <random>
+
+#include "env/yaw_policy.hpp"
+#include "planners/common/ompl_space.hpp"
+#include "planners/rrt/branch_value.hpp"
+
+namespace peacock::planners {
+namespace {
+
+// Streams of one cycle's seed: OMPL's samplers and the planner's own yaw draws.
+constexpr std::uint64_t kSamplerStream = 1;
+constexpr std::uint64_t kYawStream = 2;
+
+std::uint64_t cycleSeed(std::uint64_t seed, std::uint64_t cycle, std::uint64_t stream) {
+  const std::uint64_t high = common::derivedSeed(seed, 2 * (cycle * 4 + stream));
+  const std::uint64_t low = common::derivedSeed(seed, 2 * (cycle * 4 + stream) + 1);
+  return (high << 32) | low;
+}
+
+// Uniform in [-pi, pi) from a 64-bit generator, independent of the library's distributions.
+double drawYaw(std::mt19937_64& rng) {
+  const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  return (2.0 * u - 1.0) * std::numbers::pi;
+}
+
+}  // namespace
+
+RrtPlanner::RrtPlanner(const RrtParams& params, TreeKind kind) : params_(params), kind_(kind) {}
+
+void RrtPlanner::setup(const PlannerContext& context) {
+  context_ = context;
+  cycle_ = 0;
+  remembered_.clear();
+  last_ = {};
+  setup_error_.clear();
+  validity_.reset();
+  frustum_.reset();
+  const std::vector<ParamProblem> problems = validate(params_);
+  if (!problems.empty()) {
+    setup_error_ = "parameter " + problems.front().field + ": " + problems.front().message;
+    return;
+  }
+  try {
+    common::ValidityParams validity;
+    validity.clearance = params_.clearance;
+    validity.unknown_is_blocked = true;  // NBVP: the tree lives in known free space
+    validity.motion_step = params_.motion_step;
+    validity_.emplace(context, validity);
+    frustum_ = common::Frustum::fromCamera(context.camera, params_.gain_range);
+    common::samplingBox(context);
+  } catch (const std::exception& e) {
+    setup_error_ = e.what();
+  }
+  weights_ = {params_.gain_unknown, params_.gain_free, params_.gain_occupied};
+  limits_ = common::limitsOf(context);
+  common::silenceOmplLogging();
+}
+
+PlanResult RrtPlanner::plan(const PlanRequest& request) {
+  if (!setup_error_.empty() || !validity_ || !frustum_) {
+    PlanResult failed;
+    failed.status = PlanStatus::failed;
+    failed.message = setup_error_.empty() ? "plan() before setup()" : setup_error_;
+    return failed;
+  }
+  try {
+    return planCycle(request);
+  } catch (const std::exception& e) {  // OMPL or the trajectory solver: never escape
+    PlanResult failed;
+    failed.status = PlanStatus::failed;
+    failed.message = std::string(name()) + ": " + e.what();
+    return failed;
+  }
+}
+
+PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
+  PlanResult result;
+  const std::uint64_t cycle = cycle_++;
+  const env::OccupancyMap& map = request.map;
+  common::VehicleValidity& validity = *validity_;
+  const std::uint64_t lookups_before = validity.lookups();
+  last_ = {};
+
+  // The root: where the reference is (dynamic mode keeps it continuous), else the state.
+  BoundaryState start;
+  double start_yaw = request.state.yaw;
+  if (params_.anchor_at_reference && request.reference != nullptr) {
+    start.position = request.reference->position;
+    start.velocity = request.reference->velocity;
+    start.acceleration = request.reference->acceleration;
+    start.jerk = request.reference->jerk;
+    if (request.reference->explicit_yaw) start_yaw = env::wrapAngle(request.reference->yaw);
+  } else {
+    start.position = request.state.position;
+    start.velocity = request.state.velocity;
+  }
+  const Eigen::Vector3d root = start.position;
+
+  std::uint64_t gain_lookups = 0;
+  std::uint64_t cells_visited = 0;
+  std::uint64_t rays_cast = 0;
+  std::uint64_t gain_evaluations = 0;
+  auto finish = [&](PlanResult& r, double best_value, std::size_t nodes) {
+    r.stats.candidates_evaluated = gain_evaluations;
+    r.stats.map_lookups = validity.lookups() - lookups_before + gain_lookups;
+    r.stats.counters = {{"tree_nodes", static_cast<double>(nodes)},
+                        {"gain_evaluations", static_cast<double>(gain_evaluations)},
+                        {"cells_visited", static_cast<double>(cells_visited)},
+                        {"rays_cast", static_cast<double>(rays_cast)},
+                        {"best_gain", best_value},
+                        {"reseeded_nodes", static_cast<double>(last_.reseeded)}};
+  };
+
+  validity.treatAsFreeAround(root);
+  if (!validity.positionValid(map, root)) {
+    result.status = PlanStatus::no_feasible_move;
+    result.message =
+        "the start is not a valid vehicle position (an occupied cell within the "
+        "vehicle sphere, or outside the flight volume)";
+    remembered_.clear();
+    finish(result, 0.0, 0);
+    return result;
+  }
+
+  const auto si = common::makeSpaceInformation(context_, validity, map,
+                                               cycleSeed(context_.seed, cycle, kSamplerStream));
+  ExplorationTree tree(kind_, si, params_.extension_range, params_.rewire_factor);
+  if (!tree.start(root)) {
+    result.status = PlanStatus::no_feasible_move;
+    result.message = "OMPL rejects the start state";
+    finish(result, 0.0, 0);
+    return result;
+  }
+  std::mt19937_64 yaw_rng(cycleSeed(context_.seed, cycle, kYawStream));
+  std::vector<double> yaws{start_yaw};
+  std::vector<double> gains{0.0};
+
+  // NBVP's re-insertion of the rest of the previous best branch: each vertex connected to its
+  // nearest vertex, the edge rechecked against today's map, dropped if blocked.
+  last_.remembered = remembered_.size();
+  for (const BranchNode& node : remembered_) {
+    if (static_cast<int>(tree.size()) >= params_.cutoff_nodes) break;
+    if (tree.insertNearest(node.position) >= 0) {
+      yaws.push_back(node.yaw);
+      ++last_.reseeded;
+    }
+  }
+  remembered_.clear();
+
+  std::vector<TreeVertex> vertices;
+  std::vector<BranchValue> values;
+  int best = -1;
+  auto evaluate = [&] {
+    vertices = tree.vertices();
+    while (yaws.size() < vertices.size()) yaws.push_back(drawYaw(yaw_rng));
+    for (std::size_t i = gains.size(); i < vertices.size(); ++i) {
+      const common::GainResult g = common::visibilityGain(map, vertices[i].position, yaws[i],
+                                                          *frustum_, context_.map_bounds, weights_);
+      gains.push_back(g.gain);
+      ++gain_evaluations;
+      cells_visited += g.cells_visited;
+      rays_cast += g.rays_cast;
+      gain_lookups += g.map_lookups;
+    }
+    values = discountedValues(vertices, gains, params_.lambda);
+    best = bestVertex(values, vertices);
+  };
+
+  // Growth by counts (NBVP): initial_nodes first, then one node at a time until a positive
+  // value, up to cutoff_nodes; every sample drawn counts against max_samples.
+  std::uint64_t samples_left = static_cast<std::uint64_t>(params_.max_samples);
+  std::size_t target = static_cast<std::size_t>(params_.initial_nodes);
+  evaluate();
+  while (true) {
+    if (tree.size() < target) {
+      const std::uint64_t drawn = tree.grow(target, samples_left);
+      samples_left -= std::min(drawn, samples_left);
+      last_.samples += drawn;
+      evaluate();
+    }
+    if (best >= 0 && tree.size() >= static_cast<std::size_t>(params_.initial_nodes)) break;
+    if (tree.size() >= static_cast<std::size_t>(params_.cutoff_nodes) || samples_left == 0) break;
+    target = std::max(target, tree.size() + 1);
+  }
+
+  last_.vertices = vertices;
+  last_.yaws = yaws;
+  last_.gains = gains;
+  for (const BranchValue& v : values) last_.values.push_back(v.value);
+  const double best_value = best >= 0 ? values[static_cast<std::size_t>(best)].value : 0.0;
+
+  if (vertices.size() <= 1) {
+    result.status = PlanStatus::no_feasible_move;
+    result.message =
+        "no edge could be grown from the start in " + std::to_string(last_.samples) + " samples";
+    finish(result, 0.0, vertices.size());
+    return result;
+  }
+  if (best < 0) {
+    result.status = PlanStatus::no_informative_move;
+    result.message = "no vertex with a positive gain among " + std::to_string(vertices.size()) +
+                     " (cutoff " + std::to_string(params_.cutoff_nodes) + ", " +
+                     std::to_string(last_.samples) + " samples)";
+    finish(result, 0.0, vertices.size());
+    return result;
+  }
+
+  const std::vector<int> branch = branchTo(vertices, best);
+  last_.best_branch = branch;
+  auto at = [&](std::size_t k) { return vertices[static_cast<std::size_t>(branch[k])].position; };
+  // The executed prefix: whole edges up to execute_length (at least the first edge); the
+  // edge that crosses execute_length is cut there.
+  std::vector<Eigen::Vector3d> waypoints;
+  std::size_t executed_end = 0;  // branch index of the last vertex the flight reaches
+  std::size_t final_vertex = 1;  // branch index of the vertex whose sampled yaw it turns to
+  double flown = 0.0;
+  for (std::size_t k = 1; k < branch.size(); ++k) {
+    const double edge = (at(k) - at(k - 1)).norm();
+    if (params_.execute_length > 0.0 && k > 1 && flown + edge > params_.execute_length) {
+      const double part = params_.execute_length - flown;
+      if (part > 1e-3) {
+        waypoints.push_back(at(k - 1) + (at(k) - at(k - 1)) * (part / edge));
+        final_vertex = k;
+      }
+      break;
+    }
+    waypoints.push_back(at(k));
+    flown += edge;
+    executed_end = k;
+    final_vertex = k;
+    if (params_.execute_length <= 0.0 || flown >= params_.execute_length) break;
+  }
+
+  auto trajectoryValid = [&](const env::Trajectory& t) {
+    const double dt = validity.motionStep() / std::max(limits_.max_speed, 1e-3);
+    const int steps = static_cast<int>(std::ceil(t.duration() / dt));
+    for (int i = 0; i <= steps; ++i) {
+      if (!validity.positionValid(map, t.sample(std::min(t.duration(), i * dt)).position)) {
+        return false;
+      }
+    }
+    return true;
+  };
+  const double final_yaw = yaws[static_cast<std::size_t>(branch[final_vertex])];
+  env::Trajectory trajectory = common::smoothPath(waypoints, start, start_yaw, final_yaw, limits_);
+  if (!trajectoryValid(trajectory) && waypoints.size() > 1) {
+    // The smooth curve through several edges left the checked corridor: fly the first edge.
+    waypoints = {at(1)};
+    executed_end = 1;
+    trajectory = common::smoothPath(waypoints, start, start_yaw,
+                                    yaws[static_cast<std::size_t>(branch[1])], limits_);
+  }
+  if (!trajectoryValid(trajectory)) {
+    result.status = PlanStatus::no_feasible_move;
+    result.message = "the smooth trajectory along the best branch's first edge leaves free space";
+    finish(result, best_value, vertices.size());
+    return result;
+  }
+
+  // Remember the rest of the best branch for the next tree.
+  for (std::size_t k = executed_end + 1; k < branch.size(); ++k) {
+    remembered_.push_back({at(k), yaws[static_cast<std::size_t>(branch[k])]});
+  }
+  result.status = PlanStatus::ok;
+  result.trajectory = std::move(trajectory);
+  result.replan_after = std::max(0.5 * result.trajectory.duration(),
+                                 result.trajectory.duration() - params_.replan_lead_time);
+  finish(result, best_value, vertices.size());
+  return result;
+}
+
+}  // namespace peacock::planners

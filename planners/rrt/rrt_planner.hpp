@@ -1,0 +1,72 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planners/common/smooth_path.hpp"
+#include "planners/common/vehicle_validity.hpp"
+#include "planners/common/visibility.hpp"
+#include "planners/planner.hpp"
+#include "planners/rrt/exploration_tree.hpp"
+#include "planners/rrt/rrt_params.hpp"
+
+namespace peacock::planners {
+
+/// Receding-horizon next-best-view exploration (NBVP, Bircher et al. ICRA 2016) on OMPL's RRT
+/// or RRTstar. Each cycle: root a tree at the vehicle (its reference), re-insert the rest of
+/// the previous best branch (rechecking each edge, recomputing gains), grow through known free
+/// space until initial_nodes with a positive value (or cutoff_nodes: no_informative_move),
+/// value each vertex by its discounted visibility gain, and fly the best branch's first edge
+/// (or first execute_length metres) as a smooth trajectory, turning toward the yaw sampled at
+/// its end. Deterministic: every random draw comes from (context.seed, cycle).
+class RrtPlanner final : public Planner {
+ public:
+  RrtPlanner(const RrtParams& params, TreeKind kind);
+
+  std::string name() const override { return toString(kind_); }
+  void setup(const PlannerContext& context) override;
+  PlanResult plan(const PlanRequest& request) override;
+
+  /// One remembered vertex of the previous best branch.
+  struct BranchNode {
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    double yaw = 0.0;
+  };
+  /// What the last cycle did, for tests and benchmarks.
+  struct CycleRecord {
+    std::vector<TreeVertex> vertices;
+    std::vector<double> yaws;
+    std::vector<double> gains;
+    std::vector<double> values;
+    std::vector<int> best_branch;
+    std::size_t reseeded = 0;    // remembered vertices re-inserted
+    std::size_t remembered = 0;  // remembered vertices offered
+    std::uint64_t samples = 0;
+  };
+
+  const RrtParams& params() const { return params_; }
+  const std::vector<BranchNode>& rememberedBranch() const { return remembered_; }
+  /// Replaces the remembered branch (tests: re-seeding against a changed map).
+  void setRememberedBranch(std::vector<BranchNode> branch) { remembered_ = std::move(branch); }
+  const CycleRecord& lastCycle() const { return last_; }
+
+ private:
+  PlanResult planCycle(const PlanRequest& request);
+
+  RrtParams params_;
+  TreeKind kind_;
+  PlannerContext context_;
+  std::optional<common::VehicleValidity> validity_;
+  std::optional<common::Frustum> frustum_;
+  common::GainWeights weights_;
+  common::MotionLimits limits_;
+  std::string setup_error_;  // non-empty: every plan() fails with it
+  std::uint64_t cycle_ = 0;
+  std::vector<BranchNode> remembered_;
+  CycleRecord last_;
+};
+
+}  // namespace peacock::planners

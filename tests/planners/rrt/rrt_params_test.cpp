@@ -1,0 +1,78 @@
+#include "planners/rrt/rrt_params.hpp"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "env/input_error.hpp"
+
+namespace peacock::planners {
+namespace {
+
+RrtParams fromYaml(const std::string& text) {
+  env::YamlFields fields(YAML::Load(text), "scenario.yaml", "planner.params");
+  return rrtParamsFromYaml(fields);
+}
+
+TEST(RrtParams, DefaultsAreValidAndFollowNbvp) {
+  const RrtParams p;
+  EXPECT_TRUE(validate(p).empty());
+  EXPECT_EQ(p.initial_nodes, 15);  // NBVP tree/initial_iterations
+  EXPECT_EQ(p.cutoff_nodes, 200);  // NBVP tree/cuttoff_iterations
+  EXPECT_EQ(p.lambda, 0.5);        // NBVP gain/degressive_coeff
+  EXPECT_EQ(p.gain_unknown, 1.0);  // NBVP gain/unmapped
+  EXPECT_EQ(p.gain_free, 0.0);
+  EXPECT_EQ(p.gain_occupied, 0.0);
+}
+
+TEST(RrtParams, EveryKeyIsReadAndEmptyGivesDefaults) {
+  const RrtParams p = fromYaml(
+      "extension_range: 2.0\ninitial_nodes: 20\ncutoff_nodes: 300\nmax_samples: 100\n"
+      "clearance: 0.2\nmotion_step: 0.1\ngain_range: 6\ngain_unknown: 2\ngain_free: 0.5\n"
+      "gain_occupied: 0.25\nlambda: 0.1\nexecute_length: 4\nreplan_lead_time: 0.3\n"
+      "anchor_at_reference: false\nrewire_factor: 1.5\n");
+  EXPECT_EQ(p.extension_range, 2.0);
+  EXPECT_EQ(p.initial_nodes, 20);
+  EXPECT_EQ(p.cutoff_nodes, 300);
+  EXPECT_EQ(p.max_samples, 100);
+  EXPECT_EQ(p.clearance, 0.2);
+  EXPECT_EQ(p.motion_step, 0.1);
+  EXPECT_EQ(p.gain_range, 6.0);
+  EXPECT_EQ(p.gain_unknown, 2.0);
+  EXPECT_EQ(p.gain_free, 0.5);
+  EXPECT_EQ(p.gain_occupied, 0.25);
+  EXPECT_EQ(p.lambda, 0.1);
+  EXPECT_EQ(p.execute_length, 4.0);
+  EXPECT_EQ(p.replan_lead_time, 0.3);
+  EXPECT_FALSE(p.anchor_at_reference);
+  EXPECT_EQ(p.rewire_factor, 1.5);
+  EXPECT_EQ(fromYaml("{}").extension_range, RrtParams{}.extension_range);
+}
+
+TEST(RrtParams, UnknownKeyNamesItsLine) {
+  try {
+    fromYaml("lambda: 0.5\nextension: 2\n");
+    FAIL() << "expected InputError";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.field(), "planner.params.extension");
+    EXPECT_EQ(e.line(), 2);
+  }
+}
+
+TEST(RrtParams, NonPositiveRangesAndBudgetsAreInputErrors) {
+  for (const char* bad :
+       {"extension_range: 0", "gain_range: -1", "initial_nodes: 0", "cutoff_nodes: 10",
+        "max_samples: 0", "lambda: -0.1", "execute_length: .nan", "rewire_factor: 0",
+        "gain_unknown: 0\ngain_free: 0\ngain_occupied: 0"}) {
+    EXPECT_THROW(fromYaml(bad), env::InputError) << bad;
+  }
+  try {
+    fromYaml("cutoff_nodes: 10");
+    FAIL();
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.field(), "planner.params.cutoff_nodes");
+    EXPECT_NE(std::string(e.what()).find("initial_nodes"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace peacock::planners

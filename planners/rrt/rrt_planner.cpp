@@ -40,6 +40,7 @@ void RrtPlanner::setup(const PlannerContext& context) {
   last_ = {};
   setup_error_.clear();
   validity_.reset();
+  bare_validity_.reset();
   frustum_.reset();
   const std::vector<ParamProblem> problems = validate(params_);
   if (!problems.empty()) {
@@ -52,6 +53,8 @@ void RrtPlanner::setup(const PlannerContext& context) {
     validity.unknown_is_blocked = true;  // NBVP: the tree lives in known free space
     validity.motion_step = params_.motion_step;
     validity_.emplace(context, validity);
+    validity.clearance = 0.0;
+    bare_validity_.emplace(context, validity);
     frustum_ = common::Frustum::fromCamera(context.camera, params_.gain_range);
     common::samplingBox(context);
   } catch (const std::exception& e) {
@@ -83,8 +86,6 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
   PlanResult result;
   const std::uint64_t cycle = cycle_++;
   const env::OccupancyMap& map = request.map;
-  common::VehicleValidity& validity = *validity_;
-  const std::uint64_t lookups_before = validity.lookups();
   last_ = {};
 
   // The root: where the reference is (dynamic mode keeps it continuous), else the state.
@@ -102,22 +103,32 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
   }
   const Eigen::Vector3d root = start.position;
 
+  // The start must hold the vehicle sphere with its clearance; if only the bare sphere fits,
+  // this cycle's tree uses the bare sphere (else no edge could leave the start), and if not
+  // even that, there is no feasible move.
+  validity_->treatAsFreeAround(root);
+  bare_validity_->treatAsFreeAround(root);
+  const std::uint64_t lookups_before = validity_->lookups() + bare_validity_->lookups();
+  last_.bare_clearance = !validity_->positionValid(request.map, root);
+  common::VehicleValidity& validity = last_.bare_clearance ? *bare_validity_ : *validity_;
+  auto lookupsNow = [&] { return validity_->lookups() + bare_validity_->lookups(); };
+
   std::uint64_t gain_lookups = 0;
   std::uint64_t cells_visited = 0;
   std::uint64_t rays_cast = 0;
   std::uint64_t gain_evaluations = 0;
   auto finish = [&](PlanResult& r, double best_value, std::size_t nodes) {
     r.stats.candidates_evaluated = gain_evaluations;
-    r.stats.map_lookups = validity.lookups() - lookups_before + gain_lookups;
+    r.stats.map_lookups = lookupsNow() - lookups_before + gain_lookups;
     r.stats.counters = {{"tree_nodes", static_cast<double>(nodes)},
                         {"gain_evaluations", static_cast<double>(gain_evaluations)},
                         {"cells_visited", static_cast<double>(cells_visited)},
                         {"rays_cast", static_cast<double>(rays_cast)},
                         {"best_gain", best_value},
-                        {"reseeded_nodes", static_cast<double>(last_.reseeded)}};
+                        {"reseeded_nodes", static_cast<double>(last_.reseeded)},
+                        {"bare_clearance", last_.bare_clearance ? 1.0 : 0.0}};
   };
 
-  validity.treatAsFreeAround(root);
   if (!validity.positionValid(map, root)) {
     result.status = PlanStatus::no_feasible_move;
     result.message =

@@ -45,6 +45,7 @@ class RrtPlanner final : public Planner {
     std::size_t reseeded = 0;    // remembered vertices re-inserted
     std::size_t remembered = 0;  // remembered vertices offered
     std::uint64_t samples = 0;
+    bool bare_clearance = false;  // the start needed the bare vehicle sphere
   };
 
   const RrtParams& params() const { return params_; }
@@ -60,6 +61,9 @@ class RrtPlanner final : public Planner {
   TreeKind kind_;
   PlannerContext context_;
   std::optional<common::VehicleValidity> validity_;
+  // The bare vehicle sphere (clearance 0), for a cycle whose start lies within the clearance
+  // of an occupied cell (a wall voxel can turn occupied beside a vertex reached as free).
+  std::optional<common::VehicleValidity> bare_validity_;
   std::optional<common::Frustum> frustum_;
   common::GainWeights weights_;
   common::MotionLimits limits_;

@@ -165,6 +165,22 @@ TEST_P(RrtPlannerTest, AnInvalidStartOrNoRoomToGrowIsNoFeasibleMove) {
   EXPECT_EQ(planner.lastCycle().samples, 300u);
 }
 
+TEST_P(RrtPlannerTest, AStartWithinTheClearanceOfAWallPlansWithTheBareSphere) {
+  const RrtRoom room;
+  RrtPlanner planner(testParams(), GetParam());
+  planner.setup(room.context);
+  // 0.4 m from the wall's face: inside radius + clearance (0.45 m), outside the radius.
+  const PlanResult near = planner.plan({at({3.6, 1.0, 1.5}), room.map, 0.0, nullptr});
+  ASSERT_EQ(near.status, PlanStatus::ok) << near.message;
+  EXPECT_EQ(counter(near, "bare_clearance"), 1.0);
+  EXPECT_TRUE(planner.lastCycle().bare_clearance);
+  const PlanResult clear = planner.plan({at({1.0, 1.0, 1.5}), room.map, 0.0, nullptr});
+  EXPECT_EQ(counter(clear, "bare_clearance"), 0.0);
+  // 0.3 m from it: the vehicle itself would touch the wall.
+  EXPECT_EQ(planner.plan({at({3.7, 1.0, 1.5}), room.map, 0.0, nullptr}).status,
+            PlanStatus::no_feasible_move);
+}
+
 TEST_P(RrtPlannerTest, TheRememberedBranchIsRecheckedAndItsGainsRecomputed) {
   const Eigen::Vector3d n1(2.0, 1.0, 1.5);
   const Eigen::Vector3d n2(2.0, 2.5, 1.5);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -12,7 +13,8 @@ namespace {
 
 constexpr double kLimitMargin = 0.98;   // scale until peaks are within 98% of the limits
 constexpr int kSamplesPerSegment = 64;  // peak check resolution
-constexpr int kMaxScalings = 60;
+constexpr int kMaxScalings = 40;
+constexpr double kMaxScalingPerRound = 2.0;
 constexpr double kMinSegmentTime = 0.05;  // s, for (near) zero-length legs
 
 // Rest-to-rest time of a trapezoidal (or triangular) speed profile over distance d.
@@ -125,6 +127,14 @@ env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
   }
 
   std::vector<env::PolynomialSegment> segments = solveSegments(points, start, times);
+  // A start already beyond a limit (a tracked reference can be) cannot be slowed by time: it
+  // only has to be no worse than the start.
+  const double speed_limit = std::max(limits.max_speed, start.velocity.norm() / kLimitMargin);
+  const double accel_limit =
+      std::max(limits.max_acceleration, start.acceleration.norm() / kLimitMargin);
+  std::vector<env::PolynomialSegment> best = segments;
+  double best_ratio = std::numeric_limits<double>::infinity();
+  int rounds_without_progress = 0;
   for (int round = 0; round < kMaxScalings; ++round) {
     Peaks peaks;
     for (const env::PolynomialSegment& s : segments) {
@@ -132,14 +142,24 @@ env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
       peaks.speed = std::max(peaks.speed, p.speed);
       peaks.acceleration = std::max(peaks.acceleration, p.acceleration);
     }
-    const double speed_ratio = peaks.speed / (kLimitMargin * limits.max_speed);
-    const double accel_ratio = peaks.acceleration / (kLimitMargin * limits.max_acceleration);
-    const double factor = std::max({speed_ratio, std::sqrt(accel_ratio), 1.0});
-    if (factor <= 1.0) break;
-    // At least 5% per round: the start state does not scale with time, so ratios overshoot.
-    for (double& t : times) t *= std::max(factor, 1.05);
+    const double speed_ratio = peaks.speed / (kLimitMargin * speed_limit);
+    const double accel_ratio = peaks.acceleration / (kLimitMargin * accel_limit);
+    const double ratio = std::max(speed_ratio, std::sqrt(accel_ratio));
+    if (ratio < best_ratio - 1e-3) {
+      best_ratio = ratio;
+      best = segments;
+      rounds_without_progress = 0;
+    } else if (++rounds_without_progress >= 3) {
+      break;  // longer times no longer help (a fast start heading away): keep the best
+    }
+    if (ratio <= 1.0) break;
+    // Between 5% and 2x per round: the start state does not scale with time, so ratios
+    // overshoot, and a bounded step keeps the times finite.
+    const double step = std::clamp(ratio, 1.05, kMaxScalingPerRound);
+    for (double& t : times) t *= step;
     segments = solveSegments(points, start, times);
   }
+  segments = std::move(best);
 
   if (final_yaw) {
     total = 0.0;
@@ -158,6 +178,37 @@ env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
     }
   }
   return env::Trajectory(std::move(segments));
+}
+
+env::Trajectory trajectoryFrom(const env::Trajectory& trajectory, double t) {
+  if (trajectory.empty()) throw std::invalid_argument("trajectoryFrom: empty trajectory");
+  const double from = std::clamp(t, 0.0, trajectory.duration());
+  std::vector<env::PolynomialSegment> tail;
+  double start = 0.0;
+  for (const env::PolynomialSegment& s : trajectory.segments()) {
+    const double end = start + s.duration;
+    if (end - from > 1e-9) {
+      const double offset = std::max(0.0, from - start);
+      env::PolynomialSegment piece = s;
+      piece.duration = s.duration - offset;
+      for (int axis = 0; axis < 3; ++axis) {
+        piece.coefficients.row(axis) = shifted(s.coefficients.row(axis), offset);
+      }
+      if (s.explicit_yaw) piece.yaw_coefficients = shifted(s.yaw_coefficients, offset);
+      tail.push_back(piece);
+    }
+    start = end;
+  }
+  if (tail.empty()) {  // at (or past) the end: hold the last sample for a moment
+    env::PolynomialSegment hold;
+    hold.duration = kMinSegmentTime;
+    const env::ReferenceSample last = trajectory.sample(trajectory.duration());
+    hold.coefficients.col(0) = last.position;
+    hold.explicit_yaw = last.explicit_yaw;
+    hold.yaw_coefficients[0] = last.yaw;
+    tail.push_back(hold);
+  }
+  return env::Trajectory(std::move(tail));
 }
 
 TrajectoryPeaks samplePeaks(const env::Trajectory& trajectory, double dt) {

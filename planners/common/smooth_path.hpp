@@ -29,7 +29,11 @@ MotionLimits limitsOf(const PlannerContext& context);
 ///
 /// Time: each leg gets the rest-to-rest trapezoidal time for the limits; then all times are
 /// scaled up together until the peak speed and acceleration (sampled, 64 samples per segment,
-/// with 2% margin) are within the limits, and until the yaw turn fits the yaw-rate limit.
+/// with 2% margin) are within the limits (or no worse than the start's own speed and
+/// acceleration when those already exceed them), by at most 2x per round and 40 rounds, and
+/// until the yaw turn fits the yaw-rate limit. When longer times stop helping (a fast start
+/// heading away from the waypoints: the overshoot grows with time), the least-violating timing
+/// found is kept: callers that need the limits check samplePeaks().
 ///
 /// Yaw: with final_yaw, explicit yaw over the whole trajectory from start_yaw to final_yaw the
 /// short way round, a quintic smoothstep in time (rest to rest, peak rate 15/8 turn / T);
@@ -39,6 +43,11 @@ MotionLimits limitsOf(const PlannerContext& context);
 env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
                            const BoundaryState& start, double start_yaw,
                            std::optional<double> final_yaw, const MotionLimits& limits);
+
+/// The part of `trajectory` from time t (clamped to its duration) on, re-timed to start at 0:
+/// a planner that keeps flying its previous plan hands this over. At the end: a short hold.
+/// Throws std::invalid_argument on an empty trajectory.
+env::Trajectory trajectoryFrom(const env::Trajectory& trajectory, double t);
 
 /// Peak speed and acceleration of a trajectory sampled every dt seconds (tests, planners).
 struct TrajectoryPeaks {

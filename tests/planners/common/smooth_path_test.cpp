@@ -102,6 +102,41 @@ TEST(SmoothPath, AReversalStopsAtTheWaypoint) {
   expectWithinLimits(t, kLimits);
 }
 
+TEST(SmoothPath, AFastStartTurningBackStaysFinite) {
+  BoundaryState start;
+  start.velocity = {5.2, 0.0, 0.0};  // a tracked reference slightly over the limit
+  start.acceleration = {0.0, 9.0, 0.0};
+  const env::Trajectory t = smoothPath({{-0.5, 0.3, 0.0}}, start, 0.0, 3.0, kLimits);
+  EXPECT_LT(t.duration(), 30.0);
+  expectEndsAtRest(t, {-0.5, 0.3, 0.0});
+  // Heading on, it stays within the start's speed.
+  start.acceleration = {0.0, 2.0, 0.0};
+  const env::Trajectory on = smoothPath({{8.0, 1.0, 0.0}}, start, 0.0, std::nullopt, kLimits);
+  const TrajectoryPeaks peaks = samplePeaks(on, 1e-3);
+  EXPECT_LE(peaks.speed, 5.2 / 0.98);
+  EXPECT_LE(peaks.acceleration, 10.0);
+  expectEndsAtRest(on, {8.0, 1.0, 0.0});
+}
+
+TEST(SmoothPath, TrajectoryFromKeepsTheRestOfTheFlight) {
+  BoundaryState start;
+  const std::vector<Eigen::Vector3d> waypoints{{2.0, 0.0, 0.0}, {2.0, 3.0, 1.0}};
+  const env::Trajectory t = smoothPath(waypoints, start, 0.0, 1.0, kLimits);
+  const double cut = 0.3 * t.duration() + 0.5 * t.segments().front().duration;
+  const env::Trajectory tail = trajectoryFrom(t, cut);
+  EXPECT_NEAR(tail.duration(), t.duration() - cut, 1e-9);
+  for (double s = 0.0; s <= tail.duration(); s += 0.01) {
+    const env::ReferenceSample a = tail.sample(s);
+    const env::ReferenceSample b = t.sample(cut + s);
+    EXPECT_LT((a.position - b.position).norm(), 1e-7) << s;
+    EXPECT_LT((a.velocity - b.velocity).norm(), 1e-6) << s;
+    EXPECT_NEAR(a.yaw, b.yaw, 1e-7) << s;
+  }
+  const env::Trajectory end = trajectoryFrom(t, t.duration() + 1.0);
+  EXPECT_LT((end.sample(0.0).position - waypoints.back()).norm(), 1e-9);
+  EXPECT_THROW(trajectoryFrom(env::Trajectory(), 0.0), std::invalid_argument);
+}
+
 TEST(SmoothPath, RejectsBadInput) {
   BoundaryState start;
   EXPECT_THROW(smoothPath({}, start, 0.0, std::nullopt, kLimits), std::invalid_argument);

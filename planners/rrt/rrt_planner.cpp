@@ -38,6 +38,8 @@ void RrtPlanner::setup(const PlannerContext& context) {
   cycle_ = 0;
   remembered_.clear();
   last_ = {};
+  previous_ = {};
+  previous_time_ = 0.0;
   setup_error_.clear();
   validity_.reset();
   bare_validity_.reset();
@@ -126,7 +128,8 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
                         {"rays_cast", static_cast<double>(rays_cast)},
                         {"best_gain", best_value},
                         {"reseeded_nodes", static_cast<double>(last_.reseeded)},
-                        {"bare_clearance", last_.bare_clearance ? 1.0 : 0.0}};
+                        {"bare_clearance", last_.bare_clearance ? 1.0 : 0.0},
+                        {"kept_previous", last_.kept_previous ? 1.0 : 0.0}};
   };
 
   if (!validity.positionValid(map, root)) {
@@ -248,7 +251,14 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
     if (params_.execute_length <= 0.0 || flown >= params_.execute_length) break;
   }
 
-  auto trajectoryValid = [&](const env::Trajectory& t) {
+  // Acceptable: every sampled point a valid vehicle position, and within the limits (or no
+  // worse than a start that is already beyond them).
+  auto acceptable = [&](const env::Trajectory& t) {
+    const common::TrajectoryPeaks peaks = common::samplePeaks(t, 0.01);
+    if (peaks.speed > std::max(limits_.max_speed, start.velocity.norm()) + 1e-6 ||
+        peaks.acceleration > std::max(limits_.max_acceleration, start.acceleration.norm()) + 1e-6) {
+      return false;
+    }
     const double dt = validity.motionStep() / std::max(limits_.max_speed, 1e-3);
     const int steps = static_cast<int>(std::ceil(t.duration() / dt));
     for (int i = 0; i <= steps; ++i) {
@@ -260,16 +270,37 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
   };
   const double final_yaw = yaws[static_cast<std::size_t>(branch[final_vertex])];
   env::Trajectory trajectory = common::smoothPath(waypoints, start, start_yaw, final_yaw, limits_);
-  if (!trajectoryValid(trajectory) && waypoints.size() > 1) {
+  bool ok = acceptable(trajectory);
+  if (!ok && waypoints.size() > 1) {
     // The smooth curve through several edges left the checked corridor: fly the first edge.
     waypoints = {at(1)};
     executed_end = 1;
     trajectory = common::smoothPath(waypoints, start, start_yaw,
                                     yaws[static_cast<std::size_t>(branch[1])], limits_);
+    ok = acceptable(trajectory);
   }
-  if (!trajectoryValid(trajectory)) {
+  if (!ok && !previous_.empty()) {
+    // From a moving start (replan_lead_time > 0) the turn onto the new branch can swing out of
+    // free space or over a limit: keep flying the previous plan to its end (rechecked).
+    const env::Trajectory rest =
+        common::trajectoryFrom(previous_, request.sim_time - previous_time_);
+    if (acceptable(rest)) {
+      last_.kept_previous = true;
+      result.status = PlanStatus::ok;
+      result.trajectory = rest;
+      result.replan_after = rest.duration();
+      result.message = "kept flying the previous plan";
+      previous_ = rest;
+      previous_time_ = request.sim_time;
+      finish(result, best_value, vertices.size());
+      return result;
+    }
+  }
+  if (!ok) {
     result.status = PlanStatus::no_feasible_move;
-    result.message = "the smooth trajectory along the best branch's first edge leaves free space";
+    result.message =
+        "the smooth trajectory along the best branch's first edge leaves free space "
+        "or exceeds a limit";
     finish(result, best_value, vertices.size());
     return result;
   }
@@ -279,6 +310,8 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
     remembered_.push_back({at(k), yaws[static_cast<std::size_t>(branch[k])]});
   }
   result.status = PlanStatus::ok;
+  previous_ = trajectory;
+  previous_time_ = request.sim_time;
   result.trajectory = std::move(trajectory);
   result.replan_after = std::max(0.5 * result.trajectory.duration(),
                                  result.trajectory.duration() - params_.replan_lead_time);

@@ -46,6 +46,7 @@ class RrtPlanner final : public Planner {
     std::size_t remembered = 0;  // remembered vertices offered
     std::uint64_t samples = 0;
     bool bare_clearance = false;  // the start needed the bare vehicle sphere
+    bool kept_previous = false;   // the cycle kept flying the previous trajectory
   };
 
   const RrtParams& params() const { return params_; }
@@ -71,6 +72,10 @@ class RrtPlanner final : public Planner {
   std::uint64_t cycle_ = 0;
   std::vector<BranchNode> remembered_;
   CycleRecord last_;
+  // The last trajectory handed over and the sim time it started: when a new one from a moving
+  // start is not acceptable, the planner keeps flying the rest of this one.
+  env::Trajectory previous_;
+  double previous_time_ = 0.0;
 };
 
 }  // namespace peacock::planners

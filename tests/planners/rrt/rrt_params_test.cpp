@@ -22,6 +22,7 @@ TEST(RrtParams, DefaultsAreValidAndFollowNbvp) {
   EXPECT_EQ(p.gain_unknown, 1.0);  // NBVP gain/unmapped
   EXPECT_EQ(p.gain_free, 0.0);
   EXPECT_EQ(p.gain_occupied, 0.0);
+  EXPECT_EQ(p.replan_lead_time, 0.3);  // tuned on the maze (README)
 }
 
 TEST(RrtParams, EveryKeyIsReadAndEmptyGivesDefaults) {

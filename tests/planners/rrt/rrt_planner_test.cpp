@@ -90,7 +90,8 @@ TEST_P(RrtPlannerTest, FliesTheBestBranchTowardTheUnknownPocketWithinTheLimits) 
   EXPECT_LE(peaks.speed, room.context.max_speed);
   EXPECT_LE(peaks.acceleration, room.context.max_acceleration);
   EXPECT_LE(peaks.yaw_rate, room.context.max_yaw_rate);
-  EXPECT_DOUBLE_EQ(r.replan_after, r.trajectory.duration());
+  EXPECT_DOUBLE_EQ(r.replan_after,
+                   std::max(0.5 * r.trajectory.duration(), r.trajectory.duration() - 0.3));
   // The rest of the branch is remembered for the next tree.
   EXPECT_EQ(planner.rememberedBranch().size(), cycle.best_branch.size() - 2);
   // Counters.

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "env/occupancy_map.hpp"
 #include "planners/peacock/peacock_bunch.hpp"
@@ -77,6 +78,34 @@ void BM_PeacockScoreVsTreeDepth(benchmark::State& state) {
   state.SetComplexityN(static_cast<benchmark::IterationCount>(map.nodeCount()));
 }
 BENCHMARK(BM_PeacockScoreVsTreeDepth)
+    ->DenseRange(0, 4)
+    ->Unit(benchmark::kMicrosecond)
+    ->Complexity(benchmark::oLogN);
+
+// The octree search alone, without the scorer's per-cell cache (which makes coarser maps need
+// fewer queries above): the same 4,096 seeded points in the slab, each looked up once at the
+// map's own leaf depth, at each resolution.
+void BM_OctreeSearchVsTreeDepth(benchmark::State& state) {
+  const double resolution = 2.0 / std::pow(2.0, static_cast<double>(state.range(0)));
+  const env::OccupancyMap& map = mapAt(resolution);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> xy(-0.5 * kExtent, 0.5 * kExtent), z(-1.0, 9.0);
+  std::vector<Eigen::Vector3d> points(4096);
+  for (Eigen::Vector3d& p : points) p = Eigen::Vector3d(xy(rng), xy(rng), z(rng));
+  std::size_t known = 0;
+  for (auto _ : state) {
+    known = 0;
+    for (const Eigen::Vector3d& p : points) {
+      known += map.state(p, 16) != env::CellState::unknown ? 1 : 0;
+    }
+    benchmark::DoNotOptimize(known);
+  }
+  state.counters["known_fraction"] = static_cast<double>(known) / 4096.0;
+  state.counters["map_nodes"] = static_cast<double>(map.nodeCount());
+  state.counters["resolution_mm"] = resolution * 1000.0;
+  state.SetComplexityN(static_cast<benchmark::IterationCount>(map.nodeCount()));
+}
+BENCHMARK(BM_OctreeSearchVsTreeDepth)
     ->DenseRange(0, 4)
     ->Unit(benchmark::kMicrosecond)
     ->Complexity(benchmark::oLogN);

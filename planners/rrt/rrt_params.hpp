@@ -48,8 +48,8 @@ struct RrtParams {
   // m of the best branch flown per cycle; 0 = its first edge, as NBVP executes.
   double execute_length = 0.0;
   // s before the end of the executed trajectory at which the next cycle plans, from the moving
-  // reference. 0 is NBVP's stop at every executed vertex; 0.3 s mapped 22% more of the maze by
-  // 140.24 s (README sweep). At most half the trajectory.
+  // reference. 0 is NBVP's stop at every executed vertex; 0.3 s mapped 31% more of the maze by
+  // 140.24 s (median of 3 seeds, README sweep). At most half the trajectory.
   double replan_lead_time = 0.3;
   // true: plan from the previous plan's reference (position and derivatives), so the reference
   // stays continuous in dynamic mode; false: from the measured state.

@@ -38,6 +38,27 @@ class NoGoal : public ob::Goal {
   }
 };
 
+// Motions (RRT's or RRTstar's) in list order -> vertices with parent indices.
+template <typename Motion>
+std::vector<TreeVertex> verticesOf(const std::vector<Motion*>& motions) {
+  std::unordered_map<const Motion*, int> index;
+  for (std::size_t i = 0; i < motions.size(); ++i) index[motions[i]] = static_cast<int>(i);
+  std::vector<TreeVertex> out(motions.size());
+  for (std::size_t i = 0; i < motions.size(); ++i) {
+    out[i].position = toVector(motions[i]->state);
+    out[i].parent = motions[i]->parent == nullptr ? -1 : index.at(motions[i]->parent);
+  }
+  return out;
+}
+
+template <typename Motion>
+int indexOf(const std::vector<Motion*>& motions, const Motion* motion) {
+  for (std::size_t i = 0; i < motions.size(); ++i) {
+    if (motions[i] == motion) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 }  // namespace
 
 const char* toString(TreeKind kind) { return kind == TreeKind::rrt ? "rrt" : "rrtstar"; }
@@ -66,26 +87,16 @@ class ExplorationTree::RrtBackend : public og::RRT, public ExplorationTree::Back
   std::vector<TreeVertex> list() const override {
     std::vector<Motion*> motions;
     nn_->list(motions);
-    std::unordered_map<const Motion*, int> index;
-    for (std::size_t i = 0; i < motions.size(); ++i) index[motions[i]] = static_cast<int>(i);
-    std::vector<TreeVertex> out(motions.size());
-    for (std::size_t i = 0; i < motions.size(); ++i) {
-      out[i].position = toVector(motions[i]->state);
-      out[i].parent = motions[i]->parent == nullptr ? -1 : index.at(motions[i]->parent);
-    }
-    return out;
+    return verticesOf(motions);
   }
   int nearestIndex(const Eigen::Vector3d& p) const override {
     Motion query(si_);
     setState(query.state, p);
-    Motion* nearest = nn_->nearest(&query);
+    const Motion* nearest = nn_->nearest(&query);
     si_->freeState(query.state);
     std::vector<Motion*> motions;
     nn_->list(motions);
-    for (std::size_t i = 0; i < motions.size(); ++i) {
-      if (motions[i] == nearest) return static_cast<int>(i);
-    }
-    return -1;
+    return indexOf(motions, nearest);
   }
   void addChild(int parent, const Eigen::Vector3d& p) override {
     std::vector<Motion*> motions;
@@ -111,26 +122,16 @@ class ExplorationTree::RrtStarBackend : public og::RRTstar, public ExplorationTr
   std::vector<TreeVertex> list() const override {
     std::vector<Motion*> motions;
     nn_->list(motions);
-    std::unordered_map<const Motion*, int> index;
-    for (std::size_t i = 0; i < motions.size(); ++i) index[motions[i]] = static_cast<int>(i);
-    std::vector<TreeVertex> out(motions.size());
-    for (std::size_t i = 0; i < motions.size(); ++i) {
-      out[i].position = toVector(motions[i]->state);
-      out[i].parent = motions[i]->parent == nullptr ? -1 : index.at(motions[i]->parent);
-    }
-    return out;
+    return verticesOf(motions);
   }
   int nearestIndex(const Eigen::Vector3d& p) const override {
     Motion query(si_);
     setState(query.state, p);
-    Motion* nearest = nn_->nearest(&query);
+    const Motion* nearest = nn_->nearest(&query);
     si_->freeState(query.state);
     std::vector<Motion*> motions;
     nn_->list(motions);
-    for (std::size_t i = 0; i < motions.size(); ++i) {
-      if (motions[i] == nearest) return static_cast<int>(i);
-    }
-    return -1;
+    return indexOf(motions, nearest);
   }
   void addChild(int parent, const Eigen::Vector3d& p) override {
     std::vector<Motion*> motions;

@@ -58,7 +58,6 @@ void RrtPlanner::setup(const PlannerContext& context) {
     validity.clearance = 0.0;
     bare_validity_.emplace(context, validity);
     frustum_ = common::Frustum::fromCamera(context.camera, params_.gain_range);
-    common::samplingBox(context);
   } catch (const std::exception& e) {
     setup_error_ = e.what();
   }

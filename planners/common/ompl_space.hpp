@@ -44,12 +44,14 @@ struct PathPlanOptions {
 };
 
 /// OMPL path between two points through the space `si` describes, deterministic for a seed:
-/// the planner runs for exactly `iterations` loop iterations (a counting termination
-/// condition, never seconds), on a NearestNeighborsLinear structure (insertion order only),
-/// RRT*'s goal bias drawn from a generator seeded from `seed`; then greedy shortcutting (from each
-/// waypoint, jump to the farthest later one the motion validator accepts). Returns the waypoints
-/// from `from` to `to`, or empty when either end is invalid, no exact solution is found or the
-/// planner type is unknown.
+/// - the planner runs for exactly `iterations` loop iterations (a counting termination
+///   condition, never seconds), on a NearestNeighborsLinear structure (insertion order only);
+/// - RRT*'s goal bias draws from a generator seeded from `seed`, and the space's sampler
+///   allocator is re-seeded from `seed` (what ran before on `si` does not matter);
+/// - then greedy shortcutting: from each waypoint, jump to the farthest later one the motion
+///   validator accepts.
+/// Returns the waypoints from `from` to `to`, or empty when either end is invalid, no exact
+/// solution is found or the planner type is unknown.
 std::vector<Eigen::Vector3d> planPath(const ompl::base::SpaceInformationPtr& si,
                                       const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                                       const PathPlanOptions& options, std::uint64_t seed);

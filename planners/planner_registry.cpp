@@ -5,13 +5,19 @@
 #include "planners/frontier/frontier_planner.hpp"
 #include "planners/peacock/peacock_params.hpp"
 #include "planners/peacock/peacock_planner.hpp"
+#include "planners/rrt/rrt_params.hpp"
+#include "planners/rrt/rrt_planner.hpp"
 
 namespace peacock::planners {
 
-std::vector<std::string> plannerNames() { return {"peacock", "frontier"}; }
+std::vector<std::string> plannerNames() { return {"peacock", "rrt", "rrtstar", "frontier"}; }
 
 std::unique_ptr<Planner> createPlanner(const std::string& name, env::YamlFields& params) {
   if (name == "peacock") return std::make_unique<PeacockPlanner>(peacockParamsFromYaml(params));
+  if (name == "rrt") return std::make_unique<RrtPlanner>(rrtParamsFromYaml(params), TreeKind::rrt);
+  if (name == "rrtstar") {
+    return std::make_unique<RrtPlanner>(rrtParamsFromYaml(params), TreeKind::rrtstar);
+  }
   if (name == "frontier") return std::make_unique<FrontierPlanner>(frontierParamsFromYaml(params));
   std::string known;
   for (const std::string& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;

@@ -12,8 +12,8 @@
 namespace peacock::planners {
 namespace {
 
-TEST(PlannerRegistry, ListsPeacockAndFrontier) {
-  EXPECT_EQ(plannerNames(), (std::vector<std::string>{"peacock", "frontier"}));
+TEST(PlannerRegistry, ListsPeacockRrtRrtStarAndFrontier) {
+  EXPECT_EQ(plannerNames(), (std::vector<std::string>{"peacock", "rrt", "rrtstar", "frontier"}));
 }
 
 TEST(PlannerRegistry, CreatesFrontierWithItsParameters) {

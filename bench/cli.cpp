@@ -11,12 +11,19 @@
 
 #include "bench/episode_files.hpp"
 #include "bench/episode_runner.hpp"
+#include "bench/scenario_overrides.hpp"
 #include "bench/simulated_world.hpp"
 #include "bench/suite.hpp"
+#include "bench/suite_episode.hpp"
+#include "bench/suite_file.hpp"
+#include "bench/suite_report_files.hpp"
+#include "bench/suite_runner.hpp"
 #include "bench/waypoint_path.hpp"
 #include "env/input_error.hpp"
 #include "env/scenario.hpp"
 #include "env/yaml_fields.hpp"
+#include "metrics/scenario_yaml.hpp"
+#include "metrics/suite_episode.hpp"
 #include "metrics/suite_report.hpp"
 #include "metrics/table3_report.hpp"
 #include "planners/planner_registry.hpp"
@@ -32,7 +39,22 @@ struct EpisodeArgs {
   std::string mode = "kinematic";
   std::uint64_t seed = 0;
   std::string out_dir;
+  // Suite overrides of the scenario's values (NaN: the scenario's own).
+  double time_limit = std::nan("");
+  double start_jitter = std::nan("");
+  double yaw_jitter = std::nan("");
+  double camera_noise = std::nan("");
 };
+
+ScenarioOverrides overridesOf(const EpisodeArgs& args) {
+  ScenarioOverrides o;
+  if (!std::isnan(args.time_limit)) o.time_limit_s = args.time_limit;
+  if (!std::isnan(args.start_jitter)) o.start_jitter_m = args.start_jitter;
+  if (!std::isnan(args.yaw_jitter)) o.yaw_jitter_deg = args.yaw_jitter;
+  if (!std::isnan(args.camera_noise)) o.camera_noise_m = args.camera_noise;
+  o.validate("");
+  return o;
+}
 
 void addEpisodeOptions(CLI::App& command, EpisodeArgs& args) {
   command
@@ -57,7 +79,16 @@ env::Scenario loadScenarioWith(const std::string& file,
 }
 
 SimulatedWorld prepareWorld(const EpisodeArgs& args) {
-  return loadSimulatedWorld(loadScenarioWith(args.scenario, args.model_paths));
+  env::Scenario scenario = loadScenarioWith(args.scenario, args.model_paths);
+  overridesOf(args).applyTo(scenario);
+  return loadSimulatedWorld(scenario);
+}
+
+// What ran, resolved, into the record (item of design.md "Results schema").
+void recordResolved(EpisodeOutput& output, const planners::Planner& planner,
+                    const SimulatedWorld& world) {
+  output.record.planner_resolved_params = planner.resolvedParametersYaml();
+  output.record.scenario_resolved = metrics::scenarioYaml(world.scenario);
 }
 
 EpisodeOptions episodeOptions(const EpisodeArgs& args) {
@@ -94,7 +125,8 @@ int flyCommand(const EpisodeArgs& args, const std::string& waypoints, double spe
   planners::ScriptedPlanner planner(path);
   EpisodeOptions options = episodeOptions(args);
   options.planner_params_yaml = "{waypoints: " + waypoints + "}";
-  const EpisodeOutput output = runEpisode(world, planner, options);
+  EpisodeOutput output = runEpisode(world, planner, options);
+  recordResolved(output, planner, world);
   writeEpisodeFiles(args.out_dir, output);
   out << metrics::table3Markdown({{"scripted flight", output.record.table3}});
   printSummary(output, args.out_dir, out);
@@ -102,19 +134,31 @@ int flyCommand(const EpisodeArgs& args, const std::string& waypoints, double spe
 }
 
 int runCommand(const EpisodeArgs& args, const std::string& planner_name,
-               const std::string& params_file, double snapshot_at, std::ostream& out,
-               std::ostream& err) {
+               const std::string& params_file, const std::string& params_text, double snapshot_at,
+               std::ostream& out, std::ostream& err) {
   if (!std::isfinite(snapshot_at) || (snapshot_at < 0.0 && snapshot_at != -1.0))
     throw env::InputError("", 0, "--snapshot-at", "expected a finite time >= 0 s");
+  if (!params_file.empty() && !params_text.empty())
+    throw env::InputError("", 0, "--planner-params-yaml",
+                          "give --planner-params or --planner-params-yaml, not both");
   const SimulatedWorld world = prepareWorld(args);
   YAML::Node params_node;
   if (!params_file.empty()) params_node = env::loadYamlFile(params_file);
+  if (!params_text.empty()) {
+    try {
+      params_node = YAML::Load(params_text);
+    } catch (const YAML::Exception& e) {
+      throw env::InputError("", 0, "--planner-params-yaml",
+                            std::string("expected a YAML mapping: ") + e.what());
+    }
+  }
   env::YamlFields params(params_node, params_file.empty() ? "--planner-params" : params_file);
   const std::unique_ptr<planners::Planner> planner = planners::createPlanner(planner_name, params);
   EpisodeOptions options = episodeOptions(args);
   options.planner_params_yaml = params_node ? YAML::Dump(params_node) : "{}";
   options.snapshot_time = snapshot_at;
-  const EpisodeOutput output = runEpisode(world, *planner, options);
+  EpisodeOutput output = runEpisode(world, *planner, options);
+  recordResolved(output, *planner, world);
   writeEpisodeFiles(args.out_dir, output);
   if (snapshot_at >= 0.0 && !output.snapshot) {
     err << "note: the episode ended before a planning cycle at or after --snapshot-at "
@@ -184,6 +228,81 @@ int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
+// Options of the suite's subcommands.
+struct SuiteFileArgs {
+  std::string file;
+  std::string out_dir;
+  int jobs = 1;
+  bool overwrite = false;
+  bool plots = false;
+  std::string episode_exe;
+};
+
+SuiteRunOptions suiteRunOptions(const SuiteFileArgs& args) {
+  if (args.jobs < 1) throw env::InputError("", 0, "-j", "expected at least 1 job");
+  SuiteRunOptions options;
+  options.out = args.out_dir;
+  options.jobs = args.jobs;
+  options.overwrite = args.overwrite;
+  options.episode_executable = args.episode_exe;
+  return options;
+}
+
+int suiteRunCommand(const SuiteFileArgs& args, std::ostream& out, std::ostream& err) {
+  const SuiteRunOptions options = suiteRunOptions(args);
+  const SuiteFile suite = loadSuiteFile(args.file);
+  checkSuite(suite);
+  prepareSuiteDir(suite, options);
+  const SuiteRunSummary summary = runSuiteProcesses(suite, options, err);
+  if (summary.interrupted) {
+    err << "suite: interrupted; rerun the same command to resume\n";
+    return 130;
+  }
+  writeSuiteReport(options.out, args.plots, out, err);
+  out << "suite " << suite.name << ": " << summary.total << " episodes, " << summary.skipped
+      << " already complete, " << summary.ran << " run, " << summary.failed << " failed\n";
+  return 0;
+}
+
+int suitePlanCommand(const SuiteFileArgs& args, std::ostream& out) {
+  const SuiteRunOptions options = suiteRunOptions(args);
+  const SuiteFile suite = loadSuiteFile(args.file);
+  checkSuite(suite);
+  prepareSuiteDir(suite, options);
+  for (const std::string& line : planLines(suite, options)) out << line << "\n";
+  return 0;
+}
+
+// The value after option in a `run` argument list ("" when absent).
+std::string argumentAfter(const std::vector<std::string>& args, const std::string& option) {
+  for (std::size_t i = 0; i + 1 < args.size(); ++i)
+    if (args[i] == option) return args[i + 1];
+  return "";
+}
+
+int suiteEpisodeCommand(EpisodeJob job, std::ostream& err) {
+  job.meta.planner = argumentAfter(job.run_args, "--planner");
+  job.meta.mode = argumentAfter(job.run_args, "--mode");
+  const std::string seed = argumentAfter(job.run_args, "--seed");
+  if (job.meta.planner.empty() || job.meta.mode.empty() || seed.empty() ||
+      seed.find_first_not_of("0123456789") != std::string::npos)
+    throw env::InputError("", 0, "suite episode",
+                          "expected run arguments with --planner, --mode and --seed after --");
+  job.meta.seed = std::stoull(seed);
+  if (job.wall_limit_s < 0.0 || !std::isfinite(job.wall_limit_s))
+    throw env::InputError("", 0, "--wall-limit", "expected a finite number of seconds >= 0");
+  // Idempotent: a complete folder of the same spec is not run again (resumable under GNU
+  // parallel or a resubmitted Slurm array too).
+  if (metrics::completedSpecHash(job.out) == job.meta.spec_hash) {
+    err << "episode " << job.out.filename().string() << ": already complete, skipped\n";
+    return 0;
+  }
+  const std::string status = runEpisodeJob(job);
+  if (status == "ok") return 0;
+  err << "episode " << job.out.filename().string() << ": " << status << "\n";
+  return 1;
+}
+
 }  // namespace
 
 int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -205,6 +324,16 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   addEpisodeOptions(*run, run_args);
   run->add_option("--planner", planner_name, "planner name");
   run->add_option("--planner-params", params_file, "planner parameter YAML");
+  std::string params_text;
+  run->add_option("--planner-params-yaml", params_text,
+                  "planner parameters as inline YAML (e.g. '{speed: 3}'; what suites pass)");
+  run->add_option("--time-limit", run_args.time_limit, "override the scenario's time_limit (s)");
+  run->add_option("--start-jitter", run_args.start_jitter,
+                  "override start.jitter_position: start x, y uniform in +-this many m");
+  run->add_option("--yaw-jitter", run_args.yaw_jitter,
+                  "override start.jitter_yaw_deg: start yaw uniform in +-this many degrees");
+  run->add_option("--camera-noise", run_args.camera_noise,
+                  "override camera.noise_stddev: depth noise standard deviation (m)");
   double snapshot_at = -1.0;
   run->add_option("--snapshot-at", snapshot_at,
                   "also save the first planning cycle at or after this episode time (s) as "
@@ -212,11 +341,12 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
 
   SuiteArgs suite_args;
   CLI::App* suite = app.add_subcommand(
-      "suite", "run one planner over several seeds and vehicle modes; write a summary table");
-  suite
-      ->add_option("--scenario", suite_args.scenario,
-                   "scenario YAML (e.g. env/scenarios/paper_maze.yaml)")
-      ->required();
+      "suite",
+      "comparison suites: suite run / plan / report (README \"Suites\"); without a subcommand, "
+      "the older in-process form: one planner over seeds and modes (--scenario ... --out)");
+  suite->require_subcommand(0, 1);
+  suite->add_option("--scenario", suite_args.scenario,
+                    "(older form) scenario YAML (e.g. env/scenarios/paper_maze.yaml)");
   suite->add_option("--model-path", suite_args.model_paths,
                     "extra folder to resolve model:// includes (repeatable)");
   suite->add_option("--planner", suite_args.planner, "planner name");
@@ -230,7 +360,56 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
                     "start x, y uniform in +-this many m (default: the scenario's)");
   suite->add_option("--yaw-jitter", suite_args.yaw_jitter,
                     "start yaw uniform in +-this many degrees (default: the scenario's)");
-  suite->add_option("--out", suite_args.out_dir, "output folder")->required();
+  suite->add_option("--out", suite_args.out_dir, "(older form) output folder");
+
+  SuiteFileArgs suite_run_args;
+  CLI::App* suite_run = suite->add_subcommand(
+      "run", "run every episode of a suite file as its own process, resumable; then report");
+  suite_run->add_option("file", suite_run_args.file, "suite YAML (e.g. bench/suites/paper.yaml)")
+      ->required();
+  suite_run->add_option("--out", suite_run_args.out_dir, "results folder")->required();
+  suite_run->add_option("-j,--jobs", suite_run_args.jobs, "episode processes at once (default 1)");
+  suite_run->add_flag("--overwrite", suite_run_args.overwrite,
+                      "clear an --out folder that holds another suite's results");
+  suite_run->add_flag("--plots", suite_run_args.plots, "also draw the plots (python3-matplotlib)");
+  suite_run->add_option(
+      "--episode-exe", suite_run_args.episode_exe,
+      "run each episode as '<this> run ...' instead of peacock-bench (a wrapper)");
+
+  SuiteFileArgs suite_plan_args;
+  CLI::App* suite_plan = suite->add_subcommand(
+      "plan", "print one self-contained episode command per line (GNU parallel, Slurm arrays)");
+  suite_plan->add_option("file", suite_plan_args.file, "suite YAML")->required();
+  suite_plan->add_option("--out", suite_plan_args.out_dir, "results folder")->required();
+  suite_plan->add_flag("--overwrite", suite_plan_args.overwrite,
+                       "clear an --out folder that holds another suite's results");
+  suite_plan->add_option("--episode-exe", suite_plan_args.episode_exe,
+                         "run each episode as '<this> run ...' instead of peacock-bench");
+
+  std::string report_dir;
+  bool report_plots = false;
+  CLI::App* suite_report = suite->add_subcommand(
+      "report", "merge the episode folders of DIR into tables, OMPL logs (and plots)");
+  suite_report->add_option("dir", report_dir, "results folder")->required();
+  suite_report->add_flag("--plots", report_plots, "also draw the plots (python3-matplotlib)");
+
+  EpisodeJob episode_job;
+  std::string episode_out;
+  CLI::App* suite_episode = suite->add_subcommand(
+      "episode", "run one suite episode as a supervised child (what suite plan prints)");
+  suite_episode->add_option("--out", episode_out, "the episode's folder")->required();
+  suite_episode->add_option("--suite", episode_job.meta.suite, "suite name")->required();
+  suite_episode->add_option("--spec-hash", episode_job.meta.spec_hash, "spec hash")->required();
+  suite_episode->add_option("--scenario-name", episode_job.meta.scenario, "scenario name")
+      ->required();
+  suite_episode->add_option("--label", episode_job.meta.label, "planner label")->required();
+  suite_episode->add_option("--variant", episode_job.meta.variant, "parameter grid point");
+  suite_episode->add_option("--wall-limit", episode_job.wall_limit_s,
+                            "kill the episode after this many wall-clock seconds (0: never)");
+  suite_episode->add_option("--episode-exe", episode_job.executable,
+                            "run '<this> run ...' instead of peacock-bench run");
+  suite_episode->add_option("run_args", episode_job.run_args, "peacock-bench run arguments")
+      ->required();
 
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
@@ -248,8 +427,23 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   }
   try {
     if (*fly) return flyCommand(fly_args, waypoints, speed, out);
-    if (*suite) return suiteCommand(suite_args, out, err);
-    return runCommand(run_args, planner_name, params_file, snapshot_at, out, err);
+    if (*suite_run) return suiteRunCommand(suite_run_args, out, err);
+    if (*suite_plan) return suitePlanCommand(suite_plan_args, out);
+    if (*suite_report) {
+      if (writeSuiteReport(report_dir, report_plots, out, err) == 0) return 1;
+      return 0;
+    }
+    if (*suite_episode) {
+      episode_job.out = episode_out;
+      return suiteEpisodeCommand(episode_job, err);
+    }
+    if (*suite) {
+      if (suite_args.scenario.empty() || suite_args.out_dir.empty())
+        throw env::InputError("", 0, "suite",
+                              "expected a subcommand (run, plan, report) or --scenario and --out");
+      return suiteCommand(suite_args, out, err);
+    }
+    return runCommand(run_args, planner_name, params_file, params_text, snapshot_at, out, err);
   } catch (const env::InputError& e) {
     err << "peacock-bench: bad input: " << e.what() << "\n";
     return env::kBadInputExitStatus;

@@ -1,5 +1,6 @@
 #include "bench/episode_files.hpp"
 
+#include "bench/silenced_stderr.hpp"
 #include "metrics/atomic_file.hpp"
 #include "metrics/build_info.hpp"
 #include "metrics/episode_json.hpp"
@@ -37,7 +38,10 @@ void writeEpisodeFiles(const std::filesystem::path& dir, const EpisodeOutput& ou
   metrics::writeFileAtomically(dir / "timing.json", metrics::timingJson(output.timing));
   metrics::writeFileAtomically(dir / "volume.csv", metrics::volumeSeriesCsv(output.volume_series));
   metrics::writeFileAtomically(dir / "trace.csv", traceCsv(output.trace));
-  output.map->writeBinary(dir / "map.bt");
+  {
+    const SilencedStderr quiet;  // OctoMap prints " done." on every write
+    output.map->writeBinary(dir / "map.bt");
+  }
   if (output.snapshot) writePlanSnapshot(dir, *output.snapshot);
 }
 

@@ -13,6 +13,7 @@
 #include "env/yaw_policy.hpp"
 #include "metrics/build_info.hpp"
 #include "metrics/flight_collector.hpp"
+#include "metrics/limits_collector.hpp"
 #include "metrics/mapping_collector.hpp"
 #include "metrics/planning_collector.hpp"
 
@@ -110,6 +111,7 @@ class Episode {
   metrics::FlightCollector flight_;
   metrics::MappingCollector mapping_;
   metrics::PlanningCollector planning_;
+  metrics::LimitsCollector limits_{s_.max_speed, s_.max_acceleration};
   std::vector<TraceSample> trace_;
   std::int64_t steps_per_frame_ = 1;
   double takeoff_end_s_ = 0.0;
@@ -178,9 +180,12 @@ bool Episode::step(const env::Trajectory& trajectory, double tau, bool counted) 
     sample.position = state.position;
     sample.velocity = state.velocity;
     sample.reference_position = ref_end.position;
+    sample.reference_velocity = ref_end.velocity;
+    sample.reference_acceleration = ref_end.acceleration;
     sample.reference_jerk = ref_end.jerk;
     sample.reference_snap = ref_end.snap;
     flight_.onStep(sample);
+    limits_.onStep(sample);
     last_reference_ = ref_end;
     has_reference_ = true;
   }
@@ -224,6 +229,7 @@ EpisodeOutput Episode::run() {
       snapshot_ = capture(request);
     const planners::PlanResult plan = planner_.plan(request);
     const double cpu = threadCpuSeconds() - cpu_start;
+    limits_.onPlan({});
     planning_.onPlan({episodeTime(), cpu, plan.status == planners::PlanStatus::recovery,
                       plan.stats.candidates_evaluated, plan.stats.map_lookups,
                       plan.stats.counters});
@@ -266,6 +272,7 @@ EpisodeOutput Episode::run() {
   flight_.finish(r, out.timing);
   mapping_.finish(r, out.timing);  // after flight_: it needs duration and length
   planning_.finish(r, out.timing);
+  limits_.finish(r, out.timing);
   r.map_hash = map_->hash();
   out.volume_series = mapping_.series();
   out.trace = std::move(trace_);

@@ -23,10 +23,12 @@ std::string episodeJson(const EpisodeRecord& r, const BuildInfo& build) {
   json.key("scenario").beginObject();
   json.key("file").value(r.scenario_file);
   json.key("name").value(r.scenario_name);
+  json.key("resolved_yaml").value(r.scenario_resolved);
   json.endObject();
   json.key("planner").beginObject();
   json.key("name").value(r.planner);
   json.key("parameters_yaml").value(r.planner_params);
+  json.key("resolved_parameters_yaml").value(r.planner_resolved_params);
   json.endObject();
   json.key("mode").value(r.mode);
   json.key("seed").value(r.seed);
@@ -76,6 +78,10 @@ std::string episodeJson(const EpisodeRecord& r, const BuildInfo& build) {
   json.key("candidates_evaluated").value(r.candidates_evaluated);
   json.key("map_lookups").value(r.map_lookups);
   json.key("map_hash").value(r.map_hash);
+  json.key("peak_reference_speed_mps").value(r.peak_reference_speed_mps);
+  json.key("peak_reference_acceleration_mps2").value(r.peak_reference_acceleration_mps2);
+  json.key("speed_limit_violations").value(r.speed_limit_violations);
+  json.key("acceleration_limit_violations").value(r.acceleration_limit_violations);
   json.key("planner_counters").beginObject();
   for (const CounterSummary& counter : r.planner_counters) {
     json.key(counter.name).beginObject();

@@ -79,6 +79,17 @@ struct EpisodeRecord {
   std::uint64_t map_lookups = 0;
   std::uint64_t map_hash = 0;
   std::vector<CounterSummary> planner_counters;  // sorted by name
+
+  // The tracked reference against the scenario's limits (LimitsCollector), after take-off.
+  double peak_reference_speed_mps = 0.0;
+  double peak_reference_acceleration_mps2 = 0.0;
+  std::uint64_t speed_limit_violations = 0;  // cycles whose reference exceeded vehicle.max_speed
+  std::uint64_t acceleration_limit_violations = 0;  // ... vehicle.max_acceleration
+
+  // What ran, resolved: every planner parameter with its value, defaults included (YAML; ""
+  // when the planner cannot list them), and every scenario value (YAML).
+  std::string planner_resolved_params;
+  std::string scenario_resolved;
 };
 
 /// Measured costs of one episode. Kept apart from EpisodeRecord (and written to its own

@@ -17,6 +17,8 @@ struct StepSample {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d reference_position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d reference_velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d reference_acceleration = Eigen::Vector3d::Zero();
   Eigen::Vector3d reference_jerk = Eigen::Vector3d::Zero();
   Eigen::Vector3d reference_snap = Eigen::Vector3d::Zero();
 };

@@ -6,7 +6,9 @@ packages=(
   python3  # scripts/reproduce.sh formats its table with it
   libeigen3-dev liboctomap-dev libompl-dev libfcl-dev
   libbenchmark-dev libgtest-dev libgmock-dev
-  libsdformat-dev libembree-dev libyaml-cpp-dev libcli11-dev
+  libsdformat-dev libembree-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  # suite report --plots (scripts/plot_suite.py) and the GNU parallel suite example
+  python3-matplotlib python3-numpy parallel
   # Debian's libompl-dev CMake config links these without depending on their -dev packages.
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev
 )

@@ -144,6 +144,56 @@ TEST(Cli, SuiteRunsSeedsAndModesAndRejectsBadOptions) {
   EXPECT_TRUE(std::filesystem::exists(out_dir / "kinematic" / "seed_1" / "episode.json"));
 }
 
+TEST(Cli, RunTakesInlineParametersAndSuiteOverridesAndRecordsWhatRan) {
+  const TempScenario scenario;
+  const auto out_dir = scenario.dir() / "out";
+  CliResult r = cli({"run", "--scenario", scenario.path().string(), "--planner-params-yaml",
+                     "{speed: 3}", "--time-limit", "1.5", "--start-jitter", "0.2", "--yaw-jitter",
+                     "5", "--camera-noise", "0.01", "--seed", "4", "--out", out_dir.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err, "");  // no library chatter (OctoMap's " done.")
+  std::ifstream in(out_dir / "episode.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string json = text.str();
+  EXPECT_NE(json.find("\"parameters_yaml\": \"{speed: 3}\""), std::string::npos) << json;
+  EXPECT_NE(json.find("\"resolved_parameters_yaml\": \"speed: 3\\nperiod: 1\\n"),
+            std::string::npos);
+  EXPECT_NE(json.find("time_limit: 1.5\\n"), std::string::npos);
+  EXPECT_NE(json.find("noise_stddev: 0.01\\n"), std::string::npos);
+  EXPECT_NE(json.find("\"peak_reference_speed_mps\": "), std::string::npos);
+  r = cli({"run", "--scenario", scenario.path().string(), "--planner-params-yaml", "{speed: [",
+           "--out", out_dir.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--planner-params-yaml"), std::string::npos) << r.err;
+  r = cli({"run", "--scenario", scenario.path().string(), "--time-limit", "-1", "--out",
+           out_dir.string()});
+  EXPECT_EQ(r.status, 2);
+}
+
+TEST(Cli, BadSuiteFilesExitTwoAndRunNothing) {
+  const TempScenario scenario;
+  const auto out_dir = scenario.dir() / "results";
+  const std::string head = "name: s\nscenarios: [scenario.yaml]\nmodes: [kinematic]\n";
+  for (const std::string& text :
+       {head + "planners: []\nseeds: 2\n", head + "planners: [{name: rrt9}]\nseeds: 2\n",
+        head + "planners: [{name: peacock}]\nseeds: 0\n",
+        head + "planners: [{name: peacock, params: {speeed: 3}}]\nseeds: 2\n",
+        head + "planners: [{name: peacock}]\nseeds: 2\nextra: 1\n",
+        std::string("name: s\nscenarios: [nope.yaml]\nplanners: [{name: peacock}]\nseeds: 1\n")}) {
+    const auto file = writeFile(scenario.dir(), "suite.yaml", text);
+    for (const char* command : {"run", "plan"}) {
+      const CliResult r = cli({"suite", command, file.string(), "--out", out_dir.string()});
+      EXPECT_EQ(r.status, 2) << text;
+      EXPECT_NE(r.err.find("suite.yaml"), std::string::npos) << r.err;
+      EXPECT_FALSE(std::filesystem::exists(out_dir)) << text;
+    }
+  }
+  const CliResult r = cli({"suite", "report", (scenario.dir() / "none").string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("no episode folders"), std::string::npos) << r.err;
+}
+
 TEST(Cli, ExecutableExitsTwoOnBadInput) {
   const std::string command =
       std::string(PEACOCK_BENCH_EXE) +

@@ -1,0 +1,163 @@
+#include "bench/suite_report_files.hpp"
+
+#include <unistd.h>
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+
+#include "bench/child_process.hpp"
+#include "bench/silenced_stderr.hpp"
+#include "metrics/atomic_file.hpp"
+#include "metrics/build_info.hpp"
+#include "metrics/number_format.hpp"
+#include "metrics/ompl_benchmark_log.hpp"
+#include "metrics/suite_episode.hpp"
+#include "metrics/suite_tables.hpp"
+
+namespace peacock::bench {
+namespace {
+
+std::string safeName(const std::string& text) {
+  std::string out;
+  for (const char c : text)
+    out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
+  return out;
+}
+
+std::string shortest(double v) {
+  std::string out;
+  metrics::appendShortest(out, v);
+  return out;
+}
+
+std::string nowUtc() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%d %H:%M:%S", &utc);
+  return text;
+}
+
+std::string hostname() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return "unknown";
+  std::string host = name;
+  std::replace(host.begin(), host.end(), ' ', '_');
+  return host.empty() ? "unknown" : host;
+}
+
+// Occupied leaves of map.bt as "x,y,z,size" lines (OctoMap reads the file).
+std::string occupiedCells(const std::filesystem::path& file) {
+  octomap::OcTree tree(0.1);
+  bool read = false;
+  {
+    const SilencedStderr quiet;  // OctoMap reports progress on stderr
+    read = tree.readBinary(file.string());
+  }
+  if (!read) throw std::runtime_error(file.string() + ": cannot be read");
+  std::string out = "x,y,z,size\n";
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    out += shortest(it.getX()) + "," + shortest(it.getY()) + "," + shortest(it.getZ()) + "," +
+           shortest(it.getSize()) + "\n";
+  }
+  return out;
+}
+
+// For each group, the episode of median duration (the lower middle for an even count) and its
+// occupied map, for the top-down plots.
+void exportMaps(const std::filesystem::path& dir,
+                const std::vector<metrics::SuiteEpisode>& episodes) {
+  const std::filesystem::path data = dir / "plots" / "data";
+  std::filesystem::create_directories(data);
+  std::string index = "scenario,planner,variant,mode,seed,duration_s,episode,map_file\n";
+  std::vector<std::string> groups;
+  for (const auto& e : episodes)
+    if (std::find(groups.begin(), groups.end(), e.group()) == groups.end())
+      groups.push_back(e.group());
+  for (const std::string& group : groups) {
+    std::vector<const metrics::SuiteEpisode*> members;
+    for (const auto& e : episodes)
+      if (e.group() == group && e.has_metrics) members.push_back(&e);
+    if (members.empty()) continue;
+    std::stable_sort(members.begin(), members.end(), [](const auto* a, const auto* b) {
+      return a->record.table3.duration_s < b->record.table3.duration_s;
+    });
+    const metrics::SuiteEpisode& chosen = *members[(members.size() - 1) / 2];
+    const std::filesystem::path episode_dir = dir / "episodes" / chosen.id;
+    const std::string map_file = safeName(chosen.id) + ".occupied.csv";
+    metrics::writeFileAtomically(data / map_file, occupiedCells(episode_dir / "map.bt"));
+    index += chosen.meta.scenario + "," + chosen.meta.label + "," + chosen.meta.variant + "," +
+             chosen.meta.mode + "," + std::to_string(chosen.meta.seed) + "," +
+             shortest(chosen.record.table3.duration_s) + "," + chosen.id + "," + map_file + "\n";
+  }
+  metrics::writeFileAtomically(data / "median_episodes.csv", index);
+}
+
+bool runQuietly(const std::vector<std::string>& argv) {
+  try {
+    const ChildExit exit = waitChild(startChild(argv, "/dev/null"));
+    return !exit.signaled && exit.exit_code == 0;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+std::string plottingPython() {
+  for (const char* python : {"python3", "/usr/bin/python3"})
+    if (runQuietly({python, "-c", "import matplotlib, numpy"})) return python;
+  return "";
+}
+
+std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::ostream& out,
+                             std::ostream& err) {
+  std::vector<std::string> problems;
+  const std::vector<metrics::SuiteEpisode> episodes =
+      metrics::readSuiteEpisodes(dir / "episodes", true, problems);
+  for (const std::string& p : problems) err << "skipped: " << p << "\n";
+  if (episodes.empty()) {
+    err << "suite report: no episode folders under " << (dir / "episodes").string() << "\n";
+    return 0;
+  }
+  std::string name = episodes.front().meta.suite;
+  std::string table = "# Suite " + name + "\n\n" + std::to_string(episodes.size()) +
+                      " episodes, made by `peacock-bench suite report`.\n\n" +
+                      metrics::suiteTableMarkdown(episodes);
+  metrics::writeFileAtomically(dir / "table.md", table);
+  metrics::writeFileAtomically(dir / "table.csv", metrics::suiteTableCsv(episodes));
+  metrics::writeFileAtomically(dir / "timing.md", "# Suite " + name + ": measured costs\n\n" +
+                                                      metrics::suiteTimingMarkdown(episodes));
+  const metrics::BuildInfo build = metrics::currentBuildInfo();
+  const metrics::OmplLogHeader header{"peacock-bench version " + build.git_commit, hostname(),
+                                      nowUtc()};
+  for (const metrics::OmplExperimentLog& log : metrics::omplBenchmarkLogs(episodes, header))
+    metrics::writeFileAtomically(dir / ("ompl_benchmark." + safeName(log.name) + ".log"), log.text);
+  metrics::writeFileAtomically(dir / "build.txt", "git_commit: " + build.git_commit +
+                                                      "\ncompiler: " + build.compiler +
+                                                      "\nbuild_type: " + build.build_type +
+                                                      "\nlibraries: " + build.libraries + "\n");
+  if (plots) {
+    const std::string python = plottingPython();
+    if (python.empty()) {
+      err << "suite report: --plots needs python3 with matplotlib and numpy "
+             "(scripts/install_deps.sh installs python3-matplotlib): no plots written\n";
+    } else {
+      exportMaps(dir, episodes);
+      const std::string script = std::string(PEACOCK_SOURCE_DIR) + "/scripts/plot_suite.py";
+      const ChildExit exit = waitChild(startChild({python, script, dir.string()}, ""));
+      if (exit.signaled || exit.exit_code != 0)
+        err << "suite report: " << script << " failed (" << exit.describe() << ")\n";
+    }
+  }
+  out << "report: " << (dir / "table.md").string() << " (" << episodes.size() << " episodes)\n";
+  return episodes.size();
+}
+
+}  // namespace peacock::bench

@@ -1,0 +1,22 @@
+#pragma once
+
+#include <filesystem>
+#include <ostream>
+
+namespace peacock::bench {
+
+/// `suite report DIR`: reads every episode folder under DIR/episodes however it was produced
+/// (suite run, GNU parallel, Slurm, copied from other hosts) and writes DIR/table.md,
+/// DIR/table.csv (deterministic: metrics/suite_tables.hpp), DIR/timing.md (measured costs),
+/// DIR/ompl_benchmark.<scenario>.<mode>.log (one OMPL benchmark log per experiment) and
+/// DIR/build.txt. With plots: DIR/plots/ via scripts/plot_suite.py, after exporting each
+/// group's median-duration episode's occupied map to DIR/plots/data/. Folders that fail to
+/// read are named on err and left out. Returns the number of episodes read (0: nothing written).
+std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::ostream& out,
+                             std::ostream& err);
+
+/// The python3 that can import matplotlib ("python3" on PATH, else /usr/bin/python3), or ""
+/// when none can.
+std::string plottingPython();
+
+}  // namespace peacock::bench

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "bench/suite_episode.hpp"
+#include "bench/suite_file.hpp"
+
+namespace peacock::bench {
+
+/// How `suite run` / `suite plan` run a suite's episodes.
+struct SuiteRunOptions {
+  std::filesystem::path out;
+  int jobs = 1;                    // episode processes at once
+  bool overwrite = false;          // clear a DIR that holds another suite's results
+  std::string bench_executable;    // runs `suite episode`; "" = this program
+  std::string episode_executable;  // `suite episode --episode-exe`; "" = peacock-bench itself
+};
+
+/// Makes out the suite's folder: refuses (InputError) a folder that holds another suite's
+/// results (out/suite_name.txt names another suite) unless overwrite, which empties it first;
+/// writes suite_name.txt and a copy of the suite file (suite.yaml).
+void prepareSuiteDir(const SuiteFile& suite, const SuiteRunOptions& options);
+
+/// The job of each episode (its folder is out/episodes/<id>).
+std::vector<EpisodeJob> suiteJobs(const SuiteFile& suite, const SuiteRunOptions& options);
+
+/// One shell command line per episode (`peacock-bench suite episode ...`), self-contained: run
+/// them in any order, anywhere that sees the same paths, then `suite report`.
+std::vector<std::string> planLines(const SuiteFile& suite, const SuiteRunOptions& options);
+
+/// Counts of a `suite run`.
+struct SuiteRunSummary {
+  std::size_t total = 0;
+  std::size_t skipped = 0;  // already complete with the same spec hash
+  std::size_t ran = 0;
+  std::size_t failed = 0;    // of those ran: any status but a finished episode
+  bool interrupted = false;  // SIGINT: the children were killed, the rest not started
+};
+
+/// Runs every episode not already complete, at most options.jobs processes at once, each as
+/// `peacock-bench suite episode` (so exactly the commands of planLines()). Reports on err which
+/// folders are rerun and why (missing ones silently), and a progress line. SIGINT kills the
+/// running children and returns with interrupted set.
+SuiteRunSummary runSuiteProcesses(const SuiteFile& suite, const SuiteRunOptions& options,
+                                  std::ostream& err);
+
+}  // namespace peacock::bench

@@ -1,0 +1,198 @@
+#!/usr/bin/env python3
+"""Plots of a suite's results folder (README "Suites"), as PNG and SVG in DIR/plots/:
+
+  volume_vs_time      mapped volume vs time per planner, mean and min-max band over seeds
+                      (the paper's Fig. 4, last graph), one panel per scenario x mode
+  map_<scen>_<mode>   top-down view of the final occupied map, coloured by height, with the
+                      flight path, one panel per planner (the median-duration seed, named)
+  planning_cpu        planning CPU time per cycle (each episode's median), box plots, log axis
+  outcomes            outcome counts per planner
+
+Usage: plot_suite.py DIR. `peacock-bench suite report DIR --plots` calls it after writing
+DIR/plots/data/ (each group's median-duration episode and its occupied cells)."""
+import csv
+import json
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+OUTCOME_COLOURS = {
+    "goal_reached": "#2ca02c", "crashed": "#d62728", "time_limit": "#ff7f0e",
+    "exploration_complete": "#1f77b4", "no_feasible_move": "#9467bd",
+    "planner_failed": "#8c564b", "diverged": "#e377c2", "process_crashed": "#7f7f7f",
+    "wall_limit": "#bcbd22", "process_failed": "#17becf",
+}
+PAPER_OURS = (140.24, 27712.125)  # Table 3 "Ours": duration s, mapped volume m^3
+
+
+def read_episodes(root):
+    episodes = []
+    for folder in sorted((root / "episodes").iterdir()):
+        if ".partial." in folder.name or ".stale." in folder.name or not folder.is_dir():
+            continue
+        try:
+            meta = json.loads((folder / "suite_episode.json").read_text())
+            record = json.loads((folder / "episode.json").read_text())
+        except (OSError, ValueError):
+            continue
+        e = {"dir": folder, "meta": meta, "record": record, "has_metrics": "table3" in record}
+        if e["has_metrics"]:
+            e["timing"] = json.loads((folder / "timing.json").read_text())
+            e["volume"] = np.loadtxt(folder / "volume.csv", delimiter=",", skiprows=1, ndmin=2)
+        episodes.append(e)
+    return episodes
+
+
+def planner_name(meta):
+    return meta["label"] + (" " + meta["variant"] if meta["variant"] else "")
+
+
+def save(fig, root, name):
+    out = root / "plots"
+    out.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out / (name + ".png"), dpi=130, bbox_inches="tight")
+    fig.savefig(out / (name + ".svg"), bbox_inches="tight")
+    plt.close(fig)
+
+
+def ordered(values):
+    seen = []
+    for v in values:
+        if v not in seen:
+            seen.append(v)
+    return seen
+
+
+def plot_volume(root, episodes):
+    panels = ordered((e["meta"]["scenario"], e["meta"]["mode"]) for e in episodes)
+    fig, axes = plt.subplots(1, len(panels), figsize=(7 * len(panels), 5), squeeze=False)
+    planners = ordered(planner_name(e["meta"]) for e in episodes)
+    colours = {p: plt.cm.tab10(i % 10) for i, p in enumerate(planners)}
+    for ax, (scenario, mode) in zip(axes[0], panels):
+        for p in planners:
+            runs = [e for e in episodes if e["has_metrics"] and planner_name(e["meta"]) == p
+                    and e["meta"]["scenario"] == scenario and e["meta"]["mode"] == mode]
+            runs = [e for e in runs if len(e["volume"])]
+            if not runs:
+                continue
+            end = max(e["volume"][-1, 0] for e in runs)
+            grid = np.linspace(0.0, end, 400)
+            # An episode that ended keeps its final volume (np.interp holds the last value).
+            curves = np.array([np.interp(grid, e["volume"][:, 0], e["volume"][:, 1]) for e in runs])
+            ax.plot(grid, curves.mean(axis=0), color=colours[p], label=f"{p} (n={len(runs)})")
+            ax.fill_between(grid, curves.min(axis=0), curves.max(axis=0), color=colours[p],
+                            alpha=0.15, linewidth=0)
+        if scenario.startswith("paper_maze") or scenario == "maze":
+            ax.plot(*PAPER_OURS, marker="*", markersize=14, color="black", linestyle="none",
+                    label="Ours, paper Table 3 (published)")
+        ax.set_title(f"{scenario}, {mode} mode")
+        ax.set_xlabel("episode time (s)")
+        ax.set_ylabel("mapped volume in map bounds (m³)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8, loc="lower right")
+    fig.suptitle("Mapped volume vs time: mean over seeds, band = min to max "
+                 "(an ended episode keeps its final volume)", fontsize=10)
+    save(fig, root, "volume_vs_time")
+
+
+def plot_maps(root, episodes):
+    index_file = root / "plots" / "data" / "median_episodes.csv"
+    if not index_file.exists():
+        return
+    rows = list(csv.DictReader(index_file.open()))
+    for scenario, mode in ordered((r["scenario"], r["mode"]) for r in rows):
+        chosen = [r for r in rows if r["scenario"] == scenario and r["mode"] == mode]
+        cols = min(2, len(chosen))
+        nrows = (len(chosen) + cols - 1) // cols
+        fig, axes = plt.subplots(nrows, cols, figsize=(6.5 * cols, 6 * nrows), squeeze=False)
+        cells = [np.loadtxt(root / "plots" / "data" / r["map_file"], delimiter=",",
+                            skiprows=1, ndmin=2) for r in chosen]
+        zmax = max((c[:, 2].max() for c in cells if len(c)), default=1.0)
+        for ax, r, c in zip(axes.flat, chosen, cells):
+            if len(c):
+                c = c[np.argsort(c[:, 2])]  # higher cells drawn last, on top
+                image = ax.scatter(c[:, 0], c[:, 1], c=c[:, 2], s=1.2, marker="s", cmap="viridis",
+                                   vmin=0.0, vmax=zmax, linewidths=0)
+            trace = np.loadtxt(root / "episodes" / r["episode"] / "trace.csv", delimiter=",",
+                               skiprows=1, ndmin=2)
+            if len(trace):
+                ax.plot(trace[:, 1], trace[:, 2], color="red", linewidth=1.2, label="flight path")
+                ax.plot(trace[0, 1], trace[0, 2], "o", color="red", markersize=5, label="start")
+            ax.set_aspect("equal")
+            ax.set_title(f"{r['planner']} {r['variant']}\nseed {r['seed']} "
+                         f"(median duration, {float(r['duration_s']):.1f} s)", fontsize=10)
+            ax.set_xlabel("x (m)")
+            ax.set_ylabel("y (m)")
+            ax.legend(fontsize=8, loc="upper right")
+        for ax in list(axes.flat)[len(chosen):]:
+            ax.axis("off")
+        if any(len(c) for c in cells):
+            bar = fig.colorbar(image, ax=axes, shrink=0.6)
+            bar.set_label("height of occupied cell, z (m)")
+        fig.suptitle(f"Final occupied map, top-down, {scenario}, {mode} mode", fontsize=12)
+        save(fig, root, f"map_{scenario}_{mode}")
+
+
+def plot_cpu(root, episodes):
+    groups = ordered((planner_name(e["meta"]), e["meta"]["mode"]) for e in episodes)
+    data, labels = [], []
+    for p, mode in groups:
+        values = [e["timing"]["planning_cpu_ms"]["p50"] for e in episodes if e["has_metrics"]
+                  and planner_name(e["meta"]) == p and e["meta"]["mode"] == mode]
+        values = [v for v in values if v and v > 0]
+        if values:
+            data.append(values)
+            labels.append(f"{p}\n{mode}")
+    if not data:
+        return
+    fig, ax = plt.subplots(figsize=(max(6, 1.3 * len(data)), 5))
+    ax.boxplot(data, labels=labels)
+    ax.set_yscale("log")
+    ax.set_ylabel("planning CPU per cycle, episode median (ms, log scale)")
+    ax.set_title("Planning CPU time per cycle (one value per episode: its median cycle)")
+    ax.grid(True, axis="y", alpha=0.3, which="both")
+    plt.setp(ax.get_xticklabels(), rotation=30, ha="right", fontsize=8)
+    save(fig, root, "planning_cpu")
+
+
+def plot_outcomes(root, episodes):
+    groups = ordered((planner_name(e["meta"]), e["meta"]["mode"]) for e in episodes)
+    statuses = [s for s in OUTCOME_COLOURS if any(e["record"]["status"] == s for e in episodes)]
+    fig, ax = plt.subplots(figsize=(8, 0.5 * len(groups) + 1.5))
+    left = np.zeros(len(groups))
+    for s in statuses:
+        counts = np.array([sum(1 for e in episodes if planner_name(e["meta"]) == p
+                               and e["meta"]["mode"] == m and e["record"]["status"] == s)
+                           for p, m in groups])
+        ax.barh(range(len(groups)), counts, left=left, color=OUTCOME_COLOURS[s], label=s)
+        left += counts
+    ax.set_yticks(range(len(groups)), [f"{p}, {m}" for p, m in groups], fontsize=8)
+    ax.invert_yaxis()
+    ax.set_xlabel("episodes")
+    ax.set_title("Outcomes per planner and mode")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    ax.xaxis.get_major_locator().set_params(integer=True)
+    save(fig, root, "outcomes")
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: plot_suite.py DIR")
+    root = Path(sys.argv[1])
+    episodes = read_episodes(root)
+    if not episodes:
+        sys.exit(f"plot_suite.py: no episodes under {root / 'episodes'}")
+    plot_volume(root, episodes)
+    plot_maps(root, episodes)
+    plot_cpu(root, episodes)
+    plot_outcomes(root, episodes)
+    print(f"plots: {root / 'plots'}")
+
+
+if __name__ == "__main__":
+    main()

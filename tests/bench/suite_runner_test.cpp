@@ -1,0 +1,224 @@
+#include "bench/suite_runner.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "bench/child_process.hpp"
+#include "tests/bench/test_scenarios.hpp"
+
+namespace peacock::bench {
+namespace {
+
+using testing::TempScenario;
+
+std::string readText(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Runs a shell command; its exit status (-1 when it did not exit normally).
+int shell(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+const std::string kExe = PEACOCK_BENCH_EXE;
+
+// The cell of column in the table.csv line that starts with prefix.
+std::string csvCell(const std::string& csv, const std::string& prefix, const std::string& column) {
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> fields;
+    std::stringstream in(line);
+    std::string field;
+    while (std::getline(in, field, ',')) fields.push_back(field);
+    return fields;
+  };
+  std::istringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  const std::vector<std::string> header = split(line);
+  while (std::getline(lines, line)) {
+    if (line.rfind(prefix, 0) != 0) continue;
+    const std::vector<std::string> row = split(line);
+    for (std::size_t i = 0; i < header.size() && i < row.size(); ++i)
+      if (header[i] == column) return row[i];
+  }
+  return "<none>";
+}
+
+// Short episodes on the one-wall world: two planner variants, one mode, three seeds.
+class SuiteRunnerTest : public ::testing::Test {
+ protected:
+  std::filesystem::path suiteFile(const std::string& name = "small",
+                                  const std::string& extra = "") {
+    const auto file = scenario_.dir() / (name + ".yaml");
+    std::ofstream(file) << "name: " << name << "\nscenarios: [scenario.yaml]\n"
+                        << "planners:\n  - {name: peacock}\n"
+                        << "  - {name: peacock, label: slow, params: {speed: [2, 3]}}\n"
+                        << "modes: [kinematic]\nseeds: 2\n"
+                        << "start_jitter: {position: 0.3, yaw_deg: 5}\ntime_limit: 1.5\n"
+                        << extra;
+    return file;
+  }
+  std::filesystem::path dir(const std::string& name) const { return scenario_.dir() / name; }
+  std::string run(const std::filesystem::path& file, const std::filesystem::path& out,
+                  const std::string& options = "-j 2") {
+    return kExe + " suite run " + file.string() + " --out " + out.string() + " " + options + " >" +
+           (out.string() + ".out") + " 2>" + (out.string() + ".err");
+  }
+  static void expectSameTables(const std::filesystem::path& a, const std::filesystem::path& b) {
+    for (const char* table : {"table.md", "table.csv"}) {
+      const std::string text = readText(a / table);
+      EXPECT_FALSE(text.empty()) << (a / table);
+      EXPECT_EQ(text, readText(b / table)) << table;
+    }
+  }
+  TempScenario scenario_;
+};
+
+TEST_F(SuiteRunnerTest, RunWritesEveryEpisodeAndTheReport) {
+  ASSERT_EQ(shell(run(suiteFile(), dir("a"))), 0) << readText(dir("a").string() + ".err");
+  const std::string table = readText(dir("a") / "table.md");
+  EXPECT_NE(table.find("| wall_test | peacock | - | kinematic | 2 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| wall_test | slow | speed=2 | kinematic | 2 |"), std::string::npos);
+  EXPECT_NE(table.find("| wall_test | slow | speed=3 | kinematic | 2 |"), std::string::npos);
+  EXPECT_NE(table.find("## Pairwise"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir("a") / "ompl_benchmark.wall_test.kinematic.log"));
+  EXPECT_TRUE(std::filesystem::exists(dir("a") / "timing.md"));
+  EXPECT_TRUE(std::filesystem::exists(dir("a") / "episodes" /
+                                      "wall_test__slow__speed=3__kinematic__seed1" / "map.bt"));
+  const std::string err = readText(dir("a").string() + ".err");
+  EXPECT_NE(err.find("suite: 6/6 done, 0 failed"), std::string::npos) << err;
+  EXPECT_EQ(err.find("done.\n"), std::string::npos) << err;  // no OctoMap chatter
+
+  // A rerun skips everything and gives the same tables.
+  const std::string first = readText(dir("a") / "table.md");
+  ASSERT_EQ(shell(run(suiteFile(), dir("a"))), 0);
+  EXPECT_NE(readText(dir("a").string() + ".err").find("6 of 6 episodes already complete"),
+            std::string::npos);
+  EXPECT_EQ(readText(dir("a") / "table.md"), first);
+}
+
+TEST_F(SuiteRunnerTest, PlanLinesUnderGnuParallelGiveTheSameTablesAsRun) {
+  if (shell("command -v parallel >/dev/null") != 0) GTEST_SKIP() << "GNU parallel not installed";
+  ASSERT_EQ(shell(run(suiteFile(), dir("run"))), 0);
+  const std::string plan = dir("plan").string() + ".txt";
+  ASSERT_EQ(shell(kExe + " suite plan " + suiteFile().string() + " --out " + dir("plan").string() +
+                  " >" + plan),
+            0);
+  std::istringstream lines(readText(plan));
+  std::string line;
+  int count = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_EQ(line.rfind(kExe + " suite episode --out ", 0), 0u) << line;
+    ++count;
+  }
+  EXPECT_EQ(count, 6);
+  ASSERT_EQ(shell("parallel -j 2 --will-cite < " + plan + " 2>/dev/null"), 0);
+  ASSERT_EQ(shell(kExe + " suite report " + dir("plan").string() + " >/dev/null"), 0);
+  expectSameTables(dir("run"), dir("plan"));
+  // The plan lines are idempotent: running them again changes nothing.
+  ASSERT_EQ(shell("parallel -j 2 --will-cite < " + plan + " 2>/dev/null"), 0);
+  ASSERT_EQ(shell(kExe + " suite report " + dir("plan").string() + " >/dev/null"), 0);
+  expectSameTables(dir("run"), dir("plan"));
+}
+
+TEST_F(SuiteRunnerTest, KillNineAtSeveralPointsThenResumeGivesIdenticalTables) {
+  ASSERT_EQ(shell(run(suiteFile(), dir("whole"))), 0);
+  const std::vector<std::string> argv = {
+      kExe, "suite", "run", suiteFile().string(), "--out", dir("killed").string(), "-j", "2"};
+  // Kill points spread over the run: while checking, while the first episodes fly, later.
+  for (const int ms : {150, 500, 900, 1300, 1800}) {
+    const pid_t suite = startChild(argv, dir("killed").string() + ".log");
+    std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+    kill(suite, SIGKILL);  // the suite process only: its children die with it (PDEATHSIG)
+    const ChildExit exit = waitChild(suite);
+    if (!exit.signaled) break;  // it had finished already
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));  // orphans' SIGKILL lands
+  ASSERT_EQ(shell(run(suiteFile(), dir("killed"))), 0) << readText(dir("killed").string() + ".err");
+  expectSameTables(dir("whole"), dir("killed"));
+  for (const auto& entry : std::filesystem::directory_iterator(dir("killed") / "episodes"))
+    EXPECT_EQ(entry.path().filename().string().find(".partial."), std::string::npos);
+}
+
+TEST_F(SuiteRunnerTest, ResumeRerunsPartialCorruptAndChangedEpisodesByName) {
+  ASSERT_EQ(shell(run(suiteFile(), dir("r"))), 0);
+  const std::string reference = readText(dir("r") / "table.md");
+  const auto episodes = dir("r") / "episodes";
+  std::ofstream(episodes / "wall_test__peacock__kinematic__seed0" / "episode.json") << "{\"sch";
+  std::filesystem::remove(episodes / "wall_test__slow__speed=2__kinematic__seed1" /
+                          "suite_episode.json");
+  std::filesystem::remove_all(episodes / "wall_test__slow__speed=3__kinematic__seed0");
+  std::filesystem::create_directories(episodes /
+                                      "wall_test__slow__speed=3__kinematic__seed0.partial.99");
+  ASSERT_EQ(shell(run(suiteFile(), dir("r"))), 0);
+  const std::string err = readText(dir("r").string() + ".err");
+  EXPECT_NE(err.find("rerun wall_test__peacock__kinematic__seed0: partial or corrupt"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("rerun wall_test__slow__speed=2__kinematic__seed1: partial or corrupt"),
+            std::string::npos);
+  EXPECT_NE(err.find("rerun wall_test__slow__speed=3__kinematic__seed0: interrupted"),
+            std::string::npos);
+  EXPECT_NE(err.find("3 of 6 episodes already complete"), std::string::npos);
+  EXPECT_EQ(readText(dir("r") / "table.md"), reference);
+  // A changed spec (another time limit) reruns everything under the same suite name.
+  ASSERT_EQ(shell(run(suiteFile("small", "camera_noise: 0.0\n"), dir("r"))), 0);
+  EXPECT_NE(readText(dir("r").string() + ".err").find("its spec changed"), std::string::npos);
+}
+
+TEST_F(SuiteRunnerTest, ACrashingOrHangingEpisodeIsRecordedAndTheSuiteFinishes) {
+  // A wrapper in place of peacock-bench: seed 1 of 'slow speed=2' segfaults, seed 1 of
+  // 'slow speed=3' hangs past the wall limit; the others run for real.
+  const auto wrapper = scenario_.dir() / "faulty.sh";
+  std::ofstream(wrapper) << "#!/bin/sh\n"
+                         << "case \"$*\" in\n"
+                         << "  *'speed: 2'*'--seed 1 '*) kill -SEGV $$ ;;\n"
+                         << "  *'speed: 3'*'--seed 1 '*) exec sleep 60 ;;\n"
+                         << "esac\nexec " << kExe << " \"$@\"\n";
+  std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
+  const auto file = suiteFile("faulty", "episode_wall_limit_s: 3\n");
+  ASSERT_EQ(shell(run(file, dir("f"), "-j 2 --episode-exe " + wrapper.string())), 0)
+      << readText(dir("f").string() + ".err");
+  const std::string csv = readText(dir("f") / "table.csv");
+  EXPECT_EQ(csvCell(csv, "wall_test,slow,speed=2,", "process_crashed"), "1") << csv;
+  EXPECT_EQ(csvCell(csv, "wall_test,slow,speed=2,", "episodes"), "2");
+  EXPECT_EQ(csvCell(csv, "wall_test,slow,speed=2,", "duration_s_n"), "1");  // no metrics
+  EXPECT_EQ(csvCell(csv, "wall_test,slow,speed=3,", "wall_limit"), "1");
+  EXPECT_EQ(csvCell(csv, "wall_test,peacock,,", "process_crashed"), "0");
+  const std::string crashed = readText(
+      dir("f") / "episodes" / "wall_test__slow__speed=2__kinematic__seed1" / "episode.json");
+  EXPECT_NE(crashed.find("\"status\": \"process_crashed\""), std::string::npos) << crashed;
+  EXPECT_NE(crashed.find("signal 11"), std::string::npos);
+  const std::string err = readText(dir("f").string() + ".err");
+  EXPECT_NE(err.find("failed wall_test__slow__speed=3__kinematic__seed1: wall_limit"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("6/6 done, 2 failed"), std::string::npos);
+  // A failure is a result: a rerun does not repeat it.
+  ASSERT_EQ(shell(run(file, dir("f"), "-j 2 --episode-exe " + wrapper.string())), 0);
+  EXPECT_NE(readText(dir("f").string() + ".err").find("6 of 6 episodes already complete"),
+            std::string::npos);
+}
+
+TEST_F(SuiteRunnerTest, AFolderOfAnotherSuiteIsRefusedUnlessOverwrite) {
+  ASSERT_EQ(shell(run(suiteFile("one"), dir("d"))), 0);
+  EXPECT_EQ(shell(run(suiteFile("two"), dir("d"))), 2);
+  EXPECT_NE(readText(dir("d").string() + ".err").find("holds results of suite 'one'"),
+            std::string::npos);
+  ASSERT_EQ(shell(run(suiteFile("two"), dir("d"), "-j 2 --overwrite")), 0);
+  EXPECT_EQ(readText(dir("d") / "suite_name.txt"), "two\n");
+}
+
+}  // namespace
+}  // namespace peacock::bench

@@ -1,0 +1,117 @@
+#include "metrics/suite_episode.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "metrics/episode_json.hpp"
+#include "metrics/mapping_collector.hpp"
+#include "tests/unique_temp_path.hpp"
+
+namespace peacock::metrics {
+namespace {
+
+class SuiteEpisodeFolder : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = peacock::testing::uniqueTempPath("peacock_suite_episode_test");
+    std::filesystem::create_directories(root_ / "wall__A__kinematic__seed3");
+  }
+  void TearDown() override { std::filesystem::remove_all(root_); }
+  static void write(const std::filesystem::path& file, const std::string& text) {
+    std::ofstream(file) << text;
+  }
+  SuiteEpisodeMeta meta() const {
+    return {"s", "0123abcd", "wall", "peacock", "A", "speed=3", "kinematic", 3};
+  }
+  std::filesystem::path dir() const { return root_ / "wall__A__kinematic__seed3"; }
+  std::filesystem::path root_;
+};
+
+TEST_F(SuiteEpisodeFolder, AWholeEpisodeReadsBackEveryFieldTheReportUses) {
+  EpisodeRecord r;
+  r.scenario_name = "wall";
+  r.planner = "peacock";
+  r.mode = "kinematic";
+  r.seed = 3;
+  r.status = "goal_reached";
+  r.table3.duration_s = 12.5;
+  r.table3.mapped_volume_m3 = 0.1 + 0.2;  // not exactly 0.3: shortest round trip keeps it
+  r.coverage = 0.75;
+  r.peak_reference_acceleration_mps2 = 10.5;
+  r.acceleration_limit_violations = 4;
+  r.planner_resolved_params = "speed: 3\n";
+  r.planner_counters = {{"rays", 10, 2, 5}};
+  write(dir() / "episode.json", episodeJson(r, BuildInfo{}));
+  write(dir() / "timing.json", timingJson(EpisodeTiming{{1, 2, 3, 4}, 5, 6}));
+  write(dir() / "volume.csv", volumeSeriesCsv({{0, 1, 2}, {0.1, 3, 4}}));
+  write(dir() / "suite_episode.json", suiteEpisodeMetaJson(meta()));
+
+  const SuiteEpisode e = readSuiteEpisode(dir(), true);
+  EXPECT_EQ(e.id, "wall__A__kinematic__seed3");
+  EXPECT_EQ(e.meta.variant, "speed=3");
+  EXPECT_EQ(e.meta.seed, 3u);
+  EXPECT_TRUE(e.has_metrics);
+  EXPECT_EQ(e.record.table3.mapped_volume_m3, 0.1 + 0.2);
+  EXPECT_EQ(e.record.coverage, 0.75);
+  EXPECT_EQ(e.record.acceleration_limit_violations, 4u);
+  EXPECT_EQ(e.record.planner_resolved_params, "speed: 3\n");
+  ASSERT_EQ(e.record.planner_counters.size(), 1u);
+  EXPECT_EQ(e.record.planner_counters[0].max, 5.0);
+  EXPECT_EQ(e.timing->planning_cpu_ms.p99, 3.0);
+  ASSERT_EQ(e.volume.size(), 2u);
+  EXPECT_EQ(e.volume[1].mapped_volume_m3, 3.0);
+  EXPECT_EQ(completedSpecHash(dir()), "0123abcd");
+  EXPECT_EQ(e.group(), "wall | A speed=3 | kinematic");
+}
+
+TEST_F(SuiteEpisodeFolder, AFailedProcessHasAStatusAndNoMetrics) {
+  write(dir() / "episode.json", failedEpisodeJson(meta(), kProcessCrashed, "signal 11"));
+  write(dir() / "suite_episode.json", suiteEpisodeMetaJson(meta()));
+  const SuiteEpisode e = readSuiteEpisode(dir(), true);
+  EXPECT_FALSE(e.has_metrics);
+  EXPECT_EQ(e.record.status, "process_crashed");
+  EXPECT_EQ(e.record.status_detail, "signal 11");
+  EXPECT_FALSE(e.timing.has_value());
+}
+
+TEST_F(SuiteEpisodeFolder, PartialOrCorruptFoldersAreNotComplete) {
+  EXPECT_FALSE(completedSpecHash(dir()).has_value());  // empty
+  write(dir() / "suite_episode.json", suiteEpisodeMetaJson(meta()));
+  EXPECT_FALSE(completedSpecHash(dir()).has_value());  // no episode.json
+  write(dir() / "episode.json", "{\"schema\": \"peacock-bench/episode/1\", \"status\": ");
+  EXPECT_FALSE(completedSpecHash(dir()).has_value());  // truncated JSON
+  std::vector<std::string> problems;
+  std::filesystem::create_directories(root_ / "other.partial.123");
+  EXPECT_TRUE(readSuiteEpisodes(root_, false, problems).empty());
+  ASSERT_EQ(problems.size(), 1u);  // the partial folder is skipped silently
+  EXPECT_NE(problems[0].find("episode.json"), std::string::npos) << problems[0];
+}
+
+TEST_F(SuiteEpisodeFolder, EpisodesAreSortedByGroupThenSeed) {
+  for (const auto& [id, label, mode, seed] :
+       std::vector<std::tuple<std::string, std::string, std::string, int>>{
+           {"z1", "B", "kinematic", 0},
+           {"z2", "A", "dynamic", 0},
+           {"z3", "A", "kinematic", 10},
+           {"z4", "A", "kinematic", 2}}) {
+    std::filesystem::create_directories(root_ / id);
+    SuiteEpisodeMeta m = meta();
+    m.label = label;
+    m.mode = mode;
+    m.seed = static_cast<std::uint64_t>(seed);
+    write(root_ / id / "episode.json", failedEpisodeJson(m, kWallLimit, ""));
+    write(root_ / id / "suite_episode.json", suiteEpisodeMetaJson(m));
+  }
+  std::filesystem::remove_all(dir());
+  std::vector<std::string> problems;
+  const auto episodes = readSuiteEpisodes(root_, false, problems);
+  ASSERT_EQ(episodes.size(), 4u);
+  EXPECT_EQ(episodes[0].id, "z4");
+  EXPECT_EQ(episodes[1].id, "z3");
+  EXPECT_EQ(episodes[2].id, "z2");
+  EXPECT_EQ(episodes[3].id, "z1");
+}
+
+}  // namespace
+}  // namespace peacock::metrics

@@ -16,6 +16,7 @@ import sys
 from pathlib import Path
 
 import matplotlib
+import matplotlib.ticker
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -100,6 +101,26 @@ def plot_volume(root, episodes):
     save(fig, root, "volume_vs_time")
 
 
+def height_map(cells):
+    """Top-down raster of occupied leaves (x, y, z, size): per column the top of the highest
+    occupied cell; columns whose only occupied cells are the ground layer are left blank."""
+    res = cells[:, 3].min()
+    lo = cells[:, :2].min(axis=0) - cells[:, 3].max() / 2
+    hi = cells[:, :2].max(axis=0) + cells[:, 3].max() / 2
+    shape = np.ceil((hi - lo) / res).astype(int) + 1
+    top = np.full((shape[1], shape[0]), np.nan)
+    ground = cells[:, 2].min() + res
+    for x, y, z, size in cells:
+        if z + size / 2 <= ground:
+            continue
+        i0, j0 = np.floor(([x, y] - size / 2 - lo) / res + 1e-6).astype(int)
+        n = max(1, int(round(size / res)))
+        block = top[j0:j0 + n, i0:i0 + n]
+        np.fmax(block, z + size / 2, out=block)
+    extent = (lo[0], lo[0] + shape[0] * res, lo[1], lo[1] + shape[1] * res)
+    return top, extent
+
+
 def plot_maps(root, episodes):
     index_file = root / "plots" / "data" / "median_episodes.csv"
     if not index_file.exists():
@@ -112,12 +133,12 @@ def plot_maps(root, episodes):
         fig, axes = plt.subplots(nrows, cols, figsize=(6.5 * cols, 6 * nrows), squeeze=False)
         cells = [np.loadtxt(root / "plots" / "data" / r["map_file"], delimiter=",",
                             skiprows=1, ndmin=2) for r in chosen]
-        zmax = max((c[:, 2].max() for c in cells if len(c)), default=1.0)
+        zmax = max((c[:, 2].max() + c[:, 3].max() / 2 for c in cells if len(c)), default=1.0)
         for ax, r, c in zip(axes.flat, chosen, cells):
             if len(c):
-                c = c[np.argsort(c[:, 2])]  # higher cells drawn last, on top
-                image = ax.scatter(c[:, 0], c[:, 1], c=c[:, 2], s=1.2, marker="s", cmap="viridis",
-                                   vmin=0.0, vmax=zmax, linewidths=0)
+                top, extent = height_map(c)
+                image = ax.imshow(top, origin="lower", extent=extent, cmap="viridis", vmin=0.0,
+                                  vmax=zmax, interpolation="nearest")
             trace = np.loadtxt(root / "episodes" / r["episode"] / "trace.csv", delimiter=",",
                                skiprows=1, ndmin=2)
             if len(trace):
@@ -133,8 +154,9 @@ def plot_maps(root, episodes):
             ax.axis("off")
         if any(len(c) for c in cells):
             bar = fig.colorbar(image, ax=axes, shrink=0.6)
-            bar.set_label("height of occupied cell, z (m)")
-        fig.suptitle(f"Final occupied map, top-down, {scenario}, {mode} mode", fontsize=12)
+            bar.set_label("top of the highest occupied cell in the column, z (m)")
+        fig.suptitle(f"Final occupied map, top-down, {scenario}, {mode} mode\n"
+                     "(white: no occupied cell above the ground layer)", fontsize=11)
         save(fig, root, f"map_{scenario}_{mode}")
 
 
@@ -153,6 +175,9 @@ def plot_cpu(root, episodes):
     fig, ax = plt.subplots(figsize=(max(6, 1.3 * len(data)), 5))
     ax.boxplot(data, labels=labels)
     ax.set_yscale("log")
+    # Plain numbers (0.5, 2, 10) rather than 5x10^-1 on the log axis.
+    ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+    ax.yaxis.set_minor_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
     ax.set_ylabel("planning CPU per cycle, episode median (ms, log scale)")
     ax.set_title("Planning CPU time per cycle (one value per episode: its median cycle)")
     ax.grid(True, axis="y", alpha=0.3, which="both")

@@ -71,3 +71,13 @@ PY
 } >>"$table.tmp"
 mv "$table.tmp" "$table"
 cat "$table"
+
+# --- The paper suite (bench/suites/paper.yaml): every registered exploration planner on the
+# maze, both modes, 10 perturbed starts, as separate processes (README "Suites"). Resumable:
+# a rerun skips the episodes already complete. Writes table.md, table.csv, the OMPL logs and
+# the plots to "$out/paper" (the lead commits a copy as results/paper/).
+paper_start=$(date +%s)
+"$bench" suite run "$root/bench/suites/paper.yaml" --out "$out/paper" -j 2 --plots >"$out/paper.log"
+echo "paper suite: $(($(date +%s) - paper_start)) s with -j 2; $out/paper/table.md" | tee -a "$out/paper.log"
+printf '%s\n' "$bench suite run $root/bench/suites/paper.yaml --out $out/paper -j 2 --plots" \
+  >"$out/paper/command.txt"

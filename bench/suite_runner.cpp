@@ -52,6 +52,10 @@ class Progress {
     show(false);
   }
   void finish() { show(true); }
+  /// Between completions: a plain line every 10 s (a terminal's line keeps its last state).
+  void tick() {
+    if (!terminal_) show(false);
+  }
 
  private:
   void show(bool last) {
@@ -229,7 +233,10 @@ SuiteRunSummary runSuiteProcesses(const SuiteFile& suite, const SuiteRunOptions&
       progress.episodeDone(failed);
       it = running.erase(it);
     }
-    if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!any) {
+      progress.tick();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
   }
   if (g_interrupted) {
     for (const auto& [pid, job] : running) killGroup(pid);

@@ -211,6 +211,35 @@ TEST_F(SuiteRunnerTest, ACrashingOrHangingEpisodeIsRecordedAndTheSuiteFinishes) 
             std::string::npos);
 }
 
+TEST_F(SuiteRunnerTest, SigintKillsTheEpisodesAndTheSameCommandResumes) {
+  // Episodes that hang until killed: SIGINT must end them, not wait for them.
+  const auto wrapper = scenario_.dir() / "hang.sh";
+  std::ofstream(wrapper) << "#!/bin/sh\nexec sleep 61.234\n";  // a duration to find it by
+  std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
+  const pid_t suite = startChild({kExe, "suite", "run", suiteFile().string(), "--out",
+                                  dir("i").string(), "-j", "2", "--episode-exe", wrapper.string()},
+                                 dir("i").string() + ".log");
+  // Wait until both episodes are running (their partial folders exist).
+  for (int i = 0; i < 300; ++i) {
+    int partial = 0;
+    if (std::filesystem::exists(dir("i") / "episodes"))
+      for (const auto& entry : std::filesystem::directory_iterator(dir("i") / "episodes"))
+        partial += entry.path().string().find(".partial.") != std::string::npos ? 1 : 0;
+    if (partial == 2) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  kill(suite, SIGINT);
+  const ChildExit exit = waitChild(suite);
+  EXPECT_FALSE(exit.signaled);
+  EXPECT_EQ(exit.exit_code, 130);
+  EXPECT_NE(readText(dir("i").string() + ".log").find("interrupted; rerun the same command"),
+            std::string::npos);
+  EXPECT_EQ(shell("pgrep -fx 'sleep 61.234' >/dev/null"), 1) << "an episode survived";
+  ASSERT_EQ(shell(run(suiteFile(), dir("i"))), 0);
+  EXPECT_NE(readText(dir("i").string() + ".err").find("interrupted while being written"),
+            std::string::npos);
+}
+
 TEST_F(SuiteRunnerTest, AFolderOfAnotherSuiteIsRefusedUnlessOverwrite) {
   ASSERT_EQ(shell(run(suiteFile("one"), dir("d"))), 0);
   EXPECT_EQ(shell(run(suiteFile("two"), dir("d"))), 2);

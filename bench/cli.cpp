@@ -22,7 +22,10 @@
 #include "env/input_error.hpp"
 #include "env/scenario.hpp"
 #include "env/yaml_fields.hpp"
+#include "metrics/atomic_file.hpp"
+#include "metrics/build_info.hpp"
 #include "metrics/scenario_yaml.hpp"
+#include "metrics/suite_compare.hpp"
 #include "metrics/suite_episode.hpp"
 #include "metrics/suite_report.hpp"
 #include "metrics/table3_report.hpp"
@@ -303,6 +306,30 @@ int suiteEpisodeCommand(EpisodeJob job, std::ostream& err) {
   return 1;
 }
 
+// Every episode of dir, or InputError when the folder has none or one fails to read (a
+// baseline or a comparison must never pass silently over a broken folder).
+std::vector<metrics::SuiteEpisode> allEpisodes(const std::string& dir) {
+  std::vector<std::string> problems;
+  auto episodes =
+      metrics::readSuiteEpisodes(std::filesystem::path(dir) / "episodes", false, problems);
+  if (!problems.empty()) throw env::InputError(dir, 0, "episodes", problems.front());
+  if (episodes.empty()) throw env::InputError(dir, 0, "episodes", "no episode folders");
+  return episodes;
+}
+
+int suiteBaselineCommand(const std::string& dir, const std::string& file, std::ostream& out) {
+  const auto episodes = allEpisodes(dir);
+  metrics::writeFileAtomically(file, metrics::baselineJson(episodes, metrics::currentBuildInfo()));
+  out << "baseline: " << file << " (" << episodes.size() << " episodes)\n";
+  return 0;
+}
+
+int suiteCompareCommand(const std::string& dir, const std::string& file, std::ostream& out) {
+  const metrics::BaselineComparison c = metrics::compareToBaseline(allEpisodes(dir), file);
+  out << c.report;
+  return c.regressions == 0 ? 0 : 1;
+}
+
 }  // namespace
 
 int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -393,6 +420,17 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   suite_report->add_option("dir", report_dir, "results folder")->required();
   suite_report->add_flag("--plots", report_plots, "also draw the plots (python3-matplotlib)");
 
+  std::string baseline_dir, baseline_file;
+  CLI::App* suite_baseline = suite->add_subcommand(
+      "baseline", "write the regression baseline (status and metrics per episode) of DIR");
+  suite_baseline->add_option("dir", baseline_dir, "results folder")->required();
+  suite_baseline->add_option("--out", baseline_file, "baseline JSON to write")->required();
+  std::string compare_dir, compare_file;
+  CLI::App* suite_compare = suite->add_subcommand(
+      "compare", "compare DIR with a baseline: exit 1 on a regression, 2 on bad input");
+  suite_compare->add_option("dir", compare_dir, "results folder")->required();
+  suite_compare->add_option("baseline", compare_file, "baseline JSON")->required();
+
   EpisodeJob episode_job;
   std::string episode_out;
   CLI::App* suite_episode = suite->add_subcommand(
@@ -433,6 +471,8 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
       if (writeSuiteReport(report_dir, report_plots, out, err) == 0) return 1;
       return 0;
     }
+    if (*suite_baseline) return suiteBaselineCommand(baseline_dir, baseline_file, out);
+    if (*suite_compare) return suiteCompareCommand(compare_dir, compare_file, out);
     if (*suite_episode) {
       episode_job.out = episode_out;
       return suiteEpisodeCommand(episode_job, err);

@@ -106,6 +106,24 @@ TEST_F(SuiteRunnerTest, RunWritesEveryEpisodeAndTheReport) {
   EXPECT_NE(readText(dir("a").string() + ".err").find("6 of 6 episodes already complete"),
             std::string::npos);
   EXPECT_EQ(readText(dir("a") / "table.md"), first);
+
+  // The regression baseline of this run, then compare: unchanged passes, a changed status fails,
+  // a missing baseline is bad input.
+  const std::string baseline = dir("a").string() + ".baseline.json";
+  ASSERT_EQ(
+      shell(kExe + " suite baseline " + dir("a").string() + " --out " + baseline + " >/dev/null"),
+      0);
+  EXPECT_EQ(shell(kExe + " suite compare " + dir("a").string() + " " + baseline + " >/dev/null"),
+            0);
+  const auto record =
+      dir("a") / "episodes" / "wall_test__peacock__kinematic__seed0" / "episode.json";
+  std::string text = readText(record);
+  text.replace(text.find("\"status\": \""), 11, "\"status\": \"x");
+  std::ofstream(record) << text;
+  EXPECT_EQ(shell(kExe + " suite compare " + dir("a").string() + " " + baseline + " >/dev/null"),
+            1);
+  EXPECT_EQ(shell(kExe + " suite compare " + dir("a").string() + " /nonexistent.json 2>/dev/null"),
+            2);
 }
 
 TEST_F(SuiteRunnerTest, PlanLinesUnderGnuParallelGiveTheSameTablesAsRun) {

@@ -1,0 +1,157 @@
+#include "metrics/suite_compare.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "env/input_error.hpp"
+#include "metrics/json_writer.hpp"
+
+namespace peacock::metrics {
+namespace {
+
+using nlohmann::json;
+
+std::string fixed(double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+// Baseline entry: status, metric values, map hash.
+struct Entry {
+  std::string status;
+  std::map<std::string, double> values;
+  std::uint64_t map_hash = 0;
+  bool has_metrics = false;
+};
+
+std::map<std::string, Entry> readBaseline(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw env::InputError(file.string(), 0, "baseline", "file not found");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::map<std::string, Entry> entries;
+  try {
+    const json doc = json::parse(text.str());
+    if (doc.at("schema").get<std::string>() != "peacock-bench/baseline/1")
+      throw env::InputError(file.string(), 0, "schema", "expected peacock-bench/baseline/1");
+    for (const json& e : doc.at("episodes")) {
+      Entry entry;
+      entry.status = e.at("status").get<std::string>();
+      entry.has_metrics = e.contains("metrics");
+      if (entry.has_metrics) {
+        for (const BaselineMetric& m : baselineMetrics())
+          entry.values[m.name] = e.at("metrics").at(m.name).get<double>();
+        entry.map_hash = e.at("map_hash").get<std::uint64_t>();
+      }
+      entries[e.at("id").get<std::string>()] = entry;
+    }
+  } catch (const json::exception& e) {
+    throw env::InputError(file.string(), 0, "baseline", std::string("not a baseline: ") + e.what());
+  }
+  return entries;
+}
+
+}  // namespace
+
+const std::vector<BaselineMetric>& baselineMetrics() {
+  static const std::vector<BaselineMetric> all = {
+      {"duration_s", 0.02, [](const EpisodeRecord& r) { return r.table3.duration_s; }},
+      {"flight_length_m", 0.02, [](const EpisodeRecord& r) { return r.table3.flight_length_m; }},
+      {"average_velocity_mps", 0.02,
+       [](const EpisodeRecord& r) { return r.table3.average_velocity_mps; }},
+      {"mapped_volume_m3", 0.02, [](const EpisodeRecord& r) { return r.table3.mapped_volume_m3; }},
+      {"average_rate_of_mapping_m3ps", 0.02,
+       [](const EpisodeRecord& r) { return r.table3.average_rate_of_mapping_m3ps; }},
+      {"mapping_efficiency_m3pm", 0.02,
+       [](const EpisodeRecord& r) { return r.table3.mapping_efficiency_m3pm; }},
+      {"mapped_volume_at_reference_time_m3", 0.02,
+       [](const EpisodeRecord& r) { return r.mapped_volume_at_reference_time_m3; }},
+      {"coverage", 0.02, [](const EpisodeRecord& r) { return r.coverage; }},
+  };
+  return all;
+}
+
+std::string baselineJson(const std::vector<SuiteEpisode>& episodes, const BuildInfo& build) {
+  JsonWriter w;
+  w.beginObject();
+  w.key("schema").value("peacock-bench/baseline/1");
+  w.key("build").beginObject();
+  w.key("git_commit").value(build.git_commit);
+  w.key("compiler").value(build.compiler);
+  w.key("build_type").value(build.build_type);
+  w.key("libraries").value(build.libraries);
+  w.endObject();
+  w.key("episodes").beginArray();
+  for (const SuiteEpisode& e : episodes) {
+    w.beginObject();
+    w.key("id").value(e.id);
+    w.key("status").value(e.record.status);
+    if (e.has_metrics) {
+      w.key("metrics").beginObject();
+      for (const BaselineMetric& m : baselineMetrics()) w.key(m.name).value(m.value(e.record));
+      w.endObject();
+      w.key("map_hash").value(e.record.map_hash);
+    }
+    w.endObject();
+  }
+  w.endArray();
+  w.endObject();
+  return w.str();
+}
+
+BaselineComparison compareToBaseline(const std::vector<SuiteEpisode>& episodes,
+                                     const std::filesystem::path& baseline_file) {
+  const std::map<std::string, Entry> baseline = readBaseline(baseline_file);
+  BaselineComparison c;
+  std::string rows;
+  const auto row = [&](const std::string& id, const std::string& what, const std::string& old_value,
+                       const std::string& new_value, const std::string& change, bool regression) {
+    rows += "| " + id + " | " + what + " | " + old_value + " | " + new_value + " | " + change +
+            " | " + (regression ? "REGRESSION" : "within tolerance") + " |\n";
+    c.regressions += regression ? 1 : 0;
+  };
+  std::map<std::string, const SuiteEpisode*> by_id;
+  for (const SuiteEpisode& e : episodes) by_id[e.id] = &e;
+  for (const auto& [id, old] : baseline)
+    if (!by_id.contains(id)) row(id, "episode", old.status, "missing", "", true);
+  for (const SuiteEpisode& e : episodes) {
+    const auto it = baseline.find(e.id);
+    if (it == baseline.end()) {
+      row(e.id, "episode", "not in the baseline", e.record.status, "", true);
+      continue;
+    }
+    ++c.compared;
+    const Entry& old = it->second;
+    if (old.status != e.record.status) {
+      row(e.id, "status", old.status, e.record.status, "", true);
+      continue;
+    }
+    if (!old.has_metrics || !e.has_metrics) continue;
+    c.identical_maps += old.map_hash == e.record.map_hash ? 1 : 0;
+    for (const BaselineMetric& m : baselineMetrics()) {
+      const double before = old.values.at(m.name);
+      const double after = m.value(e.record);
+      if (before == after) continue;
+      const double relative = std::abs(after - before) / std::max(std::abs(before), 1e-12);
+      row(e.id, m.name, fixed(before), fixed(after),
+          (after > before ? "+" : "-") + fixed(100.0 * relative) + "%",
+          !(relative <= m.relative_tolerance));
+    }
+  }
+  c.report = rows.empty() ? "Nothing moved.\n"
+                          : "| Episode | Metric | Baseline | Now | Change | Verdict |\n"
+                            "|---|---|---:|---:|---:|---|\n" +
+                                rows;
+  c.report += "\n" + std::to_string(c.compared) + " episodes compared, " +
+              std::to_string(c.regressions) + " regressions; map hashes identical for " +
+              std::to_string(c.identical_maps) + " (information: equal only on one toolchain).\n";
+  return c;
+}
+
+}  // namespace peacock::metrics

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "metrics/build_info.hpp"
+#include "metrics/suite_episode.hpp"
+
+namespace peacock::metrics {
+
+/// A metric a baseline pins, with the relative change beyond which it is a regression.
+struct BaselineMetric {
+  const char* name;  // the baseline's key
+  double relative_tolerance;
+  double (*value)(const EpisodeRecord&);
+};
+
+/// Table 3's columns, the reference-time volume and coverage. Episodes are deterministic on one
+/// toolchain, so the tolerances are for another compiler or libm, where rounding differs.
+const std::vector<BaselineMetric>& baselineMetrics();
+
+/// The baseline document of a suite's episodes: per episode (by folder id) its status, the
+/// baseline metrics and its map hash, plus the build that made them. Deterministic.
+std::string baselineJson(const std::vector<SuiteEpisode>& episodes, const BuildInfo& build);
+
+/// What compareToBaseline found.
+struct BaselineComparison {
+  std::string report;           // Markdown: every episode and metric that moved, and a summary
+  std::size_t regressions = 0;  // status changes, metrics beyond tolerance, missing/new episodes
+  std::size_t identical_maps = 0;
+  std::size_t compared = 0;
+};
+
+/// Compares episodes with the baseline file. Throws env::InputError naming the file when it is
+/// missing, not JSON or lacks a field.
+BaselineComparison compareToBaseline(const std::vector<SuiteEpisode>& episodes,
+                                     const std::filesystem::path& baseline_file);
+
+}  // namespace peacock::metrics

@@ -1,0 +1,71 @@
+#include "metrics/suite_compare.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "env/input_error.hpp"
+#include "tests/metrics/suite_test_episodes.hpp"
+#include "tests/unique_temp_path.hpp"
+
+namespace peacock::metrics {
+namespace {
+
+using testing::crashedProcess;
+using testing::episode;
+
+class SuiteCompareTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    file_ = peacock::testing::uniqueTempPath("peacock_baseline", ".json");
+    std::ofstream(file_) << baselineJson(base_, BuildInfo{"abc", "gcc", "Release", ""});
+  }
+  void TearDown() override { std::filesystem::remove(file_); }
+  std::vector<SuiteEpisode> base_ = {episode("A", 0, "goal_reached", 10, 100),
+                                     episode("A", 1, "time_limit", 60, 300),
+                                     crashedProcess("A", 2)};
+  std::filesystem::path file_;
+};
+
+TEST_F(SuiteCompareTest, AnUnchangedRunPasses) {
+  const BaselineComparison c = compareToBaseline(base_, file_);
+  EXPECT_EQ(c.regressions, 0u) << c.report;
+  EXPECT_EQ(c.compared, 3u);
+  EXPECT_EQ(c.identical_maps, 2u);
+  EXPECT_NE(c.report.find("Nothing moved."), std::string::npos);
+}
+
+TEST_F(SuiteCompareTest, AChangedStatusOrAMetricBeyondToleranceFails) {
+  std::vector<SuiteEpisode> now = base_;
+  now[0].record.status = "crashed";
+  now[1].record.table3.mapped_volume_m3 = 150.0;  // halved
+  now[1].record.coverage *= 1.001;                // within 2 %
+  const BaselineComparison c = compareToBaseline(now, file_);
+  EXPECT_EQ(c.regressions, 2u) << c.report;
+  EXPECT_NE(c.report.find("| A_kinematic_0 | status | goal_reached | crashed |  | REGRESSION |"),
+            std::string::npos)
+      << c.report;
+  EXPECT_NE(c.report.find("| A_kinematic_1 | mapped_volume_m3 | 300 | 150 | -50% | REGRESSION |"),
+            std::string::npos);
+  EXPECT_NE(c.report.find("| A_kinematic_1 | coverage | 0.3 | 0.3003 | +0.1% | within tolerance |"),
+            std::string::npos);
+}
+
+TEST_F(SuiteCompareTest, AMissingOrNewEpisodeFails) {
+  std::vector<SuiteEpisode> now = {base_[0], base_[1], episode("B", 0, "goal_reached", 1, 1)};
+  const BaselineComparison c = compareToBaseline(now, file_);
+  EXPECT_EQ(c.regressions, 2u) << c.report;
+  EXPECT_NE(c.report.find("| A_crash_2 | episode | process_crashed | missing |"),
+            std::string::npos);
+  EXPECT_NE(c.report.find("| B_kinematic_0 | episode | not in the baseline |"), std::string::npos);
+}
+
+TEST_F(SuiteCompareTest, ABadBaselineIsAnInputError) {
+  std::ofstream(file_) << "{\"schema\": \"peacock-bench/baseline/1\", \"episodes\": [{\"id\": ";
+  EXPECT_THROW(compareToBaseline(base_, file_), env::InputError);
+  std::filesystem::remove(file_);
+  EXPECT_THROW(compareToBaseline(base_, file_), env::InputError);
+}
+
+}  // namespace
+}  // namespace peacock::metrics

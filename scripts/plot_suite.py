@@ -61,12 +61,21 @@ def save(fig, root, name):
     plt.close(fig)
 
 
+MODE_ORDER = {"kinematic": 0, "dynamic": 1}
+
+
 def ordered(values):
+    """Distinct values in order of appearance, kinematic before dynamic where a mode is in them."""
     seen = []
     for v in values:
         if v not in seen:
             seen.append(v)
-    return seen
+
+    def mode_rank(v):
+        items = v if isinstance(v, tuple) else (v,)
+        return min((MODE_ORDER.get(x, 2) for x in items), default=2)
+
+    return sorted(seen, key=mode_rank) if any(isinstance(v, tuple) for v in seen) else seen
 
 
 def plot_volume(root, episodes):
@@ -150,6 +159,12 @@ def plot_maps(root, episodes):
             ax.set_xlabel("x (m)")
             ax.set_ylabel("y (m)")
             ax.legend(fontsize=8, loc="upper right")
+        # One extent for every panel (the union of the maps), so the panels compare.
+        spans = [height_map(c)[1] for c in cells if len(c)]
+        if spans:
+            for ax in list(axes.flat)[:len(chosen)]:
+                ax.set_xlim(min(e[0] for e in spans), max(e[1] for e in spans))
+                ax.set_ylim(min(e[2] for e in spans), max(e[3] for e in spans))
         for ax in list(axes.flat)[len(chosen):]:
             ax.axis("off")
         if any(len(c) for c in cells):
@@ -176,8 +191,9 @@ def plot_cpu(root, episodes):
     ax.boxplot(data, labels=labels)
     ax.set_yscale("log")
     # Plain numbers (0.5, 2, 10) rather than 5x10^-1 on the log axis.
+    ax.yaxis.set_major_locator(matplotlib.ticker.LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
     ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
-    ax.yaxis.set_minor_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+    ax.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax.set_ylabel("planning CPU per cycle, episode median (ms, log scale)")
     ax.set_title("Planning CPU time per cycle (one value per episode: its median cycle)")
     ax.grid(True, axis="y", alpha=0.3, which="both")

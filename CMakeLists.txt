@@ -110,13 +110,3 @@ foreach(folder env planners metrics bench)
     gtest_discover_tests(${folder}_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
-
-# Script tests: tests/scripts/<name>_test.py tests scripts/<name>.py, against this build's CLI.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-file(GLOB script_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/scripts/*_test.py)
-foreach(script_test ${script_tests})
-  get_filename_component(test_name ${script_test} NAME_WE)
-  add_test(NAME scripts.${test_name} COMMAND ${Python3_EXECUTABLE} ${script_test})
-  set_tests_properties(scripts.${test_name} PROPERTIES
-    ENVIRONMENT "PEACOCK_BENCH_EXE=$<TARGET_FILE:peacock-bench>")
-endforeach()

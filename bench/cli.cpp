@@ -88,9 +88,9 @@ SimulatedWorld prepareWorld(const EpisodeArgs& args) {
 }
 
 // What ran, resolved, into the record (item of design.md "Results schema").
-void recordResolved(EpisodeOutput& output, const planners::Planner& planner,
+void recordResolved(EpisodeOutput& output, const std::string& planner_params,
                     const SimulatedWorld& world) {
-  output.record.planner_resolved_params = planner.resolvedParametersYaml();
+  output.record.planner_resolved_params = planner_params;
   output.record.scenario_resolved = metrics::scenarioYaml(world.scenario);
 }
 
@@ -135,7 +135,15 @@ int flyCommand(const EpisodeArgs& args, const std::string& waypoints, double spe
   EpisodeOptions options = episodeOptions(args);
   options.planner_params_yaml = "{waypoints: " + waypoints + "}";
   EpisodeOutput output = runEpisode(world, planner, options);
-  recordResolved(output, planner, world);
+  YAML::Node fly_params;
+  fly_params["waypoints"] = waypoints;
+  fly_params["speed"] = speed;
+  std::string waypoints_file;
+  double cruise_speed = 0.0;
+  env::YamlFields resolved(fly_params, "fly");  // the same resolved form as a planner's
+  resolved.read("waypoints", waypoints_file);
+  resolved.read("speed", cruise_speed);
+  recordResolved(output, resolved.resolvedYaml(), world);
   writeEpisodeFiles(args.out_dir, output);
   out << metrics::table3Markdown({{"scripted flight", output.record.table3}});
   printSummary(output, args.out_dir, out);
@@ -167,7 +175,7 @@ int runCommand(const EpisodeArgs& args, const std::string& planner_name,
   options.planner_params_yaml = params_node ? YAML::Dump(params_node) : "{}";
   options.snapshot_time = snapshot_at;
   EpisodeOutput output = runEpisode(world, *planner, options);
-  recordResolved(output, *planner, world);
+  recordResolved(output, params.resolvedYaml(), world);
   writeEpisodeFiles(args.out_dir, output);
   if (snapshot_at >= 0.0 && !output.snapshot) {
     err << "note: the episode ended before a planning cycle at or after --snapshot-at "

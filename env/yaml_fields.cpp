@@ -1,5 +1,6 @@
 #include "env/yaml_fields.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -20,6 +21,39 @@ std::string describe(const YAML::Node& node) {
   if (node.IsSequence()) return "a sequence";
   if (node.IsMap()) return "a mapping";
   return "nothing";
+}
+
+// Shortest text that reads back to the same double.
+std::string numberText(double value) {
+  if (std::isnan(value)) return ".nan";
+  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
+  char text[64];
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, result.ptr);
+}
+
+// A YAML double-quoted scalar: reads back as exactly this string, whatever it holds.
+std::string quotedText(const std::string& value) {
+  std::string out = "\"";
+  for (const char c : value) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string vectorText(const Eigen::Vector3d& v) {
+  return "[" + numberText(v.x()) + ", " + numberText(v.y()) + ", " + numberText(v.z()) + "]";
+}
+
+std::string listText(const std::vector<std::string>& values) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) out += (i ? ", " : "") + quotedText(values[i]);
+  return out + "]";
 }
 
 }  // namespace
@@ -63,6 +97,7 @@ YAML::Node YamlFields::valueOf(const std::string& key) {
 void YamlFields::read(const std::string& key, double& value) {
   if (!has(key)) {
     consumed_.insert(key);
+    resolve(key, numberText(value));
     return;
   }
   const YAML::Node v = valueOf(key);
@@ -71,6 +106,7 @@ void YamlFields::read(const std::string& key, double& value) {
     fail(key, "expected a finite number, got " + describe(v));
   }
   value = parsed;
+  resolve(key, numberText(value));
 }
 
 void YamlFields::read(const std::string& key, int& value) {
@@ -80,6 +116,7 @@ void YamlFields::read(const std::string& key, int& value) {
     fail(key, "expected an integer, got " + describe(node_[key]));
   }
   value = static_cast<int>(number);
+  resolve(key, std::to_string(value));
 }
 
 void YamlFields::read(const std::string& key, unsigned& value) {
@@ -89,11 +126,13 @@ void YamlFields::read(const std::string& key, unsigned& value) {
     fail(key, "expected a non-negative integer, got " + describe(node_[key]));
   }
   value = static_cast<unsigned>(number);
+  resolve(key, std::to_string(value));
 }
 
 void YamlFields::read(const std::string& key, std::uint64_t& value) {
   if (!has(key)) {
     consumed_.insert(key);
+    resolve(key, std::to_string(value));
     return;
   }
   const YAML::Node v = valueOf(key);
@@ -103,11 +142,13 @@ void YamlFields::read(const std::string& key, std::uint64_t& value) {
     fail(key, "expected a non-negative integer, got " + describe(v));
   }
   value = parsed;
+  resolve(key, std::to_string(value));
 }
 
 void YamlFields::read(const std::string& key, bool& value) {
   if (!has(key)) {
     consumed_.insert(key);
+    resolve(key, value ? "true" : "false");
     return;
   }
   const YAML::Node v = valueOf(key);
@@ -116,21 +157,25 @@ void YamlFields::read(const std::string& key, bool& value) {
     fail(key, "expected true or false, got " + describe(v));
   }
   value = parsed;
+  resolve(key, value ? "true" : "false");
 }
 
 void YamlFields::read(const std::string& key, std::string& value) {
   if (!has(key)) {
     consumed_.insert(key);
+    resolve(key, quotedText(value));
     return;
   }
   const YAML::Node v = valueOf(key);
   if (!v.IsScalar()) fail(key, "expected a string, got " + describe(v));
   value = v.Scalar();
+  resolve(key, quotedText(value));
 }
 
 void YamlFields::read(const std::string& key, Eigen::Vector3d& value) {
   if (!has(key)) {
     consumed_.insert(key);
+    resolve(key, vectorText(value));
     return;
   }
   const YAML::Node v = valueOf(key);
@@ -148,11 +193,13 @@ void YamlFields::read(const std::string& key, Eigen::Vector3d& value) {
     parsed[i] = component;
   }
   value = parsed;
+  resolve(key, vectorText(value));
 }
 
 void YamlFields::read(const std::string& key, std::vector<std::string>& value) {
   if (!has(key)) {
     consumed_.insert(key);
+    resolve(key, listText(value));
     return;
   }
   const YAML::Node v = valueOf(key);
@@ -166,6 +213,24 @@ void YamlFields::read(const std::string& key, std::vector<std::string>& value) {
     parsed.push_back(v[i].Scalar());
   }
   value = parsed;
+  resolve(key, listText(value));
+}
+
+void YamlFields::resolve(const std::string& key, std::string text) {
+  // int and unsigned reads go through the double read: the last, typed text wins.
+  for (auto& [name, resolved] : resolved_) {
+    if (name == key) {
+      resolved = std::move(text);
+      return;
+    }
+  }
+  resolved_.emplace_back(key, std::move(text));
+}
+
+std::string YamlFields::resolvedYaml() const {
+  std::string out;
+  for (const auto& [name, text] : resolved_) out += name + ": " + text + "\n";
+  return out;
 }
 
 YamlFields YamlFields::child(const std::string& key) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace peacock::env {
@@ -46,6 +47,11 @@ class YamlFields {
   /// Throws InputError for the first key that was never read.
   void finish() const;
 
+  /// Every key read so far with the value it resolved to (the given one or the caller's
+  /// default), one "key: value" line each in the order first read: what a parameter struct
+  /// read from this mapping holds. Nested mappings (child(), children()) are not listed.
+  std::string resolvedYaml() const;
+
   /// Throws InputError about key (its line when the key exists, else the mapping's line).
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
@@ -60,7 +66,10 @@ class YamlFields {
   YAML::Node node_;
   std::string file_;
   std::string path_;
+  void resolve(const std::string& key, std::string text);
+
   std::set<std::string> consumed_;
+  std::vector<std::pair<std::string, std::string>> resolved_;  // in the order first read
 };
 
 /// Loads a YAML file as a mapping; missing file or syntax errors become InputError.

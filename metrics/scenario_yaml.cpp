@@ -125,7 +125,7 @@ std::string scenarioYaml(const env::Scenario& s) {
   y.add("clamping_max", s.map.clamping_max);
   y.add("occupancy_threshold", s.map.occupancy_threshold);
   y.add("max_range", s.map.max_range);
-  y.add("search_depth", s.map.search_depth);
+  y.add("range_model", std::string(env::toString(s.map.range_model)));
   y.end();
   return y.text();
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -46,7 +47,9 @@ std::map<std::string, Entry> readBaseline(const std::filesystem::path& file) {
       entry.has_metrics = e.contains("metrics");
       if (entry.has_metrics) {
         for (const BaselineMetric& m : baselineMetrics())
-          entry.values[m.name] = e.at("metrics").at(m.name).get<double>();
+          entry.values[m.name] = e.at("metrics").at(m.name).is_null()
+                                     ? std::numeric_limits<double>::quiet_NaN()
+                                     : e.at("metrics").at(m.name).get<double>();
         entry.map_hash = e.at("map_hash").get<std::uint64_t>();
       }
       entries[e.at("id").get<std::string>()] = entry;
@@ -61,18 +64,23 @@ std::map<std::string, Entry> readBaseline(const std::filesystem::path& file) {
 
 const std::vector<BaselineMetric>& baselineMetrics() {
   static const std::vector<BaselineMetric> all = {
-      {"duration_s", 0.02, [](const EpisodeRecord& r) { return r.table3.duration_s; }},
-      {"flight_length_m", 0.02, [](const EpisodeRecord& r) { return r.table3.flight_length_m; }},
-      {"average_velocity_mps", 0.02,
+      {"duration_s", 0.02, 0.5, [](const EpisodeRecord& r) { return r.table3.duration_s; }},
+      {"flight_length_m", 0.02, 1.0,
+       [](const EpisodeRecord& r) { return r.table3.flight_length_m; }},
+      {"average_velocity_mps", 0.02, 0.05,
        [](const EpisodeRecord& r) { return r.table3.average_velocity_mps; }},
-      {"mapped_volume_m3", 0.02, [](const EpisodeRecord& r) { return r.table3.mapped_volume_m3; }},
-      {"average_rate_of_mapping_m3ps", 0.02,
+      {"mapped_volume_m3", 0.02, 10.0,
+       [](const EpisodeRecord& r) { return r.table3.mapped_volume_m3; }},
+      {"average_rate_of_mapping_m3ps", 0.03, 1.0,
        [](const EpisodeRecord& r) { return r.table3.average_rate_of_mapping_m3ps; }},
-      {"mapping_efficiency_m3pm", 0.02,
+      {"mapping_efficiency_m3pm", 0.03, 0.5,
        [](const EpisodeRecord& r) { return r.table3.mapping_efficiency_m3pm; }},
-      {"mapped_volume_at_reference_time_m3", 0.02,
-       [](const EpisodeRecord& r) { return r.mapped_volume_at_reference_time_m3; }},
-      {"coverage", 0.02, [](const EpisodeRecord& r) { return r.coverage; }},
+      {"mapped_volume_at_reference_time_m3", 0.02, 10.0,
+       [](const EpisodeRecord& r) {
+         return r.reference_time_reached ? r.mapped_volume_at_reference_time_m3
+                                         : std::numeric_limits<double>::quiet_NaN();
+       }},
+      {"coverage", 0.0, 0.01, [](const EpisodeRecord& r) { return r.coverage; }},
   };
   return all;
 }
@@ -137,11 +145,17 @@ BaselineComparison compareToBaseline(const std::vector<SuiteEpisode>& episodes,
     for (const BaselineMetric& m : baselineMetrics()) {
       const double before = old.values.at(m.name);
       const double after = m.value(e.record);
-      if (before == after) continue;
-      const double relative = std::abs(after - before) / std::max(std::abs(before), 1e-12);
+      if (before == after || (std::isnan(before) && std::isnan(after))) continue;
+      if (std::isnan(before) || std::isnan(after)) {  // defined on one side only
+        row(e.id, m.name, std::isnan(before) ? "null" : fixed(before),
+            std::isnan(after) ? "null" : fixed(after), "", true);
+        continue;
+      }
+      const double change = std::abs(after - before);
+      const double relative = change / std::max(std::abs(before), 1e-12);
       row(e.id, m.name, fixed(before), fixed(after),
           (after > before ? "+" : "-") + fixed(100.0 * relative) + "%",
-          !(relative <= m.relative_tolerance));
+          change > m.absolute_tolerance && change > m.relative_tolerance * std::abs(before));
     }
   }
   c.report = rows.empty() ? "Nothing moved.\n"

@@ -9,15 +9,19 @@
 
 namespace peacock::metrics {
 
-/// A metric a baseline pins, with the relative change beyond which it is a regression.
+/// A metric a baseline pins. A change is a regression when it exceeds both the relative and the
+/// absolute tolerance (the absolute floor keeps a 2 ms step of duration or 0.3 m^3 of a tiny
+/// volume from failing).
 struct BaselineMetric {
   const char* name;  // the baseline's key
   double relative_tolerance;
-  double (*value)(const EpisodeRecord&);
+  double absolute_tolerance;
+  double (*value)(const EpisodeRecord&);  // NaN where undefined (written as null)
 };
 
-/// Table 3's columns, the reference-time volume and coverage. Episodes are deterministic on one
-/// toolchain, so the tolerances are for another compiler or libm, where rounding differs.
+/// Table 3's columns, the reference-time volume (undefined for an episode that ended before
+/// the reference time) and coverage. Episodes are deterministic on one toolchain, so the
+/// tolerances are for another compiler or libm, where rounding differs (README "CI").
 const std::vector<BaselineMetric>& baselineMetrics();
 
 /// The baseline document of a suite's episodes: per episode (by folder id) its status, the

@@ -82,10 +82,6 @@ class Planner {
   virtual void setup(const PlannerContext& context) = 0;
   /// Once per cycle.
   virtual PlanResult plan(const PlanRequest& request) = 0;
-  /// Every parameter with the value this planner uses, defaults included, as a YAML mapping
-  /// (episode.json records it, so a result file alone says what ran); "" when the planner
-  /// does not list them.
-  virtual std::string resolvedParametersYaml() const { return ""; }
 };
 
 }  // namespace peacock::planners

@@ -5,7 +5,6 @@
 
 #include "planners/peacock/peacock_bunch.hpp"
 #include "planners/peacock/peacock_params.hpp"
-#include "planners/peacock/peacock_params_yaml.hpp"
 #include "planners/peacock/peacock_scorer.hpp"
 #include "planners/planner.hpp"
 
@@ -37,7 +36,6 @@ class PeacockPlanner final : public Planner {
   explicit PeacockPlanner(const PeacockParams& params);
 
   std::string name() const override { return "peacock"; }
-  std::string resolvedParametersYaml() const override { return peacockParamsYaml(params_); }
   /// Precomputes the bunch. Throws env::InputError when the context contradicts the params
   /// (speed above max_speed, non-positive resolution with sample_spacing = 0, bad radius).
   void setup(const PlannerContext& context) override;

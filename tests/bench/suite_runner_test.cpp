@@ -267,5 +267,40 @@ TEST_F(SuiteRunnerTest, AFolderOfAnotherSuiteIsRefusedUnlessOverwrite) {
   EXPECT_EQ(readText(dir("d") / "suite_name.txt"), "two\n");
 }
 
+// Issue 11's check end to end on real episodes: a baseline of Peacock in the held-short
+// corridor, an unchanged rerun passes, and a deliberately broken Peacock (its safety checks
+// off) under the same label fails the compare.
+TEST_F(SuiteRunnerTest, CompareFailsOnADeliberatelyBrokenPlannerAndPassesAnUnchangedRerun) {
+  const auto suite = [&](const std::string& file, const std::string& params) {
+    const auto path = scenario_.dir() / file;
+    std::ofstream(path) << "name: corridor\nscenarios: [" << PEACOCK_SOURCE_DIR
+                        << "/env/scenarios/l_corridor.yaml]\nplanners:\n"
+                        << "  - {name: peacock, label: peacock, params: {" << params << "}}\n"
+                        << "modes: [kinematic]\nseeds: [0]\n";
+    return path;
+  };
+  const auto good = suite("good.yaml", "");
+  ASSERT_EQ(shell(run(good, dir("good"))), 0);
+  ASSERT_EQ(shell(run(good, dir("rerun"), "-j 2 --overwrite")), 0);
+  const auto broken = suite("broken.yaml",
+                            "safety_check: false, unknown_first_step_blocks: false, "
+                            "unknown_in_safety_ball_blocks: false, stopping_path_check: false");
+  ASSERT_EQ(shell(run(broken, dir("broken"))), 0);
+  const std::string baseline = dir("good").string() + ".baseline.json";
+  ASSERT_EQ(shell(kExe + " suite baseline " + dir("good").string() + " --out " + baseline +
+                  " >/dev/null"),
+            0);
+  EXPECT_EQ(shell(kExe + " suite compare " + dir("rerun").string() + " " + baseline + " >" +
+                  dir("rerun").string() + ".compare"),
+            0);
+  EXPECT_NE(readText(dir("rerun").string() + ".compare").find("Nothing moved."), std::string::npos);
+  EXPECT_EQ(shell(kExe + " suite compare " + dir("broken").string() + " " + baseline + " >" +
+                  dir("broken").string() + ".compare"),
+            1);
+  const std::string report = readText(dir("broken").string() + ".compare");
+  EXPECT_NE(report.find("| duration_s |"), std::string::npos) << report;
+  EXPECT_NE(report.find("REGRESSION"), std::string::npos) << report;
+}
+
 }  // namespace
 }  // namespace peacock::bench

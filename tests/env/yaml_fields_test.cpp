@@ -4,6 +4,7 @@
 
 #include "tests/unique_temp_path.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -50,6 +51,41 @@ TEST(YamlFields, ReadsTypedValuesAndKeepsDefaults) {
   EXPECT_EQ(f, 18446744073709551615ULL);
   EXPECT_EQ(absent, 7.0);
   EXPECT_NO_THROW(fields.finish());
+}
+
+TEST(YamlFields, ResolvedYamlListsEveryReadKeyWithItsValueDefaultsIncluded) {
+  YamlFields fields = fieldsOf("a: 0.30000000000000004\nb: 3\nd: 'say \"hi\"'\n");
+  double a = 0;
+  int b = 0;
+  unsigned count = 9;
+  bool flag = true;
+  std::string d;
+  Eigen::Vector3d v(1, -2.5, 3);
+  std::vector<std::string> names{"x", "y z"};
+  double nan_default = std::nan("");
+  fields.read("a", a);
+  fields.read("b", b);
+  fields.read("count", count);
+  fields.read("flag", flag);
+  fields.read("d", d);
+  fields.read("v", v);
+  fields.read("names", names);
+  fields.read("nan_default", nan_default);
+  fields.read("a", a);  // a second read lists the key once
+  EXPECT_EQ(fields.resolvedYaml(),
+            "a: 0.30000000000000004\nb: 3\ncount: 9\nflag: true\nd: \"say \\\"hi\\\"\"\n"
+            "v: [1, -2.5, 3]\nnames: [\"x\", \"y z\"]\nnan_default: .nan\n");
+  // It reads back to the same values.
+  YamlFields back = fieldsOf(fields.resolvedYaml());
+  double a2 = 0;
+  std::string d2;
+  std::vector<std::string> names2;
+  back.read("a", a2);
+  back.read("d", d2);
+  back.read("names", names2);
+  EXPECT_EQ(a2, a);
+  EXPECT_EQ(d2, "say \"hi\"");
+  EXPECT_EQ(names2, names);
 }
 
 TEST(YamlFields, UnknownKeyNamesLineAndField) {

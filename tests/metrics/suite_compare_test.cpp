@@ -39,7 +39,7 @@ TEST_F(SuiteCompareTest, AChangedStatusOrAMetricBeyondToleranceFails) {
   std::vector<SuiteEpisode> now = base_;
   now[0].record.status = "crashed";
   now[1].record.table3.mapped_volume_m3 = 150.0;  // halved
-  now[1].record.coverage *= 1.001;                // within 2 %
+  now[1].record.coverage *= 1.001;                // within 0.01 of coverage
   const BaselineComparison c = compareToBaseline(now, file_);
   EXPECT_EQ(c.regressions, 2u) << c.report;
   EXPECT_NE(c.report.find("| A_kinematic_0 | status | goal_reached | crashed |  | REGRESSION |"),
@@ -49,6 +49,34 @@ TEST_F(SuiteCompareTest, AChangedStatusOrAMetricBeyondToleranceFails) {
             std::string::npos);
   EXPECT_NE(c.report.find("| A_kinematic_1 | coverage | 0.3 | 0.3003 | +0.1% | within tolerance |"),
             std::string::npos);
+}
+
+TEST_F(SuiteCompareTest, ChangesWithinTheAbsoluteFloorPassAndBeyondBothFail) {
+  std::vector<SuiteEpisode> now = base_;
+  now[0].record.table3.duration_s += 0.4;       // 4 %, but within 0.5 s
+  now[1].record.table3.flight_length_m += 3.0;  // 2.5 % of 120 m and over 1 m
+  const BaselineComparison c = compareToBaseline(now, file_);
+  EXPECT_EQ(c.regressions, 1u) << c.report;
+  EXPECT_NE(c.report.find("| A_kinematic_0 | duration_s | 10 | 10.4 | +4% | within tolerance |"),
+            std::string::npos)
+      << c.report;
+  EXPECT_NE(c.report.find("| A_kinematic_1 | flight_length_m | 120 | 123 | +2.5% | REGRESSION |"),
+            std::string::npos)
+      << c.report;
+}
+
+TEST_F(SuiteCompareTest, TheReferenceTimeVolumeIsNullUntilReachedAndAChangeThereFails) {
+  // Neither episode in base_ reached the reference time: null both sides compares equal.
+  std::vector<SuiteEpisode> now = base_;
+  EXPECT_EQ(compareToBaseline(now, file_).regressions, 0u);
+  EXPECT_NE(std::ifstream(file_).peek(), EOF);
+  now[1].record.reference_time_reached = true;
+  now[1].record.mapped_volume_at_reference_time_m3 = 250.0;
+  const BaselineComparison c = compareToBaseline(now, file_);
+  EXPECT_EQ(c.regressions, 1u) << c.report;
+  EXPECT_NE(c.report.find("| A_kinematic_1 | mapped_volume_at_reference_time_m3 | null | 250 |"),
+            std::string::npos)
+      << c.report;
 }
 
 TEST_F(SuiteCompareTest, AMissingOrNewEpisodeFails) {

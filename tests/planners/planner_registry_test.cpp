@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <string>
 
 #include "env/input_error.hpp"
@@ -44,6 +45,20 @@ TEST(PlannerRegistry, EmptyParametersGiveDefaults) {
   env::YamlFields fields(YAML::Node(), "scenario.yaml", "planner.params");
   const auto planner = createPlanner("peacock", fields);
   EXPECT_EQ(dynamic_cast<const PeacockPlanner&>(*planner).params().speed, 5.0);
+}
+
+// episode.json records the resolved parameters: every key with its value, defaults included.
+// For every planner, that text must read back strictly (no unknown key) to the same text.
+TEST(PlannerRegistry, EveryPlannersResolvedParametersReadBackToThemselves) {
+  for (const std::string& name : plannerNames()) {
+    env::YamlFields defaults(YAML::Node(), "params.yaml");
+    createPlanner(name, defaults);
+    const std::string resolved = defaults.resolvedYaml();
+    EXPECT_GE(std::count(resolved.begin(), resolved.end(), '\n'), 5) << name << ": " << resolved;
+    env::YamlFields back(YAML::Load(resolved), "resolved.yaml");
+    EXPECT_NO_THROW(createPlanner(name, back)) << name;
+    EXPECT_EQ(back.resolvedYaml(), resolved) << name;
+  }
 }
 
 TEST(PlannerRegistry, UnknownNameListsTheKnownOnes) {

@@ -22,6 +22,10 @@ planners:
   - name: peacock
     label: peacock-branch-only  # the other reading of an occupied second-step point
     params: {second_step_occupied: branch_only}
+  # The baselines, each with the defaults its README section justifies.
+  - name: rrt
+  - name: rrtstar
+  - name: frontier
 modes: [kinematic, dynamic]
 seeds: 10
 # Each seed starts within 1 m and 10 deg of the pad's pose, so one lucky or unlucky route is

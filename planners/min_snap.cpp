@@ -93,4 +93,18 @@ double snapCost(const env::PolynomialSegment& segment) {
   return cost;
 }
 
+env::PolynomialSegment yawInPlaceSegment(const Eigen::Vector3d& p, double yaw0, double delta,
+                                         double duration) {
+  BoundaryState from, to;
+  from.position.x() = yaw0;
+  to.position.x() = yaw0 + delta;
+  const env::PolynomialSegment profile = minSnapSegment(from, to, duration);
+  env::PolynomialSegment segment;
+  segment.duration = duration;
+  segment.coefficients.col(0) = p;
+  segment.explicit_yaw = true;
+  segment.yaw_coefficients = profile.coefficients.row(0);
+  return segment;
+}
+
 }  // namespace peacock::planners

@@ -44,6 +44,12 @@ class MinSnapBoundarySolver {
 env::PolynomialSegment minSnapSegment(const BoundaryState& start, const BoundaryState& end,
                                       double duration);
 
+/// Segment holding position p with an explicit yaw from yaw0 to yaw0 + delta, rest to rest:
+/// the minimum-snap profile in yaw (peak rate 35/16 * delta / duration). Planners turn in place
+/// with it (Peacock's recovery yaw, frontier's look-around).
+env::PolynomialSegment yawInPlaceSegment(const Eigen::Vector3d& p, double yaw0, double delta,
+                                         double duration);
+
 /// Analytic snap cost int_0^T |p''''(t)|^2 dt, summed over the three axes.
 double snapCost(const env::PolynomialSegment& segment);
 

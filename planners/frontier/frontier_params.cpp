@@ -6,7 +6,7 @@
 namespace peacock::planners {
 namespace {
 
-using Problems = std::vector<FrontierParamProblem>;
+using Problems = std::vector<ParamProblem>;
 
 void requirePositive(Problems& out, const char* field, double v) {
   if (!std::isfinite(v) || v <= 0.0) {
@@ -45,7 +45,7 @@ const char* toString(TargetChoice choice) {
   return "unknown";
 }
 
-std::vector<FrontierParamProblem> validate(const FrontierParams& p) {
+std::vector<ParamProblem> validate(const FrontierParams& p) {
   Problems out;
   requireAtLeast(out, "cluster_min_cells", p.cluster_min_cells, 1);
   requirePositive(out, "cluster_split_distance", p.cluster_split_distance);
@@ -132,15 +132,7 @@ FrontierParams frontierParamsFromYaml(env::YamlFields& fields) {
   fields.read("max_start_recoveries", p.max_start_recoveries);
   fields.finish();
 
-  const Problems problems = validate(p);
-  if (!problems.empty()) {
-    std::string message;
-    for (const FrontierParamProblem& problem : problems) {
-      if (!message.empty()) message += "; ";
-      message += fields.fieldName(problem.field) + ": " + problem.message;
-    }
-    fields.fail(problems.front().field, message);
-  }
+  failOnProblems(fields, validate(p));
   return p;
 }
 

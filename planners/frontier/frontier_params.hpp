@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "env/yaml_fields.hpp"
+#include "planners/param_problem.hpp"
 
 namespace peacock::planners {
 
@@ -89,14 +90,8 @@ struct FrontierParams {
   int max_start_recoveries = 8;
 };
 
-/// One problem found by validate(): the field (YAML key) and what was expected.
-struct FrontierParamProblem {
-  std::string field;
-  std::string message;
-};
-
 /// Every problem with params (empty when valid).
-std::vector<FrontierParamProblem> validate(const FrontierParams& params);
+std::vector<ParamProblem> validate(const FrontierParams& params);
 
 /// Reads every field of FrontierParams from fields (absent keys keep the defaults), rejects
 /// unknown keys (fields.finish()) and invalid values (InputError naming the first bad field and

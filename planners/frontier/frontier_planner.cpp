@@ -19,15 +19,6 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kAtRest = 1e-3;                    // m/s
 constexpr double kViewTakenYaw = 10.0 * kDegToRad;  // a target this close in yaw and position...
 
-std::string describe(const std::vector<FrontierParamProblem>& problems) {
-  std::string s;
-  for (const FrontierParamProblem& p : problems) {
-    if (!s.empty()) s += "; ";
-    s += p.field + ": " + p.message;
-  }
-  return s;
-}
-
 void requirePositive(const char* field, double v) {
   if (!std::isfinite(v) || v <= 0.0) {
     throw env::InputError("", 0, field, "expected a finite number > 0, got " + std::to_string(v));
@@ -40,25 +31,10 @@ double pathLength(const std::vector<Eigen::Vector3d>& path) {
   return length;
 }
 
-// Position p held with explicit yaw from yaw0 to yaw0 + delta, rest to rest.
-env::PolynomialSegment yawSegment(const Eigen::Vector3d& p, double yaw0, double delta,
-                                  double duration) {
-  BoundaryState from, to;
-  from.position.x() = yaw0;
-  to.position.x() = yaw0 + delta;
-  const env::PolynomialSegment profile = minSnapSegment(from, to, duration);
-  env::PolynomialSegment s;
-  s.duration = duration;
-  s.coefficients.col(0) = p;
-  s.explicit_yaw = true;
-  s.yaw_coefficients = profile.coefficients.row(0);
-  return s;
-}
-
 }  // namespace
 
 FrontierPlanner::FrontierPlanner(const FrontierParams& params) : params_(params) {
-  const std::vector<FrontierParamProblem> problems = validate(params_);
+  const std::vector<ParamProblem> problems = validate(params_);
   if (!problems.empty()) {
     throw std::invalid_argument("FrontierPlanner: " + describe(problems));
   }
@@ -223,7 +199,8 @@ PlanResult FrontierPlanner::keepOrHold(const Start& start, double elapsed, PlanR
     result.trajectory = common::smoothPath({stop}, start.boundary, start.yaw, start.yaw,
                                            common::limitsOf(context_));
   } else {
-    result.trajectory = env::Trajectory({yawSegment(p, start.yaw, 0.0, params_.hold_duration)});
+    result.trajectory =
+        env::Trajectory({yawInPlaceSegment(p, start.yaw, 0.0, params_.hold_duration)});
   }
   result.replan_after = result.trajectory.duration();
   return result;
@@ -357,7 +334,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
     const double duration = 35.0 / 16.0 * std::abs(step) / context_.max_yaw_rate * 1.05;
     result.status = PlanStatus::recovery;
     result.trajectory =
-        env::Trajectory({yawSegment(start.boundary.position, start.yaw, step, duration)});
+        env::Trajectory({yawInPlaceSegment(start.boundary.position, start.yaw, step, duration)});
     result.replan_after = duration;
     result.message = "start position not in known free space; yaw recovery " +
                      std::to_string(start_recoveries_) + " of " +

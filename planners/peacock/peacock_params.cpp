@@ -158,15 +158,7 @@ PeacockParams peacockParamsFromYaml(env::YamlFields& fields) {
   fields.read("max_consecutive_recoveries", p.max_consecutive_recoveries);
   fields.finish();
 
-  const std::vector<ParamProblem> problems = validate(p);
-  if (!problems.empty()) {
-    std::string message;
-    for (const ParamProblem& problem : problems) {
-      if (!message.empty()) message += "; ";
-      message += fields.fieldName(problem.field) + ": " + problem.message;
-    }
-    fields.fail(problems.front().field, message);
-  }
+  failOnProblems(fields, validate(p));
   return p;
 }
 

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "env/yaml_fields.hpp"
+#include "planners/param_problem.hpp"
 
 namespace peacock::planners {
 
@@ -127,12 +128,6 @@ struct PeacockParams {
 /// The safety ball and the flight volume stay on: without them the vehicle leaves the maze or clips
 /// walls at once. scripts/reproduce.sh's "literal" variant is the same set.
 PeacockParams literalAlgorithm1Params();
-
-/// One problem found by validate(): the field (YAML key) and what was expected.
-struct ParamProblem {
-  std::string field;
-  std::string message;
-};
 
 /// Every problem with params (empty when valid).
 std::vector<ParamProblem> validate(const PeacockParams& params);

@@ -52,30 +52,6 @@ std::string describeKills(const KillCounts& k) {
   return s;
 }
 
-std::string describe(const std::vector<ParamProblem>& problems) {
-  std::string s;
-  for (const ParamProblem& p : problems) {
-    if (!s.empty()) s += "; ";
-    s += p.field + ": " + p.message;
-  }
-  return s;
-}
-
-// Segment holding position p with explicit yaw from yaw0 to yaw0 + delta (rest to rest).
-env::PolynomialSegment yawSegment(const Eigen::Vector3d& p, double yaw0, double delta,
-                                  double duration) {
-  BoundaryState from, to;
-  from.position.x() = yaw0;
-  to.position.x() = yaw0 + delta;
-  const env::PolynomialSegment profile = minSnapSegment(from, to, duration);
-  env::PolynomialSegment s;
-  s.duration = duration;
-  s.coefficients.col(0) = p;
-  s.explicit_yaw = true;
-  s.yaw_coefficients = profile.coefficients.row(0);
-  return s;
-}
-
 }  // namespace
 
 PeacockPlanner::PeacockPlanner(const PeacockParams& params) : params_(params) {
@@ -201,9 +177,9 @@ env::Trajectory PeacockPlanner::stopTrajectory(const env::VehicleState& state,
     rest = to.position;
   }
   if (yaw_step != 0.0) {
-    segments.push_back(yawSegment(rest, 0.0, yaw_step, params_.recovery_yaw_duration));
+    segments.push_back(yawInPlaceSegment(rest, 0.0, yaw_step, params_.recovery_yaw_duration));
   } else if (segments.empty()) {
-    segments.push_back(yawSegment(rest, 0.0, 0.0, hold));
+    segments.push_back(yawInPlaceSegment(rest, 0.0, 0.0, hold));
   }
   return env::Trajectory(std::move(segments)).transformed(state.yaw, state.position);
 }

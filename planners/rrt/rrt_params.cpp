@@ -71,15 +71,7 @@ RrtParams rrtParamsFromYaml(env::YamlFields& fields) {
   fields.read("rewire_factor", p.rewire_factor);
   fields.finish();
 
-  const std::vector<ParamProblem> problems = validate(p);
-  if (!problems.empty()) {
-    std::string message;
-    for (const ParamProblem& problem : problems) {
-      if (!message.empty()) message += "; ";
-      message += fields.fieldName(problem.field) + ": " + problem.message;
-    }
-    fields.fail(problems.front().field, message);
-  }
+  failOnProblems(fields, validate(p));
   return p;
 }
 

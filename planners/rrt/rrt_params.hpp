@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "env/yaml_fields.hpp"
-#include "planners/peacock/peacock_params.hpp"  // ParamProblem
+#include "planners/param_problem.hpp"
 
 namespace peacock::planners {
 

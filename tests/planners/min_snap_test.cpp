@@ -176,6 +176,22 @@ TEST(MinSnap, PerturbationsKeepingTheBoundaryConditionsIncreaseTheSnapCost) {
   }
 }
 
+TEST(MinSnap, YawInPlaceHoldsPositionAndTurnsRestToRest) {
+  const Eigen::Vector3d p(1, 2, 3);
+  const env::Trajectory turn({yawInPlaceSegment(p, 0.5, 1.0, 2.0)});
+  for (const double t : {0.0, 0.7, 2.0}) {
+    const env::ReferenceSample s = turn.sample(t);
+    EXPECT_EQ(s.position, p);
+    EXPECT_EQ(s.velocity, Eigen::Vector3d::Zero());
+    EXPECT_TRUE(s.explicit_yaw);
+  }
+  EXPECT_NEAR(turn.sample(0.0).yaw, 0.5, 1e-12);
+  EXPECT_NEAR(turn.sample(2.0).yaw, 1.5, 1e-12);
+  EXPECT_NEAR(turn.sample(0.0).yaw_rate, 0.0, 1e-12);
+  EXPECT_NEAR(turn.sample(2.0).yaw_rate, 0.0, 1e-12);
+  EXPECT_NEAR(turn.sample(1.0).yaw_rate, 35.0 / 16.0 * 1.0 / 2.0, 1e-9);  // the peak, mid-turn
+}
+
 TEST(MinSnap, RejectsBadDurations) {
   const BoundaryState s;
   for (const double bad : {0.0, -1.0, std::numeric_limits<double>::infinity(),

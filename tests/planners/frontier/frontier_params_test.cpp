@@ -13,9 +13,9 @@
 namespace peacock::planners {
 namespace {
 
-bool hasProblem(const std::vector<FrontierParamProblem>& problems, const std::string& field) {
+bool hasProblem(const std::vector<ParamProblem>& problems, const std::string& field) {
   return std::any_of(problems.begin(), problems.end(),
-                     [&](const FrontierParamProblem& p) { return p.field == field; });
+                     [&](const ParamProblem& p) { return p.field == field; });
 }
 
 FrontierParams fromYaml(const std::string& text) {

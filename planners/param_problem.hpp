@@ -1,0 +1,24 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "env/yaml_fields.hpp"
+
+namespace peacock::planners {
+
+/// One problem a planner's validate() found: the field (YAML key) and what was expected.
+/// Every planner's parameter struct reports its problems this way.
+struct ParamProblem {
+  std::string field;
+  std::string message;
+};
+
+/// "field: message; field: message", for exceptions outside a YAML file.
+std::string describe(const std::vector<ParamProblem>& problems);
+
+/// Throws env::InputError at the first problem's key (its file and line), naming every
+/// problem with its dotted field name; returns when there is none.
+void failOnProblems(const env::YamlFields& fields, const std::vector<ParamProblem>& problems);
+
+}  // namespace peacock::planners

@@ -1,0 +1,24 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "env/trajectory.hpp"
+#include "planners/common/smooth_path.hpp"
+#include "planners/min_snap.hpp"
+
+namespace peacock::planners::common {
+
+/// A stop from `start` (position and its derivatives: a moving reference) straight along its
+/// velocity: smoothPath to rest at distance_factor * |v|^2 / max_acceleration ahead, holding
+/// start_yaw (explicit yaw). 0.5 is the constant-deceleration minimum, which a smooth profile
+/// within the acceleration limit cannot reach; callers try several factors and check each
+/// candidate against the map and samplePeaks(). A start at rest stops where it is.
+/// Throws std::invalid_argument as smoothPath does.
+env::Trajectory brakeToRest(const BoundaryState& start, double start_yaw, double distance_factor,
+                            const MotionLimits& limits);
+
+/// `position` held at rest with explicit `yaw` for `duration` seconds (> 0, else
+/// std::invalid_argument): a planner that waits a cycle hands this over.
+env::Trajectory holdAt(const Eigen::Vector3d& position, double yaw, double duration);
+
+}  // namespace peacock::planners::common

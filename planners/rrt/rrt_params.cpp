@@ -48,6 +48,8 @@ std::vector<ParamProblem> validate(const RrtParams& p) {
   requireNonNegative(out, "lambda", p.lambda);
   requireNonNegative(out, "execute_length", p.execute_length);
   requireNonNegative(out, "replan_lead_time", p.replan_lead_time);
+  requireAtLeastOne(out, "max_infeasible_cycles", p.max_infeasible_cycles);
+  requirePositive(out, "hold_duration", p.hold_duration);
   requirePositive(out, "rewire_factor", p.rewire_factor);
   return out;
 }
@@ -68,6 +70,8 @@ RrtParams rrtParamsFromYaml(env::YamlFields& fields) {
   fields.read("execute_length", p.execute_length);
   fields.read("replan_lead_time", p.replan_lead_time);
   fields.read("anchor_at_reference", p.anchor_at_reference);
+  fields.read("max_infeasible_cycles", p.max_infeasible_cycles);
+  fields.read("hold_duration", p.hold_duration);
   fields.read("rewire_factor", p.rewire_factor);
   fields.finish();
 

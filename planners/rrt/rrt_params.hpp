@@ -55,6 +55,16 @@ struct RrtParams {
   // stays continuous in dynamic mode; false: from the measured state.
   bool anchor_at_reference = true;
 
+  // --- Infeasible cycles (an ADDITION: NBVP stops at every vertex, so it never plans from a
+  // moving state) ---
+  // A cycle from a moving start with no acceptable trajectory brakes to rest along the current
+  // velocity (checked against the map and the limits) and replans from rest. From rest, a
+  // cycle with no valid start, no tree or no acceptable trajectory holds for hold_duration and
+  // retries with the next cycle's samples; after this many such cycles in a row the episode
+  // ends no_feasible_move.
+  int max_infeasible_cycles = 5;
+  double hold_duration = 0.5;  // s at rest between retries from rest
+
   // --- RRT* only ---
   // OMPL RRTstar's rewire factor (OMPL default 1.1); neighbours are the r-nearest, r no larger
   // than extension_range (mav_active_3d_planning: max_rewire_range 1.6 for 1.5 m extension).

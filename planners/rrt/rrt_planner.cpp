@@ -7,6 +7,7 @@
 #include <random>
 
 #include "env/yaw_policy.hpp"
+#include "planners/common/brake.hpp"
 #include "planners/common/ompl_space.hpp"
 #include "planners/rrt/branch_value.hpp"
 
@@ -16,6 +17,14 @@ namespace {
 // Streams of one cycle's seed: OMPL's samplers and the planner's own yaw draws.
 constexpr std::uint64_t kSamplerStream = 1;
 constexpr std::uint64_t kYawStream = 2;
+
+// A start slower than this is at rest (a reference that ended its trajectory is exactly 0).
+constexpr double kAtRestSpeed = 0.05;        // m/s
+constexpr double kAtRestAcceleration = 0.1;  // m/s^2
+// Stopping distances tried for a brake, shortest first, in |v|^2 / max_acceleration (0.5 is the
+// constant-deceleration minimum; a minimum-snap stop from rest acceleration within the limit
+// needs about 0.9, and shorter ones overshoot).
+constexpr double kBrakeDistanceFactors[] = {0.7, 0.8, 0.9, 1.0, 1.2, 1.5, 2.0};
 
 std::uint64_t cycleSeed(std::uint64_t seed, std::uint64_t cycle, std::uint64_t stream) {
   const std::uint64_t high = common::derivedSeed(seed, 2 * (cycle * 4 + stream));
@@ -40,6 +49,7 @@ void RrtPlanner::setup(const PlannerContext& context) {
   last_ = {};
   previous_ = {};
   previous_time_ = 0.0;
+  infeasible_cycles_ = 0;
   setup_error_.clear();
   validity_.reset();
   bare_validity_.reset();
@@ -128,28 +138,95 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
                         {"best_gain", best_value},
                         {"reseeded_nodes", static_cast<double>(last_.reseeded)},
                         {"bare_clearance", last_.bare_clearance ? 1.0 : 0.0},
-                        {"kept_previous", last_.kept_previous ? 1.0 : 0.0}};
+                        {"kept_previous", last_.kept_previous ? 1.0 : 0.0},
+                        {"braked", last_.braked ? 1.0 : 0.0},
+                        {"held", last_.held ? 1.0 : 0.0}};
+  };
+
+  // Acceptable: every sampled point a valid vehicle position, and within the limits (or no
+  // worse than a start that is already beyond them).
+  auto acceptable = [&](const env::Trajectory& t) {
+    const common::TrajectoryPeaks peaks = common::samplePeaks(t, 0.01);
+    if (peaks.speed > std::max(limits_.max_speed, start.velocity.norm()) + 1e-6 ||
+        peaks.acceleration > std::max(limits_.max_acceleration, start.acceleration.norm()) + 1e-6) {
+      return false;
+    }
+    const double dt = validity.motionStep() / std::max(limits_.max_speed, 1e-3);
+    const int steps = static_cast<int>(std::ceil(t.duration() / dt));
+    for (int i = 0; i <= steps; ++i) {
+      if (!validity.positionValid(map, t.sample(std::min(t.duration(), i * dt)).position)) {
+        return false;
+      }
+    }
+    return true;
+  };
+
+  // No acceptable move this cycle (why). Moving: brake to rest along the velocity, else keep
+  // flying the previous plan, each checked; only if neither holds, no_feasible_move. At rest:
+  // hold and retry with the next cycle's samples, up to max_infeasible_cycles in a row.
+  const bool at_rest =
+      start.velocity.norm() <= kAtRestSpeed && start.acceleration.norm() <= kAtRestAcceleration;
+  auto noMove = [&](const std::string& why, double best_value, std::size_t nodes) {
+    PlanResult r;
+    auto hand = [&](env::Trajectory t, PlanStatus status, std::string message) {
+      r.status = status;
+      r.message = std::move(message);
+      r.replan_after = t.duration();
+      previous_ = t;
+      previous_time_ = request.sim_time;
+      r.trajectory = std::move(t);
+      finish(r, best_value, nodes);
+      return r;
+    };
+    if (!at_rest) {
+      for (const double factor : kBrakeDistanceFactors) {
+        env::Trajectory brake = common::brakeToRest(start, start_yaw, factor, limits_);
+        if (!acceptable(brake)) continue;
+        last_.braked = true;
+        return hand(std::move(brake), PlanStatus::recovery, why + "; braking to rest");
+      }
+      if (!previous_.empty()) {
+        // (From a moving start the turn onto the new branch can swing out of free space or
+        // over a limit, and no straight stop may fit either.)
+        env::Trajectory rest = common::trajectoryFrom(previous_, request.sim_time - previous_time_);
+        if (acceptable(rest)) {
+          last_.kept_previous = true;
+          return hand(std::move(rest), PlanStatus::ok, why + "; kept flying the previous plan");
+        }
+      }
+      r.status = PlanStatus::no_feasible_move;
+      r.message = why +
+                  " (moving, and neither a brake to rest nor the rest of the previous plan "
+                  "stays in known free space within the limits)";
+      finish(r, best_value, nodes);
+      return r;
+    }
+    ++infeasible_cycles_;
+    if (infeasible_cycles_ >= params_.max_infeasible_cycles) {
+      r.status = PlanStatus::no_feasible_move;
+      r.message = why + " (from rest, " + std::to_string(infeasible_cycles_) + " cycles in a row)";
+      finish(r, best_value, nodes);
+      return r;
+    }
+    last_.held = true;
+    return hand(common::holdAt(start.position, start_yaw, params_.hold_duration),
+                PlanStatus::recovery,
+                why + "; holding at rest to retry (" + std::to_string(infeasible_cycles_) + " of " +
+                    std::to_string(params_.max_infeasible_cycles) + ")");
   };
 
   if (!validity.positionValid(map, root)) {
-    result.status = PlanStatus::no_feasible_move;
-    result.message =
-        "the start is not a valid vehicle position (an occupied cell within the "
-        "vehicle sphere, or outside the flight volume)";
     remembered_.clear();
-    finish(result, 0.0, 0);
-    return result;
+    return noMove(
+        "the start is not a valid vehicle position (an occupied cell within the "
+        "vehicle sphere, or outside the flight volume)",
+        0.0, 0);
   }
 
   const auto si = common::makeSpaceInformation(context_, validity, map,
                                                cycleSeed(context_.seed, cycle, kSamplerStream));
   ExplorationTree tree(kind_, si, params_.extension_range, params_.rewire_factor);
-  if (!tree.start(root)) {
-    result.status = PlanStatus::no_feasible_move;
-    result.message = "OMPL rejects the start state";
-    finish(result, 0.0, 0);
-    return result;
-  }
+  if (!tree.start(root)) return noMove("OMPL rejects the start state", 0.0, 0);
   std::mt19937_64 yaw_rng(cycleSeed(context_.seed, cycle, kYawStream));
   std::vector<double> yaws{start_yaw};
   std::vector<double> gains{0.0};
@@ -209,11 +286,9 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
   const double best_value = best >= 0 ? values[static_cast<std::size_t>(best)].value : 0.0;
 
   if (vertices.size() <= 1) {
-    result.status = PlanStatus::no_feasible_move;
-    result.message =
-        "no edge could be grown from the start in " + std::to_string(last_.samples) + " samples";
-    finish(result, 0.0, vertices.size());
-    return result;
+    return noMove(
+        "no edge could be grown from the start in " + std::to_string(last_.samples) + " samples",
+        0.0, vertices.size());
   }
   if (best < 0) {
     result.status = PlanStatus::no_informative_move;
@@ -250,23 +325,6 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
     if (params_.execute_length <= 0.0 || flown >= params_.execute_length) break;
   }
 
-  // Acceptable: every sampled point a valid vehicle position, and within the limits (or no
-  // worse than a start that is already beyond them).
-  auto acceptable = [&](const env::Trajectory& t) {
-    const common::TrajectoryPeaks peaks = common::samplePeaks(t, 0.01);
-    if (peaks.speed > std::max(limits_.max_speed, start.velocity.norm()) + 1e-6 ||
-        peaks.acceleration > std::max(limits_.max_acceleration, start.acceleration.norm()) + 1e-6) {
-      return false;
-    }
-    const double dt = validity.motionStep() / std::max(limits_.max_speed, 1e-3);
-    const int steps = static_cast<int>(std::ceil(t.duration() / dt));
-    for (int i = 0; i <= steps; ++i) {
-      if (!validity.positionValid(map, t.sample(std::min(t.duration(), i * dt)).position)) {
-        return false;
-      }
-    }
-    return true;
-  };
   const double final_yaw = yaws[static_cast<std::size_t>(branch[final_vertex])];
   env::Trajectory trajectory = common::smoothPath(waypoints, start, start_yaw, final_yaw, limits_);
   bool ok = acceptable(trajectory);
@@ -278,30 +336,15 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
                                     yaws[static_cast<std::size_t>(branch[1])], limits_);
     ok = acceptable(trajectory);
   }
-  if (!ok && !previous_.empty()) {
-    // From a moving start (replan_lead_time > 0) the turn onto the new branch can swing out of
-    // free space or over a limit: keep flying the previous plan to its end (rechecked).
-    const env::Trajectory rest =
-        common::trajectoryFrom(previous_, request.sim_time - previous_time_);
-    if (acceptable(rest)) {
-      last_.kept_previous = true;
-      result.status = PlanStatus::ok;
-      result.trajectory = rest;
-      result.replan_after = rest.duration();
-      result.message = "kept flying the previous plan";
-      previous_ = rest;
-      previous_time_ = request.sim_time;
-      finish(result, best_value, vertices.size());
-      return result;
-    }
-  }
   if (!ok) {
-    result.status = PlanStatus::no_feasible_move;
-    result.message =
+    // The whole best branch seeds the next tree (from wherever the fallback leaves the vehicle).
+    for (std::size_t k = 1; k < branch.size(); ++k) {
+      remembered_.push_back({at(k), yaws[static_cast<std::size_t>(branch[k])]});
+    }
+    return noMove(
         "the smooth trajectory along the best branch's first edge leaves free space "
-        "or exceeds a limit";
-    finish(result, best_value, vertices.size());
-    return result;
+        "or exceeds a limit",
+        best_value, vertices.size());
   }
 
   // Remember the rest of the best branch for the next tree.
@@ -309,6 +352,7 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
     remembered_.push_back({at(k), yaws[static_cast<std::size_t>(branch[k])]});
   }
   result.status = PlanStatus::ok;
+  infeasible_cycles_ = 0;
   previous_ = trajectory;
   previous_time_ = request.sim_time;
   result.trajectory = std::move(trajectory);

@@ -47,6 +47,8 @@ class RrtPlanner final : public Planner {
     std::uint64_t samples = 0;
     bool bare_clearance = false;  // the start needed the bare vehicle sphere
     bool kept_previous = false;   // the cycle kept flying the previous trajectory
+    bool braked = false;          // the cycle braked to rest (no acceptable move while moving)
+    bool held = false;            // the cycle held at rest (no acceptable move from rest)
   };
 
   const RrtParams& params() const { return params_; }
@@ -76,6 +78,7 @@ class RrtPlanner final : public Planner {
   // start is not acceptable, the planner keeps flying the rest of this one.
   env::Trajectory previous_;
   double previous_time_ = 0.0;
+  int infeasible_cycles_ = 0;  // consecutive cycles from rest without an acceptable move
 };
 
 }  // namespace peacock::planners

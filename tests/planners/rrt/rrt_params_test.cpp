@@ -30,7 +30,8 @@ TEST(RrtParams, EveryKeyIsReadAndEmptyGivesDefaults) {
       "extension_range: 2.0\ninitial_nodes: 20\ncutoff_nodes: 300\nmax_samples: 100\n"
       "clearance: 0.2\nmotion_step: 0.1\ngain_range: 6\ngain_unknown: 2\ngain_free: 0.5\n"
       "gain_occupied: 0.25\nlambda: 0.1\nexecute_length: 4\nreplan_lead_time: 0.3\n"
-      "anchor_at_reference: false\nrewire_factor: 1.5\n");
+      "anchor_at_reference: false\nrewire_factor: 1.5\nmax_infeasible_cycles: 3\n"
+      "hold_duration: 0.25\n");
   EXPECT_EQ(p.extension_range, 2.0);
   EXPECT_EQ(p.initial_nodes, 20);
   EXPECT_EQ(p.cutoff_nodes, 300);
@@ -46,6 +47,8 @@ TEST(RrtParams, EveryKeyIsReadAndEmptyGivesDefaults) {
   EXPECT_EQ(p.replan_lead_time, 0.3);
   EXPECT_FALSE(p.anchor_at_reference);
   EXPECT_EQ(p.rewire_factor, 1.5);
+  EXPECT_EQ(p.max_infeasible_cycles, 3);
+  EXPECT_EQ(p.hold_duration, 0.25);
   EXPECT_EQ(fromYaml("{}").extension_range, RrtParams{}.extension_range);
 }
 
@@ -60,10 +63,10 @@ TEST(RrtParams, UnknownKeyNamesItsLine) {
 }
 
 TEST(RrtParams, NonPositiveRangesAndBudgetsAreInputErrors) {
-  for (const char* bad :
-       {"extension_range: 0", "gain_range: -1", "initial_nodes: 0", "cutoff_nodes: 10",
-        "max_samples: 0", "lambda: -0.1", "execute_length: .nan", "rewire_factor: 0",
-        "gain_unknown: 0\ngain_free: 0\ngain_occupied: 0"}) {
+  for (const char* bad : {"extension_range: 0", "gain_range: -1", "initial_nodes: 0",
+                          "cutoff_nodes: 10", "max_samples: 0", "lambda: -0.1",
+                          "execute_length: .nan", "rewire_factor: 0", "max_infeasible_cycles: 0",
+                          "hold_duration: 0", "gain_unknown: 0\ngain_free: 0\ngain_occupied: 0"}) {
     EXPECT_THROW(fromYaml(bad), env::InputError) << bad;
   }
   try {

@@ -154,6 +154,7 @@ TEST_P(RrtPlannerTest, AnInvalidStartOrNoRoomToGrowIsNoFeasibleMove) {
   const RrtRoom room;
   RrtParams params = testParams();
   params.max_samples = 300;
+  params.max_infeasible_cycles = 1;  // from rest, the first such cycle ends the episode
   RrtPlanner planner(params, GetParam());
   planner.setup(room.context);
   const PlanResult in_wall = planner.plan({at({4.25, 1.0, 1.5}), room.map, 0.0, nullptr});
@@ -168,7 +169,9 @@ TEST_P(RrtPlannerTest, AnInvalidStartOrNoRoomToGrowIsNoFeasibleMove) {
 
 TEST_P(RrtPlannerTest, AStartWithinTheClearanceOfAWallPlansWithTheBareSphere) {
   const RrtRoom room;
-  RrtPlanner planner(testParams(), GetParam());
+  RrtParams params = testParams();
+  params.max_infeasible_cycles = 1;
+  RrtPlanner planner(params, GetParam());
   planner.setup(room.context);
   // 0.4 m from the wall's face: inside radius + clearance (0.45 m), outside the radius.
   const PlanResult near = planner.plan({at({3.6, 1.0, 1.5}), room.map, 0.0, nullptr});
@@ -180,6 +183,108 @@ TEST_P(RrtPlannerTest, AStartWithinTheClearanceOfAWallPlansWithTheBareSphere) {
   // 0.3 m from it: the vehicle itself would touch the wall.
   EXPECT_EQ(planner.plan({at({3.7, 1.0, 1.5}), room.map, 0.0, nullptr}).status,
             PlanStatus::no_feasible_move);
+}
+
+env::ReferenceSample moving(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+  env::ReferenceSample r;
+  r.position = p;
+  r.velocity = v;
+  r.explicit_yaw = true;
+  return r;
+}
+
+// Every 1 ms sample of t is a valid vehicle position (radius + clearance) in known free space.
+bool staysValid(const RrtRoom& room, const env::Trajectory& t, const Eigen::Vector3d& start) {
+  common::VehicleValidity validity(room.context, {});
+  validity.treatAsFreeAround(start);
+  for (double s = 0.0; s <= t.duration(); s += 1e-3) {
+    if (!validity.positionValid(room.map, t.sample(s).position)) return false;
+  }
+  return true;
+}
+
+TEST_P(RrtPlannerTest, AnInfeasibleTrajectoryFromAMovingStartBrakesToRestAndReplansFromThere) {
+  const RrtRoom room;
+  RrtPlanner planner(testParams(), GetParam());
+  planner.setup(room.context);
+  // 4 m/s toward the room's x = 0 side, 2.2 m from it: a stop straight ahead fits (the vehicle
+  // sphere needs x >= 0.45), but every branch of the tree lies behind, and a smooth trajectory
+  // that turns back to a vertex from this speed swings past x = 0.45.
+  const env::ReferenceSample reference = moving({2.2, 3.0, 1.5}, {-4.0, 0.0, 0.0});
+  const env::VehicleState state = at(reference.position);
+  const PlanResult braking = planner.plan({state, room.map, 2.0, &reference});
+  ASSERT_EQ(braking.status, PlanStatus::recovery) << braking.message;
+  EXPECT_NE(braking.message.find("smooth trajectory"), std::string::npos) << braking.message;
+  EXPECT_NE(braking.message.find("braking"), std::string::npos) << braking.message;
+  EXPECT_EQ(counter(braking, "braked"), 1.0);
+  EXPECT_EQ(counter(braking, "held"), 0.0);
+  EXPECT_TRUE(planner.lastCycle().braked);
+  // The brake: from the reference, straight along -x to rest, in known free space, within the
+  // limits; the next cycle comes when it is at rest.
+  const env::Trajectory& brake = braking.trajectory;
+  EXPECT_LT((brake.sample(0.0).position - reference.position).norm(), 1e-12);
+  EXPECT_LT((brake.sample(0.0).velocity - reference.velocity).norm(), 1e-9);
+  const env::ReferenceSample stop = brake.sample(brake.duration());
+  EXPECT_LT(stop.velocity.norm(), 1e-9);
+  EXPECT_LT(stop.position.x(), reference.position.x());
+  EXPECT_NEAR(stop.position.y(), 3.0, 1e-9);
+  EXPECT_TRUE(staysValid(room, brake, reference.position));
+  const common::TrajectoryPeaks peaks = common::samplePeaks(brake, 1e-3);
+  EXPECT_LE(peaks.speed, 4.0 + 1e-9);
+  EXPECT_LE(peaks.acceleration, room.context.max_acceleration);
+  EXPECT_DOUBLE_EQ(braking.replan_after, brake.duration());
+  // The best branch is kept for the next tree.
+  EXPECT_FALSE(planner.rememberedBranch().empty());
+
+  // From rest there, the next cycle flies again, re-inserting the remembered branch.
+  const PlanResult next =
+      planner.plan({at(stop.position), room.map, 2.0 + brake.duration(), &stop});
+  ASSERT_EQ(next.status, PlanStatus::ok) << next.message;
+  EXPECT_GT(planner.lastCycle().reseeded, 0u);
+  EXPECT_TRUE(staysValid(room, next.trajectory, stop.position));
+}
+
+TEST_P(RrtPlannerTest, AMovingStartWithNoValidStopAndNoPreviousPlanIsNoFeasibleMove) {
+  const RrtRoom room;
+  RrtPlanner planner(testParams(), GetParam());
+  planner.setup(room.context);
+  // 5 m/s toward x = 0 from 1.2 m: no stop within the limits keeps the sphere at x >= 0.45.
+  const env::ReferenceSample reference = moving({1.2, 3.0, 1.5}, {-5.0, 0.0, 0.0});
+  const PlanResult r = planner.plan({at(reference.position), room.map, 1.0, &reference});
+  EXPECT_EQ(r.status, PlanStatus::no_feasible_move) << r.message;
+  EXPECT_NE(r.message.find("neither a brake"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.trajectory.empty());
+}
+
+TEST_P(RrtPlannerTest, FromRestANoMoveCycleHoldsAndOnlyMaxInfeasibleCyclesInARowEndIt) {
+  const RrtRoom room;
+  RrtParams params = testParams();
+  params.max_samples = 200;
+  params.max_infeasible_cycles = 3;
+  params.hold_duration = 0.25;
+  RrtPlanner planner(params, GetParam());
+  planner.setup(room.context);
+  // An unmapped world: no edge leaves the cells the vehicle is in.
+  const env::OccupancyMap unknown(common::testing::handMapParams());
+  const env::VehicleState state = at({1.0, 1.0, 1.5}, 0.4);
+  for (int i = 0; i < 2; ++i) {
+    const PlanResult held = planner.plan({state, unknown, 0.25 * i, nullptr});
+    ASSERT_EQ(held.status, PlanStatus::recovery) << held.message;
+    EXPECT_EQ(counter(held, "held"), 1.0);
+    EXPECT_NE(held.message.find("no edge could be grown"), std::string::npos);
+    EXPECT_DOUBLE_EQ(held.trajectory.duration(), 0.25);
+    EXPECT_DOUBLE_EQ(held.replan_after, 0.25);
+    const env::ReferenceSample end = held.trajectory.sample(0.25);
+    EXPECT_EQ(end.position, state.position);
+    EXPECT_DOUBLE_EQ(end.yaw, 0.4);
+  }
+  // A cycle that flies resets the count.
+  ASSERT_EQ(planner.plan({state, room.map, 0.5, nullptr}).status, PlanStatus::ok);
+  EXPECT_EQ(planner.plan({state, unknown, 1.0, nullptr}).status, PlanStatus::recovery);
+  EXPECT_EQ(planner.plan({state, unknown, 1.25, nullptr}).status, PlanStatus::recovery);
+  const PlanResult last = planner.plan({state, unknown, 1.5, nullptr});
+  EXPECT_EQ(last.status, PlanStatus::no_feasible_move) << last.message;
+  EXPECT_NE(last.message.find("3 cycles in a row"), std::string::npos) << last.message;
 }
 
 TEST_P(RrtPlannerTest, TheRememberedBranchIsRecheckedAndItsGainsRecomputed) {

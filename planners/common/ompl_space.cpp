@@ -155,8 +155,12 @@ ob::PlannerTerminationCondition countingTermination(std::uint64_t budget) {
 
 std::vector<Eigen::Vector3d> planPath(const ob::SpaceInformationPtr& si,
                                       const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                                      const PathPlanOptions& options, std::uint64_t seed) {
+                                      const PathPlanOptions& options, std::uint64_t seed,
+                                      PathPlanStats* stats) {
   silenceOmplLogging();
+  PathPlanStats local;
+  PathPlanStats& used = stats != nullptr ? *stats : local;
+  used = {};
   ob::ScopedState<> start(si->getStateSpace());
   ob::ScopedState<> goal(si->getStateSpace());
   setState(start.get(), from);
@@ -192,8 +196,16 @@ std::vector<Eigen::Vector3d> planPath(const ob::SpaceInformationPtr& si,
     return {};
   }
   planner->setProblemDefinition(pdef);
-  const ob::PlannerStatus status = planner->solve(countingTermination(options.iterations));
+  // countingTermination's rule, with the count kept for the stats.
+  const std::uint64_t budget = options.iterations;
+  std::uint64_t& iterations = used.iterations;
+  const ob::PlannerStatus status = planner->solve(ob::PlannerTerminationCondition([&] {
+    if (iterations >= budget) return true;
+    ++iterations;
+    return false;
+  }));
   if (status != ob::PlannerStatus::EXACT_SOLUTION) return {};
+  used.solved = true;
   const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
   if (!path) return {};
   std::vector<Eigen::Vector3d> points;
@@ -209,6 +221,7 @@ std::vector<Eigen::Vector3d> planPath(const ob::SpaceInformationPtr& si,
       for (; j > i + 1; --j) {
         setState(start.get(), points[i]);
         setState(goal.get(), points[j]);
+        ++used.shortcut_checks;
         if (validator.checkMotion(start.get(), goal.get())) break;
       }
       shortcut.push_back(points[j]);

@@ -43,6 +43,15 @@ struct PathPlanOptions {
   unsigned simplify_rounds = 2;        // greedy shortcut passes (0 = none)
 };
 
+/// What one planPath call used.
+struct PathPlanStats {
+  // Termination-condition evaluations that let the planner go on: one per loop iteration
+  // (RRTConnect also asks once while taking its goal state), at most options.iterations.
+  std::uint64_t iterations = 0;
+  bool solved = false;                // an exact solution was found
+  std::uint64_t shortcut_checks = 0;  // motions checked by the shortcutting
+};
+
 /// OMPL path between two points through the space `si` describes, deterministic for a seed:
 /// - the planner runs for exactly `iterations` loop iterations (a counting termination
 ///   condition, never seconds), on a NearestNeighborsLinear structure (insertion order only);
@@ -51,10 +60,12 @@ struct PathPlanOptions {
 /// - then greedy shortcutting: from each waypoint, jump to the farthest later one the motion
 ///   validator accepts.
 /// Returns the waypoints from `from` to `to`, or empty when either end is invalid, no exact
-/// solution is found or the planner type is unknown.
+/// solution is found or the planner type is unknown. `stats`, if given, is overwritten with
+/// what the call used (all zero when it returns before planning).
 std::vector<Eigen::Vector3d> planPath(const ompl::base::SpaceInformationPtr& si,
                                       const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                                      const PathPlanOptions& options, std::uint64_t seed);
+                                      const PathPlanOptions& options, std::uint64_t seed,
+                                      PathPlanStats* stats = nullptr);
 
 /// A termination condition that becomes true on its (budget + 1)-th evaluation: OMPL's RRT
 /// loops evaluate it once per iteration, so it allows exactly `budget` iterations.

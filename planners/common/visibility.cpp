@@ -75,6 +75,11 @@ env::Aabb Frustum::bounds(const Eigen::Vector3d& position, double yaw) const {
 
 bool lineOfSight(const env::OccupancyMap& map, const Eigen::Vector3d& from,
                  const Eigen::Vector3d& to, std::uint64_t* lookups) {
+  return lineOfSight(map, from, to, UnknownCells::transparent, lookups);
+}
+
+bool lineOfSight(const env::OccupancyMap& map, const Eigen::Vector3d& from,
+                 const Eigen::Vector3d& to, UnknownCells unknown, std::uint64_t* lookups) {
   const double res = map.params().resolution;
   const Eigen::Vector3i target = cellOf(to, res);
   const Eigen::Vector3d end = centreOf(target, res);
@@ -104,7 +109,9 @@ bool lineOfSight(const env::OccupancyMap& map, const Eigen::Vector3d& from,
   const int max_cells = (target - cell).cwiseAbs().sum() + 1;
   for (int visited = 0; visited < max_cells && cell != target; ++visited) {
     if (lookups != nullptr) ++*lookups;
-    if (map.state(centreOf(cell, res), kFinestDepth) == env::CellState::occupied) return false;
+    const env::CellState state = map.state(centreOf(cell, res), kFinestDepth);
+    if (state == env::CellState::occupied) return false;
+    if (state == env::CellState::unknown && unknown == UnknownCells::blocking) return false;
     int axis = 0;
     if (next_t[1] < next_t[axis]) axis = 1;
     if (next_t[2] < next_t[axis]) axis = 2;

@@ -28,10 +28,19 @@ struct Frustum {
   env::Aabb bounds(const Eigen::Vector3d& position, double yaw) const;
 };
 
+/// How a line of sight treats unknown cells: NBVP's gain sees through them (the cell behind
+/// may be free), FUEL's viewpoint coverage (FrontierFinder::countVisibleCells) does not (a
+/// ray through unknown space promises nothing).
+enum class UnknownCells { transparent, blocking };
+
 /// True if the segment from `from` to the centre of the map cell holding `to` crosses no
-/// occupied cell before that target cell (the target cell itself may be anything; unknown
-/// cells do not block, as in NBVP's gain). Cells are the map's voxels (octree depth 16),
-/// traversed exactly (Amanatides-Woo). `lookups`, if given, is increased per cell queried.
+/// occupied cell (and, with UnknownCells::blocking, no unknown cell) before that target cell
+/// (the target cell itself may be anything; the cell holding `from` is checked too). Cells are
+/// the map's voxels (octree depth 16), traversed exactly (Amanatides-Woo). `lookups`, if given,
+/// is increased per cell queried.
+bool lineOfSight(const env::OccupancyMap& map, const Eigen::Vector3d& from,
+                 const Eigen::Vector3d& to, UnknownCells unknown, std::uint64_t* lookups = nullptr);
+/// lineOfSight with UnknownCells::transparent (NBVP's gain).
 bool lineOfSight(const env::OccupancyMap& map, const Eigen::Vector3d& from,
                  const Eigen::Vector3d& to, std::uint64_t* lookups = nullptr);
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "tests/planners/common/hand_map.hpp"
@@ -121,6 +123,44 @@ TEST(OmplSpace, PlanPathIsDeterministicAndStaysInKnownFreeSpace) {
         planPath(makeSpaceInformation(room.context, validity, room.map, 5), from, to, options, 11);
     EXPECT_EQ(again, first) << type;
   }
+}
+
+TEST(OmplSpace, PlanPathReportsTheIterationsItUsed) {
+  Room room;
+  const VehicleValidity validity(room.context, {});
+  const auto si = makeSpaceInformation(room.context, validity, room.map, 5);
+  for (const char* type : {"rrtconnect", "rrtstar"}) {
+    PathPlanOptions options;
+    options.planner = type;
+    options.iterations = 3000;
+    PathPlanStats stats;
+    stats.iterations = 12345;  // overwritten
+    const auto path = planPath(si, {1.0, 1.0, 1.0}, {5.0, 1.0, 1.0}, options, 11, &stats);
+    ASSERT_FALSE(path.empty()) << type;
+    EXPECT_TRUE(stats.solved);
+    EXPECT_GT(stats.iterations, 0u);
+    EXPECT_LE(stats.iterations, 3000u);
+    if (std::string(type) == "rrtconnect") {
+      // RRTConnect stops at its first connection, well before the budget here.
+      EXPECT_LT(stats.iterations, 3000u);
+    } else {
+      EXPECT_EQ(stats.iterations, 3000u);  // RRT* refines until the budget ends
+    }
+    if (path.size() > 2) {
+      EXPECT_GT(stats.shortcut_checks, 0u);
+    }
+  }
+  // A budget too small to go round the wall: every iteration used, no solution.
+  PathPlanOptions tiny;
+  tiny.iterations = 3;
+  tiny.range = 0.5;
+  PathPlanStats stats;
+  EXPECT_TRUE(planPath(si, {1.0, 1.0, 1.0}, {5.0, 1.0, 1.0}, tiny, 11, &stats).empty());
+  EXPECT_FALSE(stats.solved);
+  EXPECT_EQ(stats.iterations, 3u);
+  // An invalid end: nothing planned, nothing used.
+  EXPECT_TRUE(planPath(si, {3.25, 1.0, 1.0}, {5.0, 1.0, 1.0}, tiny, 11, &stats).empty());
+  EXPECT_EQ(stats.iterations, 0u);
 }
 
 TEST(OmplSpace, PlanPathReturnsNothingForAnInvalidEndOrAnUnknownPlanner) {

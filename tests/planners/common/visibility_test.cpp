@@ -77,6 +77,26 @@ TEST(LineOfSight, AnOccupiedCellBetweenBlocksUnknownAndTheTargetDoNot) {
   EXPECT_EQ(lookups, 3u);  // cells 0.25, 0.75, 1.25 before the target cell 1.75
 }
 
+TEST(LineOfSight, UnknownCellsBlockOnlyWhenAskedTo) {
+  env::OccupancyMap map(handMapParams());
+  // Free along y = 0.25 from x = 0 to 3, except an unknown gap at x = 1.25; the target cell at
+  // x = 2.75 is unknown itself.
+  for (double x : {0.25, 0.75, 1.75, 2.25}) markFree(map, {x, 0.25, 0.25});
+  const Eigen::Vector3d from(0.25, 0.25, 0.25);
+  EXPECT_TRUE(lineOfSight(map, from, {2.75, 0.25, 0.25}, UnknownCells::transparent));
+  EXPECT_TRUE(lineOfSight(map, from, {2.75, 0.25, 0.25}));  // the default: NBVP's
+  EXPECT_FALSE(lineOfSight(map, from, {2.75, 0.25, 0.25}, UnknownCells::blocking));
+  // Up to the gap (the unknown target cell itself does not block), and after filling it.
+  EXPECT_TRUE(lineOfSight(map, from, {1.25, 0.25, 0.25}, UnknownCells::blocking));
+  markFree(map, {1.25, 0.25, 0.25});
+  std::uint64_t lookups = 0;
+  EXPECT_TRUE(lineOfSight(map, from, {2.75, 0.25, 0.25}, UnknownCells::blocking, &lookups));
+  EXPECT_EQ(lookups, 5u);
+  // Occupied still blocks.
+  markOccupied(map, {1.75, 0.25, 0.25});
+  EXPECT_FALSE(lineOfSight(map, from, {2.75, 0.25, 0.25}, UnknownCells::blocking));
+}
+
 // The hand-built scene: the camera at (0.25, 0.25, 0.25) looks along +x; inside the bounds
 // everything is free except an unknown block of two cells in view, an occupied wall at x = 3.25
 // and one unknown cell behind it.

@@ -106,6 +106,7 @@ FrontierParams frontierParamsFromYaml(env::YamlFields& fields) {
   fields.read("viewpoint_decay", p.viewpoint_decay);
   fields.read("clearance", p.clearance);
   fields.read("viewpoint_clearance", p.viewpoint_clearance);
+  fields.read("viewpoint_unknown_blocks", p.viewpoint_unknown_blocks);
   std::string choice = toString(p.target_choice);
   fields.read("target_choice", choice);
   if (choice == "nearest") {

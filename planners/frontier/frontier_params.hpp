@@ -56,6 +56,10 @@ struct FrontierParams {
   // `clearance`: a larger one makes the start invalid right after take-off (cells above and
   // below the vehicle that the 45 deg camera never sees).
   double viewpoint_clearance = 0.35;
+  // Whether a ray to a cluster cell is blocked by unknown cells on the way (FUEL's
+  // FrontierFinder::countVisibleCells: an unknown cell breaks visibility), or only by occupied
+  // ones (NBVP's gain). README "Frontier baseline" compares the two on the maze.
+  bool viewpoint_unknown_blocks = true;
 
   // --- Target choice and path ---
   TargetChoice target_choice = TargetChoice::fuel_cost;

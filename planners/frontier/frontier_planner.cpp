@@ -257,7 +257,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
                     {"viewpoints_evaluated", 0.0},
                     {"rays_cast", 0.0},
                     {"path_attempts", 0.0},
-                    {"path_iteration_budget", 0.0},
+                    {"path_iterations", 0.0},
                     {"paths_not_smoothable", 0.0},
                     {"replanned", 0.0}};
   auto counter = [&](const char* name) -> double& {
@@ -377,13 +377,17 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
   std::optional<env::Trajectory> best_trajectory;
   const Candidate* best = nullptr;
   int attempts = 0, unreachable = 0, unsmoothable = 0;
+  std::uint64_t iterations = 0;
   for (const Candidate& candidate : candidates) {
     if (attempts >= params_.max_path_attempts || candidate.bound >= best_cost) break;
     if (!viewpoint_validity_->positionValid(request.map, candidate.viewpoint.position)) continue;
     ++attempts;
+    common::PathPlanStats path_stats;
     const std::vector<Eigen::Vector3d> path = common::planPath(
         si, start.boundary.position, candidate.viewpoint.position, options,
-        common::derivedSeed(context_.seed, cycle_ * 64 + 1 + static_cast<std::uint64_t>(attempts)));
+        common::derivedSeed(context_.seed, cycle_ * 64 + 1 + static_cast<std::uint64_t>(attempts)),
+        &path_stats);
+    iterations += path_stats.iterations;
     if (path.empty()) {
       blacklist_.add(candidate.viewpoint.position, now);
       ++unreachable;
@@ -409,7 +413,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
   }
   counter("path_attempts") = attempts;
   counter("paths_not_smoothable") = unsmoothable;
-  counter("path_iteration_budget") = static_cast<double>(attempts) * params_.path_iterations;
+  counter("path_iterations") = static_cast<double>(iterations);
 
   if (best == nullptr) {
     ++failed_cycles_;

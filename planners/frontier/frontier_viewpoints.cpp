@@ -22,10 +22,13 @@ double meanYaw(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d
 }  // namespace
 
 int countVisible(const std::vector<Eigen::Vector3d>& points, const env::OccupancyMap& map,
-                 const Eigen::Vector3d& position, double yaw, const common::Frustum& frustum) {
+                 const Eigen::Vector3d& position, double yaw, const common::Frustum& frustum,
+                 common::UnknownCells unknown) {
   int visible = 0;
   for (const Eigen::Vector3d& q : points) {
-    if (frustum.contains(position, yaw, q) && common::lineOfSight(map, position, q)) ++visible;
+    if (frustum.contains(position, yaw, q) && common::lineOfSight(map, position, q, unknown)) {
+      ++visible;
+    }
   }
   return visible;
 }
@@ -38,6 +41,9 @@ ViewpointSearch findViewpoints(const FrontierCluster& cluster, const env::Occupa
   std::vector<double> yaws(static_cast<std::size_t>(params.viewpoint_yaw_count) + 1);
   std::vector<std::uint8_t> clear(points.size());
   const int radii = params.viewpoint_radius_count;
+  const common::UnknownCells unknown = params.viewpoint_unknown_blocks
+                                           ? common::UnknownCells::blocking
+                                           : common::UnknownCells::transparent;
   for (int r = 0; r < radii; ++r) {
     const double radius =
         radii == 1
@@ -57,7 +63,7 @@ ViewpointSearch findViewpoints(const FrontierCluster& cluster, const env::Occupa
         clear[k] = 0;
         if (!frustum.contains(p, std::atan2(d.y(), d.x()), points[k])) continue;
         ++search.rays_cast;
-        clear[k] = common::lineOfSight(map, p, points[k], &search.map_lookups) ? 1 : 0;
+        clear[k] = common::lineOfSight(map, p, points[k], unknown, &search.map_lookups) ? 1 : 0;
       }
       yaws[0] = meanYaw(points, p);
       for (int y = 0; y < params.viewpoint_yaw_count; ++y) {

@@ -28,9 +28,10 @@ struct ViewpointSearch {
 };
 
 /// Cluster points seen from (position, yaw): inside the frustum and in line of
-/// sight.
+/// sight (unknown cells on the way block it or not, as `unknown` says).
 int countVisible(const std::vector<Eigen::Vector3d>& points, const env::OccupancyMap& map,
-                 const Eigen::Vector3d& position, double yaw, const common::Frustum& frustum);
+                 const Eigen::Vector3d& position, double yaw, const common::Frustum& frustum,
+                 common::UnknownCells unknown);
 
 /// FUEL's viewpoint sampling (FrontierFinder::sampleViewpoints): positions on
 /// viewpoint_radius_count rings (radii from viewpoint_radius_min to
@@ -38,7 +39,8 @@ int countVisible(const std::vector<Eigen::Vector3d>& points, const env::Occupanc
 /// cluster mean, at the mean's height; kept when validity.positionValid (the
 /// vehicle sphere in known free space). Each gets the heading, among the mean
 /// direction to the cells (FUEL's only one) and viewpoint_yaw_count even
-/// headings, that sees the most cluster cells (countVisible; a ray is cast once
+/// headings, that sees the most cluster cells (countVisible, unknown cells blocking
+/// iff viewpoint_unknown_blocks, as FUEL; a ray is cast once
 /// per cell and position, the headings then only test the frustum). Those
 /// seeing more than min_visible_cells are returned best first, cut to
 /// viewpoints_per_cluster and to at least viewpoint_decay times the best count.

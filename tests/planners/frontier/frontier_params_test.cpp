@@ -44,7 +44,8 @@ TEST(FrontierParams, ReadsEveryKeyByItsFieldName) {
       "cluster_min_cells: 7\ncluster_split_distance: 3.5\nviewpoint_radius_min: 2\n"
       "viewpoint_radius_max: 4\nviewpoint_radius_count: 2\nviewpoint_angle_count: 12\n"
       "viewpoint_yaw_count: 8\nmin_visible_cells: 3\nviewpoints_per_cluster: 5\n"
-      "viewpoint_decay: 0.5\nclearance: 0.2\nviewpoint_clearance: 0.3\ntarget_choice: "
+      "viewpoint_decay: 0.5\nclearance: 0.2\nviewpoint_clearance: 0.3\n"
+      "viewpoint_unknown_blocks: false\ntarget_choice: "
       "nearest\nw_dir: 0.5\n"
       "max_path_attempts: 3\npath_planner: rrtstar\npath_iterations: 500\n"
       "check_interval: 0.25\nreplan_time_to_end: 0.3\nreplan_period: 2\n"
@@ -63,6 +64,7 @@ TEST(FrontierParams, ReadsEveryKeyByItsFieldName) {
   EXPECT_EQ(p.viewpoint_decay, 0.5);
   EXPECT_EQ(p.clearance, 0.2);
   EXPECT_EQ(p.viewpoint_clearance, 0.3);
+  EXPECT_FALSE(p.viewpoint_unknown_blocks);
   EXPECT_EQ(p.target_choice, TargetChoice::nearest);
   EXPECT_EQ(p.w_dir, 0.5);
   EXPECT_EQ(p.max_path_attempts, 3);

@@ -56,14 +56,68 @@ TEST(FrontierViewpoints, AViewpointBehindAWallSeesNothing) {
   const common::Frustum frustum = common::Frustum::fromCamera(context.camera, 15.0);
   // From x = 11 looking west at the column (x = 6.25) through the wall at x
   // = 9..9.5.
-  EXPECT_EQ(countVisible(cluster.points, room.map, {11.0, 6.25, 1.5}, std::numbers::pi, frustum),
+  EXPECT_EQ(countVisible(cluster.points, room.map, {11.0, 6.25, 1.5}, std::numbers::pi, frustum,
+                         common::UnknownCells::transparent),
             0);
   // The same view without the wall sees the column's east side.
   const ColumnRoom open(false);
-  EXPECT_GT(countVisible(cluster.points, open.map, {11.0, 6.25, 1.5}, std::numbers::pi, frustum),
+  EXPECT_GT(countVisible(cluster.points, open.map, {11.0, 6.25, 1.5}, std::numbers::pi, frustum,
+                         common::UnknownCells::transparent),
             0);
   // Facing away, nothing.
-  EXPECT_EQ(countVisible(cluster.points, open.map, {11.0, 6.25, 1.5}, 0.0, frustum), 0);
+  EXPECT_EQ(countVisible(cluster.points, open.map, {11.0, 6.25, 1.5}, 0.0, frustum,
+                         common::UnknownCells::transparent),
+            0);
+}
+
+// ColumnRoom without the wall, but with the slab x in [9, 9.5], y >= 3 left unknown.
+struct UnknownSlabRoom {
+  env::OccupancyMap map{handMapParams()};
+  UnknownSlabRoom() {
+    for (int x = 0; x < 24; ++x)
+      for (int y = 0; y < 24; ++y)
+        for (int z = 0; z < 6; ++z) {
+          if ((x == 12 && y == 12) || (x == 18 && y >= 6)) continue;
+          markFreeBlock(map, {x, y, z}, {x, y, z});
+        }
+  }
+};
+
+TEST(FrontierViewpoints, UnknownCellsOnTheWayBlockAViewOnlyWhenAsked) {
+  const PlannerContext context = smallContext();
+  const ColumnRoom open(false);
+  const FrontierCluster cluster = columnCluster(open.map, context);
+  const UnknownSlabRoom slab;
+  const common::Frustum frustum = common::Frustum::fromCamera(context.camera, 15.0);
+  const Eigen::Vector3d east(11.0, 6.25, 1.5);
+  const int through = countVisible(cluster.points, slab.map, east, std::numbers::pi, frustum,
+                                   common::UnknownCells::transparent);
+  EXPECT_GT(through, 0);
+  EXPECT_EQ(through, countVisible(cluster.points, open.map, east, std::numbers::pi, frustum,
+                                  common::UnknownCells::transparent));
+  EXPECT_EQ(countVisible(cluster.points, slab.map, east, std::numbers::pi, frustum,
+                         common::UnknownCells::blocking),
+            0);
+  // The viewpoint search: east of the slab only when unknown cells do not block (FUEL: they do).
+  const common::VehicleValidity validity(context, {});
+  FrontierParams p;
+  p.viewpoint_radius_min = 3.0;
+  p.viewpoint_radius_max = 5.0;
+  p.viewpoint_radius_count = 3;
+  p.min_visible_cells = 3;
+  p.viewpoints_per_cluster = 100;
+  p.viewpoint_decay = 0.01;
+  EXPECT_TRUE(FrontierParams{}.viewpoint_unknown_blocks);
+  auto eastOfSlab = [&](bool unknown_blocks) {
+    p.viewpoint_unknown_blocks = unknown_blocks;
+    int count = 0;
+    for (const Viewpoint& vp : findViewpoints(cluster, slab.map, validity, frustum, p).viewpoints) {
+      if (vp.position.x() > 9.5 && vp.position.y() > 3.5) ++count;
+    }
+    return count;
+  };
+  EXPECT_GT(eastOfSlab(false), 0);
+  EXPECT_EQ(eastOfSlab(true), 0);
 }
 
 TEST(FrontierViewpoints, RingsGiveValidViewpointsFacingTheCluster) {
@@ -87,7 +141,8 @@ TEST(FrontierViewpoints, RingsGiveValidViewpointsFacingTheCluster) {
     EXPECT_TRUE(validity.positionValid(room.map, vp.position));
     EXPECT_NEAR(vp.position.z(), cluster.mean.z(), 1e-9);
     EXPECT_GT(vp.visible, 3);
-    EXPECT_EQ(vp.visible, countVisible(cluster.points, room.map, vp.position, vp.yaw, frustum));
+    EXPECT_EQ(vp.visible, countVisible(cluster.points, room.map, vp.position, vp.yaw, frustum,
+                                       common::UnknownCells::blocking));
     if (k > 0) {
       EXPECT_LE(vp.visible, search.viewpoints[k - 1].visible);
     }

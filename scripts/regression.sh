@@ -6,5 +6,8 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build_dir=${1:-"$root/build"}
 out="$build_dir/regression"
-"$build_dir/peacock-bench" suite run "$root/bench/suites/regression.yaml" --out "$out" -j "$(nproc)" --overwrite
+# A fresh folder: a suite skips episodes already complete, and its spec hash does not cover the
+# build, so results of an older binary must not be reused.
+rm -rf "$out"
+"$build_dir/peacock-bench" suite run "$root/bench/suites/regression.yaml" --out "$out" -j "$(nproc)"
 "$build_dir/peacock-bench" suite compare "$out" "$root/results/baseline.json"

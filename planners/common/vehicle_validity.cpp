@@ -1,6 +1,7 @@
 #include "planners/common/vehicle_validity.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace peacock::planners::common {
@@ -50,24 +51,37 @@ VehicleValidity::VehicleValidity(const PlannerContext& context, ValidityParams p
 }
 
 bool VehicleValidity::cellsFree(const env::OccupancyMap& map, const Eigen::Vector3d& p) const {
+  return blockingCells(map, p, 1) == 0;
+}
+
+std::size_t VehicleValidity::blockingCells(const env::OccupancyMap& map, const Eigen::Vector3d& p,
+                                           std::size_t stop_at) const {
   const Eigen::Vector3d scaled = p / resolution_;
   const Eigen::Vector3i centre(static_cast<int>(std::floor(scaled.x())),
                                static_cast<int>(std::floor(scaled.y())),
                                static_cast<int>(std::floor(scaled.z())));
   const double r2 = sphere_radius_ * sphere_radius_;
+  std::size_t blocking = 0;
   for (const Eigen::Vector3i& offset : offsets_) {
     const Eigen::Vector3d lo = (centre + offset).cast<double>() * resolution_;
     const Eigen::Vector3d hi = lo + Eigen::Vector3d::Constant(resolution_);
     if (squaredDistanceToBox(p, lo, hi) > r2) continue;
     ++lookups_;
     const env::CellState state = map.state(0.5 * (lo + hi), kFinestDepth);
-    if (state == env::CellState::occupied) return false;
-    if (state == env::CellState::unknown && params_.unknown_is_blocked &&
-        !(has_free_centre_ && squaredDistanceToBox(free_centre_, lo, hi) <= r2)) {
-      return false;
-    }
+    const bool blocks = state == env::CellState::occupied ||
+                        (state == env::CellState::unknown && params_.unknown_is_blocked &&
+                         !(has_free_centre_ && squaredDistanceToBox(free_centre_, lo, hi) <= r2));
+    if (blocks && ++blocking >= stop_at) return blocking;
   }
-  return true;
+  return blocking;
+}
+
+std::size_t VehicleValidity::blockingCells(const env::OccupancyMap& map,
+                                           const Eigen::Vector3d& p) const {
+  if (!p.allFinite() || !map_bounds_.contains(p) || !env::withinFlightVolume(flight_volume_, p)) {
+    return std::numeric_limits<std::size_t>::max();
+  }
+  return blockingCells(map, p, std::numeric_limits<std::size_t>::max());
 }
 
 void VehicleValidity::treatAsFreeAround(const Eigen::Vector3d& centre) {

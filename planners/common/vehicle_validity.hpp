@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -28,6 +29,10 @@ class VehicleValidity {
   /// Inside the flight volume (env::withinFlightVolume) and the map bounds, and every map cell
   /// whose box the sphere touches is free (unknown blocks iff unknown_is_blocked).
   bool positionValid(const env::OccupancyMap& map, const Eigen::Vector3d& p) const;
+  /// How many map cells the sphere at p touches that block (0 iff positionValid); the largest
+  /// std::size_t outside the flight volume or the map bounds. For an escape from a position
+  /// that is no longer valid: a move along which the count never grows does not go deeper.
+  std::size_t blockingCells(const env::OccupancyMap& map, const Eigen::Vector3d& p) const;
   /// Every point at <= motion_step spacing along a->b (both ends included) is positionValid.
   bool motionValid(const env::OccupancyMap& map, const Eigen::Vector3d& a,
                    const Eigen::Vector3d& b) const;
@@ -49,6 +54,8 @@ class VehicleValidity {
 
  private:
   bool cellsFree(const env::OccupancyMap& map, const Eigen::Vector3d& p) const;
+  std::size_t blockingCells(const env::OccupancyMap& map, const Eigen::Vector3d& p,
+                            std::size_t stop_at) const;
   int stepsAlong(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
 
   ValidityParams params_;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "tests/planners/common/hand_map.hpp"
@@ -130,6 +131,18 @@ TEST(VehicleValidity, MotionThroughAnObstacleIsInvalidAndItsValidFractionStopsSh
   EXPECT_TRUE(validity.motionValid(map, {-1.0, -1.0, 0.25}, {2.5, -1.0, 0.25}));
   EXPECT_EQ(validity.validFraction(map, {1.25, 0.25, 0.25}, a), 0.0);
   EXPECT_DOUBLE_EQ(validity.motionStep(), 0.25);
+}
+
+TEST(VehicleValidity, BlockingCellsCountsWhatTheSphereTouches) {
+  const env::OccupancyMap map = cubeMap();
+  const VehicleValidity validity(context(), {});  // radius 0.45
+  EXPECT_EQ(validity.blockingCells(map, {0.0, 0.25, 0.25}), 0u);
+  // 0.3 m from the occupied cell's face (x = 1.0): it touches that cell only.
+  EXPECT_EQ(validity.blockingCells(map, {0.7, 0.25, 0.25}), 1u);
+  EXPECT_FALSE(validity.positionValid(map, {0.7, 0.25, 0.25}));
+  // Near the free cube's corner, unknown cells outside it block too.
+  EXPECT_GT(validity.blockingCells(map, {2.8, 2.8, 2.8}), 1u);
+  EXPECT_EQ(validity.blockingCells(map, {4.5, 0.0, 0.0}), std::numeric_limits<std::size_t>::max());
 }
 
 TEST(VehicleValidity, RejectsBadParameters) {

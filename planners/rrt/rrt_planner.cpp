@@ -24,6 +24,8 @@ constexpr double kAtRestAcceleration = 0.1;  // m/s^2
 // Stopping distances tried for a brake, shortest first, in |v|^2 / max_acceleration (0.5 is the
 // constant-deceleration minimum; a minimum-snap stop from rest acceleration within the limit
 // needs about 0.9, and shorter ones overshoot).
+// Lengths (m) tried, shortest first, for an escape from a start that is no longer valid.
+constexpr double kEscapeLengths[] = {0.25, 0.5, 0.75, 1.0};
 constexpr double kBrakeDistanceFactors[] = {0.7, 0.8, 0.9, 1.0, 1.2, 1.5, 2.0};
 
 std::uint64_t cycleSeed(std::uint64_t seed, std::uint64_t cycle, std::uint64_t stream) {
@@ -140,7 +142,9 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
                         {"bare_clearance", last_.bare_clearance ? 1.0 : 0.0},
                         {"kept_previous", last_.kept_previous ? 1.0 : 0.0},
                         {"braked", last_.braked ? 1.0 : 0.0},
-                        {"held", last_.held ? 1.0 : 0.0}};
+                        {"held", last_.held ? 1.0 : 0.0},
+                        {"unchecked_stop", last_.unchecked ? 1.0 : 0.0},
+                        {"escaped", last_.escaped ? 1.0 : 0.0}};
   };
 
   // Acceptable: every sampled point a valid vehicle position, and within the limits (or no
@@ -166,24 +170,28 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
   // hold and retry with the next cycle's samples, up to max_infeasible_cycles in a row.
   const bool at_rest =
       start.velocity.norm() <= kAtRestSpeed && start.acceleration.norm() <= kAtRestAcceleration;
+  // Hands over a fallback trajectory, flown to its end before the next cycle.
+  auto hand = [&](env::Trajectory t, PlanStatus status, std::string message,
+                  double best_value = 0.0, std::size_t nodes = 0) {
+    PlanResult r;
+    r.status = status;
+    r.message = std::move(message);
+    r.replan_after = t.duration();
+    previous_ = t;
+    previous_time_ = request.sim_time;
+    r.trajectory = std::move(t);
+    finish(r, best_value, nodes);
+    return r;
+  };
   auto noMove = [&](const std::string& why, double best_value, std::size_t nodes) {
     PlanResult r;
-    auto hand = [&](env::Trajectory t, PlanStatus status, std::string message) {
-      r.status = status;
-      r.message = std::move(message);
-      r.replan_after = t.duration();
-      previous_ = t;
-      previous_time_ = request.sim_time;
-      r.trajectory = std::move(t);
-      finish(r, best_value, nodes);
-      return r;
-    };
     if (!at_rest) {
       for (const double factor : kBrakeDistanceFactors) {
         env::Trajectory brake = common::brakeToRest(start, start_yaw, factor, limits_);
         if (!acceptable(brake)) continue;
         last_.braked = true;
-        return hand(std::move(brake), PlanStatus::recovery, why + "; braking to rest");
+        return hand(std::move(brake), PlanStatus::recovery, why + "; braking to rest", best_value,
+                    nodes);
       }
       if (!previous_.empty()) {
         // (From a moving start the turn onto the new branch can swing out of free space or
@@ -191,8 +199,20 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
         env::Trajectory rest = common::trajectoryFrom(previous_, request.sim_time - previous_time_);
         if (acceptable(rest)) {
           last_.kept_previous = true;
-          return hand(std::move(rest), PlanStatus::ok, why + "; kept flying the previous plan");
+          return hand(std::move(rest), PlanStatus::ok, why + "; kept flying the previous plan",
+                      best_value, nodes);
         }
+      }
+      if (!previous_.empty()) {
+        // No checked stop exists (a cell beside the vehicle turned occupied within its sphere's
+        // reach, closer than it can stop): the reference keeps stopping as it already does, at
+        // the end of the previous plan, and the next cycle escapes from rest.
+        env::Trajectory rest = common::trajectoryFrom(previous_, request.sim_time - previous_time_);
+        last_.kept_previous = true;
+        last_.unchecked = true;
+        return hand(std::move(rest), PlanStatus::recovery,
+                    why + "; no checked stop: kept stopping along the previous plan", best_value,
+                    nodes);
       }
       r.status = PlanStatus::no_feasible_move;
       r.message = why +
@@ -212,11 +232,41 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
     return hand(common::holdAt(start.position, start_yaw, params_.hold_duration),
                 PlanStatus::recovery,
                 why + "; holding at rest to retry (" + std::to_string(infeasible_cycles_) + " of " +
-                    std::to_string(params_.max_infeasible_cycles) + ")");
+                    std::to_string(params_.max_infeasible_cycles) + ")",
+                best_value, nodes);
   };
 
   if (!validity.positionValid(map, root)) {
     remembered_.clear();
+    // (Not from inside an occupied cell: that is a collision, not a stale margin.)
+    if (at_rest && map.state(root, 16) != env::CellState::occupied) {
+      // Escape: the shortest straight move (rest to rest, so it stays on the line) to a valid
+      // position along which the sphere never touches more blocking cells than at the start.
+      const std::size_t blocking_now = validity.blockingCells(map, root);
+      for (const double length : kEscapeLengths) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          for (int dy = -1; dy <= 1; ++dy) {
+            for (int dz = -1; dz <= 1; ++dz) {
+              if (dx == 0 && dy == 0 && dz == 0) continue;
+              const Eigen::Vector3d end = root + Eigen::Vector3d(dx, dy, dz).normalized() * length;
+              if (!validity.positionValid(map, end)) continue;
+              const int steps = static_cast<int>(std::ceil(length / validity.motionStep()));
+              bool deeper = false;
+              for (int i = 1; i < steps && !deeper; ++i) {
+                deeper =
+                    validity.blockingCells(map, root + (end - root) * i / steps) > blocking_now;
+              }
+              if (deeper) continue;
+              last_.escaped = true;
+              return hand(common::smoothPath({end}, start, start_yaw, start_yaw, limits_),
+                          PlanStatus::recovery,
+                          "the start is not a valid vehicle position; escaping " +
+                              std::to_string(length) + " m to a valid one");
+            }
+          }
+        }
+      }
+    }
     return noMove(
         "the start is not a valid vehicle position (an occupied cell within the "
         "vehicle sphere, or outside the flight volume)",

@@ -180,9 +180,18 @@ TEST_P(RrtPlannerTest, AStartWithinTheClearanceOfAWallPlansWithTheBareSphere) {
   EXPECT_TRUE(planner.lastCycle().bare_clearance);
   const PlanResult clear = planner.plan({at({1.0, 1.0, 1.5}), room.map, 0.0, nullptr});
   EXPECT_EQ(counter(clear, "bare_clearance"), 0.0);
-  // 0.3 m from it: the vehicle itself would touch the wall.
-  EXPECT_EQ(planner.plan({at({3.7, 1.0, 1.5}), room.map, 0.0, nullptr}).status,
-            PlanStatus::no_feasible_move);
+  // 0.3 m from it: the vehicle sphere touches a wall cell. From rest it escapes: the shortest
+  // straight move to a valid position that never touches more wall cells on the way.
+  const PlanResult escape = planner.plan({at({3.7, 1.0, 1.5}), room.map, 0.0, nullptr});
+  ASSERT_EQ(escape.status, PlanStatus::recovery) << escape.message;
+  EXPECT_EQ(counter(escape, "escaped"), 1.0);
+  const Eigen::Vector3d out = escape.trajectory.sample(escape.trajectory.duration()).position;
+  common::ValidityParams bare;
+  bare.clearance = 0.0;
+  const common::VehicleValidity bare_validity(room.context, bare);
+  EXPECT_TRUE(bare_validity.positionValid(room.map, out));
+  EXPECT_LT(out.x(), 3.7);
+  EXPECT_LE((out - Eigen::Vector3d(3.7, 1.0, 1.5)).norm(), 1.0 + 1e-9);
 }
 
 env::ReferenceSample moving(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
@@ -254,6 +263,31 @@ TEST_P(RrtPlannerTest, AMovingStartWithNoValidStopAndNoPreviousPlanIsNoFeasibleM
   EXPECT_EQ(r.status, PlanStatus::no_feasible_move) << r.message;
   EXPECT_NE(r.message.find("neither a brake"), std::string::npos) << r.message;
   EXPECT_TRUE(r.trajectory.empty());
+}
+
+TEST_P(RrtPlannerTest, WithNoCheckedStopAMovingStartKeepsStoppingAlongThePreviousPlan) {
+  const RrtRoom room;
+  RrtPlanner planner(testParams(), GetParam());
+  planner.setup(room.context);
+  const PlanResult first = planner.plan({at({1.0, 3.0, 1.5}), room.map, 0.0, nullptr});
+  ASSERT_EQ(first.status, PlanStatus::ok) << first.message;
+  // Later, a cell at the previous plan's end turned occupied, and the reference (as a test may
+  // put it) moves at 5 m/s toward x = 0 from 1.2 m: no checked stop exists, so the rest of the
+  // previous plan is handed over as it is.
+  RrtRoom changed;
+  common::testing::markOccupied(changed.map,
+                                first.trajectory.sample(first.trajectory.duration()).position);
+  const env::ReferenceSample reference = moving({1.2, 3.0, 1.5}, {-5.0, 0.0, 0.0});
+  const double t = 0.5 * first.trajectory.duration();
+  const PlanResult r = planner.plan({at(reference.position), changed.map, t, &reference});
+  ASSERT_EQ(r.status, PlanStatus::recovery) << r.message;
+  EXPECT_EQ(counter(r, "unchecked_stop"), 1.0);
+  EXPECT_EQ(counter(r, "kept_previous"), 1.0);
+  EXPECT_NEAR(r.trajectory.duration(), first.trajectory.duration() - t, 1e-9);
+  EXPECT_LT((r.trajectory.sample(r.trajectory.duration()).position -
+             first.trajectory.sample(first.trajectory.duration()).position)
+                .norm(),
+            1e-9);
 }
 
 TEST_P(RrtPlannerTest, FromRestANoMoveCycleHoldsAndOnlyMaxInfeasibleCyclesInARowEndIt) {

@@ -4,12 +4,13 @@
 name: paper
 scenarios: [../../env/scenarios/paper_maze.yaml]
 planners:
-  # Peacock as the README documents it, and the three readings of scripts/reproduce.sh.
+  # Peacock as the README documents it, and three other readings (literal is
+  # literalAlgorithm1Params(), as in scripts/reproduce.sh).
   - name: peacock
     label: peacock
   - name: peacock
-    label: peacock-no-accel-check  # the paper's unfiltered bunch
-    params: {acceleration_check: false}
+    label: peacock-no-limit-checks  # the paper's unfiltered bunch: neither speed nor acceleration
+    params: {acceleration_check: false, speed_check: false}
   - name: peacock
     label: peacock-literal  # the paper's literal Algorithm 1 (safety ball, flight volume on)
     params:
@@ -17,6 +18,7 @@ planners:
       unknown_in_safety_ball_blocks: false
       stopping_path_check: false
       acceleration_check: false
+      speed_check: false
       recovery_stop_first: false
       recovery_toward_unknown: false
   - name: peacock

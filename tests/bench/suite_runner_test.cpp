@@ -202,10 +202,12 @@ TEST_F(SuiteRunnerTest, ACrashingOrHangingEpisodeIsRecordedAndTheSuiteFinishes) 
   std::ofstream(wrapper) << "#!/bin/sh\n"
                          << "case \"$*\" in\n"
                          << "  *'speed: 2'*'--seed 1 '*) kill -SEGV $$ ;;\n"
-                         << "  *'speed: 3'*'--seed 1 '*) exec sleep 60 ;;\n"
+                         << "  *'speed: 3'*'--seed 1 '*) exec sleep 600 ;;\n"
                          << "esac\nexec " << kExe << " \"$@\"\n";
   std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
-  const auto file = suiteFile("faulty", "episode_wall_limit_s: 3\n");
+  // The guard must outlast a real 1.5 s episode in any build (a sanitizer build under load
+  // takes several wall seconds) and still end the hang long before it would.
+  const auto file = suiteFile("faulty", "episode_wall_limit_s: 30\n");
   ASSERT_EQ(shell(run(file, dir("f"), "-j 2 --episode-exe " + wrapper.string())), 0)
       << readText(dir("f").string() + ".err");
   const std::string csv = readText(dir("f") / "table.csv");

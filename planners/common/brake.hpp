@@ -8,6 +8,11 @@
 
 namespace peacock::planners::common {
 
+/// Stopping distances a planner tries for a brake, shortest first, in |v|^2 / max_acceleration
+/// (0.5 is the constant-deceleration minimum; a minimum-snap stop from rest acceleration within
+/// the limit needs about 0.9, and shorter ones overshoot).
+inline constexpr double kBrakeDistanceFactors[] = {0.7, 0.8, 0.9, 1.0, 1.2, 1.5, 2.0};
+
 /// A stop from `start` (position and its derivatives: a moving reference) straight along its
 /// velocity: smoothPath to rest at distance_factor * |v|^2 / max_acceleration ahead, holding
 /// start_yaw (explicit yaw). 0.5 is the constant-deceleration minimum, which a smooth profile

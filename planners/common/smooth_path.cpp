@@ -224,4 +224,11 @@ TrajectoryPeaks samplePeaks(const env::Trajectory& trajectory, double dt) {
   return peaks;
 }
 
+bool withinLimits(const env::Trajectory& trajectory, const BoundaryState& start,
+                  const MotionLimits& limits) {
+  const TrajectoryPeaks peaks = samplePeaks(trajectory, 0.01);
+  return peaks.speed <= std::max(limits.max_speed, start.velocity.norm()) + 1e-6 &&
+         peaks.acceleration <= std::max(limits.max_acceleration, start.acceleration.norm()) + 1e-6;
+}
+
 }  // namespace peacock::planners::common

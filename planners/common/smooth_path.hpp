@@ -57,4 +57,11 @@ struct TrajectoryPeaks {
 };
 TrajectoryPeaks samplePeaks(const env::Trajectory& trajectory, double dt);
 
+/// Whether `trajectory`, flown from `start`, keeps the speed and acceleration limits: its peaks
+/// sampled every 0.01 s are no higher than each limit, or than the start's own speed or
+/// acceleration when that is already above it (a planner cannot undo the state it inherits).
+/// Yaw rate is not checked here: smoothPath times explicit yaw within its limit.
+bool withinLimits(const env::Trajectory& trajectory, const BoundaryState& start,
+                  const MotionLimits& limits);
+
 }  // namespace peacock::planners::common

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "env/input_error.hpp"
+#include "planners/common/brake.hpp"
 #include "planners/common/ompl_space.hpp"
 #include "planners/common/smooth_path.hpp"
 #include "planners/frontier/frontier_target_cost.hpp"
@@ -139,17 +140,20 @@ const std::vector<Viewpoint>& FrontierPlanner::viewpointsOf(const FrontierCluste
   return next_cache_.back().viewpoints;
 }
 
+bool FrontierPlanner::flyable(const env::Trajectory& trajectory, const Start& start,
+                              const env::OccupancyMap& map) const {
+  if (!common::withinLimits(trajectory, start.boundary, common::limitsOf(context_))) return false;
+  const double step = 0.5 * context_.map_resolution / context_.max_speed;
+  for (double s = 0.0; s <= trajectory.duration() + 0.5 * step; s += step) {
+    if (!validity_->positionValid(map, trajectory.sample(s).position)) return false;
+  }
+  return true;
+}
+
 std::optional<env::Trajectory> FrontierPlanner::smoothTrajectory(
     const std::vector<Eigen::Vector3d>& path, const Start& start, double final_yaw,
-    const env::OccupancyMap& map) const {
+    const env::OccupancyMap& map, bool* braked_first) const {
   const common::MotionLimits limits = common::limitsOf(context_);
-  const double step = 0.5 * context_.map_resolution / context_.max_speed;
-  auto valid = [&](const env::Trajectory& t) {
-    for (double s = 0.0; s <= t.duration() + 0.5 * step; s += step) {
-      if (!validity_->positionValid(map, t.sample(s).position)) return false;
-    }
-    return true;
-  };
   // smoothPath from the reference's full state, so the reference stays continuous.
   auto smooth = [&](const std::vector<Eigen::Vector3d>& points, const BoundaryState& from,
                     double yaw0, double yaw1) -> std::optional<env::Trajectory> {
@@ -159,27 +163,54 @@ std::optional<env::Trajectory> FrontierPlanner::smoothTrajectory(
       return std::nullopt;  // e.g. a non-finite segment: treat as not smoothable
     }
   };
-  std::optional<env::Trajectory> whole = smooth(path, start.boundary, start.yaw, final_yaw);
-  if (whole && valid(*whole)) return whole;
   // Stop-and-go: at rest at every waypoint, so each leg after the first is a straight motion
   // OMPL already checked.
-  env::Trajectory legs;
-  BoundaryState from = start.boundary;
-  for (std::size_t i = 1; i < path.size(); ++i) {
-    const bool last = i + 1 == path.size();
-    const std::optional<env::Trajectory> leg =
-        smooth({path[i]}, from, start.yaw, last ? final_yaw : start.yaw);
-    if (!leg) return std::nullopt;
-    legs = legs.empty() ? *leg : legs.concatenated(*leg);
-    from = BoundaryState{};
-    from.position = legs.sample(legs.duration()).position;
+  auto stopAndGo = [&](const BoundaryState& first) -> std::optional<env::Trajectory> {
+    env::Trajectory legs;
+    BoundaryState from = first;
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      const bool last = i + 1 == path.size();
+      const std::optional<env::Trajectory> leg =
+          smooth({path[i]}, from, start.yaw, last ? final_yaw : start.yaw);
+      if (!leg) return std::nullopt;
+      legs = legs.empty() ? *leg : legs.concatenated(*leg);
+      from = BoundaryState{};
+      from.position = legs.sample(legs.duration()).position;
+    }
+    if (legs.empty()) return std::nullopt;
+    return legs;
+  };
+  std::optional<env::Trajectory> whole = smooth(path, start.boundary, start.yaw, final_yaw);
+  if (whole && flyable(*whole, start, map)) return whole;
+  std::optional<env::Trajectory> legs = stopAndGo(start.boundary);
+  if (legs && flyable(*legs, start, map)) return legs;
+  if (start.boundary.velocity.norm() <= kAtRest) return std::nullopt;
+  // At speed the turn onto a path that leads elsewhere swings over a limit or out of free
+  // space: stop along the velocity first (the shortest checked brake), then stop-and-go from
+  // the stop point. Its first leg is not the straight line OMPL checked, but every sample of
+  // the whole is checked here.
+  for (const double factor : common::kBrakeDistanceFactors) {
+    env::Trajectory brake;
+    try {
+      brake = common::brakeToRest(start.boundary, start.yaw, factor, limits);
+    } catch (const std::invalid_argument&) {
+      return std::nullopt;
+    }
+    if (!flyable(brake, start, map)) continue;
+    BoundaryState stopped;
+    stopped.position = brake.sample(brake.duration()).position;
+    const std::optional<env::Trajectory> rest = stopAndGo(stopped);
+    if (!rest) return std::nullopt;
+    env::Trajectory braked = brake.concatenated(*rest);
+    if (!flyable(braked, start, map)) return std::nullopt;
+    if (braked_first != nullptr) *braked_first = true;
+    return braked;
   }
-  if (!legs.empty() && valid(legs)) return legs;
   return std::nullopt;
 }
 
 PlanResult FrontierPlanner::keepOrHold(const Start& start, double elapsed, PlanResult result,
-                                       const std::string& why) {
+                                       const std::string& why, const env::OccupancyMap& map) {
   result.message = why;
   if (!trajectory_.empty() && elapsed < trajectory_.duration() - 1e-6) {
     result.status = PlanStatus::ok;
@@ -191,13 +222,28 @@ PlanResult FrontierPlanner::keepOrHold(const Start& start, double elapsed, PlanR
   target_cells_.clear();
   result.status = PlanStatus::recovery;
   const Eigen::Vector3d& p = start.boundary.position;
-  const Eigen::Vector3d& v = start.boundary.velocity;
-  if (v.norm() > kAtRest) {
-    // Brake along the current velocity (stopping distance v^2 / a, within the
-    // limits).
-    const Eigen::Vector3d stop = p + v * v.norm() / context_.max_acceleration;
-    result.trajectory = common::smoothPath({stop}, start.boundary, start.yaw, start.yaw,
-                                           common::limitsOf(context_));
+  if (start.boundary.velocity.norm() > kAtRest) {
+    // Brake along the current velocity: the shortest stop that stays in known free space within
+    // the limits; if none does (a cell beside the vehicle turned occupied closer than it can
+    // stop), the shortest within the limits, counted as unchecked.
+    const common::MotionLimits limits = common::limitsOf(context_);
+    std::optional<env::Trajectory> unchecked;
+    for (const double factor : common::kBrakeDistanceFactors) {
+      env::Trajectory brake = common::brakeToRest(start.boundary, start.yaw, factor, limits);
+      if (flyable(brake, start, map)) {
+        result.trajectory = std::move(brake);
+        break;
+      }
+      if (!unchecked && common::withinLimits(brake, start.boundary, limits)) unchecked = brake;
+    }
+    if (result.trajectory.empty()) {
+      result.trajectory = unchecked ? std::move(*unchecked)
+                                    : common::brakeToRest(start.boundary, start.yaw,
+                                                          common::kBrakeDistanceFactors[0], limits);
+      for (auto& [name, value] : result.stats.counters) {
+        if (name == "unchecked_brakes") value += 1.0;
+      }
+    }
   } else {
     result.trajectory =
         env::Trajectory({yawInPlaceSegment(p, start.yaw, 0.0, params_.hold_duration)});
@@ -236,6 +282,8 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
                     {"path_attempts", 0.0},
                     {"path_iterations", 0.0},
                     {"paths_not_smoothable", 0.0},
+                    {"paths_braked_first", 0.0},
+                    {"unchecked_brakes", 0.0},
                     {"replanned", 0.0}};
   auto counter = [&](const char* name) -> double& {
     for (auto& [n, value] : stats.counters)
@@ -300,7 +348,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
   stats.candidates_evaluated = candidates.size();
 
   if (candidates.empty()) {
-    result = keepOrHold(start, elapsed, std::move(result), "");
+    result = keepOrHold(start, elapsed, std::move(result), "", request.map);
     result.status = PlanStatus::no_informative_move;
     result.message = "no reachable cluster with a valid viewpoint left (" +
                      std::to_string(clusters_.size()) + " clusters, " + std::to_string(dormant) +
@@ -323,7 +371,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
             std::to_string(start_recoveries_) + " yaw recoveries";
         return finish(result);
       }
-      result = keepOrHold(start, elapsed, std::move(result), "start invalid; braking");
+      result = keepOrHold(start, elapsed, std::move(result), "start invalid; braking", request.map);
       return finish(result);
     }
     ++start_recoveries_;
@@ -353,6 +401,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
   double best_cost = std::numeric_limits<double>::infinity();
   std::optional<env::Trajectory> best_trajectory;
   const Candidate* best = nullptr;
+  bool best_braked_first = false;
   int attempts = 0, unreachable = 0, unsmoothable = 0;
   std::uint64_t iterations = 0;
   for (const Candidate& candidate : candidates) {
@@ -372,8 +421,9 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
     }
     // A path that cannot be smoothed from the current state (at speed, braking would leave
     // known free space) says nothing about reachability: no blacklisting, just not now.
+    bool braked_first = false;
     std::optional<env::Trajectory> trajectory =
-        smoothTrajectory(path, start, candidate.viewpoint.yaw, request.map);
+        smoothTrajectory(path, start, candidate.viewpoint.yaw, request.map, &braked_first);
     if (!trajectory) {
       ++unsmoothable;
       continue;
@@ -386,11 +436,13 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
       best_cost = cost;
       best = &candidate;
       best_trajectory = std::move(trajectory);
+      best_braked_first = braked_first;
     }
   }
   counter("path_attempts") = attempts;
   counter("paths_not_smoothable") = unsmoothable;
   counter("path_iterations") = static_cast<double>(iterations);
+  counter("paths_braked_first") = best_braked_first ? 1.0 : 0.0;
 
   if (best == nullptr) {
     ++failed_cycles_;
@@ -404,7 +456,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
       result.message = why_not + " in " + std::to_string(failed_cycles_) + " consecutive cycles";
       return finish(result);
     }
-    result = keepOrHold(start, elapsed, std::move(result), why_not);
+    result = keepOrHold(start, elapsed, std::move(result), why_not, request.map);
     return finish(result);
   }
   failed_cycles_ = 0;

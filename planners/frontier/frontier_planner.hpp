@@ -70,14 +70,20 @@ class FrontierPlanner final : public Planner {
   // computed; moved into next_cache_. The reference is valid until the next call.
   const std::vector<Viewpoint>& viewpointsOf(const FrontierCluster& cluster,
                                              const env::OccupancyMap& map, PlanStats& stats);
-  // smoothPath through the OMPL path if every sample keeps the vehicle sphere
-  // in known free space; else the same path stop-and-go (at rest at each
-  // waypoint, so each leg after the first is straight); else nullopt.
+  // Every sample of the trajectory keeps the vehicle sphere in known free space, and its peaks
+  // keep the speed and acceleration limits (common::withinLimits from the start's state).
+  bool flyable(const env::Trajectory& trajectory, const Start& start,
+               const env::OccupancyMap& map) const;
+  // smoothPath through the OMPL path if it is flyable; else the same path stop-and-go (at rest
+  // at each waypoint, so each leg after the first is straight); else, when moving, a checked
+  // brake to rest then stop-and-go (sets *braked_first); else nullopt.
   std::optional<env::Trajectory> smoothTrajectory(const std::vector<Eigen::Vector3d>& path,
                                                   const Start& start, double final_yaw,
-                                                  const env::OccupancyMap& map) const;
+                                                  const env::OccupancyMap& map,
+                                                  bool* braked_first = nullptr) const;
+  // Keeps flying the current plan while it lasts; else brakes (moving) or holds (at rest).
   PlanResult keepOrHold(const Start& start, double elapsed, PlanResult result,
-                        const std::string& why);
+                        const std::string& why, const env::OccupancyMap& map);
 
   FrontierParams params_;
   PlannerContext context_;

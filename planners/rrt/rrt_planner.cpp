@@ -21,12 +21,8 @@ constexpr std::uint64_t kYawStream = 2;
 // A start slower than this is at rest (a reference that ended its trajectory is exactly 0).
 constexpr double kAtRestSpeed = 0.05;        // m/s
 constexpr double kAtRestAcceleration = 0.1;  // m/s^2
-// Stopping distances tried for a brake, shortest first, in |v|^2 / max_acceleration (0.5 is the
-// constant-deceleration minimum; a minimum-snap stop from rest acceleration within the limit
-// needs about 0.9, and shorter ones overshoot).
 // Lengths (m) tried, shortest first, for an escape from a start that is no longer valid.
 constexpr double kEscapeLengths[] = {0.25, 0.5, 0.75, 1.0};
-constexpr double kBrakeDistanceFactors[] = {0.7, 0.8, 0.9, 1.0, 1.2, 1.5, 2.0};
 
 std::uint64_t cycleSeed(std::uint64_t seed, std::uint64_t cycle, std::uint64_t stream) {
   const std::uint64_t high = common::derivedSeed(seed, 2 * (cycle * 4 + stream));
@@ -150,11 +146,7 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
   // Acceptable: every sampled point a valid vehicle position, and within the limits (or no
   // worse than a start that is already beyond them).
   auto acceptable = [&](const env::Trajectory& t) {
-    const common::TrajectoryPeaks peaks = common::samplePeaks(t, 0.01);
-    if (peaks.speed > std::max(limits_.max_speed, start.velocity.norm()) + 1e-6 ||
-        peaks.acceleration > std::max(limits_.max_acceleration, start.acceleration.norm()) + 1e-6) {
-      return false;
-    }
+    if (!common::withinLimits(t, start, limits_)) return false;
     const double dt = validity.motionStep() / std::max(limits_.max_speed, 1e-3);
     const int steps = static_cast<int>(std::ceil(t.duration() / dt));
     for (int i = 0; i <= steps; ++i) {
@@ -186,7 +178,7 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
   auto noMove = [&](const std::string& why, double best_value, std::size_t nodes) {
     PlanResult r;
     if (!at_rest) {
-      for (const double factor : kBrakeDistanceFactors) {
+      for (const double factor : common::kBrakeDistanceFactors) {
         env::Trajectory brake = common::brakeToRest(start, start_yaw, factor, limits_);
         if (!acceptable(brake)) continue;
         last_.braked = true;

@@ -118,6 +118,39 @@ TEST(SmoothPath, AFastStartTurningBackStaysFinite) {
   expectEndsAtRest(on, {8.0, 1.0, 0.0});
 }
 
+TEST(SmoothPath, WithinLimitsComparesPeaksWithTheLimitsOrTheStartsOwnState) {
+  BoundaryState rest;
+  const env::Trajectory straight = smoothPath({{10.0, 0.0, 0.0}}, rest, 0.0, 0.0, kLimits);
+  EXPECT_TRUE(withinLimits(straight, rest, kLimits));
+  // The same trajectory against a lower speed limit is over it.
+  MotionLimits slow = kLimits;
+  slow.max_speed = 0.5 * samplePeaks(straight, 0.01).speed;
+  EXPECT_FALSE(withinLimits(straight, rest, slow));
+  // A start already faster than that limit allows peaks up to its own speed.
+  BoundaryState fast;
+  fast.velocity = {samplePeaks(straight, 0.01).speed, 0.0, 0.0};
+  EXPECT_TRUE(withinLimits(straight, fast, slow));
+  // Acceleration likewise.
+  MotionLimits gentle = kLimits;
+  gentle.max_acceleration = 0.5 * samplePeaks(straight, 0.01).acceleration;
+  EXPECT_FALSE(withinLimits(straight, rest, gentle));
+}
+
+TEST(SmoothPath, AHardBrakingStartCanEndOverALimitAndWithinLimitsSeesIt) {
+  // A reference recorded in the default dynamic maze episode: braking at 9.6 m/s^2, with jerk,
+  // replanned toward a viewpoint 6 m ahead and 2 m up. No timing of this one segment keeps the
+  // speed limit (the inherited acceleration swings it round), so smoothPath keeps the
+  // least-violating timing and a planner that flies it must check withinLimits first.
+  BoundaryState start;
+  start.velocity = {0.990, 0.843, 0.173};
+  start.acceleration = {-7.754, -5.105, -2.284};
+  start.jerk = {-2.404, 9.522, -6.224};
+  const MotionLimits limits{5.0, 10.0, std::numbers::pi};
+  const env::Trajectory t = smoothPath({{5.597, -0.410, 2.063}}, start, 6.5186, 0.000149, limits);
+  EXPECT_GT(samplePeaks(t, 0.01).speed, 5.0 * 1.02);
+  EXPECT_FALSE(withinLimits(t, start, limits));
+}
+
 TEST(SmoothPath, TrajectoryFromKeepsTheRestOfTheFlight) {
   BoundaryState start;
   const std::vector<Eigen::Vector3d> waypoints{{2.0, 0.0, 0.0}, {2.0, 3.0, 1.0}};

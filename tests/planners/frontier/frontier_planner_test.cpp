@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "bench/episode_runner.hpp"
@@ -10,6 +12,7 @@
 #include "env/scenario.hpp"
 #include "metrics/build_info.hpp"
 #include "metrics/episode_json.hpp"
+#include "planners/common/smooth_path.hpp"
 #include "tests/bench/test_scenarios.hpp"
 #include "tests/planners/frontier/frontier_test_maps.hpp"
 
@@ -161,6 +164,62 @@ TEST(FrontierPlanner, KeepsItsPlanUntilAReplanIsDue) {
   EXPECT_EQ(planner.replanReason(), "");
   EXPECT_NEAR(second.trajectory.duration(), first.trajectory.duration() - t, 1e-9);
   EXPECT_LT((second.trajectory.sample(0.0).position - now.position).norm(), 1e-9);
+}
+
+TEST(FrontierPlanner, AnAcceleratingStartStillGetsAPlanWithinTheLimits) {
+  // Mid-flight references as the maze episodes hand them over: about 9.6 m/s^2 of braking
+  // acceleration, and jerk, that a new plan inherits. A minimum-snap curve from such a state to
+  // a target some metres off can overshoot the speed or acceleration limit whatever its timing
+  // (smoothPath keeps the least-violating one), so the planner has to check, then brake first
+  // or keep flying something within them.
+  // One free hall, x in [0, 20], y in [0, 10], z in [0, 6] m, its only unknown cells a column at
+  // its east end (x = 19.75, y = 5.25): the chosen viewpoint is where the recorded one was.
+  env::OccupancyMap map{handMapParams()};
+  for (int x = 0; x <= 39; ++x)
+    for (int y = 0; y <= 19; ++y)
+      for (int z = 0; z <= 11; ++z)
+        if (!(x == 39 && y == 10)) markFreeBlock(map, {x, y, z}, {x, y, z});
+  PlannerContext context;
+  context.map_bounds = {{0, 0, 0}, {20, 10, 6}};
+  context.flight_volume = {context.map_bounds};
+  context.goal_region = {{100, 100, 100}, {101, 101, 101}};
+  context.camera.max_range = 15.0;
+  context.seed = 7;
+  const common::MotionLimits limits = common::limitsOf(context);
+  int over_before_check = 0, planned = 0;
+  for (int k = 0; k < 12; ++k) {
+    // A state recorded in the default dynamic maze episode, turned by k * 30 deg about z.
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(2.0 * std::numbers::pi * k / 12.0, Eigen::Vector3d::UnitZ())
+            .toRotationMatrix();
+    env::ReferenceSample moving;
+    moving.position = {11.5, 5.65, 1.0};  // the target 5.6 m ahead, 2 m up
+    moving.velocity = turn * Eigen::Vector3d(0.990, 0.843, 0.173);
+    moving.acceleration = turn * Eigen::Vector3d(-7.754, -5.105, -2.284);
+    moving.jerk = turn * Eigen::Vector3d(-2.404, 9.522, -6.224);
+    const BoundaryState start{moving.position, moving.velocity, moving.acceleration, moving.jerk};
+    env::VehicleState state;
+    state.position = moving.position;
+    state.velocity = moving.velocity;
+    state.yaw = 6.5186 - 2.0 * std::numbers::pi;
+    FrontierPlanner planner(roomParams());
+    planner.setup(context);
+    const PlanResult result = planner.plan({state, map, 0.0, &moving});
+    ASSERT_FALSE(result.trajectory.empty()) << k << ": " << result.message;
+    // The start's own speed and acceleration are within the limits, so the limits hold.
+    EXPECT_TRUE(common::withinLimits(result.trajectory, start, limits))
+        << k << ": " << result.message;
+    // Would the direct smoothPath to the chosen target have broken them? (The check is what
+    // this test is about: some of these starts must need it.)
+    if (result.status == PlanStatus::ok && planner.target()) {
+      ++planned;
+      const env::Trajectory direct = common::smoothPath({planner.target()->position}, start,
+                                                        state.yaw, planner.target()->yaw, limits);
+      if (!common::withinLimits(direct, start, limits)) ++over_before_check;
+    }
+  }
+  EXPECT_GT(planned, 6);
+  EXPECT_GT(over_before_check, 0);
 }
 
 TEST(FrontierPlanner, SameSeedGivesIdenticalEpisodeRecords) {

@@ -1,6 +1,7 @@
 #include "metrics/suite_tables.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -29,11 +30,20 @@ struct Group {
   const SuiteEpisode* first = nullptr;
   std::vector<const SuiteEpisode*> members;
 
+  // The metric's defined values: an episode with no metrics, or one whose value is undefined
+  // (NaN: the volume at the reference time of an episode that ended earlier), adds none.
   std::vector<double> values(const SuiteMetric& metric) const {
     std::vector<double> out;
-    for (const SuiteEpisode* e : members)
-      if (e->has_metrics) out.push_back(metric.value(e->record));
+    for (const SuiteEpisode* e : members) {
+      if (!e->has_metrics) continue;
+      const double v = metric.value(e->record);
+      if (!std::isnan(v)) out.push_back(v);
+    }
     return out;
+  }
+  std::size_t withMetrics() const {
+    return static_cast<std::size_t>(std::count_if(
+        members.begin(), members.end(), [](const SuiteEpisode* e) { return e->has_metrics; }));
   }
   std::size_t count(const std::string& status) const {
     return static_cast<std::size_t>(
@@ -91,17 +101,18 @@ std::string metricTable(const std::vector<Group>& groups, bool mean_std) {
   for (const Group& g : groups) {
     out += "| " + rowLabel(*g.first) + " | ";
     std::string cells;
-    std::size_t n = 0;
+    const std::size_t n = g.withMetrics();
     for (const SuiteMetric& m : suiteMetrics()) {
       const Distribution d = distributionOf(g.values(m));
-      n = d.count;
+      // Fewer defined values than episodes with metrics: say over how many.
+      const std::string over = d.count < n ? " (n=" + std::to_string(d.count) + ")" : "";
       if (d.count == 0) {
         cells += " – |";
       } else if (mean_std) {
-        cells += " " + fixed(d.mean, m.digits) + " ± " + fixed(d.stddev, m.digits) + " |";
+        cells += " " + fixed(d.mean, m.digits) + " ± " + fixed(d.stddev, m.digits) + over + " |";
       } else {
         cells += " " + fixed(d.median, m.digits) + " [" + fixed(d.q1, m.digits) + ", " +
-                 fixed(d.q3, m.digits) + "] |";
+                 fixed(d.q3, m.digits) + "]" + over + " |";
       }
     }
     out += std::to_string(n) + " |" + cells + "\n";
@@ -168,8 +179,10 @@ std::string pairwiseTable(const std::vector<Group>& groups) {
         for (const SuiteEpisode* e : groups[i].members) {
           const auto it = b_by_seed.find(e->meta.seed);
           if (!e->has_metrics || it == b_by_seed.end()) continue;
-          a_values.push_back(m.value(e->record));
-          b_values.push_back(m.value(it->second->record));
+          const double a = m.value(e->record), b = m.value(it->second->record);
+          if (std::isnan(a) || std::isnan(b)) continue;  // undefined for one of the pair
+          a_values.push_back(a);
+          b_values.push_back(b);
         }
         if (a_values.empty()) continue;
         const PairedComparison c = pairedComparison(a_values, b_values, m.higher_is_better);
@@ -231,7 +244,9 @@ std::string suiteTableMarkdown(const std::vector<SuiteEpisode>& episodes) {
   out += "## Metrics: mean ± std\n\n" + metricTable(groups, true);
   out += "\n## Metrics: median [IQR]\n\n" + metricTable(groups, false);
   out +=
-      "\nOver the episodes with metrics (n; a crashed process or a wall-limit kill has none). "
+      "\nOver the episodes with metrics (n; a crashed process or a wall-limit kill has none); "
+      "(n=K): the value is defined for K of them only (the volume at the reference time of an "
+      "episode that ended earlier is undefined, not zero). "
       "Published rows: the paper's Table 3 figures (one flight each), not measured here.\n\n";
   out += "## Pairwise: A vs B over the same seeds\n\n" + pairwiseTable(groups);
   out +=

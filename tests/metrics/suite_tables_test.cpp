@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "tests/metrics/suite_test_episodes.hpp"
@@ -99,6 +100,28 @@ TEST(SuiteTables, AProcessFailureCountsAsAnOutcomeWithoutMetrics) {
   EXPECT_DOUBLE_EQ(field(header, a, "duration_s_mean"), 20.0);
   // seed 3 has no B partner and no metrics: the pairs stay 3
   EXPECT_NE(suiteTableMarkdown(episodes).find("| A | B | Duration (s) | 3 |"), std::string::npos);
+}
+
+TEST(SuiteTables, AnUndefinedValueIsLeftOutAndTheCellSaysOverHowMany) {
+  // Seed 2 of A ended before the reference time: its volume there is undefined (NaN), so A's
+  // mean is over seeds 0 and 1 only, the cell says n=2, and no pair with seed 2 is compared.
+  std::vector<SuiteEpisode> episodes = twoPlanners();
+  for (SuiteEpisode& e : episodes) e.record.mapped_volume_at_reference_time_m3 = 100.0;
+  episodes[0].record.mapped_volume_at_reference_time_m3 = 80.0;
+  episodes[2].record.mapped_volume_at_reference_time_m3 = std::nan("");
+  std::vector<std::string> header;
+  const auto a = csvFields(suiteTableCsv(episodes), "wall_test,A,", header);
+  EXPECT_EQ(field(header, a, "mapped_volume_at_reference_time_m3_n"), 2);
+  EXPECT_DOUBLE_EQ(field(header, a, "mapped_volume_at_reference_time_m3_mean"), 90.0);
+  const std::string md = suiteTableMarkdown(episodes);
+  EXPECT_EQ(md.find("nan"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 90 ± 14 (n=2) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| A | B | Volume at reference time (m^3) | 2 | -10 | 0 | 1 | 1 |"),
+            std::string::npos)
+      << md;
+  // Every value undefined: a dash, not nan.
+  for (SuiteEpisode& e : episodes) e.record.mapped_volume_at_reference_time_m3 = std::nan("");
+  EXPECT_EQ(suiteTableMarkdown(episodes).find("nan"), std::string::npos);
 }
 
 TEST(SuiteTables, TimingIsKeptOutOfTheDeterministicTables) {

@@ -75,70 +75,61 @@ class ExplorationTree::Backend {
   virtual void addChild(int parent, const Eigen::Vector3d& p) = 0;
 };
 
-class ExplorationTree::RrtBackend : public og::RRT, public ExplorationTree::Backend {
+// The Backend calls both OMPL planners answer alike: their motions are listed from nn_.
+template <typename OmplPlanner>
+class ExplorationTree::ListedMotions : public OmplPlanner, public ExplorationTree::Backend {
  public:
-  RrtBackend(const ob::SpaceInformationPtr& si, double range) : RRT(si) {
+  explicit ListedMotions(const ob::SpaceInformationPtr& si) : OmplPlanner(si) {}
+  ob::Planner& planner() override { return *this; }
+  std::size_t count() const override { return this->nn_ ? this->nn_->size() : 0; }
+  std::vector<TreeVertex> list() const override { return verticesOf(motions()); }
+  int nearestIndex(const Eigen::Vector3d& p) const override {
+    Motion query(this->si_);
+    setState(query.state, p);
+    const Motion* nearest = this->nn_->nearest(&query);
+    this->si_->freeState(query.state);
+    return indexOf(motions(), nearest);
+  }
+
+ protected:
+  using Motion = typename OmplPlanner::Motion;
+  std::vector<Motion*> motions() const {
+    std::vector<Motion*> out;
+    this->nn_->list(out);
+    return out;
+  }
+};
+
+class ExplorationTree::RrtBackend : public ExplorationTree::ListedMotions<og::RRT> {
+ public:
+  RrtBackend(const ob::SpaceInformationPtr& si, double range) : ListedMotions(si) {
     setRange(range);
     setGoalBias(0.0);
     setNearestNeighbors<ompl::NearestNeighborsLinear>();
   }
-  ob::Planner& planner() override { return *this; }
-  std::size_t count() const override { return nn_ ? nn_->size() : 0; }
-  std::vector<TreeVertex> list() const override {
-    std::vector<Motion*> motions;
-    nn_->list(motions);
-    return verticesOf(motions);
-  }
-  int nearestIndex(const Eigen::Vector3d& p) const override {
-    Motion query(si_);
-    setState(query.state, p);
-    const Motion* nearest = nn_->nearest(&query);
-    si_->freeState(query.state);
-    std::vector<Motion*> motions;
-    nn_->list(motions);
-    return indexOf(motions, nearest);
-  }
   void addChild(int parent, const Eigen::Vector3d& p) override {
-    std::vector<Motion*> motions;
-    nn_->list(motions);
+    const std::vector<Motion*> listed = motions();
     auto* motion = new Motion(si_);
     setState(motion->state, p);
-    motion->parent = motions.at(static_cast<std::size_t>(parent));
+    motion->parent = listed.at(static_cast<std::size_t>(parent));
     nn_->add(motion);  // RRT::freeMemory deletes every motion in nn_
   }
 };
 
-class ExplorationTree::RrtStarBackend : public og::RRTstar, public ExplorationTree::Backend {
+class ExplorationTree::RrtStarBackend : public ExplorationTree::ListedMotions<og::RRTstar> {
  public:
   RrtStarBackend(const ob::SpaceInformationPtr& si, double range, double rewire_factor)
-      : RRTstar(si) {
+      : ListedMotions(si) {
     setRange(range);
     setGoalBias(0.0);
     setKNearest(false);  // r-nearest: the rewiring radius never exceeds the range
     setRewireFactor(rewire_factor);
   }
-  ob::Planner& planner() override { return *this; }
-  std::size_t count() const override { return nn_ ? nn_->size() : 0; }
-  std::vector<TreeVertex> list() const override {
-    std::vector<Motion*> motions;
-    nn_->list(motions);
-    return verticesOf(motions);
-  }
-  int nearestIndex(const Eigen::Vector3d& p) const override {
-    Motion query(si_);
-    setState(query.state, p);
-    const Motion* nearest = nn_->nearest(&query);
-    si_->freeState(query.state);
-    std::vector<Motion*> motions;
-    nn_->list(motions);
-    return indexOf(motions, nearest);
-  }
   void addChild(int parent, const Eigen::Vector3d& p) override {
-    std::vector<Motion*> motions;
-    nn_->list(motions);
+    const std::vector<Motion*> listed = motions();
     auto* motion = new Motion(si_);
     setState(motion->state, p);
-    Motion* parent_motion = motions.at(static_cast<std::size_t>(parent));
+    Motion* parent_motion = listed.at(static_cast<std::size_t>(parent));
     motion->parent = parent_motion;
     motion->incCost = opt_->motionCost(parent_motion->state, motion->state);
     motion->cost = opt_->combineCosts(parent_motion->cost, motion->incCost);

@@ -50,6 +50,8 @@ class ExplorationTree {
 
  private:
   class Backend;
+  template <typename OmplPlanner>
+  class ListedMotions;
   class RrtBackend;
   class RrtStarBackend;
   TreeKind kind_;

@@ -3,35 +3,24 @@
 #include <Eigen/Core>
 
 #include "env/occupancy_map.hpp"
+#include "tests/planners/common/hand_map.hpp"
 
-// Hand-built maps for the frontier tests, cell by cell through ScanFrames. With max_range
-// 0.3 m (less than one 0.5 m leaf from its centre past the next face), a frame from a leaf
-// centre whose only ray has no hit clears exactly that leaf, and a frame whose origin and hit
-// are the same point marks exactly that leaf occupied.
+// Hand-built maps for the frontier tests, cell by cell by integer cell index (0.5 m cells from
+// the origin), through the shared hand-map frames of tests/planners/common/hand_map.hpp.
 namespace peacock::planners::frontier_test {
 
-inline env::MapParams handMapParams() {
-  env::MapParams p;
-  p.max_range = 0.3;
-  return p;
-}
+using common::testing::handMapParams;
 
 inline Eigen::Vector3d cellCentre(const Eigen::Vector3i& c, double res = 0.5) {
   return (c.cast<double>().array() + 0.5) * res;
 }
 
 inline void markFree(env::OccupancyMap& map, const Eigen::Vector3i& c) {
-  env::ScanFrame f;
-  f.origin = cellCentre(c);
-  f.free_ray_ends = {f.origin + Eigen::Vector3d(100.0, 0.0, 0.0)};
-  map.insert(f);
+  common::testing::markFree(map, cellCentre(c));
 }
 
 inline void markOccupied(env::OccupancyMap& map, const Eigen::Vector3i& c) {
-  env::ScanFrame f;
-  f.origin = cellCentre(c);
-  f.hits = {f.origin};
-  for (int i = 0; i < 3; ++i) map.insert(f);  // enough hits to win over earlier misses
+  common::testing::markOccupied(map, cellCentre(c));
 }
 
 // Every cell with integer coordinates in [lo, hi] (inclusive) free.

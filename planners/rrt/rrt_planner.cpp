@@ -332,6 +332,15 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
         "no edge could be grown from the start in " + std::to_string(last_.samples) + " samples",
         0.0, vertices.size());
   }
+  if (best < 0 && vertices.size() < static_cast<std::size_t>(params_.cutoff_nodes)) {
+    // The sample budget ran out before the tree reached the cutoff: the tree could not grow
+    // (clutter, a clearance too wide for the gaps), which says nothing about what is left to
+    // explore. A move problem, not exploration complete.
+    return noMove("the tree could not grow past " + std::to_string(vertices.size()) +
+                      " vertices in " + std::to_string(last_.samples) + " samples (cutoff " +
+                      std::to_string(params_.cutoff_nodes) + "), none with a positive gain",
+                  0.0, vertices.size());
+  }
   if (best < 0) {
     result.status = PlanStatus::no_informative_move;
     result.message = "no vertex with a positive gain among " + std::to_string(vertices.size()) +

@@ -150,6 +150,26 @@ TEST_P(RrtPlannerTest, AKnownRoomIsNoInformativeMoveAfterTheCutoff) {
   EXPECT_TRUE(r.trajectory.empty());
 }
 
+TEST_P(RrtPlannerTest, ATreeThatCannotReachTheCutoffIsNotExplorationComplete) {
+  // The same known room, but a sample budget that ends before the cutoff (as clutter or a
+  // clearance wider than the gaps does): no gain anywhere in a stunted tree says nothing about
+  // what is left to explore, so it is a move problem (hold and retry, then no_feasible_move).
+  const RrtRoom room(false);
+  RrtParams params = testParams();
+  params.cutoff_nodes = 40;
+  params.max_samples = 20;
+  params.max_infeasible_cycles = 2;
+  RrtPlanner planner(params, GetParam());
+  planner.setup(room.context);
+  const PlanResult hold = planner.plan({at({1.0, 1.0, 1.5}), room.map, 0.0, nullptr});
+  EXPECT_EQ(hold.status, PlanStatus::recovery) << hold.message;
+  EXPECT_NE(hold.message.find("could not grow"), std::string::npos) << hold.message;
+  EXPECT_LT(counter(hold, "tree_nodes"), 40.0);
+  const PlanResult stuck =
+      planner.plan({at({1.0, 1.0, 1.5}), room.map, hold.replan_after, nullptr});
+  EXPECT_EQ(stuck.status, PlanStatus::no_feasible_move) << stuck.message;
+}
+
 TEST_P(RrtPlannerTest, AnInvalidStartOrNoRoomToGrowIsNoFeasibleMove) {
   const RrtRoom room;
   RrtParams params = testParams();

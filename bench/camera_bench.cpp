@@ -50,12 +50,16 @@ void BM_CameraCastDefaultStride(benchmark::State& state) {
 BENCHMARK(BM_CameraCastFullResolution)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CameraCastDefaultStride)->Unit(benchmark::kMillisecond);
 
-// One frame of the episode loop: cast at the default stride and insert into the map. The map
-// is rebuilt (untimed) every 40 frames, so this is the mean over one corridor flight.
-void BM_FramePipelineDefault(benchmark::State& state) {
+// One frame of the episode loop: cast at the default stride, insert into the map and update
+// its known volume in the maze's bounds. The map is rebuilt (untimed) every 40 frames, so this
+// is the mean over one corridor flight. octomap: with OctoMap's own insertion (what insert()
+// was before issue 12), for the ratio.
+void framePipeline(benchmark::State& state, bool octomap) {
   DepthCamera camera(DepthCameraParams{}, mazeScene());
   DepthFrame frame;
+  const Aabb bounds{{-45, -45, 0}, {45, 45, 8}};
   auto map = std::make_unique<OccupancyMap>(MapParams{});
+  map->trackKnownVolume(bounds);
   Eigen::Vector3d position;
   Eigen::Matrix3d rotation;
   int i = 0;
@@ -63,15 +67,23 @@ void BM_FramePipelineDefault(benchmark::State& state) {
     if (i % 40 == 0 && i > 0) {
       state.PauseTiming();
       map = std::make_unique<OccupancyMap>(MapParams{});
+      map->trackKnownVolume(bounds);
       state.ResumeTiming();
     }
     corridorPose(i++ % 40, position, rotation);
     camera.capture(position, rotation, frame);
-    map->insert(frame.scan);
+    if (octomap) {
+      map->insertWithOctomap(frame.scan);
+    } else {
+      map->insert(frame.scan);
+    }
+    benchmark::DoNotOptimize(map->trackedKnownVolume());
   }
-  benchmark::DoNotOptimize(map->nodeCount());
 }
+void BM_FramePipelineDefault(benchmark::State& state) { framePipeline(state, false); }
+void BM_FramePipelineDefaultOctomap(benchmark::State& state) { framePipeline(state, true); }
 BENCHMARK(BM_FramePipelineDefault)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FramePipelineDefaultOctomap)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace peacock::env

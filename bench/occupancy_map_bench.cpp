@@ -1,4 +1,5 @@
-// OctoMap insertion cost per depth frame on the paper's maze (discretized insertion).
+// OctoMap insertion cost per depth frame on the paper's maze (discretized insertion), with the
+// known-volume bookkeeping on: OccupancyMap::insert() beside OctoMap's own insertion.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -30,33 +31,58 @@ std::vector<ScanFrame> corridorFrames(int stride) {
   return frames;
 }
 
-// Inserts the flight's frames in order; the map is rebuilt (untimed) after each flight.
-void insertBench(benchmark::State& state, int stride) {
-  const std::vector<ScanFrame> frames = corridorFrames(stride);
+// Which insertion a benchmark times: OccupancyMap::insert() or OctoMap's own
+// (insertWithOctomap, what insert() was before issue 12), on the same frames.
+enum class Insertion { batched, octomap };
+
+// A fresh map that keeps its known volume in the maze's bounds, as the episode loop's does.
+std::unique_ptr<OccupancyMap> trackedMap() {
   auto map = std::make_unique<OccupancyMap>(MapParams{});
+  map->trackKnownVolume(Aabb{{-45, -45, 0}, {45, 45, 8}});
+  return map;
+}
+
+// Inserts the flight's frames in order; the map is rebuilt (untimed) after each flight.
+void insertBench(benchmark::State& state, int stride, Insertion insertion) {
+  const std::vector<ScanFrame> frames = corridorFrames(stride);
+  auto map = trackedMap();
   std::size_t i = 0;
   std::size_t points = 0;
   for (auto _ : state) {
     if (i % frames.size() == 0 && i > 0) {
       state.PauseTiming();
-      map = std::make_unique<OccupancyMap>(MapParams{});
+      map = trackedMap();
       state.ResumeTiming();
     }
     const ScanFrame& frame = frames[i++ % frames.size()];
-    map->insert(frame);
+    if (insertion == Insertion::batched) {
+      map->insert(frame);
+    } else {
+      map->insertWithOctomap(frame);
+    }
     points += frame.hits.size() + frame.free_ray_ends.size();
   }
-  benchmark::DoNotOptimize(map->nodeCount());
+  benchmark::DoNotOptimize(map->trackedKnownVolume());
   state.counters["points_per_s"] =
       benchmark::Counter(static_cast<double>(points), benchmark::Counter::kIsRate);
 }
 
-void BM_MapInsertFullResolution(benchmark::State& state) { insertBench(state, 1); }
+void BM_MapInsertFullResolution(benchmark::State& state) {
+  insertBench(state, 1, Insertion::batched);
+}
+void BM_MapInsertFullResolutionOctomap(benchmark::State& state) {
+  insertBench(state, 1, Insertion::octomap);
+}
 void BM_MapInsertDefaultStride(benchmark::State& state) {
-  insertBench(state, DepthCameraParams{}.pixel_stride);
+  insertBench(state, DepthCameraParams{}.pixel_stride, Insertion::batched);
+}
+void BM_MapInsertDefaultStrideOctomap(benchmark::State& state) {
+  insertBench(state, DepthCameraParams{}.pixel_stride, Insertion::octomap);
 }
 BENCHMARK(BM_MapInsertFullResolution)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MapInsertFullResolutionOctomap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MapInsertDefaultStride)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MapInsertDefaultStrideOctomap)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace peacock::env

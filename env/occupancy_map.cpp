@@ -10,7 +10,9 @@
 #include <string>
 #include <system_error>
 
+#include "env/batched_tree_update.hpp"
 #include "env/input_error.hpp"
+#include "env/key_box_set.hpp"
 
 namespace peacock::env {
 namespace {
@@ -62,7 +64,86 @@ void depthUpdate(octomap::OcTree& tree, const ScanFrame& frame, double max_range
   for (const Eigen::Vector3d& p : frame.free_ray_ends) clearTruncated(p);
 }
 
+// key moved by delta on every axis, saturated to the key range.
+octomap::OcTreeKey shifted(const octomap::OcTreeKey& key, int delta) {
+  octomap::OcTreeKey out;
+  for (unsigned i = 0; i < 3; ++i) {
+    out[i] = static_cast<octomap::key_type>(std::clamp(int{key[i]} + delta, 0, 0xFFFF));
+  }
+  return out;
+}
+
+// One frame's cells, reused across frames.
+struct FrameCells {
+  std::vector<octomap::OcTreeKey> end_keys;
+  KeyBoxSet end_cells;  // the end points' cells, each cast once
+  KeyBoxSet free_cells;
+  KeyBoxSet occupied_cells;
+  octomap::KeyRay ray;
+  octomap::KeySet free_set;  // the depth range model's sets (depthUpdate)
+  octomap::KeySet occupied_set;
+};
+
+// What computeDiscreteUpdate and computeUpdate (no bbx limit, maxrange > 0) compute, with the
+// same expressions in the same precision so every ray gets the same keys, into bitsets: each
+// end point is discretised to its cell centre, once per cell; a centre within max_range of
+// the origin clears its ray and marks its cell occupied; any other is cleared up to max_range.
+// Queues the updates (occupied wins over free) on batch. False, with nothing queued, when the
+// frame's box of keys is too large for the bitsets.
+bool collectEuclidean(const octomap::OcTree& tree, const ScanFrame& frame, double max_range,
+                      FrameCells& c, BatchedTreeUpdate& batch) {
+  const octomap::point3d origin = toPoint(frame.origin);
+  c.end_keys.clear();
+  c.end_keys.reserve(frame.hits.size() + frame.free_ray_ends.size());
+  octomap::OcTreeKey lo = tree.coordToKey(origin);
+  octomap::OcTreeKey hi = lo;
+  const auto addEnd = [&](const Eigen::Vector3d& p) {
+    const octomap::OcTreeKey key = tree.coordToKey(toPoint(p));
+    for (unsigned i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], key[i]);
+      hi[i] = std::max(hi[i], key[i]);
+    }
+    c.end_keys.push_back(key);
+  };
+  for (const Eigen::Vector3d& p : frame.hits) addEnd(p);
+  for (const Eigen::Vector3d& p : frame.free_ray_ends) addEnd(p);
+  // Every ray runs from the origin's cell towards its end's cell; one cell of margin covers a
+  // truncated end rounding outwards (a key outside the box would still be kept, only slower).
+  lo = shifted(lo, -1);
+  hi = shifted(hi, 1);
+  if (!c.end_cells.reset(lo, hi) || !c.free_cells.reset(lo, hi) ||
+      !c.occupied_cells.reset(lo, hi)) {
+    return false;
+  }
+  const auto clearRay = [&](const octomap::point3d& end) {
+    if (!tree.computeRayKeys(origin, end, c.ray)) return;
+    for (const octomap::OcTreeKey& key : c.ray) c.free_cells.insert(key);
+  };
+  for (const octomap::OcTreeKey& end_key : c.end_keys) {
+    if (!c.end_cells.insert(end_key)) continue;
+    const octomap::point3d p = tree.keyToCoord(end_key);
+    if ((p - origin).norm() <= max_range) {
+      clearRay(p);
+      octomap::OcTreeKey key;
+      if (tree.coordToKeyChecked(p, key)) c.occupied_cells.insert(key);
+    } else {
+      const octomap::point3d direction = (p - origin).normalized();
+      clearRay(origin + direction * static_cast<float>(max_range));
+    }
+  }
+  c.free_cells.forEach([&](const octomap::OcTreeKey& key) {
+    if (!c.occupied_cells.contains(key)) batch.add(key, false);
+  });
+  c.occupied_cells.forEach([&](const octomap::OcTreeKey& key) { batch.add(key, true); });
+  return true;
+}
+
 }  // namespace
+
+struct OccupancyMap::InsertionBuffers {
+  FrameCells cells;
+  BatchedTreeUpdate batch;
+};
 
 const char* toString(RangeModel model) {
   return model == RangeModel::depth ? "depth" : "euclidean";
@@ -102,6 +183,7 @@ OccupancyMap::OccupancyMap(const MapParams& params) : params_(params) {
   tree_->setClampingThresMax(params_.clamping_max);
   tree_->setOccupancyThres(params_.occupancy_threshold);
   cloud_ = std::make_unique<octomap::Pointcloud>();
+  buffers_ = std::make_unique<InsertionBuffers>();
 }
 
 OccupancyMap::~OccupancyMap() = default;
@@ -109,6 +191,37 @@ OccupancyMap::OccupancyMap(OccupancyMap&&) noexcept = default;
 OccupancyMap& OccupancyMap::operator=(OccupancyMap&&) noexcept = default;
 
 void OccupancyMap::insert(const ScanFrame& frame) {
+  FrameCells& cells = buffers_->cells;
+  BatchedTreeUpdate& batch = buffers_->batch;
+  if (params_.range_model == RangeModel::depth) {
+    cells.free_set.clear();
+    cells.occupied_set.clear();
+    depthUpdate(*tree_, frame, params_.max_range, cells.free_set, cells.occupied_set);
+    for (const auto& key : cells.free_set) {
+      if (cells.occupied_set.find(key) == cells.occupied_set.end()) batch.add(key, false);
+    }
+    for (const auto& key : cells.occupied_set) batch.add(key, true);
+  } else if (!collectEuclidean(*tree_, frame, params_.max_range, cells, batch)) {
+    insertWithOctomap(frame);
+    return;
+  }
+  batch.apply(*tree_);
+  if (tracking_) {
+    for (const octomap::OcTreeKey& key : batch.newlyKnown()) countNewlyKnown(key);
+  }
+}
+
+void OccupancyMap::countNewlyKnown(const octomap::OcTreeKey& key) {
+  const double voxel = params_.resolution;
+  tracked_volume_unbounded_ += voxel * voxel * voxel;
+  const octomap::point3d c = tree_->keyToCoord(key);
+  const Eigen::Vector3d centre(c.x(), c.y(), c.z());
+  const Eigen::Vector3d lo = (centre.array() - 0.5 * voxel).max(tracked_bounds_.min.array());
+  const Eigen::Vector3d hi = (centre.array() + 0.5 * voxel).min(tracked_bounds_.max.array());
+  tracked_volume_ += (hi - lo).cwiseMax(0.0).prod();
+}
+
+void OccupancyMap::insertWithOctomap(const ScanFrame& frame) {
   octomap::KeySet free_cells;
   octomap::KeySet occupied_cells;
   if (params_.range_model == RangeModel::depth) {
@@ -130,15 +243,8 @@ void OccupancyMap::insert(const ScanFrame& frame) {
   // Count in a pass of its own, before any update: updating one key creates inner nodes that
   // would make a neighbouring, still unknown key look known to search().
   if (tracking_) {
-    const double voxel = params_.resolution;
     const auto count = [&](const octomap::OcTreeKey& key) {
-      if (tree_->search(key) != nullptr) return;
-      tracked_volume_unbounded_ += voxel * voxel * voxel;
-      const octomap::point3d c = tree_->keyToCoord(key);
-      const Eigen::Vector3d centre(c.x(), c.y(), c.z());
-      const Eigen::Vector3d lo = (centre.array() - 0.5 * voxel).max(tracked_bounds_.min.array());
-      const Eigen::Vector3d hi = (centre.array() + 0.5 * voxel).min(tracked_bounds_.max.array());
-      tracked_volume_ += (hi - lo).cwiseMax(0.0).prod();
+      if (tree_->search(key) == nullptr) countNewlyKnown(key);
     };
     for (const auto& key : free_cells) {
       if (occupied_cells.find(key) == occupied_cells.end()) count(key);

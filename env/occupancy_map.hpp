@@ -12,6 +12,7 @@
 
 namespace octomap {
 class OcTree;
+class OcTreeKey;
 class Pointcloud;
 }  // namespace octomap
 
@@ -75,7 +76,16 @@ class OccupancyMap {
   /// Inserts one frame (discretized insertion, see README for why): each end point stands for
   /// its cell centre; a hit marks its cell occupied if within max_range by range_model, and
   /// otherwise, like a free-ray end, only clears its ray up to max_range.
+  /// Gives the same tree as insertWithOctomap() (tests compare them node by node), faster:
+  /// cells are deduplicated in bitsets over the frame's box of keys instead of hash sets, and
+  /// applied in one ordered pass over the tree (BatchedTreeUpdate) instead of one root-to-leaf
+  /// update, search and pruning pass per cell.
   void insert(const ScanFrame& frame);
+  /// The same insertion the way OctoMap's insertPointCloud(..., discretize = true) does it
+  /// (hash sets of keys, then updateNode per cell): the reference insert() is tested and
+  /// benchmarked against, and what insert() falls back to for a frame whose box of keys is
+  /// too large for its bitsets.
+  void insertWithOctomap(const ScanFrame& frame);
 
   /// State of the cell containing p at the finest depth (16: one voxel).
   CellState state(const Eigen::Vector3d& p) const;
@@ -115,9 +125,15 @@ class OccupancyMap {
   const octomap::OcTree& tree() const { return *tree_; }
 
  private:
+  struct InsertionBuffers;  // insert()'s key sets and update queue, reused across frames
+
+  // Adds a voxel that no node covered before to the tracked volumes.
+  void countNewlyKnown(const octomap::OcTreeKey& key);
+
   MapParams params_;
   std::unique_ptr<octomap::OcTree> tree_;
   std::unique_ptr<octomap::Pointcloud> cloud_;  // insertion buffer, reused across frames
+  std::unique_ptr<InsertionBuffers> buffers_;
   bool tracking_ = false;
   Aabb tracked_bounds_;
   double tracked_volume_ = 0.0;

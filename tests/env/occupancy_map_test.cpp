@@ -13,7 +13,10 @@
 #include <numbers>
 #include <string>
 
+#include "env/depth_camera.hpp"
+#include "env/embree_scene.hpp"
 #include "env/input_error.hpp"
+#include "env/world_loader.hpp"
 
 namespace peacock::env {
 namespace {
@@ -431,6 +434,97 @@ TEST(OccupancyMapTracking, TrackedVolumeEqualsTraversalFrameByFrame) {
     EXPECT_EQ(map.trackedKnownVolumeUnbounded(), map.knownVolume()) << "frame " << frame;
   }
   EXPECT_GT(map.trackedKnownVolume(), 10.0);
+}
+
+}  // namespace
+}  // namespace peacock::env
+
+namespace peacock::env {
+namespace {
+
+// Every node of both trees, in the same traversal order: key, depth, log-odds and whether it
+// is a leaf (pruned or not). The serialization compared besides holds the same, but a failure
+// here names the first node that differs.
+void expectSameNodes(const octomap::OcTree& a, const octomap::OcTree& b) {
+  ASSERT_EQ(a.size(), b.size());
+  auto ia = a.begin_tree();
+  auto ib = b.begin_tree();
+  std::size_t n = 0;
+  for (; ia != a.end_tree() && ib != b.end_tree(); ++ia, ++ib, ++n) {
+    ASSERT_EQ(ia.getKey(), ib.getKey()) << "node " << n;
+    ASSERT_EQ(ia.getDepth(), ib.getDepth()) << "node " << n;
+    ASSERT_EQ(ia->getLogOdds(), ib->getLogOdds()) << "node " << n;
+    ASSERT_EQ(ia.isLeaf(), ib.isLeaf()) << "node " << n;
+  }
+  EXPECT_TRUE(ia == a.end_tree() && ib == b.end_tree());
+  EXPECT_EQ(n, a.size());
+}
+
+// Frames of the maze's first corridor (as in the map benchmarks), flown low, then high and
+// turned back, then with depth noise at stride 2: overlapping views, so cells clamp, blocks
+// prune and later hits split them again.
+std::vector<ScanFrame> mazeFrames() {
+  const EmbreeScene scene(loadWorld(PEACOCK_SOURCE_DIR "/env/worlds/peacock_maze.world"));
+  DepthCamera camera(DepthCameraParams{}, scene);
+  DepthCameraParams noisy_params;
+  noisy_params.pixel_stride = 2;
+  noisy_params.noise_stddev = 0.05;
+  noisy_params.seed = 3;
+  DepthCamera noisy(noisy_params, scene);
+  std::vector<ScanFrame> frames;
+  for (int pass = 0; pass < 3; ++pass) {
+    for (int i = 0; i < 40; ++i) {
+      const Eigen::Vector3d position(-37.5 + 0.8 * i, -37.5 + 1.5 * std::sin(0.5 * i),
+                                     pass == 1 ? 6.3 : 2.0);
+      const double yaw = 0.6 * std::sin(0.35 * i) + (pass == 1 ? std::numbers::pi : 0.0);
+      const Eigen::Matrix3d rotation =
+          Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      frames.push_back((pass == 2 ? noisy : camera).capture(position, rotation).scan);
+    }
+  }
+  return frames;
+}
+
+// insert() against OctoMap's own insertion (insertWithOctomap) on the same frames: the same
+// tree after every frame (hash of the full serialization), the same tracked volumes, and at
+// the end the same nodes one by one.
+void expectBothPathsAgree(const MapParams& params, const std::vector<ScanFrame>& frames,
+                          std::size_t min_nodes) {
+  OccupancyMap fast{params};
+  OccupancyMap reference{params};
+  const Aabb bounds{{-45, -45, 0}, {45, 45, 8}};
+  fast.trackKnownVolume(bounds);
+  reference.trackKnownVolume(bounds);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    fast.insert(frames[i]);
+    reference.insertWithOctomap(frames[i]);
+    ASSERT_EQ(fast.hash(), reference.hash()) << "frame " << i;
+    ASSERT_EQ(fast.trackedKnownVolume(), reference.trackedKnownVolume()) << "frame " << i;
+    ASSERT_EQ(fast.trackedKnownVolumeUnbounded(), reference.trackedKnownVolumeUnbounded())
+        << "frame " << i;
+  }
+  EXPECT_EQ(fast.serialized(), reference.serialized());
+  expectSameNodes(fast.tree(), reference.tree());
+  EXPECT_GT(fast.nodeCount(), min_nodes);
+}
+
+TEST(OccupancyMapInsertion, SameTreeAsOctomapInsertionOnMazeFrames) {
+  expectBothPathsAgree(MapParams{}, mazeFrames(), 20000);
+}
+
+TEST(OccupancyMapInsertion, SameTreeAsOctomapInsertionWithTheDepthRangeModel) {
+  MapParams params;
+  params.range_model = RangeModel::depth;
+  expectBothPathsAgree(params, mazeFrames(), 20000);
+}
+
+TEST(OccupancyMapInsertion, SameTreeForAFrameTooLargeForTheBitsets) {
+  // A far end point makes the frame's box of keys exceed KeyBoxSet::kMaxCells: insert() then
+  // falls back to OctoMap's insertion; the next, ordinary frame updates the map it built.
+  std::vector<ScanFrame> frames{wallFrame(), wallFrame(), lineFrame()};
+  frames[1].free_ray_ends.emplace_back(3000.0, 3000.0, 3000.0);
+  frames[2].origin = Eigen::Vector3d(0.3, -0.2, 0.1);
+  expectBothPathsAgree(MapParams{}, frames, 100);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "env/batched_tree_update.hpp"
 #include "env/input_error.hpp"
 #include "env/key_box_set.hpp"
+#include "env/ray_key_walk.hpp"
 
 namespace peacock::env {
 namespace {
@@ -116,8 +117,7 @@ bool collectEuclidean(const octomap::OcTree& tree, const ScanFrame& frame, doubl
     return false;
   }
   const auto clearRay = [&](const octomap::point3d& end) {
-    if (!tree.computeRayKeys(origin, end, c.ray)) return;
-    for (const octomap::OcTreeKey& key : c.ray) c.free_cells.insert(key);
+    insertRayKeys(tree, origin, end, c.free_cells, c.ray);
   };
   for (const octomap::OcTreeKey& end_key : c.end_keys) {
     if (!c.end_cells.insert(end_key)) continue;
@@ -131,9 +131,8 @@ bool collectEuclidean(const octomap::OcTree& tree, const ScanFrame& frame, doubl
       clearRay(origin + direction * static_cast<float>(max_range));
     }
   }
-  c.free_cells.forEach([&](const octomap::OcTreeKey& key) {
-    if (!c.occupied_cells.contains(key)) batch.add(key, false);
-  });
+  c.free_cells.forEachNotIn(c.occupied_cells,
+                            [&](const octomap::OcTreeKey& key) { batch.add(key, false); });
   c.occupied_cells.forEach([&](const octomap::OcTreeKey& key) { batch.add(key, true); });
   return true;
 }

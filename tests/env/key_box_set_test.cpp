@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -75,6 +76,38 @@ TEST(KeyBoxSet, RefusesBoxesTooLargeOrInverted) {
   EXPECT_TRUE(set.reset(Key(0, 0, 0), Key(255, 255, 255)));  // 2^24 cells: the limit
   EXPECT_TRUE(set.insert(Key(255, 255, 255)));
   EXPECT_TRUE(set.contains(Key(255, 255, 255)));
+}
+
+}  // namespace
+}  // namespace peacock::env
+
+namespace peacock::env {
+namespace {
+
+TEST(KeyBoxSet, ForEachNotInSkipsTheOtherSetsKeys) {
+  KeyBoxSet a;
+  KeyBoxSet b;
+  const Key lo(1000, 2000, 3000);
+  const Key hi(1070, 2003, 3001);  // rows of 71 keys: two words each
+  ASSERT_TRUE(a.reset(lo, hi));
+  ASSERT_TRUE(b.reset(lo, hi));
+  for (int x = 1000; x <= 1070; x += 3) a.insert(Key(x, 2002, 3001));
+  for (int x = 1000; x <= 1070; x += 2) b.insert(Key(x, 2002, 3001));
+  a.insert(Key(5, 5, 5));  // outside, not in b
+  a.insert(Key(6, 6, 6));  // outside, in b
+  b.insert(Key(6, 6, 6));
+  std::set<std::tuple<int, int, int>> expected;
+  for (int x = 1000; x <= 1070; x += 3) {
+    if (x % 2 != 0) expected.insert({x, 2002, 3001});
+  }
+  expected.insert({5, 5, 5});
+  std::set<std::tuple<int, int, int>> got;
+  a.forEachNotIn(b, [&](const Key& k) { got.insert(asTuple(k)); });
+  EXPECT_EQ(got, expected);
+
+  KeyBoxSet other_box;
+  ASSERT_TRUE(other_box.reset(lo, Key(1070, 2003, 3002)));
+  EXPECT_THROW(a.forEachNotIn(other_box, [](const Key&) {}), std::logic_error);
 }
 
 }  // namespace

@@ -7,6 +7,10 @@
 #include <memory>
 #include <vector>
 
+#include <octomap/OcTree.h>
+
+#include <sstream>
+
 #include "env/depth_camera.hpp"
 #include "env/embree_scene.hpp"
 #include "env/occupancy_map.hpp"
@@ -83,6 +87,59 @@ BENCHMARK(BM_MapInsertFullResolution)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MapInsertFullResolutionOctomap)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MapInsertDefaultStride)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MapInsertDefaultStrideOctomap)->Unit(benchmark::kMillisecond);
+
+// Issue 12's other candidate, measured rather than assumed: OctoMap's own key sets, then
+// updateNode(..., lazy_eval = true) per key and, per frame, updateInnerOccupancy() and prune()
+// (lazy updates neither prune nor set inner values). No known-volume tracking, so it is timed
+// without the new-voxel searches the other Octomap benchmarks pay for. Counter same_tree: 1 when
+// the tree after the flight serializes to the same bytes as insertWithOctomap()'s.
+void BM_MapInsertDefaultStrideLazyOctomap(benchmark::State& state) {
+  const std::vector<ScanFrame> frames = corridorFrames(DepthCameraParams{}.pixel_stride);
+  const MapParams p;
+  const auto fresh = [&] {
+    auto tree = std::make_unique<octomap::OcTree>(p.resolution);
+    tree->setProbHit(p.prob_hit);
+    tree->setProbMiss(p.prob_miss);
+    tree->setClampingThresMin(p.clamping_min);
+    tree->setClampingThresMax(p.clamping_max);
+    tree->setOccupancyThres(p.occupancy_threshold);
+    return tree;
+  };
+  const auto toPoint = [](const Eigen::Vector3d& v) {
+    return octomap::point3d(static_cast<float>(v.x()), static_cast<float>(v.y()),
+                            static_cast<float>(v.z()));
+  };
+  auto tree = fresh();
+  octomap::Pointcloud cloud;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    if (i % frames.size() == 0 && i > 0) {
+      state.PauseTiming();
+      tree = fresh();
+      state.ResumeTiming();
+    }
+    const ScanFrame& frame = frames[i++ % frames.size()];
+    cloud.clear();
+    for (const auto& q : frame.hits) cloud.push_back(toPoint(q));
+    for (const auto& q : frame.free_ray_ends) cloud.push_back(toPoint(q));
+    octomap::KeySet free_cells;
+    octomap::KeySet occupied_cells;
+    tree->computeDiscreteUpdate(cloud, toPoint(frame.origin), free_cells, occupied_cells,
+                                p.max_range);
+    for (const auto& key : free_cells) tree->updateNode(key, false, true);
+    for (const auto& key : occupied_cells) tree->updateNode(key, true, true);
+    tree->updateInnerOccupancy();
+    tree->prune();
+  }
+  // The same frames, as many as the last (partial) flight had, the reference way.
+  OccupancyMap reference{p};
+  const std::size_t last = (i - 1) % frames.size() + 1;
+  for (std::size_t f = 0; f < last; ++f) reference.insertWithOctomap(frames[f]);
+  std::stringstream bytes;
+  tree->write(bytes);
+  state.counters["same_tree"] = bytes.str() == reference.serialized() ? 1.0 : 0.0;
+}
+BENCHMARK(BM_MapInsertDefaultStrideLazyOctomap)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace peacock::env

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "env/input_error.hpp"
+#include "env/resource_limits.hpp"
 
 namespace peacock::env {
 namespace {
@@ -28,14 +29,27 @@ double tanHalf(double fov_deg) { return std::tan(0.5 * fov_deg * std::numbers::p
 void DepthCameraParams::validate() const {
   if (width <= 0) fail("width", "a pixel count > 0", width);
   if (height <= 0) fail("height", "a pixel count > 0", height);
+  const std::string side_limit = std::to_string(limits::kMaxCameraSide);
+  if (width > limits::kMaxCameraSide) fail("width", "at most " + side_limit + " pixels", width);
+  if (height > limits::kMaxCameraSide) fail("height", "at most " + side_limit + " pixels", height);
   requireFov(hfov_deg, "hfov_deg");
   requireFov(vfov_deg, "vfov_deg");
   if (!std::isfinite(min_range) || min_range < 0.0) fail("min_range", "a range >= 0 m", min_range);
   if (!std::isfinite(max_range) || max_range <= 0.0) fail("max_range", "a range > 0 m", max_range);
   if (min_range >= max_range) fail("min_range", "less than max_range", min_range);
   if (!std::isfinite(rate_hz) || rate_hz <= 0.0) fail("rate_hz", "a rate > 0 Hz", rate_hz);
+  if (rate_hz > limits::kMaxCameraRate) fail("rate_hz", "at most 1000 Hz", rate_hz);
   if (pixel_stride < 1 || pixel_stride > std::min(width, height)) {
     fail("pixel_stride", "a stride in 1..min(width, height)", pixel_stride);
+  }
+  // Ray-casting cost: rays per frame times frames per second.
+  const double rays_per_second = static_cast<double>(imageWidth()) * imageHeight() * rate_hz;
+  if (rays_per_second > limits::kMaxRaysPerSecond) {
+    throw InputError("", 0, "camera.width",
+                     "expected at most 2e7 rays per second ((width / pixel_stride) x (height / "
+                     "pixel_stride) x rate_hz), got " +
+                         std::to_string(rays_per_second) +
+                         "; lower the resolution or the rate, or raise pixel_stride");
   }
   if (!std::isfinite(noise_stddev) || noise_stddev < 0.0) {
     fail("noise_stddev", "a standard deviation >= 0 m", noise_stddev);
@@ -45,6 +59,13 @@ void DepthCameraParams::validate() const {
   }
   if (!mount_translation.allFinite()) {
     throw InputError("", 0, "camera.mount_translation", "expected a finite offset");
+  }
+  // The camera sits on the vehicle: an offset past this puts it (and every ray origin) far
+  // from the body, outside the map and Embree's precision.
+  if (mount_translation.norm() > limits::kMaxMountOffset) {
+    throw InputError("", 0, "camera.mount_translation",
+                     "expected an offset of at most 10 m from the body centre, got " +
+                         std::to_string(mount_translation.norm()) + " m");
   }
   const bool orthonormal =
       mount_rotation.allFinite() &&

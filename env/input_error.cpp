@@ -6,7 +6,9 @@ namespace {
 // "file:line: field 'x': message", omitting the parts that are unknown.
 std::string formatInputError(const std::string& file, int line, const std::string& field,
                              const std::string& message) {
-  std::string text = file.empty() ? "<input>" : file;
+  // An option (field "--out") with no file is the command line's.
+  const std::string source = field.starts_with("-") ? "command line" : "<input>";
+  std::string text = file.empty() ? source : file;
   if (line > 0) text += ":" + std::to_string(line);
   text += ": ";
   if (!field.empty()) text += "field '" + field + "': ";

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <string>
 
+#include "env/resource_limits.hpp"
+
 namespace peacock::env {
 namespace {
 
@@ -51,6 +53,12 @@ std::vector<InputError> QuadrotorParams::problems(const std::string& source) con
   checkVector(out, source, "quadrotor.max_torque", max_torque, false);
   checkScalar(out, source, "quadrotor.motor_time_constant", motor_time_constant, true);
   checkScalar(out, source, "quadrotor.physics_step", physics_step, false);
+  // A step this small makes an episode billions of steps long: it would never finish.
+  if (std::isfinite(physics_step) && physics_step > 0.0 && physics_step < limits::kMinPhysicsStep) {
+    out.emplace_back(source, 0, "quadrotor.physics_step",
+                     "expected a step of at least " + str(limits::kMinPhysicsStep) + " s, got " +
+                         str(physics_step));
+  }
   if (std::isfinite(min_thrust) && std::isfinite(max_thrust) && min_thrust > max_thrust) {
     out.emplace_back(source, 0, "quadrotor.min_thrust",
                      "expected <= max_thrust (" + str(max_thrust) + "), got " + str(min_thrust));
@@ -84,6 +92,26 @@ double fastestClosedLoopPole(const QuadrotorParams& params, const ControllerGain
     fastest = std::max(fastest, 1.0 / params.motor_time_constant);
   }
   return fastest;
+}
+
+std::string fastestPoleField(const QuadrotorParams& params, const ControllerGains& gains) {
+  double fastest = -1.0;
+  std::string field;
+  const auto consider = [&](double a, double b, double c, const char* stiffness,
+                            const char* damping) {
+    const double pole = fastestRoot(a, b, c);
+    if (pole > fastest) {
+      fastest = pole;
+      field = b * b > 4.0 * a * c ? damping : stiffness;  // overdamped: the damping root leads
+    }
+  };
+  for (int i = 0; i < 3; ++i) {
+    consider(params.mass, gains.kv(i), gains.kx(i), "controller.kx", "controller.kv");
+    consider(params.inertia(i), gains.kOmega(i), gains.kR(i), "controller.kR", "controller.kOmega");
+  }
+  if (params.motor_time_constant > 0.0 && 1.0 / params.motor_time_constant > fastest)
+    field = "quadrotor.motor_time_constant";
+  return field;
 }
 
 std::vector<InputError> problems(const QuadrotorParams& params, const ControllerGains& gains,

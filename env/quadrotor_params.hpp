@@ -49,6 +49,12 @@ struct ControllerGains {
 /// Largest |lambda| of the linearised closed loop (position, attitude and motor lag poles), 1/s.
 double fastestClosedLoopPole(const QuadrotorParams& params, const ControllerGains& gains);
 
+/// The field whose value sets fastestClosedLoopPole(): "controller.kx" or "controller.kv"
+/// (position loop), "controller.kR" or "controller.kOmega" (attitude loop), or
+/// "quadrotor.motor_time_constant"; in a loop, the stiffness gain when the loop is
+/// underdamped, else the damping gain.
+std::string fastestPoleField(const QuadrotorParams& params, const ControllerGains& gains);
+
 /// RK4's stability region reaches about 2.78 along the negative real axis.
 inline constexpr double kRk4StabilityLimit = 2.78;
 

@@ -1,15 +1,27 @@
 #include "env/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
+#include <string>
 
 #include "env/input_error.hpp"
+#include "env/resource_limits.hpp"
+#include "env/takeoff.hpp"
 #include "env/yaml_fields.hpp"
 
 namespace peacock::env {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+// A number as a person writes it (6 significant digits, "2e+300" rather than 301 digits).
+std::string number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
 
 Aabb readBox(YamlFields fields) {
   Aabb box;
@@ -38,7 +50,7 @@ void validateAt(YamlFields& section, const std::string& prefix, Validate&& valid
   }
 }
 
-void readMap(YamlFields fields, MapParams& map) {
+void readMap(YamlFields& fields, MapParams& map) {
   fields.read("resolution", map.resolution);
   fields.read("prob_hit", map.prob_hit);
   fields.read("prob_miss", map.prob_miss);
@@ -59,7 +71,7 @@ void readMap(YamlFields fields, MapParams& map) {
   validateAt(fields, "map", [&] { map.validate(); });
 }
 
-void readCamera(YamlFields fields, DepthCameraParams& camera) {
+void readCamera(YamlFields& fields, DepthCameraParams& camera) {
   fields.read("width", camera.width);
   fields.read("height", camera.height);
   fields.read("hfov_deg", camera.hfov_deg);
@@ -75,7 +87,7 @@ void readCamera(YamlFields fields, DepthCameraParams& camera) {
   validateAt(fields, "camera", [&] { camera.validate(); });
 }
 
-void readVehicle(YamlFields fields, Scenario& s) {
+void readVehicle(YamlFields& fields, Scenario& s) {
   fields.read("radius", s.vehicle_radius);
   fields.read("max_speed", s.max_speed);
   fields.read("max_acceleration", s.max_acceleration);
@@ -103,7 +115,7 @@ void readVehicle(YamlFields fields, Scenario& s) {
   });
 }
 
-void readController(YamlFields fields, Scenario& s) {
+void readController(YamlFields& fields, Scenario& s) {
   ControllerGains& g = s.controller;
   fields.read("kx", g.kx);
   fields.read("kv", g.kv);
@@ -116,7 +128,87 @@ void readController(YamlFields fields, Scenario& s) {
   });
 }
 
+// The RK4 stability check needs the vehicle and the controller together. It is blamed on the
+// physics step when the file sets one, else on the gain (or motor lag) behind the fastest pole.
+void checkStepStability(YamlFields& vehicle, YamlFields& controller, const Scenario& s) {
+  const std::vector<InputError> found = problems(s.quadrotor, s.controller, vehicle.file());
+  if (found.empty()) return;
+  const std::string cause = vehicle.has("physics_step")
+                                ? "quadrotor.physics_step"
+                                : fastestPoleField(s.quadrotor, s.controller);
+  const std::string key = cause.substr(cause.find('.') + 1);
+  if (cause.starts_with("controller.")) controller.fail(key, found.front().message());
+  vehicle.fail(key, found.front().message());
+}
+
+// Cells of the map and of the free-volume reference: bounded before anything is allocated.
+void checkMapSize(YamlFields& root, YamlFields& map_fields, const Scenario& s) {
+  const double cell = s.map.resolution;
+  const Eigen::Vector3d size = s.map_bounds.size();
+  if (cell > size.minCoeff()) {
+    map_fields.fail("resolution",
+                    "expected a cell no larger than the smallest extent of "
+                    "map_bounds (" +
+                        number(size.minCoeff()) + " m), got " + number(cell) + " m");
+  }
+  if (!s.flight_volume.empty()) {
+    // The reachability flood runs on the box around the flight volume, at this cell.
+    Aabb box = s.flight_volume.front();
+    for (const Aabb& b : s.flight_volume) {
+      box.min = box.min.cwiseMin(b.min);
+      box.max = box.max.cwiseMax(b.max);
+    }
+    if (cell > box.size().minCoeff()) {
+      map_fields.fail("resolution",
+                      "expected a cell no larger than the smallest extent of the "
+                      "flight volume (" +
+                          number(box.size().minCoeff()) + " m), got " + number(cell) + " m");
+    }
+  }
+  const double cells = (size / cell).prod();
+  if (!(cells <= limits::kMaxMapCells)) {
+    map_fields.fail("resolution", "map_bounds (" + number(size.x()) + " x " + number(size.y()) +
+                                      " x " + number(size.z()) + " m) at this resolution hold " +
+                                      number(cells) +
+                                      " cells, more than the limit of 2^30; use a coarser "
+                                      "resolution or smaller map_bounds");
+  }
+  const double reach = limits::kOctomapHalfRangeCells * cell;
+  if (s.map_bounds.min.cwiseAbs().maxCoeff() >= reach ||
+      s.map_bounds.max.cwiseAbs().maxCoeff() >= reach) {
+    root.fail("map_bounds", "expected coordinates within +-" + number(reach) +
+                                " m: OctoMap addresses 32768 cells of map.resolution (" +
+                                number(cell) + " m) on either side of the origin");
+  }
+}
+
 }  // namespace
+
+void checkEpisodeLength(const Scenario& s) {
+  if (!(s.time_limit <= limits::kMaxTimeLimit)) {
+    throw InputError(s.file, 0, "time_limit",
+                     "expected at most 86400 s, got " + number(s.time_limit) + " s");
+  }
+  const double steps = s.time_limit / s.quadrotor.physics_step;
+  if (!(steps <= limits::kMaxPhysicsSteps)) {
+    throw InputError(s.file, 0, "vehicle.physics_step",
+                     "time_limit / physics_step = " + number(steps) +
+                         " steps, more than the limit of 1e8; use a larger step or a shorter "
+                         "time limit");
+  }
+  VehicleState start;
+  start.position = s.start_position;
+  TakeoffParams takeoff;
+  takeoff.altitude = s.takeoff_altitude;
+  const double climb = Takeoff(start, takeoff).climb_duration();
+  const double allowed = std::max(s.time_limit, limits::kMinTakeoffAllowance);
+  if (climb > allowed) {
+    throw InputError(s.file, 0, "takeoff_altitude",
+                     "the take-off climb takes " + number(climb) +
+                         " s, longer than the time limit (" + number(s.time_limit) +
+                         " s) and than 30 s");
+  }
+}
 
 bool Scenario::insideFlightVolume(const Eigen::Vector3d& p) const {
   return insideAny(flight_volume, p);
@@ -124,6 +216,7 @@ bool Scenario::insideFlightVolume(const Eigen::Vector3d& p) const {
 
 Scenario loadScenario(const std::filesystem::path& file) {
   const std::string name = file.string();
+  if (name.empty()) throw InputError("", 0, "", "expected a scenario file, got an empty path");
   const std::filesystem::path base = std::filesystem::absolute(file).parent_path();
   YamlFields root(loadYamlFile(name), name);
   Scenario s;
@@ -167,11 +260,23 @@ Scenario loadScenario(const std::filesystem::path& file) {
   if (!(s.time_limit > 0.0)) root.fail("time_limit", "expected a number > 0");
   if (!(s.reference_time >= 0.0)) root.fail("reference_time", "expected a number >= 0");
 
-  readVehicle(root.child("vehicle"), s);
-  readController(root.child("controller"), s);
-  readCamera(root.child("camera"), s.camera);
-  readMap(root.child("map"), s.map);
+  YamlFields vehicle = root.child("vehicle");
+  readVehicle(vehicle, s);
+  YamlFields controller = root.child("controller");
+  readController(controller, s);
+  checkStepStability(vehicle, controller, s);
+  YamlFields camera = root.child("camera");
+  readCamera(camera, s.camera);
+  YamlFields map = root.child("map");
+  readMap(map, s.map);
+  checkMapSize(root, map, s);
   root.finish();
+  try {
+    checkEpisodeLength(s);
+  } catch (const InputError& e) {
+    if (e.field().starts_with("vehicle.")) vehicle.fail(e.field().substr(8), e.message());
+    root.fail(e.field(), e.message());
+  }
 
   const Eigen::Vector3d hover(s.start_position.x(), s.start_position.y(), s.takeoff_altitude);
   if (!s.insideFlightVolume(hover)) {

@@ -50,6 +50,12 @@ struct Scenario {
   bool insideFlightVolume(const Eigen::Vector3d& p) const;
 };
 
+/// Throws InputError (file s.file, line 0) when the episode could not finish in bounded time:
+/// time_limit over limits::kMaxTimeLimit, more than limits::kMaxPhysicsSteps physics steps in
+/// the time limit, or a take-off climb longer than the time limit. loadScenario checks it;
+/// call it again after overriding the time limit.
+void checkEpisodeLength(const Scenario& s);
+
 /// Loads and validates a scenario YAML. Every problem is an InputError naming the file, the
 /// line and the field: unknown keys, wrong types, out-of-range values.
 Scenario loadScenario(const std::filesystem::path& file);

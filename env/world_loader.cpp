@@ -13,6 +13,7 @@
 #include <sdf/sdf.hh>
 
 #include "env/input_error.hpp"
+#include "env/sdf_census.hpp"
 
 namespace peacock::env {
 namespace fs = std::filesystem;
@@ -58,7 +59,9 @@ class GlobalConfigGuard {
 };
 
 // sdformat's console writes to std::cerr (sdf::Console keeps a pointer to it). The capture
-// keeps that text so the line of malformed XML can be recovered, and forwards it unchanged.
+// keeps that text so the line of malformed XML can be recovered; loadWorld forwards it only
+// when the world loads, so a bad world prints one message, not sdformat's (and its URDF
+// fallback's) lines before it.
 class CerrCapture {
  public:
   CerrCapture() : previous_(std::cerr.rdbuf(buffer_.rdbuf())) {}
@@ -66,13 +69,12 @@ class CerrCapture {
   CerrCapture(const CerrCapture&) = delete;
   CerrCapture& operator=(const CerrCapture&) = delete;
 
-  // Restores std::cerr, forwards what was captured and returns it.
+  // Restores std::cerr and returns what was captured.
   std::string release() {
     if (previous_ != nullptr) {
       std::cerr.rdbuf(previous_);
       previous_ = nullptr;
       text_ = buffer_.str();
-      std::cerr << text_;
     }
     return text_;
   }
@@ -272,8 +274,15 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
     default: {
       Context where = locate(geometry_element, context.file, field + "/geometry");
       if (where.line == 0) where.line = context.line;
-      fail(where, std::string("unsupported geometry: ") + geometryName(type) + " in model " +
-                      model + " (supported: box, cylinder, sphere, plane)");
+      std::string what = geometryName(type);
+      if (type == sdf::GeometryType::EMPTY) {
+        // sdformat keeps an element it does not know as a child: name it, not "empty".
+        what = "none given";
+        if (geometry_element && geometry_element->GetFirstElement())
+          what = "<" + geometry_element->GetFirstElement()->GetName() + ">";
+      }
+      fail(where, "unsupported geometry: " + what + " in model " + model +
+                      " (supported: box, cylinder, sphere, plane)");
     }
   }
   if (!shape.pose.matrix().allFinite()) fail(context, "pose is not finite");
@@ -333,6 +342,7 @@ World loadWorld(const fs::path& file, const std::vector<fs::path>& model_paths) 
   for (const fs::path& dir : model_paths) dirs.push_back(fs::absolute(dir, ec));
   for (const fs::path& dir : modelPathsFromEnvironment()) dirs.push_back(fs::absolute(dir, ec));
   const auto find = [dirs](const std::string& uri) { return resolveModelUri(uri, dirs); };
+  checkSdfCensus(file, find);  // bounded before sdformat allocates anything
 
   sdf::Root root;
   sdf::Errors errors;
@@ -366,6 +376,7 @@ World loadWorld(const fs::path& file, const std::vector<fs::path>& model_paths) 
   } else {
     throw InputError(name, 0, "sdf", "expected a <world> or a <model>");
   }
+  std::cerr << console;  // sdformat's warnings about a world that loaded
   return world;
 }
 

@@ -264,6 +264,17 @@ TEST(DepthCameraParams, RejectsEachBadField) {
   EXPECT_EQ(with([](auto& p) { p.mount_rotation = -Eigen::Matrix3d::Identity(); }),
             "camera.mount_rotation");
   EXPECT_EQ(with([](auto& p) { p.pixel_stride = 1; }), "<no error>");
+  // Issue 14: resource bounds (a 1e20 m mount aborted inside Embree).
+  EXPECT_EQ(with([](auto& p) { p.mount_translation.x() = 1e20; }), "camera.mount_translation");
+  EXPECT_EQ(with([](auto& p) { p.mount_translation.z() = 10.5; }), "camera.mount_translation");
+  EXPECT_EQ(with([](auto& p) { p.width = 20000; }), "camera.width");
+  EXPECT_EQ(with([](auto& p) { p.height = 20000; }), "camera.height");
+  EXPECT_EQ(with([](auto& p) { p.rate_hz = 2000.0; }), "camera.rate_hz");
+  EXPECT_EQ(with([](auto& p) {
+              p.width = p.height = 16000;
+              p.pixel_stride = 1;
+            }),
+            "camera.width");
 
   const EmbreeScene scene(World{});
   DepthCameraParams bad;

@@ -18,5 +18,12 @@ TEST(InputError, OmitsUnknownLineAndField) {
   EXPECT_STREQ(error.what(), "w.world: file not found");
 }
 
+// Issue 14: an option's error read "<input>: field '--out': ...".
+TEST(InputError, AnOptionWithoutAFileIsTheCommandLines) {
+  EXPECT_STREQ(InputError("", 0, "--out", "expected a folder").what(),
+               "command line: field '--out': expected a folder");
+  EXPECT_STREQ(InputError("", 0, "speed", "too fast").what(), "<input>: field 'speed': too fast");
+}
+
 }  // namespace
 }  // namespace peacock::env

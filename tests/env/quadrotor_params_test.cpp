@@ -154,5 +154,31 @@ TEST(QuadrotorParams, StiffGainsOrFastMotorsShrinkTheStableStep) {
   EXPECT_EQ(thrownField(fast_motor, ControllerGains{}), "");
 }
 
+// Issue 14: 1e-9 s was accepted and an episode never finished.
+TEST(QuadrotorParams, PhysicsStepBelowTheLowerBoundIsRefused) {
+  QuadrotorParams tiny;
+  tiny.physics_step = 1e-9;
+  EXPECT_EQ(thrownField(tiny, ControllerGains{}), "quadrotor.physics_step");
+  QuadrotorParams small;
+  small.physics_step = 1e-5;
+  EXPECT_EQ(thrownField(small, ControllerGains{}), "");
+}
+
+TEST(QuadrotorParams, FastestPoleFieldNamesTheGainBehindThePole) {
+  const QuadrotorParams params;
+  ControllerGains stiff;
+  stiff.kx.setConstant(1e9);
+  EXPECT_EQ(fastestPoleField(params, stiff), "controller.kx");
+  ControllerGains damped;
+  damped.kv.setConstant(1e6);
+  EXPECT_EQ(fastestPoleField(params, damped), "controller.kv");
+  ControllerGains attitude;
+  attitude.kR.setConstant(1e9);
+  EXPECT_EQ(fastestPoleField(params, attitude), "controller.kR");
+  QuadrotorParams fast_motor;
+  fast_motor.motor_time_constant = 1e-6;
+  EXPECT_EQ(fastestPoleField(fast_motor, ControllerGains{}), "quadrotor.motor_time_constant");
+}
+
 }  // namespace
 }  // namespace peacock::env

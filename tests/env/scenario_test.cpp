@@ -196,5 +196,109 @@ TEST(Scenario, HoverPointOutsideFlightVolumeIsRejected) {
   EXPECT_NE(errorOf("takeoff_altitude: 20\n").find("field 'takeoff_altitude'"), std::string::npos);
 }
 
+// Issue 14: sizes that drive memory or time are refused with the file, the field and the
+// limit, before anything is allocated (these used to end in std::bad_alloc, a hang or an
+// Embree assertion).
+// The InputError message of the minimal scenario with other map bounds (the flight volume
+// stays the maze's), or "".
+std::string errorWithMapBounds(const std::string& bounds, const std::string& extra) {
+  std::string text = kMinimal;
+  const std::string maze_bounds = "{min: [-45, -45, 0], max: [45, 45, 8]}";
+  text.replace(text.find(maze_bounds), maze_bounds.size(), bounds);
+  const ScenarioFile file(text + "flight_volume: [" + maze_bounds + "]\n" + extra);
+  try {
+    loadScenario(file.path());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioLimits, MapCellsBeyondTheLimitNameTheResolution) {
+  const std::string fine = errorOf("map: {resolution: 1.0e-9}\n");
+  EXPECT_NE(fine.find(".yaml:"), std::string::npos) << fine;
+  EXPECT_NE(fine.find("field 'map.resolution'"), std::string::npos) << fine;
+  EXPECT_NE(fine.find("2^30"), std::string::npos) << fine;
+  const std::string huge =
+      errorWithMapBounds("{min: [-1e300, -1e300, 0], max: [1e300, 1e300, 8]}", "");
+  EXPECT_NE(huge.find("field 'map.resolution'"), std::string::npos) << huge;
+  EXPECT_NE(huge.find("map_bounds ("), std::string::npos) << huge;
+}
+
+TEST(ScenarioLimits, MapBoundsBeyondOctomapRangeAreRefused) {
+  // 1 m cells over 40 km: few enough cells, but OctoMap only addresses +-32768 cells.
+  const std::string message =
+      errorWithMapBounds("{min: [-40000, 0, 0], max: [-39990, 10, 8]}", "map: {resolution: 1.0}\n");
+  EXPECT_NE(message.find("field 'map_bounds'"), std::string::npos) << message;
+  EXPECT_EQ(
+      errorWithMapBounds("{min: [-30000, 0, 0], max: [-29990, 10, 8]}", "map: {resolution: 1.0}\n"),
+      "");
+}
+
+TEST(ScenarioLimits, ResolutionLargerThanTheBoundsIsBlamedOnMapResolutionInTheFile) {
+  const std::string message = errorOf("map: {resolution: 20}\n");
+  EXPECT_NE(message.find(".yaml:"), std::string::npos) << message;
+  EXPECT_NE(message.find("field 'map.resolution'"), std::string::npos) << message;
+  EXPECT_EQ(message.find("<input>"), std::string::npos) << message;
+}
+
+TEST(ScenarioLimits, TinyPhysicsStepIsRefused) {
+  const std::string message = errorOf("vehicle: {physics_step: 1.0e-9}\n");
+  EXPECT_NE(message.find("field 'vehicle.physics_step'"), std::string::npos) << message;
+  EXPECT_NE(message.find("at least 1e-05"), std::string::npos) << message;
+}
+
+TEST(ScenarioLimits, UnstablePhysicsStepIsAVehicleFieldOfTheFile) {
+  const std::string message = errorOf("vehicle: {physics_step: 0.5}\n");
+  EXPECT_NE(message.find(".yaml:"), std::string::npos) << message;
+  EXPECT_NE(message.find("field 'vehicle.physics_step'"), std::string::npos) << message;
+  EXPECT_NE(message.find("RK4"), std::string::npos) << message;
+}
+
+TEST(ScenarioLimits, ExtremeGainIsBlamedOnTheGainNotThePhysicsStep) {
+  const std::string message = errorOf("controller: {kx: [1e9, 1e9, 1e9]}\n");
+  EXPECT_NE(message.find("field 'controller.kx'"), std::string::npos) << message;
+  EXPECT_EQ(message.find("physics_step'"), std::string::npos) << message;
+}
+
+TEST(ScenarioLimits, TakeoffLongerThanTheTimeLimitIsRefused) {
+  const std::string message = errorOf(
+      "flight_volume: [{min: [-45, -45, 0], max: [45, 45, 2000]}]\ntakeoff_altitude: 1000\n"
+      "time_limit: 1\n");
+  EXPECT_NE(message.find("field 'takeoff_altitude'"), std::string::npos) << message;
+  EXPECT_NE(message.find("take-off climb"), std::string::npos) << message;
+  // A short episode still takes off to the usual 2 m (3.3 s of climb).
+  EXPECT_EQ(errorOf("time_limit: 1\n"), "");
+}
+
+TEST(ScenarioLimits, TimeLimitAndStepCountAreBounded) {
+  EXPECT_NE(errorOf("time_limit: 1e6\n").find("field 'time_limit'"), std::string::npos);
+  const std::string steps = errorOf("time_limit: 80000\nvehicle: {physics_step: 0.0001}\n");
+  EXPECT_NE(steps.find("field 'vehicle.physics_step'"), std::string::npos) << steps;
+  EXPECT_NE(steps.find("1e8"), std::string::npos) << steps;
+}
+
+TEST(ScenarioLimits, CameraMountFarFromTheBodyIsRefused) {
+  for (const char* offset : {"1e20", "1e6", "11"}) {
+    const std::string message =
+        errorOf(std::string("camera: {mount_translation: [") + offset + ", 0, 0]}\n");
+    EXPECT_NE(message.find("field 'camera.mount_translation'"), std::string::npos) << message;
+  }
+  EXPECT_EQ(errorOf("camera: {mount_translation: [0.2, 0, 0.1]}\n"), "");
+}
+
+TEST(ScenarioLimits, AbsurdCameraSizesAreRefused) {
+  EXPECT_NE(errorOf("camera: {width: 100000, height: 480}\n").find("field 'camera.width'"),
+            std::string::npos);
+  // 16000 x 16000 at stride 1 and 10 Hz: 2.56e9 rays per second.
+  const std::string rays = errorOf("camera: {width: 16000, height: 16000, pixel_stride: 1}\n");
+  EXPECT_NE(rays.find("rays per second"), std::string::npos) << rays;
+  EXPECT_NE(errorOf("camera: {rate_hz: 1e6}\n").find("field 'camera.rate_hz'"), std::string::npos);
+  // Full resolution of the paper's camera is fine.
+  EXPECT_EQ(errorOf("camera: {pixel_stride: 1}\n"), "");
+}
+
+TEST(ScenarioLimits, EmptyPathIsAnInputError) { EXPECT_THROW(loadScenario(""), InputError); }
+
 }  // namespace
 }  // namespace peacock::env

@@ -7,12 +7,16 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <map>
 #include <numbers>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include <unistd.h>
 #include <sdf/ParserConfig.hh>
 
 #include "env/input_error.hpp"
@@ -250,6 +254,32 @@ TEST(WorldLoaderError, NanBoxSize) {
   EXPECT_EQ(error.file(), kData + "nan_size.world");
   EXPECT_EQ(error.line(), 11);
   EXPECT_NE(error.field().find("size"), std::string::npos) << error.field();
+}
+
+// Issue 14: sdformat's own console lines (a coloured error, then its URDF fallback's "missing
+// 'robot' element") came before the real message.
+TEST(WorldLoaderError, BadWorldPrintsNothingBesidesTheError) {
+  std::ostringstream console;
+  std::streambuf* const previous = std::cerr.rdbuf(console.rdbuf());
+  const InputError error = loadError(kData + "nan_size.world");
+  std::cerr.rdbuf(previous);
+  EXPECT_EQ(console.str(), "");
+  EXPECT_NE(error.field().find("size"), std::string::npos);
+}
+
+// Issue 14: an element sdformat does not know inside <geometry> was "unsupported geometry:
+// empty".
+TEST(WorldLoaderError, UnknownGeometryElementIsNamed) {
+  const fs::path file = fs::temp_directory_path() /
+                        ("peacock_unknown_geometry_" + std::to_string(::getpid()) + ".world");
+  std::ofstream(file) << "<?xml version=\"1.0\"?>\n<sdf version=\"1.6\"><world name=\"w\">"
+                         "<model name=\"m\"><static>true</static><link name=\"l\">"
+                         "<collision name=\"c\"><geometry><blob><size>1</size></blob></geometry>"
+                         "</collision></link></model></world></sdf>\n";
+  const InputError error = loadError(file.string());
+  fs::remove(file);
+  EXPECT_NE(error.message().find("unsupported geometry: <blob>"), std::string::npos)
+      << error.what();
 }
 
 // --- the paper maze ---

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <cstdint>
+
+// Upper (and a few lower) bounds on every input size that drives memory or time. Inputs past
+// them are refused as env::InputError (exit 2) before anything is allocated, naming the field,
+// the value and the limit. README "Bad input and resource limits" lists them with their
+// reasons; each is far above what the shipped scenarios use.
+namespace peacock::env::limits {
+
+// Camera. One Embree ray per decimated pixel per frame.
+inline constexpr int kMaxCameraSide = 16384;      // pixels, camera.width and camera.height
+inline constexpr double kMaxCameraRate = 1000.0;  // Hz, camera.rate_hz
+inline constexpr double kMaxRaysPerSecond = 2e7;  // decimated rays x rate (paper: 1.92e5)
+inline constexpr double kMaxMountOffset = 10.0;   // m, |camera.mount_translation|
+
+// Map. OctoMap addresses 2^15 cells on either side of the origin per axis; the free-volume
+// reference visits every cell of map_bounds.
+inline constexpr double kOctomapHalfRangeCells = 32768.0;
+inline constexpr double kMaxMapCells = 1073741824.0;  // 2^30 cells of map_bounds at resolution
+
+// Vehicle and episode.
+inline constexpr double kMinPhysicsStep = 1e-5;   // s, vehicle.physics_step
+inline constexpr double kMaxTimeLimit = 86400.0;  // s, time_limit (one day of flight)
+inline constexpr double kMaxPhysicsSteps = 1e8;   // time_limit / physics_step
+// s: the take-off climb may last as long as the time limit, or this long when that is shorter
+// (short test episodes still take off to 2 m).
+inline constexpr double kMinTakeoffAllowance = 30.0;
+
+// SDF worlds, counted over the document and every include before sdformat loads it (sdformat
+// needs about 2.4 MB per model and 170 kB per collision while loading).
+inline constexpr int kMaxWorldModels = 500;
+inline constexpr int kMaxWorldCollisions = 5000;
+inline constexpr int kMaxIncludeDepth = 16;
+inline constexpr std::uintmax_t kMaxWorldFileBytes = 64ull << 20;
+
+// Command line and small input files.
+inline constexpr std::uintmax_t kMaxWaypointFileBytes = 16ull << 20;
+inline constexpr double kMaxWaypointCoordinate = 1e6;  // m, |x|, |y|, |z| of a waypoint
+inline constexpr double kMinFlySpeed = 0.01;           // m/s, fly --speed
+inline constexpr double kMaxFlySpeed = 100.0;          // m/s, fly --speed
+inline constexpr int kMaxSuiteSeeds = 100000;          // suite --seeds, a suite file's seeds
+inline constexpr int kMaxSuiteEpisodes = 100000;       // a suite file's expanded grid
+
+}  // namespace peacock::env::limits

@@ -4,13 +4,17 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <ostream>
+#include <sstream>
 
 #include "bench/episode_files.hpp"
 #include "bench/episode_runner.hpp"
+#include "bench/planner_context.hpp"
 #include "bench/scenario_overrides.hpp"
 #include "bench/simulated_world.hpp"
 #include "bench/suite.hpp"
@@ -20,6 +24,7 @@
 #include "bench/suite_runner.hpp"
 #include "bench/waypoint_path.hpp"
 #include "env/input_error.hpp"
+#include "env/resource_limits.hpp"
 #include "env/scenario.hpp"
 #include "env/yaml_fields.hpp"
 #include "metrics/atomic_file.hpp"
@@ -59,6 +64,46 @@ ScenarioOverrides overridesOf(const EpisodeArgs& args) {
   return o;
 }
 
+// A number option must be a finite number: "nan" and "inf" would otherwise pass as values
+// (a NaN override even reads as "not given").
+const CLI::Validator kFiniteNumber(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double value = std::strtod(text.c_str(), &end);
+      if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value))
+        return "expected a finite number, got '" + text + "'";
+      return "";
+    },
+    "NUMBER");
+
+// A seed is an unsigned 64-bit integer in decimal: no sign, no wrap-around, not empty.
+const CLI::Validator kSeedNumber(
+    [](std::string& text) -> std::string {
+      std::uint64_t value = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (text.empty() || error != std::errc() || end != text.data() + text.size())
+        return "expected an unsigned 64-bit integer (0 to 18446744073709551615), got '" + text +
+               "'";
+      return "";
+    },
+    "UINT64");
+
+// The input file options must name something before anything is loaded.
+void requirePath(const std::string& path, const std::string& option) {
+  if (path.empty()) throw env::InputError("", 0, option, "expected a file, got an empty path");
+}
+
+// The planner is named on the command line, not in the parameter file: an unknown name is
+// the option's error.
+void requirePlannerName(const std::string& name) {
+  const std::vector<std::string> names = planners::plannerNames();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw env::InputError("", 0, "--planner",
+                        "unknown planner '" + name + "'; known planners: " + known);
+}
+
 void addEpisodeOptions(CLI::App& command, EpisodeArgs& args) {
   command
       .add_option("--scenario", args.scenario, "scenario YAML (e.g. env/scenarios/paper_maze.yaml)")
@@ -68,7 +113,8 @@ void addEpisodeOptions(CLI::App& command, EpisodeArgs& args) {
                      "is also searched)");
   command.add_option("--mode", args.mode, "vehicle model")
       ->check(CLI::IsMember({"kinematic", "dynamic"}));
-  command.add_option("--seed", args.seed, "episode seed (recorded in every result)");
+  command.add_option("--seed", args.seed, "episode seed (recorded in every result)")
+      ->check(kSeedNumber);
   command.add_option("--out", args.out_dir, "output folder for episode.json, CSVs and map.bt")
       ->required();
 }
@@ -82,6 +128,8 @@ env::Scenario loadScenarioWith(const std::string& file,
 }
 
 SimulatedWorld prepareWorld(const EpisodeArgs& args) {
+  requirePath(args.scenario, "--scenario");
+  checkEpisodeFolder(args.out_dir, "--out");  // before the episode flies, not after
   env::Scenario scenario = loadScenarioWith(args.scenario, args.model_paths);
   overridesOf(args).applyTo(scenario);
   return loadSimulatedWorld(scenario);
@@ -128,9 +176,12 @@ void printSummary(const EpisodeOutput& output, const std::string& out_dir, std::
 
 int flyCommand(const EpisodeArgs& args, const std::string& waypoints, double speed,
                std::ostream& out) {
-  if (!(speed > 0.0)) throw env::InputError("", 0, "--speed", "expected a number > 0");
+  if (!(speed >= env::limits::kMinFlySpeed && speed <= env::limits::kMaxFlySpeed))
+    throw env::InputError("", 0, "--speed", "expected a speed in [0.01, 100] m/s");
+  requirePath(waypoints, "--waypoints");
+  const std::vector<Eigen::Vector3d> points = loadWaypoints(waypoints);
   const SimulatedWorld world = prepareWorld(args);
-  const env::Trajectory path = waypointTrajectory(loadWaypoints(waypoints), speed);
+  const env::Trajectory path = waypointTrajectory(points, speed);
   planners::ScriptedPlanner planner(path);
   EpisodeOptions options = episodeOptions(args);
   options.planner_params_yaml = "{waypoints: " + waypoints + "}";
@@ -158,6 +209,7 @@ int runCommand(const EpisodeArgs& args, const std::string& planner_name,
   if (!params_file.empty() && !params_text.empty())
     throw env::InputError("", 0, "--planner-params-yaml",
                           "give --planner-params or --planner-params-yaml, not both");
+  requirePlannerName(planner_name);
   const SimulatedWorld world = prepareWorld(args);
   YAML::Node params_node;
   if (!params_file.empty()) params_node = env::loadYamlFile(params_file);
@@ -169,8 +221,14 @@ int runCommand(const EpisodeArgs& args, const std::string& planner_name,
                             std::string("expected a YAML mapping: ") + e.what());
     }
   }
-  env::YamlFields params(params_node, params_file.empty() ? "--planner-params" : params_file);
+  const std::string params_label = params_file.empty() ? "--planner-params" : params_file;
+  env::YamlFields params(params_node, params_label);
   const std::unique_ptr<planners::Planner> planner = planners::createPlanner(planner_name, params);
+  {
+    env::YamlFields probe_params(params_node, params_label);
+    checkPlannerSetup(*planners::createPlanner(planner_name, probe_params), world.scenario,
+                      params_label);
+  }
   EpisodeOptions options = episodeOptions(args);
   options.planner_params_yaml = params_node ? YAML::Dump(params_node) : "{}";
   options.snapshot_time = snapshot_at;
@@ -206,6 +264,21 @@ struct SuiteArgs {
 
 int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
   if (args.seeds < 1) throw env::InputError("", 0, "--seeds", "expected at least 1 episode");
+  if (args.seeds > env::limits::kMaxSuiteSeeds)
+    throw env::InputError("", 0, "--seeds",
+                          "expected at most " + std::to_string(env::limits::kMaxSuiteSeeds) +
+                              " episodes per mode, got " + std::to_string(args.seeds));
+  requirePath(args.scenario, "--scenario");
+  requirePlannerName(args.planner);
+  checkEpisodeFolder(args.out_dir, "--out");
+  if (args.modes.empty() ||
+      std::any_of(args.modes.begin(), args.modes.end(),
+                  [](const std::string& m) { return m != "kinematic" && m != "dynamic"; })) {
+    std::string given;
+    for (std::size_t i = 0; i < args.modes.size(); ++i) given += (i ? "," : "") + args.modes[i];
+    throw env::InputError("", 0, "--modes",
+                          "expected kinematic, dynamic or kinematic,dynamic, got '" + given + "'");
+  }
   if (!std::isfinite(args.start_jitter) || (args.start_jitter < 0.0 && args.start_jitter != -1.0))
     throw env::InputError("", 0, "--start-jitter", "expected a finite distance >= 0 m");
   if ((args.yaw_jitter < 0.0 && args.yaw_jitter != -1.0) || args.yaw_jitter > 180.0)
@@ -235,6 +308,7 @@ int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
     return planners::createPlanner(args.planner, fields);
   };
   spec.planner_params_yaml = params_node ? YAML::Dump(params_node) : "{}";
+  spec.planner_params_label = params_label;
   if (scenario.start_jitter_position == 0.0 && scenario.start_jitter_yaw == 0.0 &&
       scenario.camera.noise_stddev == 0.0) {
     err << "note: start jitter and camera noise are 0, so a deterministic planner flies the same "
@@ -356,7 +430,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   CLI::App* fly = app.add_subcommand("fly", "fly a scripted waypoint path with the camera on");
   addEpisodeOptions(*fly, fly_args);
   fly->add_option("--waypoints", waypoints, "CSV of x,y,z waypoints")->required();
-  fly->add_option("--speed", speed, "cruise speed along the path, m/s");
+  fly->add_option("--speed", speed, "cruise speed along the path, m/s")->check(kFiniteNumber);
 
   EpisodeArgs run_args;
   std::string planner_name = "peacock";
@@ -368,17 +442,22 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   std::string params_text;
   run->add_option("--planner-params-yaml", params_text,
                   "planner parameters as inline YAML (e.g. '{speed: 3}'; what suites pass)");
-  run->add_option("--time-limit", run_args.time_limit, "override the scenario's time_limit (s)");
+  run->add_option("--time-limit", run_args.time_limit, "override the scenario's time_limit (s)")
+      ->check(kFiniteNumber);
   run->add_option("--start-jitter", run_args.start_jitter,
-                  "override start.jitter_position: start x, y uniform in +-this many m");
+                  "override start.jitter_position: start x, y uniform in +-this many m")
+      ->check(kFiniteNumber);
   run->add_option("--yaw-jitter", run_args.yaw_jitter,
-                  "override start.jitter_yaw_deg: start yaw uniform in +-this many degrees");
+                  "override start.jitter_yaw_deg: start yaw uniform in +-this many degrees")
+      ->check(kFiniteNumber);
   run->add_option("--camera-noise", run_args.camera_noise,
-                  "override camera.noise_stddev: depth noise standard deviation (m)");
+                  "override camera.noise_stddev: depth noise standard deviation (m)")
+      ->check(kFiniteNumber);
   double snapshot_at = -1.0;
   run->add_option("--snapshot-at", snapshot_at,
                   "also save the first planning cycle at or after this episode time (s) as "
-                  "snapshot.yaml + snapshot.ot, for benchmarks");
+                  "snapshot.yaml + snapshot.ot, for benchmarks")
+      ->check(kFiniteNumber);
 
   SuiteArgs suite_args;
   CLI::App* suite = app.add_subcommand(
@@ -392,15 +471,22 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
                     "extra folder to resolve model:// includes (repeatable)");
   suite->add_option("--planner", suite_args.planner, "planner name");
   suite->add_option("--planner-params", suite_args.params_file, "planner parameter YAML");
-  suite->add_option("--modes", suite_args.modes, "vehicle models (default: both)")
-      ->check(CLI::IsMember({"kinematic", "dynamic"}))
-      ->delimiter(',');
+  std::string suite_modes;
+  // One comma-separated word, split here: with CLI11's delimiter an empty item ("--modes ,")
+  // took the next option as a mode.
+  suite->add_option("--modes", suite_modes,
+                    "vehicle models, comma-separated: kinematic,dynamic (the default)");
   suite->add_option("--seeds", suite_args.seeds, "number of episodes per mode (default 10)");
-  suite->add_option("--first-seed", suite_args.first_seed, "seed of the first episode");
-  suite->add_option("--start-jitter", suite_args.start_jitter,
-                    "start x, y uniform in +-this many m (default: the scenario's)");
-  suite->add_option("--yaw-jitter", suite_args.yaw_jitter,
-                    "start yaw uniform in +-this many degrees (default: the scenario's)");
+  suite->add_option("--first-seed", suite_args.first_seed, "seed of the first episode")
+      ->check(kSeedNumber);
+  suite
+      ->add_option("--start-jitter", suite_args.start_jitter,
+                   "start x, y uniform in +-this many m (default: the scenario's)")
+      ->check(kFiniteNumber);
+  suite
+      ->add_option("--yaw-jitter", suite_args.yaw_jitter,
+                   "start yaw uniform in +-this many degrees (default: the scenario's)")
+      ->check(kFiniteNumber);
   suite->add_option("--out", suite_args.out_dir, "(older form) output folder");
 
   SuiteFileArgs suite_run_args;
@@ -463,6 +549,13 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   suite_episode->add_option("run_args", episode_job.run_args, "peacock-bench run arguments")
       ->required();
 
+  // CLI11 reads an unknown first word as an extra argument ("A subcommand is required").
+  if (!args.empty() && !args.front().starts_with("-") && args.front() != "fly" &&
+      args.front() != "run" && args.front() != "suite") {
+    err << "peacock-bench: unknown command '" << args.front()
+        << "' (expected fly, run or suite; see --help)\n";
+    return env::kBadInputExitStatus;
+  }
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   try {
     app.parse(reversed);
@@ -492,6 +585,12 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
       return suiteEpisodeCommand(episode_job, err);
     }
     if (*suite) {
+      if (suite->count("--modes") > 0) {
+        suite_args.modes.clear();
+        std::stringstream items(suite_modes);
+        for (std::string item; std::getline(items, item, ',');) suite_args.modes.push_back(item);
+        if (suite_modes.empty() || suite_modes.back() == ',') suite_args.modes.push_back("");
+      }
       if (suite_args.scenario.empty() || suite_args.out_dir.empty())
         throw env::InputError("", 0, "suite",
                               "expected a subcommand (run, plan, report) or --scenario and --out");

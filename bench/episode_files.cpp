@@ -1,6 +1,10 @@
 #include "bench/episode_files.hpp"
 
+#include <stdexcept>
+#include <system_error>
+
 #include "bench/silenced_stderr.hpp"
+#include "env/input_error.hpp"
 #include "metrics/atomic_file.hpp"
 #include "metrics/build_info.hpp"
 #include "metrics/episode_json.hpp"
@@ -8,6 +12,12 @@
 #include "metrics/number_format.hpp"
 
 namespace peacock::bench {
+namespace {
+
+constexpr const char* kStagingFolder = ".writing";
+
+}  // namespace
+
 std::string traceCsv(const std::vector<TraceSample>& trace) {
   std::string out = "time_s,x,y,z,vx,vy,vz,yaw,ref_x,ref_y,ref_z\n";
   for (const TraceSample& s : trace) {
@@ -31,18 +41,77 @@ std::string traceCsv(const std::vector<TraceSample>& trace) {
   return out;
 }
 
+const std::vector<std::string>& episodeFileNames() {
+  static const std::vector<std::string> names = {"episode.json", "timing.json", "volume.csv",
+                                                 "trace.csv",    "map.bt",      "snapshot.yaml",
+                                                 "snapshot.ot",  kStagingFolder};
+  return names;
+}
+
+void checkEpisodeFolder(const std::filesystem::path& dir, const std::string& field) {
+  namespace fs = std::filesystem;
+  const auto fail = [&](const std::string& message) {
+    throw env::InputError("", 0, field, message);
+  };
+  if (dir.empty()) fail("expected a folder, got an empty path");
+  for (const fs::path& part : dir) {
+    if (part.string().size() > 255)
+      fail("expected names of at most 255 bytes, got one of " +
+           std::to_string(part.string().size()));
+  }
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) fail("'" + dir.string() + "' exists and is not a folder");
+    for (const std::string& name : episodeFileNames()) {
+      if (name == kStagingFolder) continue;  // cleared before writing
+      for (const fs::path& file : {dir / name, dir / (name + ".tmp")}) {
+        if (fs::exists(fs::symlink_status(file, ec)) && !fs::is_regular_file(file, ec))
+          fail("'" + file.string() + "' exists and is not a file");
+      }
+    }
+    return;
+  }
+  for (fs::path up = fs::absolute(dir, ec).parent_path(); !up.empty(); up = up.parent_path()) {
+    if (fs::exists(up, ec)) {
+      if (!fs::is_directory(up, ec)) fail("'" + up.string() + "' exists and is not a folder");
+      return;
+    }
+    if (up == up.root_path()) return;
+  }
+}
+
 void writeEpisodeFiles(const std::filesystem::path& dir, const EpisodeOutput& output) {
-  std::filesystem::create_directories(dir);
-  metrics::writeFileAtomically(dir / "episode.json",
+  namespace fs = std::filesystem;
+  const fs::path staging = dir / kStagingFolder;
+  fs::remove_all(staging);
+  fs::create_directories(staging);
+  std::vector<std::string> written = {"episode.json", "timing.json", "volume.csv", "trace.csv",
+                                      "map.bt"};
+  metrics::writeFileAtomically(staging / "episode.json",
                                metrics::episodeJson(output.record, metrics::currentBuildInfo()));
-  metrics::writeFileAtomically(dir / "timing.json", metrics::timingJson(output.timing));
-  metrics::writeFileAtomically(dir / "volume.csv", metrics::volumeSeriesCsv(output.volume_series));
-  metrics::writeFileAtomically(dir / "trace.csv", traceCsv(output.trace));
+  metrics::writeFileAtomically(staging / "timing.json", metrics::timingJson(output.timing));
+  metrics::writeFileAtomically(staging / "volume.csv",
+                               metrics::volumeSeriesCsv(output.volume_series));
+  metrics::writeFileAtomically(staging / "trace.csv", traceCsv(output.trace));
   {
     const SilencedStderr quiet;  // OctoMap prints " done." on every write
-    output.map->writeBinary(dir / "map.bt");
+    output.map->writeBinary(staging / "map.bt");
   }
-  if (output.snapshot) writePlanSnapshot(dir, *output.snapshot);
+  if (output.snapshot) {
+    writePlanSnapshot(staging, *output.snapshot);
+    written.insert(written.end(), {"snapshot.yaml", "snapshot.ot"});
+  }
+  // All or nothing: a folder in the way of one file stops before any is renamed.
+  for (const std::string& name : written) {
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(dir / name, ec)) && !fs::is_regular_file(dir / name, ec)) {
+      fs::remove_all(staging);
+      throw std::runtime_error("cannot write " + (dir / name).string() +
+                               ": it exists and is not a file");
+    }
+  }
+  for (const std::string& name : written) fs::rename(staging / name, dir / name);
+  fs::remove_all(staging);
 }
 
 }  // namespace peacock::bench

@@ -2,8 +2,11 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <random>
 
 #include "bench/planner_context.hpp"
@@ -95,6 +98,9 @@ class Episode {
   bool step(const env::Trajectory& trajectory, double tau, bool counted);
   void sense(const env::ReferenceSample& ref, bool counted);
   void end(const std::string& status, const std::string& detail);
+  // The first obstacle the vehicle sphere meets on the straight step from `from` to `to`.
+  std::optional<env::Collision> sweptCollision(const Eigen::Vector3d& from,
+                                               const Eigen::Vector3d& to) const;
   PlanSnapshot capture(const planners::PlanRequest& request) const;
   double episodeTime() const { return vehicle_.time() - takeoff_end_s_; }
 
@@ -138,6 +144,23 @@ PlanSnapshot Episode::capture(const planners::PlanRequest& request) const {
   return s;
 }
 
+std::optional<env::Collision> Episode::sweptCollision(const Eigen::Vector3d& from,
+                                                      const Eigen::Vector3d& to) const {
+  // A step shorter than the radius (every normal step: 5 m/s x 2 ms = 1 cm) is checked at its
+  // end only; a longer one also at points half a radius apart along it, so it cannot pass
+  // through a wall.
+  const double radius = s_.vehicle_radius;
+  const double length = (to - from).norm();
+  if (length > radius && std::isfinite(length)) {
+    const auto pieces = static_cast<int>(std::ceil(length / (0.5 * radius)));
+    for (int i = 1; i < pieces; ++i) {
+      const Eigen::Vector3d p = from + (to - from) * (static_cast<double>(i) / pieces);
+      if (auto hit = world_.collision->sphereCollides(p, radius)) return hit;
+    }
+  }
+  return world_.collision->sphereCollides(to, radius);
+}
+
 void Episode::end(const std::string& status, const std::string& detail) {
   status_ = status;
   detail_ = detail;
@@ -162,6 +185,7 @@ bool Episode::step(const env::Trajectory& trajectory, double tau, bool counted) 
   const env::ReferenceSample ref =
       options_.mode == env::VehicleMode::kinematic ? ref_end : trajectory.sample(tau);
   const double commanded_yaw = yaw_.step(ref, dt);
+  const Eigen::Vector3d before = vehicle_.state().position;
   vehicle_.step(ref, commanded_yaw);
   const env::VehicleState& state = vehicle_.state();
   if (vehicle_.diverged()) {
@@ -185,7 +209,7 @@ bool Episode::step(const env::Trajectory& trajectory, double tau, bool counted) 
     last_reference_ = ref_end;
     has_reference_ = true;
   }
-  if (const auto hit = world_.collision->sphereCollides(state.position, s_.vehicle_radius)) {
+  if (const auto hit = sweptCollision(before, state.position)) {
     ++collisions_;
     end("crashed", "collision with '" + hit->model + "'");
     return false;
@@ -245,6 +269,18 @@ EpisodeOutput Episode::run() {
     }
     if (plan.status == planners::PlanStatus::failed || plan.trajectory.empty()) {
       end("planner_failed", plan.message.empty() ? "no trajectory" : plan.message);
+      break;
+    }
+    // A reference that starts away from both the last reference and the vehicle would move
+    // a kinematic vehicle there in one step (through walls): the planner failed.
+    const Eigen::Vector3d plan_start = plan.trajectory.sample(0.0).position;
+    const double jump = std::min((plan_start - vehicle_.state().position).norm(),
+                                 has_reference_ ? (plan_start - last_reference_.position).norm()
+                                                : std::numeric_limits<double>::infinity());
+    if (!(jump <= s_.vehicle_radius)) {
+      end("planner_failed", "the trajectory starts " + std::to_string(jump) +
+                                " m away from the vehicle and its reference (more than the "
+                                "vehicle radius): a jump, not a path");
       break;
     }
     // Track the plan for replan_after seconds (at least one step), counting steps exactly.

@@ -1,5 +1,7 @@
 #include "bench/planner_context.hpp"
 
+#include "env/input_error.hpp"
+
 namespace peacock::bench {
 
 planners::PlannerContext plannerContext(const env::Scenario& scenario, std::uint64_t seed) {
@@ -15,6 +17,16 @@ planners::PlannerContext plannerContext(const env::Scenario& scenario, std::uint
   context.camera = scenario.camera;
   context.seed = seed;
   return context;
+}
+
+void checkPlannerSetup(planners::Planner& planner, const env::Scenario& scenario,
+                       const std::string& params_file) {
+  try {
+    planner.setup(plannerContext(scenario, 0));
+  } catch (const env::InputError& e) {
+    if (!e.file().empty()) throw;
+    throw env::InputError(params_file, e.line(), e.field(), e.message());
+  }
 }
 
 }  // namespace peacock::bench

@@ -36,6 +36,7 @@ bool floodAffordable(const env::Aabb& box, double cell) {
 }  // namespace
 
 SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario) {
+  env::checkEpisodeLength(scenario);  // again: suite overrides may change the time limit
   SimulatedWorld sim;
   sim.scenario = scenario;
   // loadWorld searches GAZEBO_MODEL_PATH after the scenario's model paths.

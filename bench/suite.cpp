@@ -13,7 +13,10 @@ std::vector<metrics::EpisodeRecord> runSuite(const SimulatedWorld& world, const 
   // Bad input fails before any flight: every seed's start, and the planner against the
   // scenario (setup checks the context).
   for (const std::uint64_t seed : spec.seeds) episodeStart(world, seed);
-  spec.make_planner()->setup(plannerContext(world.scenario, 0));
+  checkPlannerSetup(*spec.make_planner(), world.scenario, spec.planner_params_label);
+  for (const env::VehicleMode mode : spec.modes)
+    for (const std::uint64_t seed : spec.seeds)
+      checkEpisodeFolder(out_dir / toString(mode) / ("seed_" + std::to_string(seed)), "--out");
 
   std::vector<metrics::EpisodeRecord> records;
   for (const env::VehicleMode mode : spec.modes) {

@@ -19,10 +19,12 @@ struct SuiteSpec {
   std::vector<env::VehicleMode> modes;
   std::vector<std::uint64_t> seeds;
   std::function<std::unique_ptr<planners::Planner>()> make_planner;
-  std::string planner_params_yaml = "{}";  // recorded with every episode
+  std::string planner_params_yaml = "{}";                 // recorded with every episode
+  std::string planner_params_label = "--planner-params";  // names the parameters in errors
 };
 
-/// Checks every seed's start and the planner's setup first (InputError before any flight),
+/// Checks every seed's start, the planner's setup and every episode folder first (InputError
+/// before any flight),
 /// then runs the suite in order (mode-major, then seed), writing each episode's files to
 /// out_dir/<mode>/seed_<N>/ (writeEpisodeFiles), then out_dir/suite.md (suiteMarkdown) and
 /// out_dir/suite.csv. Deterministic: the same spec and world give the same records.

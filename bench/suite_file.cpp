@@ -14,6 +14,7 @@
 #include "bench/planner_context.hpp"
 #include "bench/simulated_world.hpp"
 #include "env/input_error.hpp"
+#include "env/resource_limits.hpp"
 #include "env/yaml_fields.hpp"
 #include "planners/planner_registry.hpp"
 
@@ -183,18 +184,27 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
     std::vector<std::string> list;
     root.read("seeds", list);
     if (list.empty()) root.fail("seeds", "expected a count >= 1 or a non-empty list of seeds");
+    if (list.size() > static_cast<std::size_t>(env::limits::kMaxSuiteSeeds))
+      root.fail("seeds", "expected at most 100000 seeds, got " + std::to_string(list.size()));
+    std::set<std::uint64_t> listed;
     for (const std::string& s : list) {
       if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
         root.fail("seeds", "expected seeds as integers >= 0, got '" + s + "'");
-      const std::uint64_t seed = std::stoull(s);
-      if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end())
-        root.fail("seeds", "seed " + s + " is listed twice");
+      std::uint64_t seed = 0;
+      try {
+        seed = std::stoull(s);
+      } catch (const std::exception&) {
+        root.fail("seeds", "expected seeds as unsigned 64-bit integers, got '" + s + "'");
+      }
+      if (!listed.insert(seed).second) root.fail("seeds", "seed " + s + " is listed twice");
       seeds.push_back(seed);
     }
   } else {
     int count = 0;
     root.read("seeds", count);
     if (count <= 0) root.fail("seeds", "expected a count >= 1, got " + std::to_string(count));
+    if (count > env::limits::kMaxSuiteSeeds)
+      root.fail("seeds", "expected at most 100000 seeds, got " + std::to_string(count));
     for (int i = 0; i < count; ++i) seeds.push_back(static_cast<std::uint64_t>(i));
   }
 
@@ -233,6 +243,19 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
       root.fail("episode_wall_limit_s", "expected a number > 0 (s of wall-clock time)");
   }
   root.finish();
+  // The grid is expanded into one spec per episode: bounded before it is built.
+  double episodes = 0.0;
+  for (const PlannerEntry& entry : entries) {
+    double points = 1.0;
+    if (entry.params.IsMap())
+      for (const auto& kv : entry.params)
+        if (kv.second.IsSequence()) points *= static_cast<double>(kv.second.size());
+    episodes += points;
+  }
+  episodes *= static_cast<double>(scenario_names.size() * modes.size() * seeds.size());
+  if (episodes > static_cast<double>(env::limits::kMaxSuiteEpisodes))
+    root.fail("planners", "the suite expands to " + std::to_string(episodes) +
+                              " episodes, more than the limit of 100000");
 
   for (const std::string& scenario_name : scenario_names) {
     const std::filesystem::path scenario_path =

@@ -1,10 +1,14 @@
 #include "bench/waypoint_path.hpp"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "env/input_error.hpp"
+#include "env/resource_limits.hpp"
 #include "planners/min_snap.hpp"
 
 namespace peacock::bench {
@@ -17,9 +21,26 @@ std::string trimmed(const std::string& text) {
   return text.substr(first, last - first + 1);
 }
 
+// A decimal number filling the whole cell; subnormal values such as 1e-320 are numbers too.
+bool parseNumber(const std::string& cell, double& value) {
+  if (cell.empty()) return false;
+  char* end = nullptr;
+  value = std::strtod(cell.c_str(), &end);
+  return end == cell.c_str() + cell.size() && std::isfinite(value);
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector3d> loadWaypoints(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw env::InputError(file.string(), 0, "", "file not found or not a regular file");
+  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
+  if (ec || bytes > env::limits::kMaxWaypointFileBytes) {
+    throw env::InputError(
+        file.string(), 0, "",
+        "expected a waypoint file of at most 16 MiB, got " + std::to_string(bytes) + " bytes");
+  }
   std::ifstream in(file);
   if (!in) throw env::InputError(file.string(), 0, "", "file not found or unreadable");
   std::vector<Eigen::Vector3d> points;
@@ -35,16 +56,14 @@ std::vector<Eigen::Vector3d> loadWaypoints(const std::filesystem::path& file) {
     std::vector<double> values;
     while (std::getline(fields, cell, ',')) {
       cell = trimmed(cell);
-      std::size_t used = 0;
       double value = 0.0;
-      try {
-        value = std::stod(cell, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used == 0 || used != cell.size() || !std::isfinite(value)) {
+      if (!parseNumber(cell, value)) {
         throw env::InputError(file.string(), number, "waypoint",
                               "expected a finite number, got '" + cell + "'");
+      }
+      if (std::abs(value) > env::limits::kMaxWaypointCoordinate) {
+        throw env::InputError(file.string(), number, "waypoint",
+                              "expected coordinates within +-1e6 m, got '" + cell + "'");
       }
       values.push_back(value);
     }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace peacock::planners {
 namespace {
@@ -69,10 +70,43 @@ PeacockParams literalAlgorithm1Params() {
   return p;
 }
 
+// Bounds on what sizes a planning cycle (README "Bad input and resource limits"): far above
+// the paper's values (T = 1 s, 9 x 9 x 7 = 567 branches, 0.5 m spacing).
+constexpr double kMaxPeriod = 10.0;           // s
+constexpr int kMaxGridCount = 1000;           // yaw_count, pitch_count, branch_count each
+constexpr double kMaxBranches = 1e5;          // yaw_count x pitch_count x branch_count
+constexpr double kMinSampleSpacing = 0.01;    // m, when not 0 (= the map resolution)
+constexpr double kMaxRestStartFactor = 10.0;  // rest_start_period_factor
+
 std::vector<ParamProblem> validate(const PeacockParams& p) {
   std::vector<ParamProblem> out;
   requirePositive(out, "speed", p.speed);
   requirePositive(out, "period", p.period);
+  if (p.period > kMaxPeriod)
+    out.push_back({"period", "expected at most " + str(kMaxPeriod) + " s, got " + str(p.period)});
+  for (const auto& [field, count] :
+       {std::pair{"yaw_count", p.yaw_count}, std::pair{"pitch_count", p.pitch_count},
+        std::pair{"branch_count", p.branch_count}}) {
+    if (count > kMaxGridCount)
+      out.push_back({field, "expected at most " + std::to_string(kMaxGridCount) + ", got " +
+                                std::to_string(count)});
+  }
+  const double branches = static_cast<double>(p.yaw_count) * p.pitch_count * p.branch_count;
+  if (branches > kMaxBranches) {
+    out.push_back({"branch_count",
+                   "expected yaw_count x pitch_count x branch_count <= 1e5 "
+                   "branches per cycle, got " +
+                       std::to_string(branches)});
+  }
+  if (p.sample_spacing > 0.0 && p.sample_spacing < kMinSampleSpacing) {
+    out.push_back({"sample_spacing", "expected 0 (the map resolution) or at least " +
+                                         str(kMinSampleSpacing) + " m, got " +
+                                         str(p.sample_spacing)});
+  }
+  if (p.rest_start_period_factor > kMaxRestStartFactor) {
+    out.push_back({"rest_start_period_factor",
+                   "expected at most 10, got " + str(p.rest_start_period_factor)});
+  }
   requireGrid(out, "yaw", p.yaw_count, p.yaw_min_deg, p.yaw_max_deg, 180.0);
   requireGrid(out, "pitch", p.pitch_count, p.pitch_min_deg, p.pitch_max_deg, 90.0);
   requireGrid(out, "branch", p.branch_count, p.branch_min_deg, p.branch_max_deg, 180.0);

@@ -3,9 +3,14 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/bench/test_scenarios.hpp"
 
@@ -192,6 +197,124 @@ TEST(Cli, BadSuiteFilesExitTwoAndRunNothing) {
   const CliResult r = cli({"suite", "report", (scenario.dir() / "none").string()});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("no episode folders"), std::string::npos) << r.err;
+}
+
+// Issue 14, the contract as a table: every bad input below exits 2 with one message naming the
+// option or field (and the file when there is one), before anything flies, and leaves the
+// output folder as it was. In the arguments, {S} is the scenario, {D} its folder, {O} the
+// output folder.
+struct BadInputCase {
+  const char* name;
+  std::vector<std::string> args;
+  std::string expected;  // a part of the message
+};
+
+std::vector<BadInputCase> badInputCases() {
+  const std::vector<std::string> run = {"run", "--scenario", "{S}", "--out", "{O}"};
+  const std::vector<std::string> fly = {"fly", "--scenario", "{S}", "--out", "{O}"};
+  const auto with = [](std::vector<std::string> base, const std::vector<std::string>& more) {
+    base.insert(base.end(), more.begin(), more.end());
+    return base;
+  };
+  const std::vector<std::string> line = {"--waypoints", "{D}/line.csv"};
+  return {
+      {"SeedMinusOne", with(run, {"--seed", "-1"}), "--seed"},
+      {"SeedBeyondUint64", with(run, {"--seed", "18446744073709551616"}), "--seed"},
+      {"SeedEmpty", with(run, {"--seed", ""}), "--seed"},
+      {"YawJitterNan", with(run, {"--yaw-jitter", "nan"}), "--yaw-jitter"},
+      {"TimeLimitInf", with(run, {"--time-limit", "inf"}), "--time-limit"},
+      {"SpeedInf", with(fly, with(line, {"--speed", "inf"})), "--speed"},
+      {"SpeedHuge", with(fly, with(line, {"--speed", "1e300"})), "--speed"},
+      {"SpeedTiny", with(fly, with(line, {"--speed", "1e-300"})), "--speed"},
+      {"WaypointFarAway", with(fly, {"--waypoints", "{D}/far.csv"}), "far.csv:2: field 'waypoint'"},
+      {"WaypointsFromDevZero", with(fly, {"--waypoints", "/dev/zero"}), "not a regular file"},
+      {"WaypointsIsAFolder", with(fly, {"--waypoints", "{D}"}), "not a regular file"},
+      {"ScenarioEmpty", {"run", "--scenario", "", "--out", "{O}"}, "field '--scenario'"},
+      {"OutEmpty", {"run", "--scenario", "{S}", "--out", ""}, "field '--out'"},
+      {"OutIsAFile", {"run", "--scenario", "{S}", "--out", "{D}/line.csv"}, "field '--out'"},
+      {"OutNameTooLong",
+       {"run", "--scenario", "{S}", "--out", "{D}/" + std::string(300, 'x')},
+       "255 bytes"},
+      {"OutHoldsAFolderNamedLikeAResult",
+       {"run", "--scenario", "{S}", "--out", "{D}/taken"},
+       "trace.csv' exists and is not a file"},
+      {"UnknownCommand", {"flyy", "--scenario", "{S}"}, "unknown command 'flyy'"},
+      {"UnknownPlanner", with(run, {"--planner", "rrrt"}), "field '--planner'"},
+      {"PlannerParamsDoNotFitTheScenario", with(run, {"--planner-params", "{D}/fast.yaml"}),
+       "fast.yaml: field 'speed'"},
+      {"SuiteModesEmpty",
+       {"suite", "--scenario", "{S}", "--modes", ",", "--out", "{O}"},
+       "--modes"},
+      {"SuiteSeedsHuge",
+       {"suite", "--scenario", "{S}", "--seeds", "2147483647", "--out", "{O}"},
+       "field '--seeds'"},
+      {"SuiteModeFolderIsAFile",
+       {"suite", "--scenario", "{S}", "--modes", "kinematic,dynamic", "--seeds", "1", "--out",
+        "{D}/suite_out"},
+       "dynamic' exists and is not a folder"},
+  };
+}
+
+// Names and sizes of everything under dir, to see that nothing was written.
+std::string listing(const std::filesystem::path& dir) {
+  std::string out;
+  if (!std::filesystem::exists(dir)) return out;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir))
+    out += entry.path().string() + "\n";
+  return out;
+}
+
+std::string substituted(std::string arg, const TempScenario& scenario,
+                        const std::filesystem::path& out) {
+  for (const auto& [key, value] :
+       {std::pair<std::string, std::string>{"{S}", scenario.path().string()},
+        {"{D}", scenario.dir().string()},
+        {"{O}", out.string()}}) {
+    for (auto at = arg.find(key); at != std::string::npos; at = arg.find(key))
+      arg.replace(at, key.size(), value);
+  }
+  return arg;
+}
+
+TEST(CliContract, EveryBadInputExitsTwoNamingTheFieldAndWritesNothing) {
+  for (const BadInputCase& c : badInputCases()) {
+    const TempScenario scenario("time_limit: 5\n");
+    writeFile(scenario.dir(), "line.csv", "0,0,2\n0,-5,2\n");
+    writeFile(scenario.dir(), "far.csv", "0,0,2\n1e300,0,2\n");
+    writeFile(scenario.dir(), "fast.yaml", "speed: 10\n");  // above vehicle.max_speed 5
+    std::filesystem::create_directories(scenario.dir() / "taken" / "trace.csv");
+    std::filesystem::create_directories(scenario.dir() / "suite_out");
+    writeFile(scenario.dir() / "suite_out", "dynamic", "a file where a folder goes\n");
+    const auto out = scenario.dir() / "out";
+    std::vector<std::string> args;
+    for (const std::string& arg : c.args) args.push_back(substituted(arg, scenario, out));
+    const std::string before = listing(scenario.dir());
+    const CliResult r = cli(args);
+    EXPECT_EQ(r.status, 2) << c.name << ": " << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_EQ(r.err.find("<input>:"), std::string::npos) << c.name << ": " << r.err;
+    std::size_t messages = 0;
+    for (auto at = r.err.find("peacock-bench:"); at != std::string::npos;
+         at = r.err.find("peacock-bench:", at + 1))
+      ++messages;
+    EXPECT_EQ(messages, 1u) << c.name << ": " << r.err;
+    EXPECT_EQ(listing(scenario.dir()), before) << c.name;
+  }
+}
+
+TEST(CliContract, ValidSeedsAreReadExactly) {
+  const TempScenario scenario("time_limit: 1\n");
+  const auto out = scenario.dir() / "out";
+  writeFile(scenario.dir(), "line.csv", "0,0,2\n0,-1,2\n");
+  const CliResult r = cli({"fly", "--scenario", scenario.path().string(), "--waypoints",
+                           (scenario.dir() / "line.csv").string(), "--seed", "18446744073709551615",
+                           "--out", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(out / "episode.json");
+  std::stringstream json;
+  json << in.rdbuf();
+  EXPECT_NE(json.str().find("18446744073709551615"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(out / ".writing"));
 }
 
 TEST(Cli, ExecutableExitsTwoOnBadInput) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "env/input_error.hpp"
 #include "tests/unique_temp_path.hpp"
 
 #include <fstream>
@@ -38,6 +39,48 @@ TEST(EpisodeFiles, WritesAllFiveFilesAndNoTemporaries) {
   std::stringstream text;
   text << json.rdbuf();
   EXPECT_NE(text.str().find("\"status\": \"goal_reached\""), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+// Issue 14: with DIR/trace.csv/ a folder, run wrote three of its five files, then failed.
+TEST(EpisodeFiles, AFolderInTheWayIsFoundBeforeFlightAndNothingIsWritten) {
+  const auto dir = testing::uniqueTempPath("peacock_episode_files_test");
+  std::filesystem::create_directories(dir / "trace.csv");
+  try {
+    checkEpisodeFolder(dir, "--out");
+    ADD_FAILURE() << "accepted a folder named trace.csv";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.field(), "--out");
+    EXPECT_NE(e.message().find("trace.csv' exists and is not a file"), std::string::npos);
+  }
+  // Were it written anyway, the renames fail after every file is staged: none appears.
+  EpisodeOutput output;
+  output.map = std::make_unique<env::OccupancyMap>(env::MapParams{});
+  std::filesystem::create_directories(dir / "trace.csv" / "inside");
+  EXPECT_ANY_THROW(writeEpisodeFiles(dir, output));
+  EXPECT_FALSE(std::filesystem::exists(dir / "episode.json"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "timing.json"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(EpisodeFiles, OutputFolderChecks) {
+  const auto dir = testing::uniqueTempPath("peacock_episode_files_test");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "file") << "x";
+  const auto fieldOf = [](const std::filesystem::path& out) -> std::string {
+    try {
+      checkEpisodeFolder(out, "--out");
+    } catch (const env::InputError& e) {
+      return e.field() + ": " + e.message();
+    }
+    return "";
+  };
+  EXPECT_NE(fieldOf("").find("empty path"), std::string::npos);
+  EXPECT_NE(fieldOf(dir / "file").find("is not a folder"), std::string::npos);
+  EXPECT_NE(fieldOf(dir / "file" / "below").find("is not a folder"), std::string::npos);
+  EXPECT_NE(fieldOf(dir / std::string(300, 'x')).find("255 bytes"), std::string::npos);
+  EXPECT_EQ(fieldOf(dir / "new" / "deeper"), "");
+  EXPECT_EQ(fieldOf(dir), "");
   std::filesystem::remove_all(dir);
 }
 

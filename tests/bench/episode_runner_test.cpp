@@ -69,6 +69,26 @@ TEST(EpisodeRunner, KinematicCrashHappensWithinOneStepOfAnalyticContact) {
   EXPECT_EQ(out.record.collisions, 1u);
 }
 
+// Issue 14: a kinematic vehicle followed a reference that began 67.5 m away in one step,
+// through a wall, with no collision.
+TEST(EpisodeRunner, ATrajectoryStartingAwayFromTheVehicleIsAPlannerFailure) {
+  const EpisodeOutput out =
+      runScripted("", constantVelocity({20, 0, 2}, {1, 0, 0}, 10.0), env::VehicleMode::kinematic);
+  EXPECT_EQ(out.record.status, "planner_failed");
+  EXPECT_NE(out.record.status_detail.find("starts 20"), std::string::npos)
+      << out.record.status_detail;
+  EXPECT_LT(out.record.end_position.x(), 1.0);
+}
+
+TEST(EpisodeRunner, AStepLongerThanTheRadiusIsCheckedAlongItsSegment) {
+  // 1500 m/s: 3 m per 2 ms step, so the step ends at x = 9 and then x = 12, both clear of the
+  // wall's collision band x in [9.25, 10.75]; the swept check finds the wall in between.
+  const EpisodeOutput out =
+      runScripted("", constantVelocity({0, 0, 2}, {1500, 0, 0}, 1.0), env::VehicleMode::kinematic);
+  EXPECT_EQ(out.record.status, "crashed");
+  EXPECT_NE(out.record.status_detail.find("wall"), std::string::npos) << out.record.status_detail;
+}
+
 TEST(EpisodeRunner, TheStepThatEndsInACrashCountsInTheDuration) {
   const EpisodeOutput out =
       runScripted("", constantVelocity({0, 0, 2}, {2, 0, 0}, 10.0), env::VehicleMode::kinematic);

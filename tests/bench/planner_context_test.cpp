@@ -4,6 +4,9 @@
 
 #include <string>
 
+#include "env/input_error.hpp"
+#include "planners/peacock/peacock_planner.hpp"
+
 namespace peacock::bench {
 namespace {
 
@@ -25,6 +28,24 @@ TEST(PlannerContext, CarriesTheScenarioLimitsAndBounds) {
   EXPECT_EQ(c.camera.hfov_deg, 60.0);  // the sensor model for visibility gains
   EXPECT_EQ(c.camera.vfov_deg, 45.0);
   EXPECT_EQ(c.camera.max_range, 15.0);
+}
+
+// Issue 14: a planner's setup cannot know the parameter file; its errors named "<input>".
+TEST(PlannerContext, SetupErrorsNameTheParameterFile) {
+  const env::Scenario maze =
+      env::loadScenario(std::string(PEACOCK_SOURCE_DIR) + "/env/scenarios/paper_maze.yaml");
+  planners::PeacockParams fast;
+  fast.speed = 2.0 * maze.max_speed;
+  planners::PeacockPlanner planner(fast);
+  try {
+    checkPlannerSetup(planner, maze, "params.yaml");
+    ADD_FAILURE() << "a speed above vehicle.max_speed was accepted";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.file(), "params.yaml");
+    EXPECT_EQ(e.field(), "speed");
+  }
+  planners::PeacockPlanner fine{planners::PeacockParams{}};
+  EXPECT_NO_THROW(checkPlannerSetup(fine, maze, "params.yaml"));
 }
 
 }  // namespace

@@ -135,6 +135,27 @@ TEST_F(SuiteFileTest, BadFilesNameTheKey) {
             (scenario_.dir() / "suite.yaml").string());
 }
 
+// Issue 14: a huge seed count or grid was expanded before anything checked its size.
+TEST_F(SuiteFileTest, SeedCountsAndGridSizesAreBounded) {
+  const std::string head = "name: n\nscenarios: [scenario.yaml]\n";
+  const std::string planners = "planners: [{name: peacock}]\n";
+  const env::InputError seeds = loadError(head + planners + "seeds: 2147483647\n");
+  EXPECT_EQ(seeds.field(), "seeds");
+  EXPECT_NE(seeds.message().find("at most 100000"), std::string::npos) << seeds.what();
+  std::string list = "seeds: [";
+  for (int i = 0; i < 100; ++i) list += std::to_string(i) + ", ";
+  list += "99999999999999999999]\n";  // beyond 64 bits
+  EXPECT_EQ(loadError(head + planners + list).field(), "seeds");
+  std::string grid = "planners: [{name: peacock, params: {speed: [";
+  for (int i = 0; i < 400; ++i) grid += (i ? ", " : "") + std::to_string(1.0 + 0.001 * i);
+  grid += "], period: [";
+  for (int i = 0; i < 400; ++i) grid += (i ? ", " : "") + std::to_string(0.5 + 0.001 * i);
+  grid += "]}}]\n";
+  const env::InputError big = loadError(head + grid + "seeds: 1\n");
+  EXPECT_EQ(big.field(), "planners");
+  EXPECT_NE(big.message().find("episodes"), std::string::npos) << big.what();
+}
+
 TEST_F(SuiteFileTest, CheckSuiteRefusesABadParameterOrStartBeforeAnyEpisode) {
   const std::string head = "name: n\nscenarios: [scenario.yaml]\nseeds: 4\nmodes: [kinematic]\n";
   const SuiteFile bad_param =

@@ -49,6 +49,35 @@ TEST(Waypoints, BadLinesNameTheLine) {
   EXPECT_THROW(loadWaypoints("/nonexistent/w.csv"), env::InputError);
 }
 
+// Issue 14: /dev/zero was read for 2.2 GB, a folder was "expected at least two waypoints",
+// 1e-320 was "not a finite number" and 1e300 reached the solver.
+TEST(Waypoints, OnlyBoundedRegularFilesOfBoundedNumbersAreRead) {
+  try {
+    loadWaypoints("/dev/zero");
+    ADD_FAILURE() << "read /dev/zero";
+  } catch (const env::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+  try {
+    loadWaypoints(std::filesystem::temp_directory_path());
+    ADD_FAILURE() << "read a folder";
+  } catch (const env::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(errorOf("0,0,1e-320\n1,0,0\n"), "");
+  EXPECT_NE(errorOf("0,0,0\n1e300,0,0\n").find(":2: field 'waypoint': expected coordinates"),
+            std::string::npos);
+  const auto big = writeCsv("");
+  std::filesystem::resize_file(big, (16u << 20) + 1);
+  try {
+    loadWaypoints(big);
+    ADD_FAILURE() << "read a 16 MiB + 1 file";
+  } catch (const env::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 16 MiB"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(big);
+}
+
 TEST(WaypointTrajectory, PassesThroughWaypointsContinuously) {
   const std::vector<Eigen::Vector3d> points = {{0, 0, 2}, {10, 0, 2}, {10, 10, 2}};
   const env::Trajectory path = waypointTrajectory(points, 2.0);

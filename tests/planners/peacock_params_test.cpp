@@ -204,6 +204,33 @@ TEST(PeacockParams, WrongTypeIsAnInputError) {
   EXPECT_THROW(fromYaml("search_depth: -3\n"), env::InputError);
 }
 
+// Issue 14: period 1e6 hung at 3.4 GB, counts of 1e6 or 2^31-1 ended in std::bad_alloc and
+// sample_spacing 0.0001 took 1.7 GB for a 3 s episode.
+TEST(PeacockParams, SizesOfAPlanningCycleAreBounded) {
+  const auto problemsWith = [](auto change) {
+    PeacockParams p;
+    change(p);
+    return validate(p);
+  };
+  EXPECT_TRUE(hasProblem(problemsWith([](PeacockParams& p) { p.period = 1e6; }), "period"));
+  EXPECT_TRUE(validate(PeacockParams{}).empty());
+  EXPECT_TRUE(
+      hasProblem(problemsWith([](PeacockParams& p) { p.yaw_count = 1000000; }), "yaw_count"));
+  EXPECT_TRUE(hasProblem(
+      problemsWith([](PeacockParams& p) { p.pitch_count = std::numeric_limits<int>::max(); }),
+      "pitch_count"));
+  EXPECT_TRUE(
+      hasProblem(problemsWith([](PeacockParams& p) { p.branch_count = 1000000; }), "branch_count"));
+  // Each count within its own bound, but 500 x 500 x 7 branches per cycle.
+  EXPECT_TRUE(hasProblem(problemsWith([](PeacockParams& p) { p.yaw_count = p.pitch_count = 500; }),
+                         "branch_count"));
+  EXPECT_TRUE(hasProblem(problemsWith([](PeacockParams& p) { p.sample_spacing = 0.0001; }),
+                         "sample_spacing"));
+  EXPECT_TRUE(problemsWith([](PeacockParams& p) { p.sample_spacing = 0.05; }).empty());
+  EXPECT_TRUE(hasProblem(problemsWith([](PeacockParams& p) { p.rest_start_period_factor = 1e6; }),
+                         "rest_start_period_factor"));
+}
+
 TEST(PeacockParams, ModeNames) {
   EXPECT_STREQ(toString(SecondStepOccupied::whole_candidate), "whole_candidate");
   EXPECT_STREQ(toString(SecondStepOccupied::branch_only), "branch_only");

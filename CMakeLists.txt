@@ -11,6 +11,7 @@ endif()
 
 option(PEACOCK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PEACOCK_WERROR "Treat warnings as errors" ON)
+option(PEACOCK_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, with ASan + UBSan)" OFF)
 
 # Every dependency is a Debian 12 package (scripts/install_deps.sh installs exactly these).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -37,6 +38,15 @@ if(PEACOCK_SANITIZE)
   # ASan instrumentation makes GCC 12 report false -Wmaybe-uninitialized inside libstdc++'s
   # std::regex/std::function (seen in env/world_loader.cpp); the plain build keeps the warning.
   list(APPEND PEACOCK_WARNINGS -Wno-maybe-uninitialized)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(PEACOCK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PEACOCK_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  # Every library is instrumented for coverage; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -110,3 +120,15 @@ foreach(folder env planners metrics bench)
     gtest_discover_tests(${folder}_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+# libFuzzer targets (README "Bad input and resource limits"): tests/fuzz/<name>_fuzz.cpp.
+if(PEACOCK_FUZZ)
+  file(GLOB fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/*_fuzz.cpp)
+  foreach(source ${fuzz_sources})
+    get_filename_component(name ${source} NAME_WE)
+    add_executable(${name} ${source})
+    target_compile_options(${name} PRIVATE ${PEACOCK_WARNINGS})
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(${name} PRIVATE peacock_env)
+  endforeach()
+endif()

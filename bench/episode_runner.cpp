@@ -9,6 +9,7 @@
 #include "bench/planner_context.hpp"
 #include "env/depth_camera.hpp"
 #include "env/input_error.hpp"
+#include "env/lidar.hpp"
 #include "env/takeoff.hpp"
 #include "env/yaw_policy.hpp"
 #include "metrics/build_info.hpp"
@@ -72,6 +73,9 @@ class Episode {
         planner_(planner),
         options_(options),
         camera_(cameraParams(), *world.scene),
+        lidar_(s_.sensor == env::SensorKind::lidar
+                   ? std::make_unique<env::Lidar>(s_.lidar, *world.scene)
+                   : nullptr),
         map_(std::make_unique<env::OccupancyMap>(s_.map)),
         start_(episodeStart(world, options.seed)),
         vehicle_(s_.quadrotor, s_.controller, options.mode, start_),
@@ -79,7 +83,7 @@ class Episode {
         mapping_(world.true_free_volume_m3, world.observable_volume_m3, s_.reference_time) {
     map_->trackKnownVolume(s_.map_bounds);
     steps_per_frame_ = std::max<std::int64_t>(
-        1, std::llround(1.0 / (s_.camera.rate_hz * s_.quadrotor.physics_step)));
+        1, std::llround(1.0 / (s_.sensorRateHz() * s_.quadrotor.physics_step)));
   }
 
   EpisodeOutput run();
@@ -104,6 +108,7 @@ class Episode {
   EpisodeOptions options_;
   env::DepthCamera camera_;
   env::DepthFrame frame_;
+  std::unique_ptr<env::Lidar> lidar_;  // set iff the scenario maps with the LiDAR
   std::unique_ptr<env::OccupancyMap> map_;
   env::VehicleState start_;
   env::VehicleSimulator vehicle_;
@@ -145,7 +150,11 @@ void Episode::end(const std::string& status, const std::string& detail) {
 
 void Episode::sense(const env::ReferenceSample& ref, bool counted) {
   const env::VehicleState& state = vehicle_.state();
-  camera_.capture(state.position, state.rotation, frame_);
+  if (lidar_) {
+    lidar_->capture(state.position, state.rotation, frame_.scan);
+  } else {
+    camera_.capture(state.position, state.rotation, frame_);
+  }
   map_->insert(frame_.scan);
   if (!counted) return;
   const double t = episodeTime();

@@ -12,7 +12,9 @@ planners::PlannerContext plannerContext(const env::Scenario& scenario, std::uint
   context.max_acceleration = scenario.max_acceleration;
   context.map_resolution = scenario.map.resolution;
   context.max_yaw_rate = scenario.yaw.max_yaw_rate;
+  context.sensor = scenario.sensor;
   context.camera = scenario.camera;
+  context.lidar = scenario.lidar;
   context.seed = seed;
   return context;
 }

@@ -75,6 +75,20 @@ void readCamera(YamlFields fields, DepthCameraParams& camera) {
   validateAt(fields, "camera", [&] { camera.validate(); });
 }
 
+void readLidar(YamlFields fields, LidarParams& lidar) {
+  fields.read("beams", lidar.beams);
+  fields.read("min_elevation_deg", lidar.min_elevation_deg);
+  fields.read("max_elevation_deg", lidar.max_elevation_deg);
+  fields.read("azimuth_step_deg", lidar.azimuth_step_deg);
+  fields.read("min_range", lidar.min_range);
+  fields.read("max_range", lidar.max_range);
+  fields.read("rate_hz", lidar.rate_hz);
+  fields.read("free_ray_margin", lidar.free_ray_margin);
+  fields.read("mount_translation", lidar.mount_translation);
+  fields.finish();
+  validateAt(fields, "lidar", [&] { lidar.validate(); });
+}
+
 void readVehicle(YamlFields fields, Scenario& s) {
   fields.read("radius", s.vehicle_radius);
   fields.read("max_speed", s.max_speed);
@@ -120,6 +134,10 @@ void readController(YamlFields fields, Scenario& s) {
 
 bool Scenario::insideFlightVolume(const Eigen::Vector3d& p) const {
   return insideAny(flight_volume, p);
+}
+
+double Scenario::sensorRateHz() const {
+  return sensor == SensorKind::lidar ? lidar.rate_hz : camera.rate_hz;
 }
 
 Scenario loadScenario(const std::filesystem::path& file) {
@@ -169,9 +187,22 @@ Scenario loadScenario(const std::filesystem::path& file) {
 
   readVehicle(root.child("vehicle"), s);
   readController(root.child("controller"), s);
+  std::string sensor = toString(s.sensor);
+  root.read("sensor", sensor);
+  if (sensor == "camera") {
+    s.sensor = SensorKind::camera;
+  } else if (sensor == "lidar") {
+    s.sensor = SensorKind::lidar;
+  } else {
+    root.fail("sensor", "expected camera or lidar, got '" + sensor + "'");
+  }
   readCamera(root.child("camera"), s.camera);
+  readLidar(root.child("lidar"), s.lidar);
   readMap(root.child("map"), s.map);
   root.finish();
+  if (s.sensor == SensorKind::lidar && s.map.range_model != RangeModel::euclidean) {
+    root.fail("sensor", "a lidar has no optical axis: it needs map.range_model euclidean");
+  }
 
   const Eigen::Vector3d hover(s.start_position.x(), s.start_position.y(), s.takeoff_altitude);
   if (!s.insideFlightVolume(hover)) {

@@ -8,8 +8,10 @@
 
 #include "env/aabb.hpp"
 #include "env/depth_camera.hpp"
+#include "env/lidar.hpp"
 #include "env/occupancy_map.hpp"
 #include "env/quadrotor_params.hpp"
+#include "env/sensor_kind.hpp"
 #include "env/yaw_policy.hpp"
 
 namespace peacock::env {
@@ -42,12 +44,18 @@ struct Scenario {
   // thrust to spare for feedback (tilt <= 45 deg level, thrust never below zero).
   double max_acceleration = 10.0;
   YawPolicyParams yaw;  // the camera faces the direction of travel, rate-limited
+  // The sensor that maps (key `sensor`, camera by default); the other one's settings are
+  // read and validated but unused. A LiDAR needs map.range_model euclidean.
+  SensorKind sensor = SensorKind::camera;
   DepthCameraParams camera;
+  LidarParams lidar;
   MapParams map;
   QuadrotorParams quadrotor;
   ControllerGains controller;
 
   bool insideFlightVolume(const Eigen::Vector3d& p) const;
+  /// Frame rate of the mapping sensor (camera.rate_hz or lidar.rate_hz).
+  double sensorRateHz() const;
 };
 
 /// Loads and validates a scenario YAML. Every problem is an InputError naming the file, the

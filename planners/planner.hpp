@@ -8,7 +8,9 @@
 
 #include "env/aabb.hpp"
 #include "env/depth_camera.hpp"
+#include "env/lidar.hpp"
 #include "env/occupancy_map.hpp"
+#include "env/sensor_kind.hpp"
 #include "env/trajectory.hpp"
 #include "env/vehicle_state.hpp"
 
@@ -37,9 +39,13 @@ struct PlannerContext {
   double max_acceleration = 10.0;  // m/s^2, peak reference acceleration, same for every planner
   double map_resolution = 0.5;     // m
   double max_yaw_rate = 3.141592653589793;  // rad/s, the yaw policy's rate limit
-  // The scenario's camera (FoV, range, mount): planners that compute visibility gains use this
-  // sensor model rather than assuming one.
+  // The scenario's mapping sensor and both sensors' settings (the camera's FoV, range, mount;
+  // the LiDAR's beams and range). mbp's gain follows `sensor`; peacock, rrt, rrtstar and
+  // frontier still compute their gains with `camera` whatever the sensor (README "MBP
+  // baseline and the LiDAR").
+  env::SensorKind sensor = env::SensorKind::camera;
   env::DepthCameraParams camera;
+  env::LidarParams lidar;
   std::uint64_t seed = 0;  // for planners that sample; derived from the episode seed
 };
 

@@ -198,3 +198,43 @@ TEST(Scenario, HoverPointOutsideFlightVolumeIsRejected) {
 
 }  // namespace
 }  // namespace peacock::env
+
+namespace peacock::env {
+namespace {
+
+TEST(ScenarioSensor, CameraIsTheDefaultAndLidarIsReadAndChecked) {
+  EXPECT_EQ(loadScenario(kPaperMaze).sensor, SensorKind::camera);
+  const ScenarioFile file(kMinimal + "sensor: lidar\nlidar: {beams: 8, max_range: 12}\n");
+  const Scenario s = loadScenario(file.path());
+  EXPECT_EQ(s.sensor, SensorKind::lidar);
+  EXPECT_EQ(s.lidar.beams, 8);
+  EXPECT_EQ(s.lidar.max_range, 12.0);
+  EXPECT_EQ(s.sensorRateHz(), s.lidar.rate_hz);
+  EXPECT_NE(
+      errorOf("sensor: sonar\n").find("field 'sensor': expected camera or lidar, got 'sonar'"),
+      std::string::npos);
+  EXPECT_NE(errorOf("lidar: {beams: 0}\n").find("field 'lidar.beams'"), std::string::npos);
+  EXPECT_NE(errorOf("lidar: {max_range: 0}\n").find("field 'lidar.max_range'"), std::string::npos);
+  EXPECT_NE(errorOf("lidar: {bemas: 4}\n").find("field 'lidar.bemas': unknown key"),
+            std::string::npos);
+  EXPECT_NE(errorOf("sensor: lidar\nmap: {range_model: depth}\n")
+                .find("field 'sensor': a lidar has no optical axis"),
+            std::string::npos);
+}
+
+TEST(ScenarioSensor, PaperMazeMbpIsTheMazeWithA20mLidarAt2p5) {
+  const Scenario s =
+      loadScenario(std::filesystem::path(PEACOCK_SOURCE_DIR) / "env/scenarios/paper_maze_mbp.yaml");
+  const Scenario maze = loadScenario(kPaperMaze);
+  EXPECT_EQ(s.sensor, SensorKind::lidar);
+  EXPECT_EQ(s.lidar.max_range, 20.0);
+  EXPECT_EQ(s.lidar.beams, 16);
+  EXPECT_EQ(s.map.max_range, 20.0);
+  EXPECT_EQ(s.max_speed, 2.5);
+  EXPECT_EQ(s.world_file, maze.world_file);
+  EXPECT_EQ(s.goal_region.min, maze.goal_region.min);
+  EXPECT_EQ(s.start_position, maze.start_position);
+}
+
+}  // namespace
+}  // namespace peacock::env

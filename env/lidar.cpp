@@ -1,0 +1,142 @@
+#include "env/lidar.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "env/input_error.hpp"
+
+namespace peacock::env {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+[[noreturn]] void fail(const std::string& field, const std::string& expected, double got) {
+  throw InputError("", 0, "lidar." + field,
+                   "expected " + expected + ", got " + std::to_string(got));
+}
+
+}  // namespace
+
+void LidarParams::validate() const {
+  if (beams < 1) fail("beams", "a beam count >= 1", beams);
+  for (const auto& [field, deg] : {std::pair{"min_elevation_deg", min_elevation_deg},
+                                   std::pair{"max_elevation_deg", max_elevation_deg}}) {
+    if (!std::isfinite(deg) || deg < -90.0 || deg > 90.0)
+      fail(field, "an angle in [-90, 90] deg", deg);
+  }
+  if (min_elevation_deg > max_elevation_deg)
+    fail("min_elevation_deg", "at most max_elevation_deg", min_elevation_deg);
+  if (beams == 1 && min_elevation_deg != max_elevation_deg)
+    fail("max_elevation_deg", "equal to min_elevation_deg with a single beam", max_elevation_deg);
+  if (beams > 1 && min_elevation_deg == max_elevation_deg)
+    fail("max_elevation_deg", "greater than min_elevation_deg with several beams",
+         max_elevation_deg);
+  if (!std::isfinite(azimuth_step_deg) || azimuth_step_deg <= 0.0 || azimuth_step_deg > 360.0)
+    fail("azimuth_step_deg", "an angle in (0, 360] deg", azimuth_step_deg);
+  if (!std::isfinite(min_range) || min_range < 0.0) fail("min_range", "a range >= 0 m", min_range);
+  if (!std::isfinite(max_range) || max_range <= 0.0) fail("max_range", "a range > 0 m", max_range);
+  if (min_range >= max_range) fail("min_range", "less than max_range", min_range);
+  if (!std::isfinite(rate_hz) || rate_hz <= 0.0) fail("rate_hz", "a rate > 0 Hz", rate_hz);
+  if (!std::isfinite(free_ray_margin) || free_ray_margin <= 0.0)
+    fail("free_ray_margin", "a margin > 0 m", free_ray_margin);
+  if (!mount_translation.allFinite())
+    throw InputError("", 0, "lidar.mount_translation", "expected a finite offset");
+}
+
+int LidarParams::columns() const {
+  return std::max(1, static_cast<int>(std::lround(360.0 / azimuth_step_deg)));
+}
+
+double LidarParams::beamElevation(int beam) const {
+  if (beams == 1) return min_elevation_deg * kDegToRad;
+  const double step = (max_elevation_deg - min_elevation_deg) / (beams - 1);
+  return (min_elevation_deg + step * beam) * kDegToRad;
+}
+
+double LidarParams::columnAzimuth(int column) const {
+  // The rounded column count spans exactly 360 deg, so the step may differ from the setting
+  // by a rounding remainder (never by more than half a step over the whole turn).
+  return 2.0 * std::numbers::pi * column / columns();
+}
+
+Lidar::Lidar(const LidarParams& params, const EmbreeScene& scene)
+    : params_(params), scene_(&scene) {
+  params_.validate();
+  const auto n = static_cast<std::size_t>(params_.rayCount());
+  dir_x_.reserve(n);
+  dir_y_.reserve(n);
+  dir_z_.reserve(n);
+  for (int b = 0; b < params_.beams; ++b) {
+    for (int c = 0; c < params_.columns(); ++c) {
+      const Eigen::Vector3d d = rayDirection(b, c);
+      dir_x_.push_back(static_cast<float>(d.x()));
+      dir_y_.push_back(static_cast<float>(d.y()));
+      dir_z_.push_back(static_cast<float>(d.z()));
+    }
+  }
+}
+
+Eigen::Vector3d Lidar::rayDirection(int beam, int column) const {
+  const double el = params_.beamElevation(beam);
+  const double az = params_.columnAzimuth(column);
+  return {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+}
+
+ScanFrame Lidar::capture(const Eigen::Vector3d& position,
+                         const Eigen::Matrix3d& body_rotation) const {
+  ScanFrame frame;
+  capture(position, body_rotation, frame);
+  return frame;
+}
+
+void Lidar::capture(const Eigen::Vector3d& position, const Eigen::Matrix3d& body_rotation,
+                    ScanFrame& out) const {
+  const std::size_t n = dir_x_.size();
+  out.hits.clear();
+  out.free_ray_ends.clear();
+  out.hits.reserve(n);
+  out.free_ray_ends.reserve(n);
+  ranges_.assign(n, std::numeric_limits<float>::infinity());
+  const Eigen::Vector3d origin = position + body_rotation * params_.mount_translation;
+  out.origin = origin;
+  out.axis = body_rotation * Eigen::Vector3d::UnitX();
+  const Eigen::Matrix3f rot = body_rotation.cast<float>();
+  const float org[3] = {static_cast<float>(origin.x()), static_cast<float>(origin.y()),
+                        static_cast<float>(origin.z())};
+  const auto t_far = static_cast<float>(params_.max_range);
+  const double free_range = params_.max_range + params_.free_ray_margin;
+
+  constexpr int kPacket = EmbreeScene::kPacketSize;
+  alignas(64) float wx[kPacket];
+  alignas(64) float wy[kPacket];
+  alignas(64) float wz[kPacket];
+  alignas(64) float t[kPacket];
+  for (std::size_t start = 0; start < n; start += kPacket) {
+    const int count = static_cast<int>(std::min<std::size_t>(kPacket, n - start));
+    for (int i = 0; i < count; ++i) {
+      const std::size_t k = start + static_cast<std::size_t>(i);
+      const Eigen::Vector3f d = rot * Eigen::Vector3f(dir_x_[k], dir_y_[k], dir_z_[k]);
+      wx[i] = d.x();
+      wy[i] = d.y();
+      wz[i] = d.z();
+    }
+    scene_->castPacket(org, wx, wy, wz, count, t_far, t);
+    for (int i = 0; i < count; ++i) {
+      // Directions are unit length (up to float rounding), so t is the Euclidean range.
+      const Eigen::Vector3d d = Eigen::Vector3d(wx[i], wy[i], wz[i]).normalized();
+      const double r = static_cast<double>(t[i]);
+      if (std::isfinite(r) && r < params_.min_range) continue;  // too close: no return
+      if (std::isfinite(r) && r <= params_.max_range) {
+        ranges_[start + static_cast<std::size_t>(i)] = static_cast<float>(r);
+        out.hits.push_back(origin + r * d);
+      } else {
+        out.free_ray_ends.push_back(origin + free_range * d);
+      }
+    }
+  }
+}
+
+}  // namespace peacock::env

@@ -14,7 +14,8 @@ namespace peacock::planners {
 namespace {
 
 TEST(PlannerRegistry, ListsPeacockRrtRrtStarAndFrontier) {
-  EXPECT_EQ(plannerNames(), (std::vector<std::string>{"peacock", "rrt", "rrtstar", "frontier"}));
+  EXPECT_EQ(plannerNames(),
+            (std::vector<std::string>{"peacock", "rrt", "rrtstar", "frontier", "mbp"}));
 }
 
 TEST(PlannerRegistry, CreatesFrontierWithItsParameters) {

@@ -1,0 +1,376 @@
+#include "planners/mbp/mbp_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include "planners/common/brake.hpp"
+#include "planners/common/smooth_path.hpp"
+#include "planners/mbp/braking_check.hpp"
+
+namespace peacock::planners {
+namespace {
+
+double wrapAngle(double a) {
+  while (a > std::numbers::pi) a -= 2.0 * std::numbers::pi;
+  while (a < -std::numbers::pi) a += 2.0 * std::numbers::pi;
+  return a;
+}
+
+std::uint64_t cycleSeed(std::uint64_t seed, std::uint64_t cycle) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (cycle + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+env::Aabb intersect(const env::Aabb& a, const env::Aabb& b) {
+  return {a.min.cwiseMax(b.min), a.max.cwiseMin(b.max)};
+}
+
+}  // namespace
+
+MbpPlanner::MbpPlanner(const MbpParams& params) : params_(params) {
+  const std::vector<ParamProblem> problems = validate(params_);
+  if (!problems.empty()) throw std::invalid_argument("MbpParams: " + describe(problems));
+}
+
+void MbpPlanner::setup(const PlannerContext& context) {
+  context_ = context;
+  max_speed_ =
+      params_.max_speed > 0.0 ? std::min(params_.max_speed, context.max_speed) : context.max_speed;
+  braking_deceleration_ =
+      params_.braking_deceleration > 0.0 ? params_.braking_deceleration : params_.max_acceleration;
+  rays_ = gainRays(context, params_);
+  check_.emplace(context.flight_volume, context.map_bounds,
+                 context.vehicle_radius + params_.clearance, params_.unknown_radius,
+                 context.map_resolution);
+  tree_.emplace(params_, max_speed_);
+  cycle_ = 0;
+  current_ = env::Trajectory();
+  elapsed_ = 0.0;
+  moving_ = false;
+  has_direction_ = false;
+  zero_unknown_cycles_ = 0;
+  failed_cycles_ = 0;
+  graph_.emplace(params_.graph_link_range, 0.5 * context.map_resolution);
+  graph_yaw_.clear();
+  last_root_vertex_ = -1;
+  last_flown_.clear();
+}
+
+void MbpPlanner::growGraph(const std::vector<std::pair<double, int>>& ranked,
+                           const std::vector<VertexGain>& gains) {
+  // The visited pose: this cycle's root, linked along the segment flown to it.
+  const Eigen::Vector3d root = last_.root.position;
+  const std::optional<int> from =
+      last_root_vertex_ >= 0 ? std::optional<int>(last_root_vertex_) : std::nullopt;
+  last_root_vertex_ = graph_->addVertex(root, false, from, last_flown_, cells_, *check_);
+  graph_yaw_.push_back(0.0);
+  // Up to three leaves that see unknown cells, 2 m apart, linked along their branches.
+  constexpr int kLeavesKept = 3;
+  constexpr double kLeafSpacing = 2.0;
+  std::vector<Eigen::Vector3d> kept;
+  for (const auto& [score, leaf] : ranked) {
+    if (static_cast<int>(kept.size()) >= kLeavesKept) break;
+    const TreeNode& l = last_.nodes[static_cast<std::size_t>(leaf)];
+    if (gains[static_cast<std::size_t>(leaf)].unknown == 0) continue;
+    const bool spaced = std::all_of(kept.begin(), kept.end(), [&](const Eigen::Vector3d& k) {
+      return (k - l.state.position).norm() >= kLeafSpacing;
+    });
+    if (!spaced) continue;
+    std::vector<Eigen::Vector3d> via;
+    for (const int v : tree_->branch(leaf)) {
+      if (v != 0 && v != leaf)
+        via.push_back(last_.nodes[static_cast<std::size_t>(v)].state.position);
+    }
+    graph_->addVertex(l.state.position, true, last_root_vertex_, via, cells_, *check_);
+    graph_yaw_.push_back(l.yaw);
+    kept.push_back(l.state.position);
+  }
+}
+
+PlanResult MbpPlanner::brake(PlanResult result, const std::string& why) {
+  // The stop at the end of the current segment was checked when that segment was chosen.
+  env::Trajectory trajectory =
+      common::trajectoryFrom(current_, elapsed_)
+          .concatenated(brakingTrajectory(pending_end_, braking_deceleration_));
+  result.status = PlanStatus::recovery;
+  result.replan_after = trajectory.duration();
+  result.trajectory = trajectory;
+  result.message = why;
+  current_ = std::move(trajectory);
+  elapsed_ = result.replan_after;
+  moving_ = false;
+  last_flown_.clear();
+  last_.braked = true;
+  return result;
+}
+
+PlanResult MbpPlanner::reposition(PlanResult result, const PlanRequest& request) {
+  const Eigen::Vector3d at = last_.root.position;
+  const int start = graph_->addVertex(at, false, std::nullopt, {}, cells_, *check_);
+  graph_yaw_.push_back(0.0);
+  last_root_vertex_ = start;
+  last_flown_.clear();
+  const auto unknownGain = [&](int v) {
+    return params_.gain_unknown * vertexGain(cells_, graph_->position(v),
+                                             graph_yaw_[static_cast<std::size_t>(v)], rays_,
+                                             context_.map_bounds, params_)
+                                      .unknown;
+  };
+  common::MotionLimits limits = common::limitsOf(context_);
+  limits.max_speed = max_speed_;
+  limits.max_acceleration = std::min(limits.max_acceleration, params_.max_acceleration);
+  constexpr int kAttempts = 3;
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    const std::optional<GlobalGraph::Target> target =
+        graph_->bestFrontier(start, params_.global_distance_decay, unknownGain);
+    if (!target) break;
+    // Waypoints at most 1 m apart, so the smooth path stays close to the checked graph edges.
+    std::vector<Eigen::Vector3d> waypoints;
+    Eigen::Vector3d prev = at;
+    for (const Eigen::Vector3d& w : target->waypoints) {
+      const int pieces = std::max(1, static_cast<int>(std::ceil((w - prev).norm() / 1.0)));
+      for (int i = 1; i <= pieces; ++i)
+        waypoints.push_back(prev + (w - prev) * (double(i) / pieces));
+      prev = w;
+    }
+    if (waypoints.empty()) continue;
+    BoundaryState from;
+    from.position = at;
+    const env::Trajectory path =
+        common::smoothPath(waypoints, from, request.state.yaw, std::nullopt, limits);
+    bool free = true;
+    for (double t = 0.0; free && t <= path.duration(); t += 0.05)
+      free = check_->check(cells_, path.sample(t).position) != Footprint::occupied;
+    if (!free) {
+      graph_->dropFrontier(target->vertex);
+      continue;
+    }
+    graph_->dropFrontier(target->vertex);  // going there: its leaf is used up
+    result.status = PlanStatus::ok;
+    result.trajectory = path;
+    result.replan_after = path.duration();
+    result.message = "global re-positioning";
+    result.stats.counters.emplace_back("global_path_length", target->length);
+    current_ = path;
+    elapsed_ = path.duration();
+    moving_ = false;
+    zero_unknown_cycles_ = 0;
+    failed_cycles_ = 0;
+    last_.global = true;
+    last_.global_path = waypoints;
+    return result;
+  }
+  result.status = PlanStatus::no_informative_move;
+  result.message = "global planner: no reachable frontier with unknown cells left";
+  return result;
+}
+
+void MbpPlanner::updateExploringDirection(const Eigen::Vector3d& position) {
+  // mbtree.cpp timerCallback: once the vehicle has moved 0.5 m (horizontally) from the last
+  // kept position, the direction moves 70% of the way to that motion's heading.
+  constexpr double kMinDist = 0.5;
+  constexpr double kAlpha = 0.3;
+  const Eigen::Vector2d d = (position - last_direction_position_).head<2>();
+  if (d.norm() < kMinDist) return;
+  const double heading = std::atan2(d.y(), d.x());
+  exploring_direction_ =
+      wrapAngle(exploring_direction_ + (1.0 - kAlpha) * wrapAngle(heading - exploring_direction_));
+  last_direction_position_ = position;
+}
+
+PlanResult MbpPlanner::plan(const PlanRequest& request) {
+  if (!check_) throw std::logic_error("MbpPlanner::plan before setup");
+  const std::uint64_t cycle = cycle_++;
+  std::mt19937_64 rng(cycleSeed(context_.seed, cycle));
+  last_ = CycleRecord{};
+  PlanResult result;
+
+  if (!has_direction_) {
+    has_direction_ = true;
+    exploring_direction_ = request.state.yaw;  // MBP's exp_dir: where the vehicle faces
+    last_direction_position_ = request.state.position;
+  }
+  updateExploringDirection(request.state.position);
+
+  // Root: the end of the segment being flown, or (at rest) where the reference holds.
+  PrimitiveState root;
+  if (moving_) {
+    root = pending_end_;
+  } else {
+    root.position = request.reference ? request.reference->position : request.state.position;
+  }
+  root.acceleration = Eigen::Vector3d::Zero();
+  last_.root = root;
+  last_.from_rest = !moving_;
+
+  const Eigen::Vector3d local(params_.local_box_xy, params_.local_box_xy, params_.local_box_z);
+  const env::Aabb local_box{root.position - local, root.position + local};
+  // Gain cells count inside the map bounds and MBP's local box plus its extension (= size).
+  const env::Aabb gain_bounds =
+      intersect(context_.map_bounds, {root.position - 2.0 * local, root.position + 2.0 * local});
+  const Eigen::Vector3d reach = local + Eigen::Vector3d::Constant(rays_.range + 1.0);
+  cells_.reset(request.map,
+               intersect(context_.map_bounds, {root.position - reach, root.position + reach}),
+               context_.map_resolution);
+  check_->setLocalBox(local_box);
+  check_->setFreeCentre(root.position);
+
+  tree_->build(root, exploring_direction_, cells_, *check_, rng);
+  const std::vector<TreeNode>& nodes = tree_->nodes();
+  last_.nodes = nodes;
+  const TreeCounts& tc = tree_->counts();
+
+  // Gains: leaves one by one; interior vertices in the same cluster_range cell share the gain
+  // of the first of them (mbtree.cpp clusters interior vertices within kdtree_range).
+  std::vector<VertexGain> gains(nodes.size());
+  std::vector<std::pair<Eigen::Vector3i, std::size_t>> clusters;
+  std::uint64_t gain_evaluations = 0;
+  for (std::size_t i = 1; i < nodes.size(); ++i) {
+    const Eigen::Vector3d& p = nodes[i].state.position;
+    if (!nodes[i].children.empty() && params_.cluster_range > 0.0) {
+      const Eigen::Vector3d s = p / params_.cluster_range;
+      const Eigen::Vector3i key(static_cast<int>(std::floor(s.x())),
+                                static_cast<int>(std::floor(s.y())),
+                                static_cast<int>(std::floor(s.z())));
+      const auto it = std::find_if(clusters.begin(), clusters.end(),
+                                   [&](const auto& c) { return c.first == key; });
+      if (it != clusters.end()) {
+        gains[i] = gains[it->second];
+        continue;
+      }
+      clusters.emplace_back(key, i);
+    }
+    gains[i] = vertexGain(cells_, p, nodes[i].yaw, rays_, gain_bounds, params_);
+    ++gain_evaluations;
+  }
+
+  // Candidates: leaves with a long enough branch, by score (sum of vertex gains, root excluded).
+  std::vector<double> scores(nodes.size(), -1.0);
+  std::vector<std::pair<double, int>> ranked;
+  for (const int leaf : tree_->leaves()) {
+    if (nodes[static_cast<std::size_t>(leaf)].length <= params_.min_path_length) continue;
+    double score = 0.0;
+    for (const int v : tree_->branch(leaf)) score += gains[static_cast<std::size_t>(v)].gain;
+    scores[static_cast<std::size_t>(leaf)] = score;
+    if (score > 0.0) ranked.emplace_back(score, leaf);
+  }
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+
+  std::uint64_t braking_checks = 0;
+  int best = -1;
+  std::vector<PrimitiveState> executed;
+  for (const auto& [score, leaf] : ranked) {
+    const TreeNode& l = nodes[static_cast<std::size_t>(leaf)];
+    // MBP's filter at the leaf, then the stop this planner would actually fly: from the end
+    // of the executed part.
+    if (!brakingSafe(cells_, *check_, l.state, braking_deceleration_, params_.braking_step,
+                     &braking_checks)) {
+      ++last_.braking_rejected;
+      continue;
+    }
+    std::vector<PrimitiveState> states = tree_->branchStates(leaf);
+    double length = 0.0;
+    std::size_t cut = states.size();
+    for (std::size_t i = 1; i < states.size(); ++i) {
+      length += (states[i].position - states[i - 1].position).norm();
+      if (length >= params_.max_traverse_length) {
+        cut = i + 1;
+        break;
+      }
+    }
+    states.resize(cut);
+    if (!brakingSafe(cells_, *check_, states.back(), braking_deceleration_, params_.braking_step,
+                     &braking_checks)) {
+      ++last_.braking_rejected;
+      continue;
+    }
+    best = leaf;
+    executed = std::move(states);
+    break;
+  }
+  last_.gains = gains;
+  last_.scores = scores;
+  last_.best_leaf = best;
+
+  PlanStats& st = result.stats;
+  st.candidates_evaluated = tc.samples;
+  st.map_lookups = cells_.octreeLookups();
+  st.counters = {{"tree_nodes", static_cast<double>(nodes.size())},
+                 {"primitives", static_cast<double>(tc.samples)},
+                 {"rejected_occupied", static_cast<double>(tc.rejected_occupied)},
+                 {"rejected_unknown", static_cast<double>(tc.rejected_unknown)},
+                 {"rejected_outside", static_cast<double>(tc.rejected_outside)},
+                 {"rejected_separation", static_cast<double>(tc.rejected_separation)},
+                 {"truncated", static_cast<double>(tc.truncated)},
+                 {"gain_evaluations", static_cast<double>(gain_evaluations)},
+                 {"rays_cast", static_cast<double>(gain_evaluations * rays_.directions.size())},
+                 {"braking_rejected", static_cast<double>(last_.braking_rejected)},
+                 {"cell_queries", static_cast<double>(cells_.queries())}};
+
+  if (best < 0) return fail(std::move(result), request, nodes.size() > 1);
+
+  for (const int v : tree_->branch(best))
+    last_.best_unknown += gains[static_cast<std::size_t>(v)].unknown;
+  st.counters.emplace_back("best_score", scores[static_cast<std::size_t>(best)]);
+  st.counters.emplace_back("best_unknown_cells", static_cast<double>(last_.best_unknown));
+  zero_unknown_cycles_ = last_.best_unknown == 0 ? zero_unknown_cycles_ + 1 : 0;
+  failed_cycles_ = 0;
+  growGraph(ranked, gains);
+  st.counters.emplace_back("graph_vertices", static_cast<double>(graph_->size()));
+  if (zero_unknown_cycles_ >= params_.global_trigger_cycles) {
+    st.counters.emplace_back("global_triggered", 1.0);
+    if (moving_)
+      return brake(std::move(result), "no unknown cell in sight: braking for the global planner");
+    return reposition(std::move(result), request);
+  }
+
+  const env::Trajectory segment = primitiveTrajectory(executed, params_.step_time);
+  env::Trajectory trajectory =
+      moving_ ? common::trajectoryFrom(current_, elapsed_).concatenated(segment) : segment;
+  const double lead = std::min(params_.replan_lead_time, 0.5 * segment.duration());
+  result.status = PlanStatus::ok;
+  result.replan_after = trajectory.duration() - lead;
+  result.trajectory = trajectory;
+  current_ = std::move(trajectory);
+  elapsed_ = result.replan_after;
+  pending_end_ = executed.back();
+  moving_ = pending_end_.velocity.norm() > 1e-9;
+  last_flown_.clear();
+  for (std::size_t i = 4; i + 1 < executed.size(); i += 4)
+    last_flown_.push_back(executed[i].position);
+  last_.executed = std::move(executed);
+  return result;
+}
+
+PlanResult MbpPlanner::fail(PlanResult result, const PlanRequest& request, bool tree_grew) {
+  if (moving_)
+    return brake(std::move(result), tree_grew ? "no safe branch: braking" : "no tree: braking");
+  // At rest with nothing to fly: the global planner gets its chance before giving up.
+  if (failed_cycles_ + 1 >= params_.max_failed_cycles && graph_->size() > 0) {
+    PlanResult global = reposition(std::move(result), request);
+    if (global.status == PlanStatus::ok) return global;
+    result = std::move(global);
+  }
+  if (++failed_cycles_ >= params_.max_failed_cycles) {
+    result.status = tree_grew ? PlanStatus::no_informative_move : PlanStatus::no_feasible_move;
+    result.message = tree_grew ? "no branch with a positive, safely braked gain"
+                               : "no motion primitive leaves the start";
+    return result;
+  }
+  const Eigen::Vector3d at =
+      request.reference ? request.reference->position : request.state.position;
+  result.status = PlanStatus::recovery;
+  result.trajectory = common::holdAt(at, request.state.yaw, params_.hold_duration);
+  result.replan_after = params_.hold_duration;
+  result.message = "holding at rest";
+  last_.held = true;
+  return result;
+}
+
+}  // namespace peacock::planners

@@ -1,0 +1,60 @@
+#include "planners/mbp/mbp_params.hpp"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "env/input_error.hpp"
+
+namespace peacock::planners {
+namespace {
+
+TEST(MbpParams, DefaultsAreMbplannerConfigAndValid) {
+  const MbpParams p;
+  EXPECT_EQ(p.levels, 7);
+  EXPECT_EQ(p.primitive_time, 1.5);
+  EXPECT_EQ(p.step_time, 0.25);
+  EXPECT_EQ(p.first_level_samples, 15);
+  EXPECT_EQ(p.later_level_samples, 2);
+  EXPECT_EQ(p.branch_limit, 4);
+  EXPECT_EQ(p.max_acceleration, 2.0);
+  EXPECT_EQ(p.acceleration_cone, 1.7);
+  EXPECT_EQ(p.gain_unknown, 50.0);
+  EXPECT_EQ(p.gain_free, 1.0);
+  EXPECT_EQ(p.gain_occupied, 0.0);
+  EXPECT_EQ(p.max_traverse_length, 10.0);
+  EXPECT_TRUE(validate(p).empty());
+}
+
+TEST(MbpParams, YamlReadsEveryKeyAndRejectsUnknownOnes) {
+  env::YamlFields fields(YAML::Load("levels: 5\ngain_unknown: 10\nx_bias: false\n"), "p.yaml");
+  const MbpParams p = mbpParamsFromYaml(fields);
+  EXPECT_EQ(p.levels, 5);
+  EXPECT_EQ(p.gain_unknown, 10.0);
+  EXPECT_FALSE(p.x_bias);
+  env::YamlFields bad(YAML::Load("levles: 5\n"), "p.yaml");
+  EXPECT_THROW(mbpParamsFromYaml(bad), env::InputError);
+}
+
+TEST(MbpParams, ValidateNamesEachBadField) {
+  const auto fieldsOf = [](auto mutate) {
+    MbpParams p;
+    mutate(p);
+    std::string out;
+    for (const ParamProblem& problem : validate(p)) out += problem.field + ";";
+    return out;
+  };
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.levels = 0; }), "levels;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.step_time = 2.0; }), "step_time;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.max_acceleration = 0.0; }), "max_acceleration;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.gain_unknown = p.gain_free = 0.0; }), "gain_unknown;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.max_traverse_length = -1.0; }), "max_traverse_length;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.braking_step = 0.0; }), "braking_step;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.global_trigger_cycles = 0; }), "global_trigger_cycles;");
+  env::YamlFields bad(YAML::Load("levels: 0\n"), "p.yaml");
+  EXPECT_THROW(mbpParamsFromYaml(bad), env::InputError);
+}
+
+}  // namespace
+}  // namespace peacock::planners

@@ -1,0 +1,166 @@
+#include "planners/mbp/mbp_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "bench/episode_runner.hpp"
+#include "env/scenario.hpp"
+#include "metrics/build_info.hpp"
+#include "metrics/episode_json.hpp"
+#include "planners/common/smooth_path.hpp"
+#include "planners/mbp/braking_check.hpp"
+#include "tests/bench/test_scenarios.hpp"
+#include "tests/planners/mbp/mbp_test_world.hpp"
+
+namespace peacock::planners {
+namespace {
+
+env::VehicleState at(const Eigen::Vector3d& p, double yaw = 0.0) {
+  env::VehicleState s;
+  s.position = p;
+  s.yaw = yaw;
+  return s;
+}
+
+bool sameTrajectory(const env::Trajectory& a, const env::Trajectory& b) {
+  if (a.segments().size() != b.segments().size()) return false;
+  for (std::size_t i = 0; i < a.segments().size(); ++i) {
+    if (a.segments()[i].duration != b.segments()[i].duration ||
+        a.segments()[i].coefficients != b.segments()[i].coefficients)
+      return false;
+  }
+  return true;
+}
+
+TEST(MbpPlanner, FliesTheFirstTenMetresOfTheBestBranchWithinTheLimitsAndBrakesSafely) {
+  const testing::MbpHall hall(-1.0, 14.0);  // unknown beyond x = 14
+  MbpPlanner planner{MbpParams{}};
+  planner.setup(hall.context);
+  const env::VehicleState state = at({4.25, 4.25, 2.25});
+  const PlanResult r = planner.plan({state, hall.map, 0.0, nullptr});
+  ASSERT_EQ(r.status, PlanStatus::ok) << r.message;
+  const auto& cycle = planner.lastCycle();
+  ASSERT_GE(cycle.best_leaf, 1);
+  ASSERT_GE(cycle.executed.size(), 2u);
+  // Starts where the vehicle is, at rest; within the speed and acceleration limits.
+  EXPECT_EQ(r.trajectory.sample(0.0).position, state.position);
+  EXPECT_EQ(r.trajectory.sample(0.0).velocity, Eigen::Vector3d::Zero());
+  const common::TrajectoryPeaks peaks = common::samplePeaks(r.trajectory, 0.01);
+  EXPECT_LE(peaks.speed, 2.5 + 1e-9);
+  EXPECT_LE(peaks.acceleration, std::hypot(2.0, 0.3) + 1e-9);
+  // At most max_traverse_length (the state that crosses it included).
+  double length = 0.0;
+  for (std::size_t i = 1; i < cycle.executed.size(); ++i)
+    length += (cycle.executed[i].position - cycle.executed[i - 1].position).norm();
+  EXPECT_LE(length, 10.0 + 2.5 * 0.25 + 1e-9);
+  // The chosen branch's braking stays in known free space, from the end of what is flown and
+  // from the leaf; and every flown state is free.
+  LocalCells cells;
+  cells.reset(hall.map, hall.context.map_bounds, 0.5);
+  VehicleCheck check(hall.context.flight_volume, hall.context.map_bounds, 0.7, 0.25, 0.5);
+  EXPECT_TRUE(brakingSafe(cells, check, cycle.executed.back(), 2.0, 0.05));
+  EXPECT_TRUE(brakingSafe(cells, check,
+                          cycle.nodes[static_cast<std::size_t>(cycle.best_leaf)].state, 2.0, 0.05));
+  for (std::size_t i = 1; i < cycle.executed.size(); ++i)
+    EXPECT_EQ(check.check(cells, cycle.executed[i].position), Footprint::free);
+  // The best branch's score is the largest among candidates that passed.
+  EXPECT_GT(cycle.best_unknown, 0u);
+  EXPECT_GT(r.replan_after, 0.0);
+  EXPECT_LT(r.replan_after, r.trajectory.duration());
+}
+
+TEST(MbpPlanner, TheNextCyclePlansFromTheEndOfTheFlownSegmentAndKeepsTheReferenceContinuous) {
+  const testing::MbpHall hall(-1.0, 14.0);
+  MbpPlanner planner{MbpParams{}};
+  planner.setup(hall.context);
+  const PlanResult first = planner.plan({at({4.25, 4.25, 2.25}), hall.map, 0.0, nullptr});
+  ASSERT_EQ(first.status, PlanStatus::ok);
+  const PrimitiveState end = planner.lastCycle().executed.back();
+  const env::ReferenceSample now = first.trajectory.sample(first.replan_after);
+  const PlanResult second = planner.plan({at(now.position), hall.map, first.replan_after, &now});
+  ASSERT_TRUE(second.status == PlanStatus::ok || second.status == PlanStatus::recovery)
+      << second.message;
+  EXPECT_FALSE(planner.lastCycle().from_rest);
+  EXPECT_EQ(planner.lastCycle().root.position, end.position);
+  EXPECT_EQ(planner.lastCycle().root.velocity, end.velocity);
+  EXPECT_NEAR((second.trajectory.sample(0.0).position - now.position).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((second.trajectory.sample(0.0).velocity - now.velocity).norm(), 0.0, 1e-9);
+}
+
+TEST(MbpPlanner, WithNoBranchWhileMovingItBrakesAtTheEndOfTheSegmentThenHoldsAndGivesUp) {
+  const testing::MbpHall hall(-1.0, 14.0);
+  MbpParams p;
+  p.max_failed_cycles = 2;
+  MbpPlanner planner{p};
+  planner.setup(hall.context);
+  const PlanResult first = planner.plan({at({4.25, 4.25, 2.25}), hall.map, 0.0, nullptr});
+  ASSERT_EQ(first.status, PlanStatus::ok);
+  const PrimitiveState end = planner.lastCycle().executed.back();
+  // The map around the next root becomes occupied: no primitive leaves it.
+  env::OccupancyMap empty(common::testing::handMapParams());
+  common::testing::markOccupiedBox(empty, end.position - Eigen::Vector3d::Constant(2.0),
+                                   end.position + Eigen::Vector3d::Constant(2.0));
+  const env::ReferenceSample now = first.trajectory.sample(first.replan_after);
+  const PlanResult braking = planner.plan({at(now.position), empty, 1.0, &now});
+  EXPECT_EQ(braking.status, PlanStatus::recovery);
+  EXPECT_TRUE(planner.lastCycle().braked);
+  const env::ReferenceSample stop = braking.trajectory.sample(braking.trajectory.duration());
+  EXPECT_NEAR(stop.velocity.norm(), 0.0, 1e-9);
+  EXPECT_NEAR((stop.position - brakingPosition(end, 2.0, 1e9)).norm(), 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(braking.replan_after, braking.trajectory.duration());
+  // From rest: hold, then no_feasible_move after max_failed_cycles.
+  const PlanResult hold = planner.plan({at(stop.position), empty, 2.0, &stop});
+  EXPECT_EQ(hold.status, PlanStatus::recovery);
+  EXPECT_TRUE(planner.lastCycle().held);
+  EXPECT_EQ(planner.plan({at(stop.position), empty, 3.0, &stop}).status,
+            PlanStatus::no_feasible_move);
+}
+
+TEST(MbpPlanner, SameSeedSameCycles) {
+  const testing::MbpHall hall(-1.0, 14.0);
+  auto run = [&](std::uint64_t seed) {
+    PlannerContext c = hall.context;
+    c.seed = seed;
+    MbpPlanner planner{MbpParams{}};
+    planner.setup(c);
+    std::vector<env::Trajectory> out;
+    env::VehicleState s = at({4.25, 4.25, 2.25});
+    const env::ReferenceSample* ref = nullptr;
+    env::ReferenceSample sample;
+    for (int i = 0; i < 3; ++i) {
+      const PlanResult r = planner.plan({s, hall.map, 0.0, ref});
+      out.push_back(r.trajectory);
+      sample = r.trajectory.sample(r.replan_after);
+      s = at(sample.position);
+      ref = &sample;
+    }
+    return out;
+  };
+  const auto a = run(4);
+  const auto b = run(4);
+  const auto c = run(5);
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(sameTrajectory(a[i], b[i])) << i;
+  EXPECT_FALSE(sameTrajectory(a[0], c[0]));
+}
+
+// Whole episodes with the LiDAR: two runs with the same seed give identical records.
+TEST(MbpPlanner, LidarEpisodeRecordsAreIdenticalForTheSameSeed) {
+  const bench::testing::TempScenario file(
+      "time_limit: 6\nvehicle: {max_speed: 2.5}\nsensor: lidar\n"
+      "lidar: {azimuth_step_deg: 2.0, max_range: 10}\nmap: {max_range: 10}\n");
+  const bench::SimulatedWorld world = bench::loadSimulatedWorld(env::loadScenario(file.path()));
+  auto episode = [&](std::uint64_t seed) {
+    MbpPlanner planner{MbpParams{}};
+    bench::EpisodeOptions options;
+    options.seed = seed;
+    const bench::EpisodeOutput out = bench::runEpisode(world, planner, options);
+    return metrics::episodeJson(out.record, metrics::currentBuildInfo());
+  };
+  const std::string alone = episode(3);
+  EXPECT_NE(alone.find("tree_nodes"), std::string::npos);
+  EXPECT_EQ(episode(3), alone);
+}
+
+}  // namespace
+}  // namespace peacock::planners

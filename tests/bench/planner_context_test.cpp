@@ -25,6 +25,18 @@ TEST(PlannerContext, CarriesTheScenarioLimitsAndBounds) {
   EXPECT_EQ(c.camera.hfov_deg, 60.0);  // the sensor model for visibility gains
   EXPECT_EQ(c.camera.vfov_deg, 45.0);
   EXPECT_EQ(c.camera.max_range, 15.0);
+  EXPECT_EQ(c.sensor, env::SensorKind::camera);
+}
+
+TEST(PlannerContext, CarriesTheScenarioSensorAndLidar) {
+  const env::Scenario mbp =
+      env::loadScenario(std::string(PEACOCK_SOURCE_DIR) + "/env/scenarios/paper_maze_mbp.yaml");
+  const planners::PlannerContext c = plannerContext(mbp, 1);
+  EXPECT_EQ(c.sensor, env::SensorKind::lidar);
+  EXPECT_EQ(c.lidar.max_range, 20.0);
+  EXPECT_EQ(c.lidar.beams, 16);
+  EXPECT_EQ(c.lidar.azimuth_step_deg, mbp.lidar.azimuth_step_deg);
+  EXPECT_EQ(c.max_speed, 2.5);
 }
 
 }  // namespace

@@ -47,6 +47,8 @@ void MbpPlanner::setup(const PlannerContext& context) {
   check_.emplace(context.flight_volume, context.map_bounds,
                  context.vehicle_radius + params_.clearance, params_.unknown_radius,
                  context.map_resolution);
+  bare_check_.emplace(context.flight_volume, context.map_bounds, context.vehicle_radius,
+                      params_.unknown_radius, context.map_resolution);
   tree_.emplace(params_, max_speed_);
   cycle_ = 0;
   current_ = env::Trajectory();
@@ -217,10 +219,16 @@ PlanResult MbpPlanner::plan(const PlanRequest& request) {
   cells_.reset(request.map,
                intersect(context_.map_bounds, {root.position - reach, root.position + reach}),
                context_.map_resolution);
-  check_->setLocalBox(local_box);
-  check_->setFreeCentre(root.position);
+  for (VehicleCheck* c : {&*check_, &*bare_check_}) {
+    c->setLocalBox(local_box);
+    c->setFreeCentre(root.position);
+  }
+  // This cycle's check: the bare sphere when the root is within the clearance of a wall.
+  last_.bare_clearance = check_->check(cells_, root.position) == Footprint::occupied &&
+                         bare_check_->check(cells_, root.position) != Footprint::occupied;
+  const VehicleCheck& check = last_.bare_clearance ? *bare_check_ : *check_;
 
-  tree_->build(root, exploring_direction_, cells_, *check_, rng);
+  tree_->build(root, exploring_direction_, cells_, check, rng);
   const std::vector<TreeNode>& nodes = tree_->nodes();
   last_.nodes = nodes;
   const TreeCounts& tc = tree_->counts();
@@ -269,7 +277,7 @@ PlanResult MbpPlanner::plan(const PlanRequest& request) {
     const TreeNode& l = nodes[static_cast<std::size_t>(leaf)];
     // MBP's filter at the leaf, then the stop this planner would actually fly: from the end
     // of the executed part.
-    if (!brakingSafe(cells_, *check_, l.state, braking_deceleration_, params_.braking_step,
+    if (!brakingSafe(cells_, check, l.state, braking_deceleration_, params_.braking_step,
                      &braking_checks)) {
       ++last_.braking_rejected;
       continue;
@@ -285,7 +293,7 @@ PlanResult MbpPlanner::plan(const PlanRequest& request) {
       }
     }
     states.resize(cut);
-    if (!brakingSafe(cells_, *check_, states.back(), braking_deceleration_, params_.braking_step,
+    if (!brakingSafe(cells_, check, states.back(), braking_deceleration_, params_.braking_step,
                      &braking_checks)) {
       ++last_.braking_rejected;
       continue;
@@ -311,7 +319,8 @@ PlanResult MbpPlanner::plan(const PlanRequest& request) {
                  {"gain_evaluations", static_cast<double>(gain_evaluations)},
                  {"rays_cast", static_cast<double>(gain_evaluations * rays_.directions.size())},
                  {"braking_rejected", static_cast<double>(last_.braking_rejected)},
-                 {"cell_queries", static_cast<double>(cells_.queries())}};
+                 {"cell_queries", static_cast<double>(cells_.queries())},
+                 {"bare_clearance", last_.bare_clearance ? 1.0 : 0.0}};
 
   if (best < 0) return fail(std::move(result), request, nodes.size() > 1);
 

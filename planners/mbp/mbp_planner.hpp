@@ -46,6 +46,7 @@ class MbpPlanner final : public Planner {
     std::uint64_t braking_rejected = 0;    // candidate leaves failing a braking test
     bool braked = false;
     bool held = false;
+    bool bare_clearance = false;               // the root needed the bare vehicle sphere
     bool global = false;                       // flew a global re-positioning path
     std::vector<Eigen::Vector3d> global_path;  // its waypoints (the start excluded)
   };
@@ -71,6 +72,9 @@ class MbpPlanner final : public Planner {
   GainRays rays_;
   LocalCells cells_;
   std::optional<VehicleCheck> check_;
+  // The bare vehicle sphere (no clearance): a cycle whose root is within the clearance of an
+  // occupied cell (seen only after the segment was chosen) plans with it, as rrt does.
+  std::optional<VehicleCheck> bare_check_;
   std::optional<PrimitiveTree> tree_;
   std::uint64_t cycle_ = 0;
   // The trajectory handed over last, the time into it at which this cycle runs, and the state

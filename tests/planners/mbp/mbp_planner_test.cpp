@@ -117,6 +117,21 @@ TEST(MbpPlanner, WithNoBranchWhileMovingItBrakesAtTheEndOfTheSegmentThenHoldsAnd
             PlanStatus::no_feasible_move);
 }
 
+TEST(MbpPlanner, ARootWithinTheClearanceOfAWallPlansWithTheBareSphere) {
+  const testing::MbpHall hall(6.0);  // wall cells x in [6, 6.5]
+  MbpPlanner planner{MbpParams{}};
+  planner.setup(hall.context);
+  // 0.5 m from the wall: inside the 0.7 m sphere, outside the bare 0.35 m one.
+  const PlanResult r = planner.plan({at({5.5, 4.25, 2.25}), hall.map, 0.0, nullptr});
+  ASSERT_EQ(r.status, PlanStatus::ok) << r.message;
+  EXPECT_TRUE(planner.lastCycle().bare_clearance);
+  // Away from the wall the full sphere is used.
+  MbpPlanner fresh{MbpParams{}};
+  fresh.setup(hall.context);
+  ASSERT_EQ(fresh.plan({at({2.25, 4.25, 2.25}), hall.map, 0.0, nullptr}).status, PlanStatus::ok);
+  EXPECT_FALSE(fresh.lastCycle().bare_clearance);
+}
+
 TEST(MbpPlanner, SameSeedSameCycles) {
   const testing::MbpHall hall(-1.0, 14.0);
   auto run = [&](std::uint64_t seed) {

@@ -38,8 +38,9 @@ struct MbpParams {
   // RobotParams size 1.4 x 1.4 x 0.8 m box.
   double clearance = 0.35;
   // m, cells closer to the centre than this block when unknown (occupied cells block within
-  // the whole vehicle sphere). ADDITION: MBP blocks unknown in its whole box, which a LiDAR's
-  // +-15 deg beams leave unknown right above and below the vehicle (README).
+  // the whole vehicle sphere). ADDITION: MBP blocks unknown in its whole box; a LiDAR's
+  // +-15 deg beams leave cells right above and below the vehicle unknown (README: 0.7 mapped
+  // half as much in the first 60 s of the maze).
   double unknown_radius = 0.25;
   double local_box_xy = 20.0;  // m, half size of the local box around the root (Local min/max)
   double local_box_z = 3.0;    // m

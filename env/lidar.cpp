@@ -7,6 +7,7 @@
 #include <string>
 
 #include "env/input_error.hpp"
+#include "env/resource_limits.hpp"
 
 namespace peacock::env {
 namespace {
@@ -44,6 +45,22 @@ void LidarParams::validate() const {
     fail("free_ray_margin", "a margin > 0 m", free_ray_margin);
   if (!mount_translation.allFinite())
     throw InputError("", 0, "lidar.mount_translation", "expected a finite offset");
+  // The same bounds as the depth camera's (env/resource_limits.hpp): casting cost, and a mount
+  // on the body.
+  if (rate_hz > limits::kMaxCameraRate) fail("rate_hz", "at most 1000 Hz", rate_hz);
+  if (beams > limits::kMaxCameraSide) fail("beams", "at most 16384 beams", beams);
+  const double rays_per_second = static_cast<double>(beams) * columns() * rate_hz;
+  if (rays_per_second > limits::kMaxRaysPerSecond) {
+    throw InputError("", 0, "lidar.azimuth_step_deg",
+                     "expected at most 2e7 rays per second (beams x 360 / azimuth_step_deg x "
+                     "rate_hz), got " +
+                         std::to_string(rays_per_second));
+  }
+  if (mount_translation.norm() > limits::kMaxMountOffset) {
+    throw InputError("", 0, "lidar.mount_translation",
+                     "expected an offset of at most 10 m from the body centre, got " +
+                         std::to_string(mount_translation.norm()) + " m");
+  }
 }
 
 int LidarParams::columns() const {

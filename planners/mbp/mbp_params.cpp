@@ -1,7 +1,9 @@
 #include "planners/mbp/mbp_params.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace peacock::planners {
 namespace {
@@ -23,10 +25,58 @@ void atLeast(std::vector<ParamProblem>& out, const char* field, int v, int least
   }
 }
 
+// Bounds on the size of one planning cycle, so that a typo cannot ask for a tree or a gain
+// that exhausts memory or never returns (README "Bad input and resource limits").
+constexpr int kMaxLevels = 20;
+constexpr int kMaxSamples = 1000;         // first_level_samples, later_level_samples
+constexpr double kMaxTreeVertices = 1e5;  // the tree's vertex count, as its parameters bound it
+constexpr int kMaxSamplingIters = 100000;
+constexpr double kMaxStepsPerPrimitive = 1000.0;
+constexpr double kMinGainStepDeg = 0.1;
+
+void atMost(std::vector<ParamProblem>& out, const char* field, int v, int most) {
+  if (v > most) {
+    out.push_back(
+        {field, "expected at most " + std::to_string(most) + ", got " + std::to_string(v)});
+  }
+}
+
 }  // namespace
 
 std::vector<ParamProblem> validate(const MbpParams& p) {
   std::vector<ParamProblem> out;
+  atMost(out, "levels", p.levels, kMaxLevels);
+  atMost(out, "first_level_samples", p.first_level_samples, kMaxSamples);
+  atMost(out, "later_level_samples", p.later_level_samples, kMaxSamples);
+  atMost(out, "max_sampling_iters", p.max_sampling_iters, kMaxSamplingIters);
+  if (p.levels >= 1 && p.levels <= kMaxLevels && p.first_level_samples >= 1 &&
+      p.later_level_samples >= 1 && p.first_level_samples <= kMaxSamples &&
+      p.later_level_samples <= kMaxSamples) {
+    // Levels 2 .. 1 + branch_limit multiply the vertex count by later_level_samples.
+    const int branching = std::max(0, std::min(p.branch_limit, p.levels - 1));
+    const double vertices = p.first_level_samples * std::pow(p.later_level_samples, branching) *
+                            (1.0 + std::max(0, p.levels - 1 - branching));
+    if (vertices > kMaxTreeVertices) {
+      out.push_back({"later_level_samples",
+                     "expected a tree of at most 1e5 vertices (first_level_samples x "
+                     "later_level_samples^branch_limit x the levels after), got " +
+                         std::to_string(vertices)});
+    }
+  }
+  if (std::isfinite(p.primitive_time) && std::isfinite(p.step_time) && p.step_time > 0.0 &&
+      p.primitive_time / p.step_time > kMaxStepsPerPrimitive) {
+    out.push_back({"step_time",
+                   "expected at most 1000 steps per primitive (primitive_time / "
+                   "step_time), got " +
+                       std::to_string(p.primitive_time / p.step_time)});
+  }
+  for (const auto& [field, step] :
+       {std::pair{"gain_azimuth_step_deg", p.gain_azimuth_step_deg},
+        std::pair{"gain_elevation_step_deg", p.gain_elevation_step_deg}}) {
+    if (std::isfinite(step) && step > 0.0 && step < kMinGainStepDeg) {
+      out.push_back({field, "expected at least 0.1 deg, got " + std::to_string(step)});
+    }
+  }
   atLeast(out, "levels", p.levels, 1);
   positive(out, "primitive_time", p.primitive_time);
   positive(out, "step_time", p.step_time);

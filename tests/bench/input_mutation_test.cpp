@@ -151,7 +151,10 @@ TEST(InputMutation, PlannerParameters) {
       {"rrtstar", "extension_range: 1\ninitial_nodes: 15\ncutoff_nodes: 200\nmax_samples: 5000\n"},
       {"frontier",
        "cluster_min_cells: 10\nviewpoint_radius_count: 4\nviewpoint_angle_count: 24\n"
-       "viewpoint_yaw_count: 24\n"}};
+       "viewpoint_yaw_count: 24\n"},
+      {"mbp",
+       "levels: 7\nfirst_level_samples: 15\nlater_level_samples: 2\nbranch_limit: 4\n"
+       "max_sampling_iters: 90\nstep_time: 0.25\ngain_azimuth_step_deg: 5\n"}};
   for (const std::string& name : planners::plannerNames()) {
     ASSERT_TRUE(texts.contains(name)) << name;
     mutateAndLoad(texts.at(name), ".yaml", 200, 14, [&](const fs::path& file) {

@@ -208,5 +208,26 @@ TEST(LidarParams, RejectsEachBadField) {
   EXPECT_EQ(fieldOf([](LidarParams&) {}), "");
 }
 
+TEST(LidarParams, CastingCostAndTheMountAreBounded) {
+  const auto fieldOf = [](auto mutate) -> std::string {
+    LidarParams p;
+    mutate(p);
+    try {
+      p.validate();
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return "";
+  };
+  EXPECT_EQ(fieldOf([](LidarParams& p) { p.beams = 2147483647; }), "lidar.beams");
+  EXPECT_EQ(fieldOf([](LidarParams& p) { p.rate_hz = 1e9; }), "lidar.rate_hz");
+  // 16 beams x 3.6e6 columns x 10 Hz.
+  EXPECT_EQ(fieldOf([](LidarParams& p) { p.azimuth_step_deg = 1e-4; }), "lidar.azimuth_step_deg");
+  EXPECT_EQ(fieldOf([](LidarParams& p) {
+              p.mount_translation = {1e20, 0.0, 0.0};
+            }),
+            "lidar.mount_translation");
+}
+
 }  // namespace
 }  // namespace peacock::env

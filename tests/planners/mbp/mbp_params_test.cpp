@@ -56,5 +56,28 @@ TEST(MbpParams, ValidateNamesEachBadField) {
   EXPECT_THROW(mbpParamsFromYaml(bad), env::InputError);
 }
 
+TEST(MbpParams, SizesOfAPlanningCycleAreBounded) {
+  const auto fieldsOf = [](auto mutate) {
+    MbpParams p;
+    mutate(p);
+    std::string out;
+    for (const ParamProblem& problem : validate(p)) out += problem.field + ";";
+    return out;
+  };
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.levels = 1000000; }), "levels;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.first_level_samples = 2147483647; }),
+            "first_level_samples;");
+  // Each count within its own bound, but 500 x 500^4 vertices.
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.first_level_samples = p.later_level_samples = 500; }),
+            "later_level_samples;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.max_sampling_iters = 1000000000; }),
+            "max_sampling_iters;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.step_time = 1e-6; }), "step_time;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.gain_azimuth_step_deg = 1e-4; }),
+            "gain_azimuth_step_deg;");
+  // The published configuration stays well inside: 15 x 2^4 x 3 = 720 vertices at most.
+  EXPECT_EQ(fieldsOf([](MbpParams&) {}), "");
+}
+
 }  // namespace
 }  // namespace peacock::planners

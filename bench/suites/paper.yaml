@@ -28,6 +28,7 @@ planners:
   - name: rrt
   - name: rrtstar
   - name: frontier
+  - name: mbp  # on the same camera and limits as the others (paper_maze_mbp.yaml: as the paper ran it)
 modes: [kinematic, dynamic]
 seeds: 10
 # Each seed starts within 1 m and 10 deg of the pad's pose, so one lucky or unlucky route is

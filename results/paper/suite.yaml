@@ -1,7 +1,7 @@
-# The paper suite (bench/suites/paper.yaml) at 3 seeds instead of 10: every exploration planner
-# on the maze, both modes, the same perturbed starts: 42 episodes instead of 140, so it runs in
-# minutes. results/paper_quick/ is its committed output; paper.yaml is the full reproduction.
-name: paper_quick
+# The paper's maze (Table 3, Fig. 4) through the suite: every exploration planner, both vehicle
+# modes, the same perturbed starts. Run: peacock-bench suite run bench/suites/paper.yaml
+#   --out results/paper -j 2 --plots. Adding a planner is one entry under planners.
+name: paper
 scenarios: [../../env/scenarios/paper_maze.yaml]
 planners:
   # Peacock as the README documents it, and three other readings (literal is
@@ -28,8 +28,9 @@ planners:
   - name: rrt
   - name: rrtstar
   - name: frontier
+  - name: mbp  # on the same camera and limits as the others (paper_maze_mbp.yaml: as the paper ran it)
 modes: [kinematic, dynamic]
-seeds: 3
+seeds: 10
 # Each seed starts within 1 m and 10 deg of the pad's pose, so one lucky or unlucky route is
 # not the result (README "Reproduction").
 start_jitter: {position: 1.0, yaw_deg: 10}

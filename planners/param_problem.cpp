@@ -1,6 +1,24 @@
 #include "planners/param_problem.hpp"
 
+#include <charconv>
+
 namespace peacock::planners {
+
+namespace {
+
+std::string shortest(double value) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+  return std::string(text, end);
+}
+
+}  // namespace
+
+void requireAtMost(std::vector<ParamProblem>& out, const char* field, double value, double most) {
+  if (value > most) {
+    out.push_back({field, "expected at most " + shortest(most) + ", got " + shortest(value)});
+  }
+}
 
 std::string describe(const std::vector<ParamProblem>& problems) {
   std::string text;

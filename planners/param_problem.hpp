@@ -14,6 +14,10 @@ struct ParamProblem {
   std::string message;
 };
 
+/// Adds a problem when `value` is above `most`: the upper bounds that keep one planning cycle
+/// finite in memory and time (README "Bad input and resource limits").
+void requireAtMost(std::vector<ParamProblem>& out, const char* field, double value, double most);
+
 /// "field: message; field: message", for exceptions outside a YAML file.
 std::string describe(const std::vector<ParamProblem>& problems);
 

@@ -89,6 +89,32 @@ std::vector<ParamProblem> validate(const FrontierParams& p) {
                                       std::to_string(p.recovery_yaw_step_deg)});
   }
   requireAtLeast(out, "max_start_recoveries", p.max_start_recoveries, 0);
+  // Bounds on one cycle's cost (README "Bad input and resource limits"): viewpoints per cluster
+  // are radii x angles, each scored at yaw_count yaws; every attempt runs OMPL's budget.
+  requireAtMost(out, "viewpoint_radius_count", p.viewpoint_radius_count, 1000);
+  requireAtMost(out, "viewpoint_angle_count", p.viewpoint_angle_count, 1000);
+  requireAtMost(out, "viewpoint_yaw_count", p.viewpoint_yaw_count, 1000);
+  if (p.viewpoint_radius_count >= 1 && p.viewpoint_angle_count >= 1 && p.viewpoint_yaw_count >= 1) {
+    requireAtMost(out, "viewpoint_yaw_count",
+                  static_cast<double>(p.viewpoint_radius_count) * p.viewpoint_angle_count *
+                      p.viewpoint_yaw_count,
+                  1e5);
+  }
+  requireAtMost(out, "viewpoint_radius_max", p.viewpoint_radius_max, 100.0);
+  requireAtMost(out, "viewpoints_per_cluster", p.viewpoints_per_cluster, 1000);
+  requireAtMost(out, "max_path_attempts", p.max_path_attempts, 1000);
+  requireAtMost(out, "path_iterations", p.path_iterations, 1e6);
+  requireAtMost(out, "max_failed_cycles", p.max_failed_cycles, 1000);
+  requireAtMost(out, "max_start_recoveries", p.max_start_recoveries, 1000);
+  requireAtMost(out, "hold_duration", p.hold_duration, 60.0);
+  if (std::isfinite(p.check_interval) && p.check_interval > 0.0 && p.check_interval < 0.01) {
+    out.push_back(
+        {"check_interval", "expected at least 0.01 s, got " + std::to_string(p.check_interval)});
+  }
+  if (std::isfinite(p.replan_period) && p.replan_period > 0.0 && p.replan_period < 0.01) {
+    out.push_back(
+        {"replan_period", "expected at least 0.01 s, got " + std::to_string(p.replan_period)});
+  }
   return out;
 }
 

@@ -34,21 +34,14 @@ constexpr int kMaxSamplingIters = 100000;
 constexpr double kMaxStepsPerPrimitive = 1000.0;
 constexpr double kMinGainStepDeg = 0.1;
 
-void atMost(std::vector<ParamProblem>& out, const char* field, int v, int most) {
-  if (v > most) {
-    out.push_back(
-        {field, "expected at most " + std::to_string(most) + ", got " + std::to_string(v)});
-  }
-}
-
 }  // namespace
 
 std::vector<ParamProblem> validate(const MbpParams& p) {
   std::vector<ParamProblem> out;
-  atMost(out, "levels", p.levels, kMaxLevels);
-  atMost(out, "first_level_samples", p.first_level_samples, kMaxSamples);
-  atMost(out, "later_level_samples", p.later_level_samples, kMaxSamples);
-  atMost(out, "max_sampling_iters", p.max_sampling_iters, kMaxSamplingIters);
+  requireAtMost(out, "levels", p.levels, kMaxLevels);
+  requireAtMost(out, "first_level_samples", p.first_level_samples, kMaxSamples);
+  requireAtMost(out, "later_level_samples", p.later_level_samples, kMaxSamples);
+  requireAtMost(out, "max_sampling_iters", p.max_sampling_iters, kMaxSamplingIters);
   if (p.levels >= 1 && p.levels <= kMaxLevels && p.first_level_samples >= 1 &&
       p.later_level_samples >= 1 && p.first_level_samples <= kMaxSamples &&
       p.later_level_samples <= kMaxSamples) {

@@ -51,6 +51,19 @@ std::vector<ParamProblem> validate(const RrtParams& p) {
   requireAtLeastOne(out, "max_infeasible_cycles", p.max_infeasible_cycles);
   requirePositive(out, "hold_duration", p.hold_duration);
   requirePositive(out, "rewire_factor", p.rewire_factor);
+  // Bounds on one cycle's cost (README "Bad input and resource limits"): the tree's linear
+  // nearest-neighbour search and its gains grow with the node count, a gain with range^3.
+  requireAtMost(out, "cutoff_nodes", p.cutoff_nodes, 10000);
+  requireAtMost(out, "initial_nodes", p.initial_nodes, 10000);
+  requireAtMost(out, "max_samples", p.max_samples, 1e6);
+  requireAtMost(out, "gain_range", p.gain_range, 100.0);
+  requireAtMost(out, "extension_range", p.extension_range, 100.0);
+  if (p.motion_step > 0.0 && p.motion_step < 1e-3) {
+    out.push_back({"motion_step", "expected 0 (half the map resolution) or at least 0.001 m, got " +
+                                      std::to_string(p.motion_step)});
+  }
+  requireAtMost(out, "max_infeasible_cycles", p.max_infeasible_cycles, 1000);
+  requireAtMost(out, "hold_duration", p.hold_duration, 60.0);
   return out;
 }
 

@@ -8,6 +8,16 @@
 namespace peacock::planners {
 namespace {
 
+TEST(ParamProblem, RequireAtMostNamesTheBoundAndTheValue) {
+  std::vector<ParamProblem> out;
+  requireAtMost(out, "cutoff_nodes", 10000, 10000);
+  EXPECT_TRUE(out.empty());
+  requireAtMost(out, "cutoff_nodes", 2147483647, 10000);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].field, "cutoff_nodes");
+  EXPECT_EQ(out[0].message, "expected at most 10000, got 2147483647");
+}
+
 TEST(ParamProblem, DescribeJoinsEveryProblem) {
   EXPECT_EQ(describe({}), "");
   EXPECT_EQ(describe({{"speed", "expected > 0"}, {"period", "expected > 0"}}),

@@ -116,6 +116,29 @@ TEST(FrontierParams, NonPositiveSizesAndRadiiAreErrors) {
   EXPECT_TRUE(hasProblem(validate(inverted), "viewpoint_radius_min"));
 }
 
+TEST(FrontierParams, SizesOfAPlanningCycleAreBounded) {
+  const auto problemsWith = [](auto change) {
+    FrontierParams p;
+    change(p);
+    return validate(p);
+  };
+  EXPECT_TRUE(problemsWith([](FrontierParams&) {}).empty());
+  EXPECT_TRUE(hasProblem(problemsWith([](FrontierParams& p) { p.viewpoint_angle_count = 1000000; }),
+                         "viewpoint_angle_count"));
+  // Each count within its own bound, but 100 x 100 x 100 viewpoint poses per cluster.
+  EXPECT_TRUE(hasProblem(problemsWith([](FrontierParams& p) {
+                           p.viewpoint_radius_count = p.viewpoint_angle_count =
+                               p.viewpoint_yaw_count = 100;
+                         }),
+                         "viewpoint_yaw_count"));
+  EXPECT_TRUE(hasProblem(problemsWith([](FrontierParams& p) { p.path_iterations = 2147483647; }),
+                         "path_iterations"));
+  EXPECT_TRUE(
+      hasProblem(problemsWith([](FrontierParams& p) { p.replan_period = 1e-9; }), "replan_period"));
+  EXPECT_TRUE(hasProblem(problemsWith([](FrontierParams& p) { p.check_interval = 1e-9; }),
+                         "check_interval"));
+}
+
 TEST(FrontierParams, InvalidValueFromYamlNamesTheField) {
   try {
     fromYaml("viewpoint_radius_min: 0\n");

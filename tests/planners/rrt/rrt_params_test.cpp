@@ -1,7 +1,9 @@
 #include "planners/rrt/rrt_params.hpp"
 
 #include <gtest/gtest.h>
+
 #include <yaml-cpp/yaml.h>
+#include <string>
 
 #include "env/input_error.hpp"
 
@@ -60,6 +62,22 @@ TEST(RrtParams, UnknownKeyNamesItsLine) {
     EXPECT_EQ(e.field(), "planner.params.extension");
     EXPECT_EQ(e.line(), 2);
   }
+}
+
+TEST(RrtParams, SizesOfAPlanningCycleAreBounded) {
+  const auto fieldsOf = [](auto change) {
+    RrtParams p;
+    change(p);
+    std::string out;
+    for (const ParamProblem& problem : validate(p)) out += problem.field + ";";
+    return out;
+  };
+  EXPECT_EQ(fieldsOf([](RrtParams&) {}), "");
+  EXPECT_EQ(fieldsOf([](RrtParams& p) { p.cutoff_nodes = 2147483647; }), "cutoff_nodes;");
+  EXPECT_EQ(fieldsOf([](RrtParams& p) { p.max_samples = 2147483647; }), "max_samples;");
+  EXPECT_EQ(fieldsOf([](RrtParams& p) { p.gain_range = 1e6; }), "gain_range;");
+  EXPECT_EQ(fieldsOf([](RrtParams& p) { p.motion_step = 1e-9; }), "motion_step;");
+  EXPECT_EQ(fieldsOf([](RrtParams& p) { p.hold_duration = 1e6; }), "hold_duration;");
 }
 
 TEST(RrtParams, NonPositiveRangesAndBudgetsAreInputErrors) {

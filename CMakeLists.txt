@@ -57,11 +57,14 @@ target_include_directories(peacock_third_party SYSTEM INTERFACE
 target_link_libraries(peacock_third_party INTERFACE
   Eigen3::Eigen ${OCTOMAP_LIBRARIES} fcl sdformat12::sdformat12 embree yaml-cpp)
 
-execute_process(COMMAND git -C ${PROJECT_SOURCE_DIR} rev-parse --short=12 HEAD
-  OUTPUT_VARIABLE PEACOCK_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT PEACOCK_GIT_COMMIT)
-  set(PEACOCK_GIT_COMMIT "unknown")
-endif()
+# The commit in every result's build info is read at build time (cmake/git_commit.cmake), so a
+# build after a commit names that commit without reconfiguring.
+set(PEACOCK_GIT_COMMIT_HEADER ${PROJECT_BINARY_DIR}/generated/peacock_git_commit.hpp)
+set(PEACOCK_GIT_COMMIT_COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+  -DOUT=${PEACOCK_GIT_COMMIT_HEADER} -P ${PROJECT_SOURCE_DIR}/cmake/git_commit.cmake)
+execute_process(COMMAND ${PEACOCK_GIT_COMMIT_COMMAND})
+add_custom_target(peacock_git_commit ALL COMMAND ${PEACOCK_GIT_COMMIT_COMMAND}
+  BYPRODUCTS ${PEACOCK_GIT_COMMIT_HEADER} VERBATIM)
 
 function(peacock_library name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARGN})
@@ -85,9 +88,9 @@ target_link_libraries(peacock_planners PUBLIC peacock_env ${OMPL_LIBRARIES})
 
 peacock_library(peacock_metrics ${PROJECT_SOURCE_DIR}/metrics/*.cpp)
 target_link_libraries(peacock_metrics PUBLIC peacock_env)
-# Only the build-info source sees the commit, so a new commit recompiles one file.
-set_source_files_properties(${PROJECT_SOURCE_DIR}/metrics/build_info.cpp PROPERTIES
-  COMPILE_DEFINITIONS PEACOCK_GIT_COMMIT="${PEACOCK_GIT_COMMIT}")
+# Only the build-info source includes the commit header, so a new commit recompiles one file.
+add_dependencies(peacock_metrics peacock_git_commit)
+target_include_directories(peacock_metrics PRIVATE ${PROJECT_BINARY_DIR}/generated)
 
 # The episode runner and the CLI's commands; the executables below are thin mains over it.
 peacock_library(peacock_runner ${PROJECT_SOURCE_DIR}/bench/*.cpp)

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "metrics/build_info.hpp"
+#include "peacock_git_commit.hpp"  // generated at build time (cmake/git_commit.cmake)
 
 namespace peacock::metrics {
 

@@ -184,17 +184,20 @@ TEST(Lidar, MapsAHandBuiltRoom) {
   EXPECT_EQ(map.state(Eigen::Vector3d(0.25, 0.25, 7.25)), CellState::unknown);  // above the FoV
 }
 
+// The field validate() names for the default parameters changed by mutate ("" if none).
+template <typename Mutate>
+std::string fieldOf(Mutate mutate) {
+  LidarParams p;
+  mutate(p);
+  try {
+    p.validate();
+  } catch (const InputError& e) {
+    return e.field();
+  }
+  return "";
+}
+
 TEST(LidarParams, RejectsEachBadField) {
-  const auto fieldOf = [](auto mutate) -> std::string {
-    LidarParams p;
-    mutate(p);
-    try {
-      p.validate();
-    } catch (const InputError& e) {
-      return e.field();
-    }
-    return "";
-  };
   EXPECT_EQ(fieldOf([](LidarParams& p) { p.beams = 0; }), "lidar.beams");
   EXPECT_EQ(fieldOf([](LidarParams& p) { p.min_elevation_deg = -91; }), "lidar.min_elevation_deg");
   EXPECT_EQ(fieldOf([](LidarParams& p) { p.min_elevation_deg = 20; }), "lidar.min_elevation_deg");
@@ -209,16 +212,6 @@ TEST(LidarParams, RejectsEachBadField) {
 }
 
 TEST(LidarParams, CastingCostAndTheMountAreBounded) {
-  const auto fieldOf = [](auto mutate) -> std::string {
-    LidarParams p;
-    mutate(p);
-    try {
-      p.validate();
-    } catch (const InputError& e) {
-      return e.field();
-    }
-    return "";
-  };
   EXPECT_EQ(fieldOf([](LidarParams& p) { p.beams = 2147483647; }), "lidar.beams");
   EXPECT_EQ(fieldOf([](LidarParams& p) { p.rate_hz = 1e9; }), "lidar.rate_hz");
   // 16 beams x 3.6e6 columns x 10 Hz.

@@ -37,14 +37,17 @@ TEST(MbpParams, YamlReadsEveryKeyAndRejectsUnknownOnes) {
   EXPECT_THROW(mbpParamsFromYaml(bad), env::InputError);
 }
 
+// Every field validate() names for the defaults changed by mutate, as "a;b;".
+template <typename Mutate>
+std::string fieldsOf(Mutate mutate) {
+  MbpParams p;
+  mutate(p);
+  std::string out;
+  for (const ParamProblem& problem : validate(p)) out += problem.field + ";";
+  return out;
+}
+
 TEST(MbpParams, ValidateNamesEachBadField) {
-  const auto fieldsOf = [](auto mutate) {
-    MbpParams p;
-    mutate(p);
-    std::string out;
-    for (const ParamProblem& problem : validate(p)) out += problem.field + ";";
-    return out;
-  };
   EXPECT_EQ(fieldsOf([](MbpParams& p) { p.levels = 0; }), "levels;");
   EXPECT_EQ(fieldsOf([](MbpParams& p) { p.step_time = 2.0; }), "step_time;");
   EXPECT_EQ(fieldsOf([](MbpParams& p) { p.max_acceleration = 0.0; }), "max_acceleration;");
@@ -57,13 +60,6 @@ TEST(MbpParams, ValidateNamesEachBadField) {
 }
 
 TEST(MbpParams, SizesOfAPlanningCycleAreBounded) {
-  const auto fieldsOf = [](auto mutate) {
-    MbpParams p;
-    mutate(p);
-    std::string out;
-    for (const ParamProblem& problem : validate(p)) out += problem.field + ";";
-    return out;
-  };
   EXPECT_EQ(fieldsOf([](MbpParams& p) { p.levels = 1000000; }), "levels;");
   EXPECT_EQ(fieldsOf([](MbpParams& p) { p.first_level_samples = 2147483647; }),
             "first_level_samples;");

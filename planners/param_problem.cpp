@@ -1,6 +1,7 @@
 #include "planners/param_problem.hpp"
 
 #include <charconv>
+#include <cmath>
 
 namespace peacock::planners {
 
@@ -13,6 +14,25 @@ std::string shortest(double value) {
 }
 
 }  // namespace
+
+void requirePositive(std::vector<ParamProblem>& out, const char* field, double value) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    out.push_back({field, "expected a finite number > 0, got " + std::to_string(value)});
+  }
+}
+
+void requireNonNegative(std::vector<ParamProblem>& out, const char* field, double value) {
+  if (!std::isfinite(value) || value < 0.0) {
+    out.push_back({field, "expected a finite number >= 0, got " + std::to_string(value)});
+  }
+}
+
+void requireAtLeast(std::vector<ParamProblem>& out, const char* field, int value, int least) {
+  if (value < least) {
+    out.push_back({field, "expected an integer >= " + std::to_string(least) + ", got " +
+                              std::to_string(value)});
+  }
+}
 
 void requireAtMost(std::vector<ParamProblem>& out, const char* field, double value, double most) {
   if (value > most) {

@@ -14,6 +14,13 @@ struct ParamProblem {
   std::string message;
 };
 
+/// Adds a problem unless `value` is finite and > 0 ("expected a finite number > 0, got v").
+void requirePositive(std::vector<ParamProblem>& out, const char* field, double value);
+/// Adds a problem unless `value` is finite and >= 0.
+void requireNonNegative(std::vector<ParamProblem>& out, const char* field, double value);
+/// Adds a problem when the integer `value` is below `least`.
+void requireAtLeast(std::vector<ParamProblem>& out, const char* field, int value, int least);
+
 /// Adds a problem when `value` is above `most`: the upper bounds that keep one planning cycle
 /// finite in memory and time (README "Bad input and resource limits").
 void requireAtMost(std::vector<ParamProblem>& out, const char* field, double value, double most);

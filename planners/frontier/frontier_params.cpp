@@ -8,25 +8,6 @@ namespace {
 
 using Problems = std::vector<ParamProblem>;
 
-void requirePositive(Problems& out, const char* field, double v) {
-  if (!std::isfinite(v) || v <= 0.0) {
-    out.push_back({field, "expected a finite number > 0, got " + std::to_string(v)});
-  }
-}
-
-void requireNonNegative(Problems& out, const char* field, double v) {
-  if (!std::isfinite(v) || v < 0.0) {
-    out.push_back({field, "expected a finite number >= 0, got " + std::to_string(v)});
-  }
-}
-
-void requireAtLeast(Problems& out, const char* field, int v, int least) {
-  if (v < least) {
-    out.push_back(
-        {field, "expected an integer >= " + std::to_string(least) + ", got " + std::to_string(v)});
-  }
-}
-
 void requireFraction(Problems& out, const char* field, double v) {
   if (!std::isfinite(v) || v <= 0.0 || v > 1.0) {
     out.push_back({field, "expected a number in (0, 1], got " + std::to_string(v)});

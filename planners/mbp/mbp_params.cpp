@@ -8,23 +8,6 @@
 namespace peacock::planners {
 namespace {
 
-void positive(std::vector<ParamProblem>& out, const char* field, double v) {
-  if (!std::isfinite(v) || v <= 0.0)
-    out.push_back({field, "expected a finite number > 0, got " + std::to_string(v)});
-}
-
-void nonNegative(std::vector<ParamProblem>& out, const char* field, double v) {
-  if (!std::isfinite(v) || v < 0.0)
-    out.push_back({field, "expected a finite number >= 0, got " + std::to_string(v)});
-}
-
-void atLeast(std::vector<ParamProblem>& out, const char* field, int v, int least) {
-  if (v < least) {
-    out.push_back(
-        {field, "expected an integer >= " + std::to_string(least) + ", got " + std::to_string(v)});
-  }
-}
-
 // Bounds on the size of one planning cycle, so that a typo cannot ask for a tree or a gain
 // that exhausts memory or never returns (README "Bad input and resource limits").
 constexpr int kMaxLevels = 20;
@@ -70,49 +53,49 @@ std::vector<ParamProblem> validate(const MbpParams& p) {
       out.push_back({field, "expected at least 0.1 deg, got " + std::to_string(step)});
     }
   }
-  atLeast(out, "levels", p.levels, 1);
-  positive(out, "primitive_time", p.primitive_time);
-  positive(out, "step_time", p.step_time);
+  requireAtLeast(out, "levels", p.levels, 1);
+  requirePositive(out, "primitive_time", p.primitive_time);
+  requirePositive(out, "step_time", p.step_time);
   if (std::isfinite(p.primitive_time) && std::isfinite(p.step_time) && p.step_time > 0.0 &&
       p.step_time > p.primitive_time) {
     out.push_back({"step_time", "expected at most primitive_time"});
   }
-  atLeast(out, "first_level_samples", p.first_level_samples, 1);
-  atLeast(out, "later_level_samples", p.later_level_samples, 1);
-  atLeast(out, "branch_limit", p.branch_limit, 0);
-  positive(out, "max_acceleration", p.max_acceleration);
-  nonNegative(out, "max_vertical_acceleration", p.max_vertical_acceleration);
-  nonNegative(out, "acceleration_cone", p.acceleration_cone);
-  nonNegative(out, "vertical_cone", p.vertical_cone);
-  nonNegative(out, "max_speed", p.max_speed);
-  atLeast(out, "min_edge_steps", p.min_edge_steps, 0);
-  atLeast(out, "max_sampling_iters", p.max_sampling_iters, 1);
-  nonNegative(out, "min_vertex_separation", p.min_vertex_separation);
-  nonNegative(out, "clearance", p.clearance);
-  nonNegative(out, "unknown_radius", p.unknown_radius);
-  positive(out, "local_box_xy", p.local_box_xy);
-  positive(out, "local_box_z", p.local_box_z);
-  nonNegative(out, "gain_unknown", p.gain_unknown);
-  nonNegative(out, "gain_free", p.gain_free);
-  nonNegative(out, "gain_occupied", p.gain_occupied);
+  requireAtLeast(out, "first_level_samples", p.first_level_samples, 1);
+  requireAtLeast(out, "later_level_samples", p.later_level_samples, 1);
+  requireAtLeast(out, "branch_limit", p.branch_limit, 0);
+  requirePositive(out, "max_acceleration", p.max_acceleration);
+  requireNonNegative(out, "max_vertical_acceleration", p.max_vertical_acceleration);
+  requireNonNegative(out, "acceleration_cone", p.acceleration_cone);
+  requireNonNegative(out, "vertical_cone", p.vertical_cone);
+  requireNonNegative(out, "max_speed", p.max_speed);
+  requireAtLeast(out, "min_edge_steps", p.min_edge_steps, 0);
+  requireAtLeast(out, "max_sampling_iters", p.max_sampling_iters, 1);
+  requireNonNegative(out, "min_vertex_separation", p.min_vertex_separation);
+  requireNonNegative(out, "clearance", p.clearance);
+  requireNonNegative(out, "unknown_radius", p.unknown_radius);
+  requirePositive(out, "local_box_xy", p.local_box_xy);
+  requirePositive(out, "local_box_z", p.local_box_z);
+  requireNonNegative(out, "gain_unknown", p.gain_unknown);
+  requireNonNegative(out, "gain_free", p.gain_free);
+  requireNonNegative(out, "gain_occupied", p.gain_occupied);
   if (std::isfinite(p.gain_unknown) && std::isfinite(p.gain_free) &&
       std::isfinite(p.gain_occupied) && p.gain_unknown + p.gain_free + p.gain_occupied <= 0.0) {
     out.push_back({"gain_unknown", "expected at least one gain weight > 0, all are 0"});
   }
-  positive(out, "gain_azimuth_step_deg", p.gain_azimuth_step_deg);
-  positive(out, "gain_elevation_step_deg", p.gain_elevation_step_deg);
-  nonNegative(out, "gain_range", p.gain_range);
-  nonNegative(out, "cluster_range", p.cluster_range);
-  nonNegative(out, "min_path_length", p.min_path_length);
-  nonNegative(out, "braking_deceleration", p.braking_deceleration);
-  positive(out, "braking_step", p.braking_step);
-  positive(out, "max_traverse_length", p.max_traverse_length);
-  nonNegative(out, "replan_lead_time", p.replan_lead_time);
-  atLeast(out, "global_trigger_cycles", p.global_trigger_cycles, 1);
-  nonNegative(out, "global_distance_decay", p.global_distance_decay);
-  positive(out, "graph_link_range", p.graph_link_range);
-  positive(out, "hold_duration", p.hold_duration);
-  atLeast(out, "max_failed_cycles", p.max_failed_cycles, 1);
+  requirePositive(out, "gain_azimuth_step_deg", p.gain_azimuth_step_deg);
+  requirePositive(out, "gain_elevation_step_deg", p.gain_elevation_step_deg);
+  requireNonNegative(out, "gain_range", p.gain_range);
+  requireNonNegative(out, "cluster_range", p.cluster_range);
+  requireNonNegative(out, "min_path_length", p.min_path_length);
+  requireNonNegative(out, "braking_deceleration", p.braking_deceleration);
+  requirePositive(out, "braking_step", p.braking_step);
+  requirePositive(out, "max_traverse_length", p.max_traverse_length);
+  requireNonNegative(out, "replan_lead_time", p.replan_lead_time);
+  requireAtLeast(out, "global_trigger_cycles", p.global_trigger_cycles, 1);
+  requireNonNegative(out, "global_distance_decay", p.global_distance_decay);
+  requirePositive(out, "graph_link_range", p.graph_link_range);
+  requirePositive(out, "hold_duration", p.hold_duration);
+  requireAtLeast(out, "max_failed_cycles", p.max_failed_cycles, 1);
   return out;
 }
 

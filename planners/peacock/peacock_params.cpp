@@ -12,18 +12,6 @@ std::string str(double v) {
   return s;
 }
 
-void requirePositive(std::vector<ParamProblem>& out, const char* field, double v) {
-  if (!std::isfinite(v) || v <= 0.0) {
-    out.push_back({field, "expected a finite number > 0, got " + str(v)});
-  }
-}
-
-void requireNonNegative(std::vector<ParamProblem>& out, const char* field, double v) {
-  if (!std::isfinite(v) || v < 0.0) {
-    out.push_back({field, "expected a finite number >= 0, got " + str(v)});
-  }
-}
-
 // An angle grid: count >= 1, limits finite, min <= max, |limits| < bound (exclusive).
 void requireGrid(std::vector<ParamProblem>& out, const std::string& name, int count, double lo,
                  double hi, double bound) {

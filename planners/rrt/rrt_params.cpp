@@ -4,37 +4,18 @@
 #include <string>
 
 namespace peacock::planners {
-namespace {
-
-void requirePositive(std::vector<ParamProblem>& out, const char* field, double v) {
-  if (!std::isfinite(v) || v <= 0.0) {
-    out.push_back({field, "expected a finite number > 0, got " + std::to_string(v)});
-  }
-}
-
-void requireNonNegative(std::vector<ParamProblem>& out, const char* field, double v) {
-  if (!std::isfinite(v) || v < 0.0) {
-    out.push_back({field, "expected a finite number >= 0, got " + std::to_string(v)});
-  }
-}
-
-void requireAtLeastOne(std::vector<ParamProblem>& out, const char* field, int v) {
-  if (v < 1) out.push_back({field, "expected an integer >= 1, got " + std::to_string(v)});
-}
-
-}  // namespace
 
 std::vector<ParamProblem> validate(const RrtParams& p) {
   std::vector<ParamProblem> out;
   requirePositive(out, "extension_range", p.extension_range);
-  requireAtLeastOne(out, "initial_nodes", p.initial_nodes);
-  requireAtLeastOne(out, "cutoff_nodes", p.cutoff_nodes);
+  requireAtLeast(out, "initial_nodes", p.initial_nodes, 1);
+  requireAtLeast(out, "cutoff_nodes", p.cutoff_nodes, 1);
   if (p.initial_nodes >= 1 && p.cutoff_nodes < p.initial_nodes) {
     out.push_back({"cutoff_nodes", "expected cutoff_nodes >= initial_nodes (" +
                                        std::to_string(p.initial_nodes) + "), got " +
                                        std::to_string(p.cutoff_nodes)});
   }
-  requireAtLeastOne(out, "max_samples", p.max_samples);
+  requireAtLeast(out, "max_samples", p.max_samples, 1);
   requireNonNegative(out, "clearance", p.clearance);
   requireNonNegative(out, "motion_step", p.motion_step);
   requirePositive(out, "gain_range", p.gain_range);
@@ -48,7 +29,7 @@ std::vector<ParamProblem> validate(const RrtParams& p) {
   requireNonNegative(out, "lambda", p.lambda);
   requireNonNegative(out, "execute_length", p.execute_length);
   requireNonNegative(out, "replan_lead_time", p.replan_lead_time);
-  requireAtLeastOne(out, "max_infeasible_cycles", p.max_infeasible_cycles);
+  requireAtLeast(out, "max_infeasible_cycles", p.max_infeasible_cycles, 1);
   requirePositive(out, "hold_duration", p.hold_duration);
   requirePositive(out, "rewire_factor", p.rewire_factor);
   // Bounds on one cycle's cost (README "Bad input and resource limits"): the tree's linear

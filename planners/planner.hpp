@@ -40,9 +40,8 @@ struct PlannerContext {
   double map_resolution = 0.5;     // m
   double max_yaw_rate = 3.141592653589793;  // rad/s, the yaw policy's rate limit
   // The scenario's mapping sensor and both sensors' settings (the camera's FoV, range, mount;
-  // the LiDAR's beams and range). mbp's gain follows `sensor`; peacock, rrt, rrtstar and
-  // frontier still compute their gains with `camera` whatever the sensor (README "MBP
-  // baseline and the LiDAR").
+  // the LiDAR's beams and range). Gains follow `sensor`: mbp's rays, and rrt's, rrtstar's and
+  // frontier's view volume (common::Frustum::fromSensor). Peacock's score has no sensor model.
   env::SensorKind sensor = env::SensorKind::camera;
   env::DepthCameraParams camera;
   env::LidarParams lidar;

@@ -44,10 +44,39 @@ Frustum Frustum::fromCamera(const env::DepthCameraParams& camera, double range) 
   return f;
 }
 
+Frustum Frustum::fromLidar(const env::LidarParams& lidar, double range) {
+  if (!std::isfinite(range) || !(range > lidar.min_range) || lidar.min_range < 0.0) {
+    throw std::invalid_argument("Frustum: expected 0 <= lidar min_range < range (finite)");
+  }
+  Frustum f;
+  f.panoramic = true;
+  f.min_elevation = lidar.min_elevation_deg * std::numbers::pi / 180.0;
+  f.max_elevation = lidar.max_elevation_deg * std::numbers::pi / 180.0;
+  f.min_range = lidar.min_range;
+  f.range = range;
+  return f;
+}
+
+Frustum Frustum::fromSensor(const PlannerContext& context, double range) {
+  return context.sensor == env::SensorKind::lidar ? fromLidar(context.lidar, range)
+                                                  : fromCamera(context.camera, range);
+}
+
+double sensorRange(const PlannerContext& context) {
+  return context.sensor == env::SensorKind::lidar ? context.lidar.max_range
+                                                  : context.camera.max_range;
+}
+
 bool Frustum::contains(const Eigen::Vector3d& position, double yaw,
                        const Eigen::Vector3d& point) const {
   const Eigen::Vector3d relative = point - position;
-  if (relative.squaredNorm() > range * range) return false;
+  const double squared = relative.squaredNorm();
+  if (squared > range * range) return false;
+  if (panoramic) {
+    if (squared < min_range * min_range || squared == 0.0) return false;
+    const double elevation = std::atan2(relative.z(), relative.head<2>().norm());
+    return elevation >= min_elevation && elevation <= max_elevation;
+  }
   // World -> body (undo yaw) -> camera (undo the mount).
   const Eigen::Vector3d c = mount_rotation.transpose() * (yawRotation(-yaw) * relative);
   if (c.x() < min_range || c.x() <= 0.0) return false;
@@ -55,6 +84,13 @@ bool Frustum::contains(const Eigen::Vector3d& position, double yaw,
 }
 
 env::Aabb Frustum::bounds(const Eigen::Vector3d& position, double yaw) const {
+  if (panoramic) {
+    // A band of the range sphere: full circle horizontally, cut at the extreme elevations.
+    const double top = std::max(0.0, range * std::sin(max_elevation));
+    const double bottom = std::min(0.0, range * std::sin(min_elevation));
+    return {position + Eigen::Vector3d(-range, -range, bottom),
+            position + Eigen::Vector3d(range, range, top)};
+  }
   // The range sphere cut by the pyramid lies inside the pyramid up to depth `range`: its apex and
   // its four far corners bound it.
   const Eigen::Matrix3d to_world = yawRotation(yaw) * mount_rotation;

@@ -5,28 +5,43 @@
 
 #include "env/aabb.hpp"
 #include "env/depth_camera.hpp"
+#include "env/lidar.hpp"
 #include "env/occupancy_map.hpp"
+#include "planners/planner.hpp"
 
 namespace peacock::planners::common {
 
-/// The scenario's camera as a view frustum for visibility gains: optical axis = body x rotated
-/// by camera.mount_rotation (camera frame: x optical, z image up, y image left), the image
-/// rectangle from hfov/vfov (pinhole), a point seen when its depth along the axis is at least
-/// min_range and its Euclidean distance at most `range` (NBVP's gain range is a sphere radius).
+/// The scenario's sensor as a view volume for visibility gains.
+/// Camera: optical axis = body x rotated by camera.mount_rotation (camera frame: x optical,
+/// z image up, y image left), the image rectangle from hfov/vfov (pinhole), a point seen when
+/// its depth along the axis is at least min_range and its Euclidean distance at most `range`
+/// (NBVP's gain range is a sphere radius).
+/// LiDAR (`panoramic`): every azimuth, elevations between the lowest and the highest beam
+/// (the scan is level with the body, so yaw does not matter), distance in [min_range, range].
 struct Frustum {
   Eigen::Matrix3d mount_rotation = Eigen::Matrix3d::Identity();
   double tan_half_hfov = 0.0;
   double tan_half_vfov = 0.0;
   double min_range = 0.0;
   double range = 0.0;
+  bool panoramic = false;
+  double min_elevation = 0.0;  // rad, panoramic only
+  double max_elevation = 0.0;  // rad, panoramic only
 
   /// Throws std::invalid_argument unless 0 <= min_range < range and range is finite.
   static Frustum fromCamera(const env::DepthCameraParams& camera, double range);
+  /// The LiDAR's beam span; the same range conditions.
+  static Frustum fromLidar(const env::LidarParams& lidar, double range);
+  /// The scenario's mapping sensor (context.sensor): the camera's frustum or the LiDAR's span.
+  static Frustum fromSensor(const PlannerContext& context, double range);
   /// Whether point (world) is inside the frustum of the camera on a body at position with yaw.
   bool contains(const Eigen::Vector3d& position, double yaw, const Eigen::Vector3d& point) const;
   /// World-frame box holding the whole frustum from (position, yaw).
   env::Aabb bounds(const Eigen::Vector3d& position, double yaw) const;
 };
+
+/// The scenario sensor's maximum range (the camera's or the LiDAR's max_range).
+double sensorRange(const PlannerContext& context);
 
 /// How a line of sight treats unknown cells: NBVP's gain sees through them (the cell behind
 /// may be free), FUEL's viewpoint coverage (FrontierFinder::countVisibleCells) does not (a

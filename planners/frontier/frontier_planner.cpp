@@ -65,7 +65,7 @@ void FrontierPlanner::setup(const PlannerContext& context) {
   validity.unknown_is_blocked = true;
   validity.clearance = params_.viewpoint_clearance;
   viewpoint_validity_.emplace(context, validity);
-  frustum_ = common::Frustum::fromCamera(context.camera, context.camera.max_range);
+  frustum_ = common::Frustum::fromSensor(context, common::sensorRange(context));
   blacklist_ = FrontierBlacklist(params_.blacklist_radius, params_.blacklist_duration);
   clusters_.clear();
   cache_.clear();

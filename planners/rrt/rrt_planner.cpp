@@ -65,7 +65,7 @@ void RrtPlanner::setup(const PlannerContext& context) {
     validity_.emplace(context, validity);
     validity.clearance = 0.0;
     bare_validity_.emplace(context, validity);
-    frustum_ = common::Frustum::fromCamera(context.camera, params_.gain_range);
+    frustum_ = common::Frustum::fromSensor(context, params_.gain_range);
   } catch (const std::exception& e) {
     setup_error_ = e.what();
   }

@@ -64,6 +64,50 @@ TEST(Frustum, RejectsARangeNotBeyondTheMinimum) {
   EXPECT_THROW(Frustum::fromCamera(camera(60, 45), std::nan("")), std::invalid_argument);
 }
 
+TEST(Frustum, TheLidarSeesEveryAzimuthWithinItsBeamsElevationsAndRange) {
+  env::LidarParams lidar;  // VLP-16: -15 .. +15 deg, 0.4 .. 20 m
+  const Frustum f = Frustum::fromLidar(lidar, 10.0);
+  const Eigen::Vector3d origin(1.0, 2.0, 3.0);
+  for (const double yaw : {0.0, 1.0, -2.5}) {
+    for (double azimuth = -3.1; azimuth < 3.2; azimuth += 0.5) {
+      const Eigen::Vector3d level(std::cos(azimuth), std::sin(azimuth), 0.0);
+      EXPECT_TRUE(f.contains(origin, yaw, origin + 5.0 * level));    // behind the body too
+      EXPECT_FALSE(f.contains(origin, yaw, origin + 10.5 * level));  // beyond the range
+      EXPECT_FALSE(f.contains(origin, yaw, origin + 0.3 * level));   // inside min_range
+      // tan 15 deg = 0.268: at 4 m out, 1.0 m up is inside, 1.2 m is above the top beam.
+      EXPECT_TRUE(f.contains(origin, yaw, origin + 4.0 * level + Eigen::Vector3d(0, 0, 1.0)));
+      EXPECT_FALSE(f.contains(origin, yaw, origin + 4.0 * level + Eigen::Vector3d(0, 0, 1.2)));
+      EXPECT_FALSE(f.contains(origin, yaw, origin + 4.0 * level - Eigen::Vector3d(0, 0, 1.2)));
+    }
+  }
+  EXPECT_FALSE(f.contains(origin, 0.0, origin + Eigen::Vector3d(0.0, 0.0, 2.0)));  // overhead
+  const env::Aabb box = f.bounds(origin, 0.3);
+  for (double x = -11; x <= 11; x += 0.5)
+    for (double y = -11; y <= 11; y += 0.5)
+      for (double z = -11; z <= 11; z += 0.25)
+        if (f.contains(origin, 0.3, origin + Eigen::Vector3d(x, y, z))) {
+          ASSERT_TRUE(box.contains(origin + Eigen::Vector3d(x, y, z))) << x << " " << y << " " << z;
+        }
+  EXPECT_NEAR(box.max.z() - origin.z(), 10.0 * std::sin(15.0 * std::numbers::pi / 180.0), 1e-12);
+  EXPECT_THROW(Frustum::fromLidar(lidar, 0.3), std::invalid_argument);
+}
+
+TEST(Frustum, FromSensorFollowsTheScenariosSensorAndSensorRangeItsMaxRange) {
+  PlannerContext context;
+  context.camera = camera(60.0, 45.0);
+  context.camera.max_range = 5.0;
+  context.lidar.max_range = 20.0;
+  const Eigen::Vector3d behind(-3.0, 0.0, 0.0);
+  context.sensor = env::SensorKind::camera;
+  EXPECT_FALSE(Frustum::fromSensor(context, 5.0).panoramic);
+  EXPECT_FALSE(Frustum::fromSensor(context, 5.0).contains(Eigen::Vector3d::Zero(), 0.0, behind));
+  EXPECT_EQ(sensorRange(context), 5.0);
+  context.sensor = env::SensorKind::lidar;
+  EXPECT_TRUE(Frustum::fromSensor(context, 5.0).panoramic);
+  EXPECT_TRUE(Frustum::fromSensor(context, 5.0).contains(Eigen::Vector3d::Zero(), 0.0, behind));
+  EXPECT_EQ(sensorRange(context), 20.0);
+}
+
 TEST(LineOfSight, AnOccupiedCellBetweenBlocksUnknownAndTheTargetDoNot) {
   env::OccupancyMap map(handMapParams());
   markOccupied(map, {2.25, 0.25, 0.25});

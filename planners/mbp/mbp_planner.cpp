@@ -9,6 +9,7 @@
 #include "planners/common/brake.hpp"
 #include "planners/common/smooth_path.hpp"
 #include "planners/mbp/braking_check.hpp"
+#include "planners/mbp/global_path.hpp"
 
 namespace peacock::planners {
 namespace {
@@ -131,27 +132,13 @@ PlanResult MbpPlanner::reposition(PlanResult result, const PlanRequest& request)
     const std::optional<GlobalGraph::Target> target =
         graph_->bestFrontier(start, params_.global_distance_decay, unknownGain);
     if (!target) break;
-    // Waypoints at most 1 m apart, so the smooth path stays close to the checked graph edges.
-    std::vector<Eigen::Vector3d> waypoints;
-    Eigen::Vector3d prev = at;
-    for (const Eigen::Vector3d& w : target->waypoints) {
-      const int pieces = std::max(1, static_cast<int>(std::ceil((w - prev).norm() / 1.0)));
-      for (int i = 1; i <= pieces; ++i)
-        waypoints.push_back(prev + (w - prev) * (double(i) / pieces));
-      prev = w;
-    }
-    if (waypoints.empty()) continue;
-    BoundaryState from;
-    from.position = at;
-    const env::Trajectory path =
-        common::smoothPath(waypoints, from, request.state.yaw, std::nullopt, limits);
-    bool free = true;
-    for (double t = 0.0; free && t <= path.duration(); t += 0.05)
-      free = check_->check(cells_, path.sample(t).position) != Footprint::occupied;
-    if (!free) {
+    const std::optional<env::Trajectory> found =
+        globalPath(at, request.state.yaw, target->waypoints, limits, 1.0, cells_, *check_);
+    if (!found) {
       graph_->dropFrontier(target->vertex);
       continue;
     }
+    const env::Trajectory& path = *found;
     graph_->dropFrontier(target->vertex);  // going there: its leaf is used up
     result.status = PlanStatus::ok;
     result.trajectory = path;
@@ -164,7 +151,7 @@ PlanResult MbpPlanner::reposition(PlanResult result, const PlanRequest& request)
     zero_unknown_cycles_ = 0;
     failed_cycles_ = 0;
     last_.global = true;
-    last_.global_path = waypoints;
+    last_.global_path = target->waypoints;
     return result;
   }
   result.status = PlanStatus::no_informative_move;

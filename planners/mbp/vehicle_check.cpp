@@ -19,11 +19,10 @@ VehicleCheck::VehicleCheck(std::vector<env::Aabb> flight_volume, env::Aabb map_b
                            double sphere_radius, double unknown_radius, double resolution)
     : flight_volume_(std::move(flight_volume)),
       map_bounds_(map_bounds),
-      local_box_{Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity()),
-                 Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity())},
       sphere_radius_(sphere_radius),
       unknown_radius_(std::min(unknown_radius, sphere_radius)),
       resolution_(resolution) {
+  clearLocalBox();
   if (!(sphere_radius >= 0.0) || !(unknown_radius >= 0.0) || !(resolution > 0.0))
     throw std::invalid_argument("VehicleCheck: radii must be >= 0 and the resolution > 0");
   const int reach = static_cast<int>(std::ceil(sphere_radius_ / resolution_));
@@ -37,6 +36,11 @@ VehicleCheck::VehicleCheck(std::vector<env::Aabb> flight_volume, env::Aabb map_b
       }
     }
   }
+}
+
+void VehicleCheck::clearLocalBox() {
+  local_box_ = {Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity()),
+                Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity())};
 }
 
 void VehicleCheck::setFreeCentre(const Eigen::Vector3d& centre) {

@@ -21,6 +21,8 @@ class VehicleCheck {
 
   /// The box states must stay in this cycle (MBP's local box around the root).
   void setLocalBox(const env::Aabb& box) { local_box_ = box; }
+  /// No local box: a global path may leave the box of the cycle that planned it.
+  void clearLocalBox();
   /// Unknown cells within the vehicle sphere at `centre` count as free (the vehicle is there).
   void setFreeCentre(const Eigen::Vector3d& centre);
 

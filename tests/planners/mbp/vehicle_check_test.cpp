@@ -27,6 +27,9 @@ TEST(VehicleCheck, OccupiedWithinTheSphereUnknownWithinTheSmallerOneAndTheBoxes)
   VehicleCheck boxed = check;
   boxed.setLocalBox({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2, 2, 4)});
   EXPECT_EQ(boxed.check(cells, {2.25, 1.25, 2.25}), Footprint::outside);
+  boxed.clearLocalBox();  // what a global path is checked with
+  EXPECT_EQ(boxed.check(cells, {2.25, 1.25, 2.25}), Footprint::free);
+  EXPECT_EQ(boxed.check(cells, {1.25, 1.25, 0.75}), Footprint::outside);  // the volume stays
   // The vehicle's own position: unknown cells around it are free.
   boxed = check;
   boxed.setFreeCentre({5.8, 1.25, 2.25});

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -79,6 +80,10 @@ std::vector<InputError> ControllerGains::problems(const std::string& source) con
   checkVector(out, source, "controller.kv", kv, true);
   checkVector(out, source, "controller.kR", kR, true);
   checkVector(out, source, "controller.kOmega", kOmega, true);
+  if (!(max_yaw_error > 0.0) || !(max_yaw_error <= std::numbers::pi)) {
+    out.emplace_back(source, 0, "controller.max_yaw_error",
+                     "expected a number in (0, pi] (rad), got " + str(max_yaw_error));
+  }
   return out;
 }
 

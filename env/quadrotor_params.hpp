@@ -41,6 +41,14 @@ struct ControllerGains {
   Eigen::Vector3d kv = Eigen::Vector3d::Constant(8.1);                // N s/m
   Eigen::Vector3d kR = Eigen::Vector3d(7.456, 7.456, 1.9881);         // N m/rad
   Eigen::Vector3d kOmega = Eigen::Vector3d(0.8388, 0.8388, 0.59643);  // N m s/rad
+  // rad, the largest yaw error the attitude loop is given: a yaw command farther from the
+  // body's heading is taken as this far, in its direction. ADDITION (Lee et al. have no such
+  // bound; PX4 likewise puts tilt before yaw): with 0.3 N m of yaw torque the yaw loop
+  // saturates, the body overshoots a fast yaw command, and the roll and pitch parts of
+  // eR = vee(Rd^T R - R^T Rd)/2 shrink with (1 + cos yaw error) / 2: near 180 degrees nothing
+  // levels the body (mbp, maze seed 5, dynamic: 63 degrees of tilt and into the ground).
+  // Within the bound the controller is exactly Lee et al.'s.
+  double max_yaw_error = 0.8;
 
   /// Every problem with these values alone (non-finite or negative gains).
   std::vector<InputError> problems(const std::string& source = "") const;

@@ -135,6 +135,7 @@ void readController(YamlFields& fields, Scenario& s) {
   fields.read("kv", g.kv);
   fields.read("kR", g.kR);
   fields.read("kOmega", g.kOmega);
+  fields.read("max_yaw_error", g.max_yaw_error);
   fields.finish();
   validateAt(fields, "controller", [&] {
     const std::vector<InputError> gain_problems = g.problems();

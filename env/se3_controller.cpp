@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "env/yaw_policy.hpp"
+
 namespace peacock::env {
 namespace {
 
@@ -99,7 +101,13 @@ ControlInput Se3Controller::compute(const RigidBodyState& state, const Reference
   const Eigen::Vector3d force = gains_.kx.cwiseProduct(position_error_) +
                                 gains_.kv.cwiseProduct(velocity_error) + m * params_.gravity * e3 +
                                 m * ref.acceleration;
-  desired_ = desiredAttitude(force, m * ref.jerk, m * ref.snap, yaw, yaw_rate, R);
+  // Tilt before yaw: the attitude loop never sees more than max_yaw_error of yaw error.
+  const double heading = std::atan2(R(1, 0), R(0, 0));
+  const double yaw_error = wrapAngle(yaw - heading);
+  const double bounded_yaw = std::abs(yaw_error) <= gains_.max_yaw_error
+                                 ? yaw
+                                 : heading + std::copysign(gains_.max_yaw_error, yaw_error);
+  desired_ = desiredAttitude(force, m * ref.jerk, m * ref.snap, bounded_yaw, yaw_rate, R);
 
   // Rotational loop.
   const Eigen::Matrix3d& Rd = desired_.rotation;

@@ -190,6 +190,14 @@ TEST(Scenario, VehicleValuesAreValidated) {
   EXPECT_NE(errorOf("vehicle: {radius: 0}\n").find("field 'vehicle.radius'"), std::string::npos);
   EXPECT_NE(errorOf("controller: {kx: [1, 1, .nan]}\n").find("field 'controller.kx'"),
             std::string::npos);
+  for (const char* bad : {"0", "-0.5", "3.2", ".nan"}) {
+    EXPECT_NE(errorOf(std::string("controller: {max_yaw_error: ") + bad + "}\n")
+                  .find("field 'controller.max_yaw_error'"),
+              std::string::npos)
+        << bad;
+  }
+  const ScenarioFile file(kMinimal + "controller: {max_yaw_error: 0.5}\n");
+  EXPECT_EQ(loadScenario(file.path()).controller.max_yaw_error, 0.5);
 }
 
 TEST(Scenario, HoverPointOutsideFlightVolumeIsRejected) {

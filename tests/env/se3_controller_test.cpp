@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 
 namespace peacock::env {
 namespace {
@@ -53,6 +54,37 @@ TEST(Se3Controller, FeedForwardAccelerationAndYawError) {
   EXPECT_NEAR(u.thrust, p.mass * (p.gravity + 2.0), 1e-12);
   // Pure yaw error 0.3 rad: eR = -sin(0.3) e3, so M_z = kR_z sin(0.3).
   EXPECT_NEAR(u.torque.z(), g.kR.z() * std::sin(0.3), 1e-12);
+}
+
+TEST(Se3Controller, AYawCommandBeyondMaxYawErrorIsTakenAsThatFarAndTiltStaysCorrected) {
+  const QuadrotorParams p;
+  const ControllerGains g;  // max_yaw_error 0.8 rad
+  // Within the bound: exactly Lee et al.'s yaw torque.
+  Se3Controller near(p, g);
+  EXPECT_NEAR(near.compute(RigidBodyState{}, ReferenceSample{}, 0.7, 0.0).torque.z(),
+              g.kR.z() * std::sin(0.7), 1e-12);
+  // Beyond it, in either direction: the torque of a 0.8 rad error, the same sign.
+  Se3Controller far(p, g);
+  EXPECT_NEAR(far.compute(RigidBodyState{}, ReferenceSample{}, 2.5, 0.0).torque.z(),
+              g.kR.z() * std::sin(0.8), 1e-12);
+  EXPECT_NEAR(far.compute(RigidBodyState{}, ReferenceSample{}, -2.5, 0.0).torque.z(),
+              -g.kR.z() * std::sin(0.8), 1e-12);
+  // A body rolled 0.3 rad and yawed 3.0 rad from the command (what an overshooting yaw loop
+  // produces). Unbounded, eR's roll and pitch parts shrink with (1 + cos yaw error) / 2, so
+  // near 180 degrees almost nothing levels the body; bounded, the roll is corrected.
+  RigidBodyState s;
+  s.rotation = (Eigen::AngleAxisd(-3.0, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  Se3Controller tilted(p, g);
+  const double bounded_roll = tilted.compute(s, ReferenceSample{}, 0.0, 0.0).torque.x();
+  EXPECT_LT(bounded_roll, -0.5 * g.kR.x() * std::sin(0.3) * 0.5 * (1.0 + std::cos(0.8)));
+  ControllerGains unbounded = g;
+  unbounded.max_yaw_error = std::numbers::pi;
+  Se3Controller lee(p, unbounded);
+  const double lee_roll = lee.compute(s, ReferenceSample{}, 0.0, 0.0).torque.x();
+  EXPECT_LT(std::abs(lee_roll), 0.1 * std::abs(bounded_roll))
+      << "the test needs a case where the unbounded error barely levels the body";
 }
 
 TEST(Se3Controller, RateErrorIsDampedAndGyroscopicTermCancelled) {

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -14,6 +15,7 @@
 
 #include "env/input_error.hpp"
 #include "env/sdf_census.hpp"
+#include "env/world_cache.hpp"
 
 namespace peacock::env {
 namespace fs = std::filesystem;
@@ -344,6 +346,24 @@ World loadWorld(const fs::path& file, const std::vector<fs::path>& model_paths) 
   const auto find = [dirs](const std::string& uri) { return resolveModelUri(uri, dirs); };
   checkSdfCensus(file, find);  // bounded before sdformat allocates anything
 
+  // sdformat's parse is most of a short episode's start-up: a world loaded before comes from
+  // the cache, the same shapes to the bit (README "Start-up").
+  const WorldCache cache = WorldCache::fromEnvironment();
+  std::uint64_t cache_key = 0;
+  bool use_cache = false;
+  if (cache.enabled()) {
+    if (const std::optional<std::uint64_t> key = WorldCache::keyOfFile(file)) {
+      cache_key = *key;
+      use_cache = true;
+    }
+  }
+  if (use_cache) {
+    if (std::optional<CachedWorld> cached = cache.find(cache_key)) {
+      std::cerr << cached->console;
+      return World{name, std::move(cached->shapes)};
+    }
+  }
+
   sdf::Root root;
   sdf::Errors errors;
   std::string console;
@@ -377,6 +397,7 @@ World loadWorld(const fs::path& file, const std::vector<fs::path>& model_paths) 
     throw InputError(name, 0, "sdf", "expected a <world> or a <model>");
   }
   std::cerr << console;  // sdformat's warnings about a world that loaded
+  if (use_cache) cache.store(cache_key, CachedWorld{world.shapes, console});
   return world;
 }
 

@@ -203,6 +203,70 @@ void cylinderOccluded(const RTCOccludedFunctionNArguments* args) {
   }
 }
 
+// Radius of the sphere about the cylinder's centre that holds it.
+double boundingRadius(const SceneCylinder& c) {
+  return std::sqrt(c.radius * c.radius + c.half_length * c.half_length);
+}
+
+// A committed scene of the mesh, the spheres (x, y, z, r each) and the cylinders (user
+// geometry whose user data is the vector's buffer, which must outlive the scene).
+RTCScene newScene(RTCDevice device, const Mesh& mesh, const std::vector<float>& spheres,
+                  const std::vector<SceneCylinder>& cylinders) {
+  RTCScene scene = rtcNewScene(device);
+  checkDevice(device, "rtcNewScene");
+  try {
+    // Robust traversal: no rays slip through shared triangle edges (box corners, wall joints).
+    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+
+    if (!mesh.indices.empty()) {
+      RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                            RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                            mesh.vertices.size() / 3));
+      auto* idx = static_cast<unsigned int*>(
+          rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                  3 * sizeof(unsigned int), mesh.triangleCount()));
+      checkDevice(device, "triangle buffers");
+      std::copy(mesh.vertices.begin(), mesh.vertices.end(), v);
+      std::copy(mesh.indices.begin(), mesh.indices.end(), idx);
+      rtcCommitGeometry(geom);
+      rtcAttachGeometry(scene, geom);
+      rtcReleaseGeometry(geom);
+    }
+    if (!spheres.empty()) {
+      RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+      auto* p = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                            RTC_FORMAT_FLOAT4, 4 * sizeof(float),
+                                                            spheres.size() / 4));
+      checkDevice(device, "sphere buffer");
+      std::copy(spheres.begin(), spheres.end(), p);
+      rtcCommitGeometry(geom);
+      rtcAttachGeometry(scene, geom);
+      rtcReleaseGeometry(geom);
+    }
+    if (!cylinders.empty()) {
+      RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+      rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned int>(cylinders.size()));
+      // The vector's buffer survives moves of the scene, so its address is a stable user ptr.
+      auto* data = const_cast<SceneCylinder*>(cylinders.data());
+      rtcSetGeometryUserData(geom, data);
+      rtcSetGeometryBoundsFunction(geom, cylinderBounds, data);
+      rtcSetGeometryIntersectFunction(geom, cylinderIntersect);
+      rtcSetGeometryOccludedFunction(geom, cylinderOccluded);
+      rtcCommitGeometry(geom);
+      rtcAttachGeometry(scene, geom);
+      rtcReleaseGeometry(geom);
+    }
+    rtcCommitScene(scene);
+    checkDevice(device, "rtcCommitScene");
+  } catch (...) {
+    rtcReleaseScene(scene);
+    throw;
+  }
+  return scene;
+}
+
 }  // namespace
 
 EmbreeScene::EmbreeScene(const World& world) {
@@ -251,51 +315,23 @@ EmbreeScene::EmbreeScene(const World& world) {
   device_ = rtcNewDevice("threads=1,verbose=0");
   if (device_ == nullptr) throw std::runtime_error("Embree: rtcNewDevice failed");
   try {
-    scene_ = rtcNewScene(device_);
-    checkDevice(device_, "rtcNewScene");
-    // Robust traversal: no rays slip through shared triangle edges (box corners, wall joints).
-    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
-
-    if (!mesh.indices.empty()) {
-      RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                            RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                            mesh.vertices.size() / 3));
-      auto* idx = static_cast<unsigned int*>(
-          rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                  3 * sizeof(unsigned int), mesh.triangleCount()));
-      checkDevice(device_, "triangle buffers");
-      std::copy(mesh.vertices.begin(), mesh.vertices.end(), v);
-      std::copy(mesh.indices.begin(), mesh.indices.end(), idx);
-      rtcCommitGeometry(geom);
-      rtcAttachGeometry(scene_, geom);
-      rtcReleaseGeometry(geom);
-    }
-    if (!spheres.empty()) {
-      RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-      auto* p = static_cast<float*>(rtcSetNewGeometryBuffer(
-          geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), sphere_count_));
-      checkDevice(device_, "sphere buffer");
-      std::copy(spheres.begin(), spheres.end(), p);
-      rtcCommitGeometry(geom);
-      rtcAttachGeometry(scene_, geom);
-      rtcReleaseGeometry(geom);
-    }
+    scene_ = newScene(device_, mesh, spheres, cylinders_);
     if (!cylinders_.empty()) {
-      RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
-      rtcSetGeometryUserPrimitiveCount(geom, static_cast<unsigned int>(cylinders_.size()));
-      // The vector's buffer survives moves of the scene, so its address is a stable user ptr.
-      rtcSetGeometryUserData(geom, cylinders_.data());
-      rtcSetGeometryBoundsFunction(geom, cylinderBounds, cylinders_.data());
-      rtcSetGeometryIntersectFunction(geom, cylinderIntersect);
-      rtcSetGeometryOccludedFunction(geom, cylinderOccluded);
-      rtcCommitGeometry(geom);
-      rtcAttachGeometry(scene_, geom);
-      rtcReleaseGeometry(geom);
+      // The same triangles and spheres without the cylinders, for packets that cannot reach
+      // any: Embree calls a lone user primitive's callback for every ray (its BVH is one leaf).
+      scene_without_cylinders_ = newScene(device_, mesh, spheres, {});
+      Eigen::Vector3d lo = cylinders_.front().centre;
+      Eigen::Vector3d hi = lo;
+      for (const SceneCylinder& c : cylinders_) {
+        lo = lo.cwiseMin(c.centre);
+        hi = hi.cwiseMax(c.centre);
+      }
+      cylinders_centre_ = 0.5 * (lo + hi);
+      for (const SceneCylinder& c : cylinders_) {
+        cylinders_radius_ =
+            std::max(cylinders_radius_, (c.centre - cylinders_centre_).norm() + boundingRadius(c));
+      }
     }
-    rtcCommitScene(scene_);
-    checkDevice(device_, "rtcCommitScene");
   } catch (...) {
     release();
     throw;
@@ -306,15 +342,20 @@ EmbreeScene::~EmbreeScene() { release(); }
 
 void EmbreeScene::release() noexcept {
   if (scene_ != nullptr) rtcReleaseScene(scene_);
+  if (scene_without_cylinders_ != nullptr) rtcReleaseScene(scene_without_cylinders_);
   if (device_ != nullptr) rtcReleaseDevice(device_);
   scene_ = nullptr;
+  scene_without_cylinders_ = nullptr;
   device_ = nullptr;
 }
 
 EmbreeScene::EmbreeScene(EmbreeScene&& other) noexcept
     : device_(std::exchange(other.device_, nullptr)),
       scene_(std::exchange(other.scene_, nullptr)),
+      scene_without_cylinders_(std::exchange(other.scene_without_cylinders_, nullptr)),
       cylinders_(std::move(other.cylinders_)),
+      cylinders_centre_(other.cylinders_centre_),
+      cylinders_radius_(other.cylinders_radius_),
       triangle_count_(other.triangle_count_),
       sphere_count_(other.sphere_count_) {}
 
@@ -323,7 +364,10 @@ EmbreeScene& EmbreeScene::operator=(EmbreeScene&& other) noexcept {
     release();
     device_ = std::exchange(other.device_, nullptr);
     scene_ = std::exchange(other.scene_, nullptr);
+    scene_without_cylinders_ = std::exchange(other.scene_without_cylinders_, nullptr);
     cylinders_ = std::move(other.cylinders_);
+    cylinders_centre_ = other.cylinders_centre_;
+    cylinders_radius_ = other.cylinders_radius_;
     triangle_count_ = other.triangle_count_;
     sphere_count_ = other.sphere_count_;
   }
@@ -378,11 +422,32 @@ void EmbreeScene::castPacket(const float origin[3], const float* dir_x, const fl
     rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
   }
-  rtcIntersect16(valid, scene_, &context, &rh);
+  rtcIntersect16(valid, sceneFor(origin, dir_x, dir_y, dir_z, count, t_far), &context, &rh);
   for (int i = 0; i < count; ++i) {
     t_out[i] = rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID ? std::numeric_limits<float>::infinity()
                                                            : rh.ray.tfar[i];
   }
+}
+
+RTCSceneTy* EmbreeScene::sceneFor(const float origin[3], const float* dir_x, const float* dir_y,
+                                  const float* dir_z, int count, float t_far) const {
+  if (scene_without_cylinders_ == nullptr) return scene_;
+  // A hit at t <= t_far lies within t_far |d| of the origin and within its cylinder's bounding
+  // sphere, which lies inside the cylinders' common one: beyond both, no ray of the packet can
+  // hit a cylinder, and the scene without them gives the same hits (the triangle and sphere
+  // BVHs are built alike in both). The margin covers float rounding many times over.
+  double max_dir_sq = 0.0;
+  for (int i = 0; i < count; ++i) {
+    const double dx = dir_x[i];
+    const double dy = dir_y[i];
+    const double dz = dir_z[i];
+    max_dir_sq = std::max(max_dir_sq, dx * dx + dy * dy + dz * dz);
+  }
+  const Eigen::Vector3d o(origin[0], origin[1], origin[2]);
+  const double distance = (cylinders_centre_ - o).norm();
+  const double reach = double{t_far} * std::sqrt(max_dir_sq);
+  const double margin = 1e-3 + 1e-6 * (distance + reach);
+  return distance > cylinders_radius_ + reach + margin ? scene_without_cylinders_ : scene_;
 }
 
 }  // namespace peacock::env

@@ -56,7 +56,8 @@ class EmbreeScene {
 
   /// Casts up to kPacketSize rays sharing one origin (coherent, as from a camera) with
   /// rtcIntersect16. dir_x/y/z hold `count` directions; t_out receives the hit parameter in
-  /// units of |direction| or +infinity. Rays are cast over [0, t_far].
+  /// units of |direction| or +infinity. Rays are cast over [0, t_far]. A packet that cannot
+  /// reach any cylinder within t_far goes to a copy of the scene without them (same hits).
   void castPacket(const float origin[3], const float* dir_x, const float* dir_y, const float* dir_z,
                   int count, float t_far, float* t_out) const;
 
@@ -67,9 +68,18 @@ class EmbreeScene {
  private:
   void release() noexcept;
 
+  // The scene castPacket() casts a packet into: scene_without_cylinders_ when no ray of it can
+  // reach a cylinder within t_far, else scene_.
+  RTCSceneTy* sceneFor(const float origin[3], const float* dir_x, const float* dir_y,
+                       const float* dir_z, int count, float t_far) const;
+
   RTCDeviceTy* device_ = nullptr;
   RTCSceneTy* scene_ = nullptr;
+  RTCSceneTy* scene_without_cylinders_ = nullptr;  // null without cylinders
   std::vector<SceneCylinder> cylinders_;  // user data of the cylinder geometry; never resized
+  // A sphere holding every cylinder.
+  Eigen::Vector3d cylinders_centre_ = Eigen::Vector3d::Zero();
+  double cylinders_radius_ = 0.0;
   std::size_t triangle_count_ = 0;
   std::size_t sphere_count_ = 0;
 };

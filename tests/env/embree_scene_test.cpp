@@ -165,6 +165,57 @@ TEST(EmbreeScene, PacketMatchesSingleRays) {
   }
 }
 
+// castPacket skips the cylinders for a packet that cannot reach them within t_far. The hits
+// must be those of the full scene: a cylinder just within reach (behind the camera, so never
+// hit) makes the packets traverse the full scene, one far away lets them skip it, and every ray
+// must give bit-identical t in both, and in the world without a cylinder.
+TEST(EmbreeScene, PacketsOutOfCylinderReachGiveTheFullScenesHits) {
+  const auto withCylinderAt = [](double x) {
+    return worldOf({box({10, 0, 0}, {2, 4, 6}), box({6, -5, 0}, {1, 3, 2}, 0.4),
+                    cylinder(Eigen::Isometry3d(Eigen::Translation3d(x, 0, 0)), 1.0, 3.0)});
+  };
+  const float t_far = 15.0f;
+  // Directions up to |d| = 1.2 reach 18 m: the cylinder at x = -18 (its bounding sphere
+  // 1.8 m) is within reach, the one at x = -30 is not.
+  const EmbreeScene full_traversal(withCylinderAt(-18.0));
+  const EmbreeScene culled(withCylinderAt(-30.0));
+  const EmbreeScene no_cylinder(
+      worldOf({box({10, 0, 0}, {2, 4, 6}), box({6, -5, 0}, {1, 3, 2}, 0.4)}));
+  const float org[3] = {0.1f, -0.2f, 0.3f};
+  int hits = 0;
+  for (int packet = 0; packet < 40; ++packet) {
+    float dx[16];
+    float dy[16];
+    float dz[16];
+    for (int i = 0; i < 16; ++i) {
+      const double yaw = -0.9 + 0.003 * (16 * packet + i);
+      const double pitch = 0.05 * (i % 4) - 0.1;
+      dx[i] = 1.0f;
+      dy[i] = static_cast<float>(std::tan(yaw));
+      dz[i] = static_cast<float>(std::tan(pitch));
+    }
+    float t_full[16];
+    float t_culled[16];
+    float t_none[16];
+    full_traversal.castPacket(org, dx, dy, dz, 16, t_far, t_full);
+    culled.castPacket(org, dx, dy, dz, 16, t_far, t_culled);
+    no_cylinder.castPacket(org, dx, dy, dz, 16, t_far, t_none);
+    for (int i = 0; i < 16; ++i) {
+      EXPECT_EQ(t_full[i], t_culled[i]) << packet << " " << i;
+      EXPECT_EQ(t_none[i], t_culled[i]) << packet << " " << i;
+      hits += std::isinf(t_full[i]) ? 0 : 1;
+    }
+  }
+  EXPECT_GT(hits, 100);
+  EXPECT_LT(hits, 640);
+  // Within reach and in view, the cylinder is hit: packets are not culled there.
+  const float towards[1] = {-1.0f};
+  const float zero[1] = {0.0f};
+  float t[1];
+  full_traversal.castPacket(org, towards, zero, zero, 1, 20.0f, t);
+  EXPECT_NEAR(static_cast<double>(t[0]), 0.1 + 18.0 - std::sqrt(1.0 - 0.04), 1e-4);
+}
+
 TEST(EmbreeScene, RejectsBadShapes) {
   auto field = [](const Shape& s) -> std::string {
     try {

@@ -28,12 +28,7 @@ class KeyBoxSet {
   bool insert(const octomap::OcTreeKey& key) {
     const std::size_t i = indexOf(key);
     if (i == npos) return insertOutside(key);
-    std::uint64_t& word = bits_[i / 64];
-    const std::uint64_t bit = std::uint64_t{1} << (i % 64);
-    if ((word & bit) != 0) return false;
-    word |= bit;
-    ++size_;
-    return true;
+    return insertAt(i);
   }
   bool contains(const octomap::OcTreeKey& key) const {
     const std::size_t i = indexOf(key);
@@ -42,6 +37,35 @@ class KeyBoxSet {
   }
   /// Number of keys in the set.
   std::size_t size() const { return size_; }
+
+  /// The bit index of a key of the box, npos for a key outside it (unsigned wrap-around turns
+  /// a key below lo into a huge offset, so one compare per axis). With strideOf() and
+  /// extentOf(), a walk over neighbouring keys (env/ray_key_walk) moves an index instead of
+  /// recomputing it per key.
+  static constexpr std::size_t npos = ~std::size_t{0};
+  std::size_t indexOf(const octomap::OcTreeKey& key) const {
+    const std::size_t x = std::size_t{key[0]} - lo_[0];
+    const std::size_t y = std::size_t{key[1]} - lo_[1];
+    const std::size_t z = std::size_t{key[2]} - lo_[2];
+    if (x >= nx_ || y >= ny_ || z >= nz_) return npos;
+    return ((z * ny_ + y) * row_words_ * 64) + x;
+  }
+  /// How far the bit index moves for one key along axis (0, 1, 2).
+  std::size_t strideOf(unsigned axis) const {
+    return axis == 0 ? 1 : (axis == 1 ? row_words_ * 64 : ny_ * row_words_ * 64);
+  }
+  /// The box's size in keys along axis, and its lowest key.
+  std::size_t extentOf(unsigned axis) const { return axis == 0 ? nx_ : (axis == 1 ? ny_ : nz_); }
+  const octomap::OcTreeKey& lo() const { return lo_; }
+  /// insert() of the box key with bit index i (from indexOf(), not npos).
+  bool insertAt(std::size_t i) {
+    std::uint64_t& word = bits_[i / 64];
+    const std::uint64_t bit = std::uint64_t{1} << (i % 64);
+    if ((word & bit) != 0) return false;
+    word |= bit;
+    ++size_;
+    return true;
+  }
 
   /// Calls f(key) for every key of the set, box keys first in box order (x fastest), then
   /// the keys outside the box in no particular order.
@@ -62,17 +86,6 @@ class KeyBoxSet {
   }
 
  private:
-  static constexpr std::size_t npos = ~std::size_t{0};
-
-  // Bit index of key, or npos outside the box. Unsigned wrap-around turns a key below lo_
-  // into a huge offset, so one compare per axis.
-  std::size_t indexOf(const octomap::OcTreeKey& key) const {
-    const std::size_t x = std::size_t{key[0]} - lo_[0];
-    const std::size_t y = std::size_t{key[1]} - lo_[1];
-    const std::size_t z = std::size_t{key[2]} - lo_[2];
-    if (x >= nx_ || y >= ny_ || z >= nz_) return npos;
-    return ((z * ny_ + y) * row_words_ * 64) + x;
-  }
   bool insertOutside(const octomap::OcTreeKey& key);
   void requireSameBox(const KeyBoxSet& other) const;
 

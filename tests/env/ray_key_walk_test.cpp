@@ -55,6 +55,43 @@ TEST(RayKeyWalk, SameKeysAsComputeRayKeys) {
   EXPECT_GT(keys, 500000u);
 }
 
+// The walk moves a bit index while the key is in the box; a ray that starts or ends outside
+// it takes the key-by-key path, whose keys outside the box go to the set's hash set. Both must
+// give computeRayKeys' keys: boxes here hold only the origin's or only the end's part of a ray.
+TEST(RayKeyWalk, SameKeysWhenTheRayLeavesTheBox) {
+  octomap::OcTree tree(0.5);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> coordinate(-20.0F, 20.0F);
+  octomap::KeyRay ray;
+  octomap::KeyRay scratch;
+  KeyBoxSet walked;
+  std::size_t outside = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const octomap::point3d origin(coordinate(rng), coordinate(rng), coordinate(rng));
+    const octomap::point3d end(coordinate(rng), coordinate(rng), coordinate(rng));
+    const octomap::OcTreeKey a = tree.coordToKey(origin);
+    const octomap::OcTreeKey b = tree.coordToKey(end);
+    const octomap::OcTreeKey& kept = i % 2 == 0 ? a : b;  // the end of the ray the box holds
+    octomap::OcTreeKey lo;
+    octomap::OcTreeKey hi;
+    for (unsigned j = 0; j < 3; ++j) {
+      const int mid = (a[j] + b[j]) / 2;
+      lo[j] = static_cast<octomap::key_type>(std::min<int>(kept[j], mid) - 1);
+      hi[j] = static_cast<octomap::key_type>(std::max<int>(kept[j], mid) + 1);
+    }
+    ASSERT_TRUE(walked.reset(lo, hi));
+    ASSERT_TRUE(tree.computeRayKeys(origin, end, ray));
+    insertRayKeys(tree, origin, end, walked, scratch);
+    std::set<std::tuple<int, int, int>> expected;
+    for (const octomap::OcTreeKey& k : ray) {
+      expected.insert({k[0], k[1], k[2]});
+      if (walked.contains(k)) outside += walked.indexOf(k) == KeyBoxSet::npos ? 1 : 0;
+    }
+    ASSERT_EQ(keysOf(walked), expected) << "ray " << i;
+  }
+  EXPECT_GT(outside, 10000u);
+}
+
 TEST(RayKeyWalk, OutOfRangeEndYieldsNothing) {
   octomap::OcTree tree(0.5);
   KeyBoxSet walked;

@@ -94,11 +94,68 @@ Axis makeAxis(double lo, double hi, double cell) {
 ShapeContainment::ShapeContainment(const World& world) {
   shapes_.reserve(world.shapes.size());
   for (const Shape& shape : world.shapes) shapes_.push_back(prepare(shape));
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector2d hi = -lo;
+  std::vector<std::size_t> bounded;
+  for (std::size_t i = 0; i < shapes_.size(); ++i) {
+    if (shapes_[i].shape->type == ShapeType::plane) {
+      unbounded_.push_back(i);
+      continue;
+    }
+    bounded.push_back(i);
+    lo = lo.cwiseMin(shapes_[i].bounds.min.head<2>());
+    hi = hi.cwiseMax(shapes_[i].bounds.max.head<2>());
+  }
+  if (bounded.empty()) return;
+  constexpr double kMaxBins = 64.0;
+  bin_origin_ = lo;
+  bin_size_ = std::max((hi - lo).maxCoeff() / kMaxBins, 1e-6);
+  const auto count = [&](double extent) {
+    return static_cast<std::size_t>(std::clamp(std::ceil(extent / bin_size_), 1.0, kMaxBins));
+  };
+  bins_x_ = count(hi.x() - lo.x());
+  bins_y_ = count(hi.y() - lo.y());
+  // Two passes (count, then fill) give each bin its shapes in index order.
+  std::vector<std::size_t> per_bin(bins_x_ * bins_y_ + 1, 0);
+  const auto forEachBin = [&](const Prepared& s, auto&& f) {
+    const std::size_t x0 = binOf(s.bounds.min.x(), bin_origin_.x(), bins_x_);
+    const std::size_t x1 = binOf(s.bounds.max.x(), bin_origin_.x(), bins_x_);
+    const std::size_t y0 = binOf(s.bounds.min.y(), bin_origin_.y(), bins_y_);
+    const std::size_t y1 = binOf(s.bounds.max.y(), bin_origin_.y(), bins_y_);
+    for (std::size_t y = y0; y <= y1; ++y)
+      for (std::size_t x = x0; x <= x1; ++x) f(y * bins_x_ + x);
+  };
+  for (const std::size_t i : bounded)
+    forEachBin(shapes_[i], [&](std::size_t b) { ++per_bin[b + 1]; });
+  for (std::size_t b = 1; b < per_bin.size(); ++b) per_bin[b] += per_bin[b - 1];
+  bin_start_ = per_bin;
+  bin_shapes_.resize(per_bin.back());
+  for (const std::size_t i : bounded) {
+    forEachBin(shapes_[i], [&](std::size_t b) { bin_shapes_[per_bin[b]++] = i; });
+  }
+}
+
+std::size_t ShapeContainment::binOf(double v, double origin, std::size_t count) const {
+  const double f = std::floor((v - origin) / bin_size_);
+  if (!(f > 0.0)) return 0;
+  return std::min(static_cast<std::size_t>(std::min(f, 1e9)), count - 1);
 }
 
 bool ShapeContainment::contains(const Eigen::Vector3d& p) const {
-  return std::any_of(shapes_.begin(), shapes_.end(),
-                     [&p](const Prepared& s) { return insidePrepared(s, p); });
+  for (const std::size_t i : unbounded_) {
+    if (insidePrepared(shapes_[i], p)) return true;
+  }
+  if (bins_x_ == 0) return false;
+  // Outside the bounded shapes' common x-y bounds no bounded shape holds p; inside, p's bin
+  // lists every shape whose bounds hold p (binOf is monotonic, so p's bin lies in the range
+  // of bins its bounds span).
+  if (!(p.x() >= bin_origin_.x() && p.y() >= bin_origin_.y())) return false;
+  const std::size_t b =
+      binOf(p.y(), bin_origin_.y(), bins_y_) * bins_x_ + binOf(p.x(), bin_origin_.x(), bins_x_);
+  for (std::size_t k = bin_start_[b]; k < bin_start_[b + 1]; ++k) {
+    if (insidePrepared(shapes_[bin_shapes_[k]], p)) return true;
+  }
+  return false;
 }
 
 bool pointInsideAnyShape(const World& world, const Eigen::Vector3d& p) {

@@ -14,8 +14,10 @@ namespace peacock::env {
 bool pointInsideAnyShape(const World& world, const Eigen::Vector3d& p);
 
 /// The same test for many points: each shape's inverse pose and world bounds are prepared
-/// once, and a point is tested only against shapes whose bounds contain it. Keeps a pointer to
-/// the world's shapes: the World must outlive it.
+/// once, and a point is tested only against shapes whose bounds contain it, found through a
+/// grid of at most 64 x 64 bins over x-y (each bin lists the shapes whose bounds overlap it),
+/// so a flood fill over a world of many shapes tests a few per point. Keeps a pointer to the
+/// world's shapes: the World must outlive it.
 class ShapeContainment {
  public:
   explicit ShapeContainment(const World& world);
@@ -29,6 +31,18 @@ class ShapeContainment {
 
  private:
   std::vector<Prepared> shapes_;
+  std::vector<std::size_t> unbounded_;  // planes: tested for every point
+  // The bins over the bounded shapes' common x-y bounds, row-major (x fastest); bin b lists
+  // bin_shapes_[bin_start_[b] .. bin_start_[b + 1]).
+  Eigen::Vector2d bin_origin_ = Eigen::Vector2d::Zero();
+  double bin_size_ = 1.0;
+  std::size_t bins_x_ = 0;
+  std::size_t bins_y_ = 0;
+  std::vector<std::size_t> bin_start_;
+  std::vector<std::size_t> bin_shapes_;
+
+  // The bin of coordinate v along one axis, clamped to [0, count - 1]; monotonic in v.
+  std::size_t binOf(double v, double origin, std::size_t count) const;
 };
 
 /// The true free volume (m^3) inside `bounds`, the reference for the coverage metric: the

@@ -42,7 +42,16 @@ const std::optional<std::uint64_t>& executableHash() {
   static const std::optional<std::uint64_t> hash = []() -> std::optional<std::uint64_t> {
     const std::optional<std::string> bytes = readAll("/proc/self/exe");
     if (!bytes || bytes->empty()) return std::nullopt;
-    return fnv1a(*bytes);
+    // FNV-1a over 8-byte words (the tail byte-wise): a fingerprint, 8x fewer multiplies over
+    // the few MB of the binary than byte-wise.
+    std::uint64_t h = 14695981039346656037ULL;
+    std::size_t i = 0;
+    for (; i + 8 <= bytes->size(); i += 8) {
+      std::uint64_t word = 0;
+      std::memcpy(&word, bytes->data() + i, 8);
+      h = (h ^ word) * 1099511628211ULL;
+    }
+    return fnv1a(std::string_view(*bytes).substr(i), h);
   }();
   return hash;
 }

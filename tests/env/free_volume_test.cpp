@@ -4,7 +4,9 @@
 
 #include <cstdio>
 #include <numbers>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "env/input_error.hpp"
 #include "env/world_loader.hpp"
@@ -119,6 +121,49 @@ TEST(FreeVolumeMaze, TrueFreeVolumeOfThePaperMaze) {
   RecordProperty("maze_true_free_volume_m3", std::to_string(free));
   std::printf("maze true free volume (90 x 90 x 8 m, 0.5 m cells): %.3f m^3\n", free);
   EXPECT_EQ(free, kMazeFreeVolume);
+}
+
+// ShapeContainment finds candidate shapes through its x-y bins: it must agree with the plain
+// test over every shape, on the maze (long thin walls over many bins) and on a world of rotated
+// boxes, spheres, cylinders and a plane, at points on and near shape boundaries too.
+TEST(ShapeContainment, AgreesWithTestingEveryShape) {
+  World mixed;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 60; ++i) {
+    const Eigen::Vector3d at(40 * unit(rng) - 20, 40 * unit(rng) - 20, 4 * unit(rng));
+    Shape s = box(Eigen::Vector3d(0.2 + 6 * unit(rng), 0.2 + unit(rng), 0.5 + 3 * unit(rng)), at,
+                  6.3 * unit(rng));
+    if (i % 3 == 1) {
+      s.type = ShapeType::sphere;
+      s.radius = 0.2 + 2 * unit(rng);
+    } else if (i % 3 == 2) {
+      s.type = ShapeType::cylinder;
+      s.radius = 0.2 + unit(rng);
+      s.length = 0.5 + 4 * unit(rng);
+      s.pose.linear() =
+          Eigen::AngleAxisd(unit(rng), Eigen::Vector3d(1, 1, 0).normalized()).toRotationMatrix();
+    }
+    mixed.shapes.push_back(s);
+  }
+  Shape ground;
+  ground.type = ShapeType::plane;
+  ground.pose = Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.5));
+  mixed.shapes.push_back(ground);
+  const World maze = loadWorld(PEACOCK_SOURCE_DIR "/env/worlds/peacock_maze.world", {});
+  for (const World* world : std::vector<const World*>{&mixed, &maze}) {
+    const ShapeContainment containment(*world);
+    int inside = 0;
+    for (int i = 0; i < 200000; ++i) {
+      Eigen::Vector3d p(100 * unit(rng) - 50, 100 * unit(rng) - 50, 10 * unit(rng) - 1);
+      if (i % 2 == 0) p = 0.5 * (p / 0.5).array().round();  // on the 0.5 m grid of wall faces
+      const bool expected = pointInsideAnyShape(*world, p);
+      ASSERT_EQ(containment.contains(p), expected) << p.transpose();
+      inside += expected ? 1 : 0;
+    }
+    EXPECT_GT(inside, 1000);
+    EXPECT_LT(inside, 190000);
+  }
 }
 
 }  // namespace

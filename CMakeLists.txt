@@ -132,6 +132,7 @@ if(PEACOCK_FUZZ)
     add_executable(${name} ${source})
     target_compile_options(${name} PRIVATE ${PEACOCK_WARNINGS})
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-    target_link_libraries(${name} PRIVATE peacock_env)
+    # peacock_runner brings the planners and bench/ loaders; the env-only targets link it too.
+    target_link_libraries(${name} PRIVATE peacock_runner)
   endforeach()
 endif()

@@ -1,16 +1,29 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets of tests/fuzz (clang, ASan + UBSan, -DPEACOCK_FUZZ=ON) in
-# BUILD_DIR and runs each for SECONDS over its committed seed corpus and dictionary (README
-# "Bad input and resource limits"). New inputs go to BUILD_DIR/corpus_<target>, findings to
-# BUILD_DIR/<target>_crash-*. Usage: scripts/fuzz.sh [SECONDS] [BUILD_DIR]
+# Builds the libFuzzer targets of tests/fuzz (clang 14, ASan + UBSan, -DPEACOCK_FUZZ=ON) in
+# BUILD_DIR, only they and the libraries they link, and runs each for SECONDS, one at a time,
+# over its committed seed corpus and dictionary (README "Bad input and resource limits"). New
+# inputs go to BUILD_DIR/corpus_<target>, findings to BUILD_DIR/<target>_crash-* (or leak-,
+# timeout-, oom-); the first finding stops the script with libFuzzer's non-zero status.
+# Usage: scripts/fuzz.sh [SECONDS] [BUILD_DIR] [TARGET...]   (default: every target)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 build_dir=${2:-"$root/build-fuzz"}
+shift $(($# > 2 ? 2 : $#))
+# target:corpus folder under tests/fuzz/corpus; the dictionary is tests/fuzz/<target>.dict.
+all=(scenario_yaml:scenario sdf_world:sdf planner_params:planner_params suite_file:suite
+  waypoint_csv:waypoints plan_snapshot:snapshot)
+targets=()
+for pair in "${all[@]}"; do
+  if (($# == 0)) || [[ " $* " == *" ${pair%%:*} "* ]]; then targets+=("$pair"); fi
+done
+compiler=$(command -v clang++-14 || command -v clang++)
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_COMPILER=clang++ -DPEACOCK_FUZZ=ON -DPEACOCK_WERROR=OFF
-cmake --build "$build_dir" --parallel "$(nproc)" --target scenario_yaml_fuzz sdf_world_fuzz
-for pair in scenario_yaml:scenario sdf_world:sdf; do
+  -DCMAKE_CXX_COMPILER="$compiler" -DPEACOCK_FUZZ=ON -DPEACOCK_WERROR=OFF >/dev/null
+start=$(date +%s)
+cmake --build "$build_dir" --parallel "$(nproc)" --target "${targets[@]/%:*/_fuzz}"
+echo "fuzz.sh: built ${#targets[@]} targets in $(($(date +%s) - start)) s"
+for pair in "${targets[@]}"; do
   target=${pair%%:*}
   corpus=${pair##*:}
   mkdir -p "$build_dir/corpus_$target"

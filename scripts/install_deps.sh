@@ -9,6 +9,8 @@ packages=(
   libsdformat-dev libembree-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   # suite report --plots (scripts/plot_suite.py) and the GNU parallel suite example
   python3-matplotlib python3-numpy parallel
+  # scripts/fuzz.sh (the libFuzzer pass scripts/test.sh runs): clang 14 and its fuzzer runtime
+  clang-14 libclang-rt-14-dev
   # Debian's libompl-dev CMake config links these without depending on their -dev packages.
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev
 )

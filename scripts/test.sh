@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs dependencies, builds, and runs every test twice: a plain Release build and an
 # ASan + UBSan build. Between the two, the regression suite is compared with
-# results/baseline.json (README "CI regression check"). Usage: scripts/test.sh  (from anywhere)
+# results/baseline.json (README "CI regression check"). Last, a short fuzz pass: every
+# libFuzzer target (clang 14) for 40 s (README "Bad input and resource limits"); a finding
+# fails. Usage: scripts/test.sh  (from anywhere)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install_deps.sh"
@@ -14,3 +16,7 @@ ctest --test-dir "$root/build" --output-on-failure --parallel "$(nproc)"
 "$root/scripts/build.sh" "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEACOCK_SANITIZE=ON
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
   ctest --test-dir "$root/build-sanitize" --output-on-failure --parallel "$(nproc)"
+
+# 40 s per target, one at a time, over the committed corpora: a crash, sanitizer report, hang
+# (-timeout) or memory blow-up (-rss_limit_mb) fails CI, its input in build-fuzz/.
+"$root/scripts/fuzz.sh" 40 "$root/build-fuzz"

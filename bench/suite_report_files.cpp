@@ -11,6 +11,8 @@
 
 #include "bench/child_process.hpp"
 #include "bench/silenced_stderr.hpp"
+#include "env/input_error.hpp"
+#include "env/octree_file_check.hpp"
 #include "metrics/atomic_file.hpp"
 #include "metrics/build_info.hpp"
 #include "metrics/number_format.hpp"
@@ -53,6 +55,7 @@ std::string hostname() {
 
 // Occupied leaves of map.bt as "x,y,z,size" lines (OctoMap reads the file).
 std::string occupiedCells(const std::filesystem::path& file) {
+  env::checkOctreeFile(file, env::OctreeFormat::binary);  // a corrupt map.bt is refused by name
   octomap::OcTree tree(0.1);
   bool read = false;
   {
@@ -69,17 +72,15 @@ std::string occupiedCells(const std::filesystem::path& file) {
   return out;
 }
 
-// For each group, the episode of median duration (the lower middle for an even count) and its
-// occupied map, for the top-down plots.
-void exportMaps(const std::filesystem::path& dir,
-                const std::vector<metrics::SuiteEpisode>& episodes) {
-  const std::filesystem::path data = dir / "plots" / "data";
-  std::filesystem::create_directories(data);
-  std::string index = "scenario,planner,variant,mode,seed,duration_s,episode,map_file\n";
+// For each group, the episode of median duration (the lower middle for an even count): the one
+// whose occupied map the top-down plots draw.
+std::vector<const metrics::SuiteEpisode*> medianEpisodes(
+    const std::vector<metrics::SuiteEpisode>& episodes) {
   std::vector<std::string> groups;
   for (const auto& e : episodes)
     if (std::find(groups.begin(), groups.end(), e.group()) == groups.end())
       groups.push_back(e.group());
+  std::vector<const metrics::SuiteEpisode*> chosen;
   for (const std::string& group : groups) {
     std::vector<const metrics::SuiteEpisode*> members;
     for (const auto& e : episodes)
@@ -88,13 +89,24 @@ void exportMaps(const std::filesystem::path& dir,
     std::stable_sort(members.begin(), members.end(), [](const auto* a, const auto* b) {
       return a->record.table3.duration_s < b->record.table3.duration_s;
     });
-    const metrics::SuiteEpisode& chosen = *members[(members.size() - 1) / 2];
-    const std::filesystem::path episode_dir = dir / "episodes" / chosen.id;
-    const std::string map_file = safeName(chosen.id) + ".occupied.csv";
+    chosen.push_back(members[(members.size() - 1) / 2]);
+  }
+  return chosen;
+}
+
+// Each chosen episode's occupied map, and the index of them.
+void exportMaps(const std::filesystem::path& dir,
+                const std::vector<const metrics::SuiteEpisode*>& chosen) {
+  const std::filesystem::path data = dir / "plots" / "data";
+  std::filesystem::create_directories(data);
+  std::string index = "scenario,planner,variant,mode,seed,duration_s,episode,map_file\n";
+  for (const metrics::SuiteEpisode* e : chosen) {
+    const std::filesystem::path episode_dir = dir / "episodes" / e->id;
+    const std::string map_file = safeName(e->id) + ".occupied.csv";
     metrics::writeFileAtomically(data / map_file, occupiedCells(episode_dir / "map.bt"));
-    index += chosen.meta.scenario + "," + chosen.meta.label + "," + chosen.meta.variant + "," +
-             chosen.meta.mode + "," + std::to_string(chosen.meta.seed) + "," +
-             shortest(chosen.record.table3.duration_s) + "," + chosen.id + "," + map_file + "\n";
+    index += e->meta.scenario + "," + e->meta.label + "," + e->meta.variant + "," + e->meta.mode +
+             "," + std::to_string(e->meta.seed) + "," + shortest(e->record.table3.duration_s) +
+             "," + e->id + "," + map_file + "\n";
   }
   metrics::writeFileAtomically(data / "median_episodes.csv", index);
 }
@@ -121,7 +133,19 @@ std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::
   std::vector<std::string> problems;
   const std::vector<metrics::SuiteEpisode> episodes =
       metrics::readSuiteEpisodes(dir / "episodes", true, problems);
-  for (const std::string& p : problems) err << "skipped: " << p << "\n";
+  // A corrupt folder is refused, never left out silently: the report would average the rest.
+  for (const std::string& p : problems) err << "corrupt: " << p << "\n";
+  if (!problems.empty()) {
+    throw env::InputError((dir / "episodes").string(), 0, "episodes",
+                          std::to_string(problems.size()) +
+                              " episode folder(s) cannot be read (listed above): no report "
+                              "written; `suite run` reruns them, or remove them");
+  }
+  // The maps the plots draw are checked before anything is written, too.
+  const std::vector<const metrics::SuiteEpisode*> chosen = medianEpisodes(episodes);
+  if (plots)
+    for (const metrics::SuiteEpisode* e : chosen)
+      env::checkOctreeFile(dir / "episodes" / e->id / "map.bt", env::OctreeFormat::binary);
   if (episodes.empty()) {
     err << "suite report: no episode folders under " << (dir / "episodes").string() << "\n";
     return 0;
@@ -149,7 +173,7 @@ std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::
       err << "suite report: --plots needs python3 with matplotlib and numpy "
              "(scripts/install_deps.sh installs python3-matplotlib): no plots written\n";
     } else {
-      exportMaps(dir, episodes);
+      exportMaps(dir, chosen);
       const std::string script = std::string(PEACOCK_SOURCE_DIR) + "/scripts/plot_suite.py";
       const ChildExit exit = waitChild(startChild({python, script, dir.string()}, ""));
       if (exit.signaled || exit.exit_code != 0)

@@ -10,8 +10,10 @@ namespace peacock::bench {
 /// DIR/table.csv (deterministic: metrics/suite_tables.hpp), DIR/timing.md (measured costs),
 /// DIR/ompl_benchmark.<scenario>.<mode>.log (one OMPL benchmark log per experiment) and
 /// DIR/build.txt. With plots: DIR/plots/ via scripts/plot_suite.py, after exporting each
-/// group's median-duration episode's occupied map to DIR/plots/data/. Folders that fail to
-/// read are named on err and left out. Returns the number of episodes read (0: nothing written).
+/// group's median-duration episode's occupied map to DIR/plots/data/. A folder that fails to
+/// read (a truncated or hand-edited episode.json, timing.json, suite_episode.json or
+/// volume.csv; with plots, a corrupt map.bt) is named on err and the report refused: InputError,
+/// nothing written. Returns the number of episodes read (0: no folders, nothing written).
 std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::ostream& out,
                              std::ostream& err);
 

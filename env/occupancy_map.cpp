@@ -13,6 +13,7 @@
 #include "env/batched_tree_update.hpp"
 #include "env/input_error.hpp"
 #include "env/key_box_set.hpp"
+#include "env/octree_file_check.hpp"
 #include "env/ray_key_walk.hpp"
 
 namespace peacock::env {
@@ -313,6 +314,8 @@ std::string OccupancyMap::serialized() const {
 }
 
 OccupancyMap OccupancyMap::readFull(const std::filesystem::path& file, const MapParams& params) {
+  checkOctreeFile(
+      file, OctreeFormat::full);  // OctoMap trusts its input; a corrupt file must not reach it
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string(), 0, "", "cannot open the map file");
   std::unique_ptr<octomap::AbstractOcTree> read(octomap::AbstractOcTree::read(in));

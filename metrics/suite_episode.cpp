@@ -1,43 +1,39 @@
 #include "metrics/suite_episode.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
 
+#include "env/input_error.hpp"
 #include "metrics/json_writer.hpp"
+#include "metrics/strict_json.hpp"
 
 namespace peacock::metrics {
 namespace {
 
-using nlohmann::json;
-
 std::string readText(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot be read");
+  if (!in) throw env::InputError(file.string(), 0, "", "missing or unreadable");
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
 }
 
-json readJson(const std::filesystem::path& file) {
-  try {
-    return json::parse(readText(file));
-  } catch (const json::exception& e) {
-    throw std::runtime_error(file.string() + ": not valid JSON (" + e.what() + ")");
+using Path = std::vector<std::string>;
+
+Eigen::Vector3d finiteVector3(const StrictJson& j, const Path& path) {
+  const nlohmann::json& v = j.at(path);
+  if (!v.is_array() || v.size() != 3) j.fail(path, "expected three numbers");
+  Eigen::Vector3d out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!v[i].is_number()) j.fail(path, "expected three numbers");
+    out[static_cast<Eigen::Index>(i)] = v[i].get<double>();
   }
-}
-
-// A JSON null (how the writer stores non-finite numbers) reads back as NaN.
-double number(const json& j) {
-  return j.is_null() ? std::numeric_limits<double>::quiet_NaN() : j.get<double>();
-}
-
-Eigen::Vector3d vector3(const json& j) {
-  return {number(j.at(0)), number(j.at(1)), number(j.at(2))};
+  if (!out.allFinite()) j.fail(path, "expected three finite numbers");
+  return out;
 }
 
 void writeMeta(JsonWriter& w, const SuiteEpisodeMeta& m) {
@@ -52,101 +48,120 @@ void writeMeta(JsonWriter& w, const SuiteEpisodeMeta& m) {
 }
 
 SuiteEpisodeMeta readMeta(const std::filesystem::path& file) {
-  const json j = readJson(file);
-  try {
-    SuiteEpisodeMeta m;
-    m.suite = j.at("suite").get<std::string>();
-    m.spec_hash = j.at("spec_hash").get<std::string>();
-    m.scenario = j.at("scenario").get<std::string>();
-    m.planner = j.at("planner").get<std::string>();
-    m.label = j.at("label").get<std::string>();
-    m.variant = j.at("variant").get<std::string>();
-    m.mode = j.at("mode").get<std::string>();
-    m.seed = j.at("seed").get<std::uint64_t>();
-    return m;
-  } catch (const json::exception& e) {
-    throw std::runtime_error(file.string() + ": " + e.what());
+  const StrictJson j(file);
+  SuiteEpisodeMeta m;
+  m.suite = j.text({"suite"});
+  m.spec_hash = j.text({"spec_hash"});
+  m.scenario = j.text({"scenario"});
+  m.planner = j.text({"planner"});
+  m.label = j.text({"label"});
+  m.variant = j.text({"variant"});
+  m.mode = j.text({"mode"});
+  m.seed = j.count({"seed"});
+  return m;
+}
+
+bool isProcessOutcome(const std::string& status) {
+  return status == kProcessCrashed || status == kWallLimit || status == kProcessFailed;
+}
+
+// Every value a report or comparison uses is checked: a number the writer always writes
+// finite must be finite (a null there is a hand edit), a value it may write as null (a ratio
+// over nothing, a volume at a time not reached) reads as NaN.
+void readRecord(const StrictJson& j, EpisodeRecord& r, bool& has_metrics) {
+  r.scenario_file = j.text({"scenario", "file"});
+  r.scenario_name = j.text({"scenario", "name"});
+  r.planner = j.text({"planner", "name"});
+  r.mode = j.text({"mode"});
+  r.seed = j.count({"seed"});
+  r.status = j.text({"status"});
+  r.status_detail = j.text({"status_detail"});
+  has_metrics = j.has({"table3"});
+  if (!has_metrics) {
+    // Only an episode whose process did not finish has no metrics: a record of the runner's
+    // own outcome without table3 was cut or edited.
+    if (!isProcessOutcome(r.status)) j.fail({"table3"}, "missing for status '" + r.status + "'");
+    return;
+  }
+  r.planner_params = j.text({"planner", "parameters_yaml"});
+  if (j.has({"planner", "resolved_parameters_yaml"}))
+    r.planner_resolved_params = j.text({"planner", "resolved_parameters_yaml"});
+  if (j.has({"scenario", "resolved_yaml"}))
+    r.scenario_resolved = j.text({"scenario", "resolved_yaml"});
+  r.start_position = finiteVector3(j, {"start_position_m"});
+  r.start_yaw = j.finite({"start_yaw_rad"});
+  r.end_time_s = j.nonNegative({"end_time_s"});
+  r.end_position = finiteVector3(j, {"end_position_m"});
+  r.takeoff_duration_s = j.nonNegative({"takeoff_duration_s"});
+  r.table3.duration_s = j.nonNegative({"table3", "duration_s"});
+  r.table3.flight_length_m = j.nonNegative({"table3", "flight_length_m"});
+  r.table3.average_velocity_mps = j.numberOrNull({"table3", "average_velocity_mps"});
+  r.table3.mapped_volume_m3 = j.nonNegative({"table3", "mapped_volume_m3"});
+  r.table3.average_rate_of_mapping_m3ps =
+      j.numberOrNull({"table3", "average_rate_of_mapping_m3ps"});
+  r.table3.mapping_efficiency_m3pm = j.numberOrNull({"table3", "mapping_efficiency_m3pm"});
+  r.mapped_volume_unbounded_m3 = j.nonNegative({"extras", "mapped_volume_unbounded_m3"});
+  r.true_free_volume_m3 = j.nonNegative({"extras", "true_free_volume_m3"});
+  r.observable_volume_m3 = j.nonNegative({"extras", "observable_volume_m3"});
+  r.coverage = j.numberOrNull({"extras", "coverage"});
+  r.reference_time_s = j.numberOrNull({"extras", "reference_time_s"});
+  r.mapped_volume_at_reference_time_m3 =
+      j.numberOrNull({"extras", "mapped_volume_at_reference_time_m3"});
+  r.tracking_error_rms_m = j.numberOrNull({"extras", "tracking_error_rms_m"});
+  r.tracking_error_max_m = j.numberOrNull({"extras", "tracking_error_max_m"});
+  r.control_effort_jerk_sq = j.numberOrNull({"extras", "control_effort_jerk_sq"});
+  r.control_effort_snap_sq = j.numberOrNull({"extras", "control_effort_snap_sq"});
+  r.cycles = j.count({"extras", "cycles"});
+  r.recoveries = j.count({"extras", "recoveries"});
+  r.collisions = j.count({"extras", "collisions"});
+  r.frames = j.count({"extras", "frames"});
+  r.candidates_evaluated = j.count({"extras", "candidates_evaluated"});
+  r.map_lookups = j.count({"extras", "map_lookups"});
+  r.map_hash = j.count({"extras", "map_hash"});
+  r.peak_reference_speed_mps = j.numberOrNull({"extras", "peak_reference_speed_mps"});
+  r.peak_reference_acceleration_mps2 =
+      j.numberOrNull({"extras", "peak_reference_acceleration_mps2"});
+  r.speed_limit_violations = j.count({"extras", "speed_limit_violations"});
+  r.acceleration_limit_violations = j.count({"extras", "acceleration_limit_violations"});
+  for (const std::string& name : j.keys({"extras", "planner_counters"})) {
+    r.planner_counters.push_back({name,
+                                  j.numberOrNull({"extras", "planner_counters", name, "total"}),
+                                  j.numberOrNull({"extras", "planner_counters", name, "mean"}),
+                                  j.numberOrNull({"extras", "planner_counters", name, "max"})});
   }
 }
 
-void readRecord(const json& j, EpisodeRecord& r, bool& has_metrics) {
-  r.scenario_file = j.at("scenario").at("file").get<std::string>();
-  r.scenario_name = j.at("scenario").at("name").get<std::string>();
-  r.planner = j.at("planner").at("name").get<std::string>();
-  r.mode = j.at("mode").get<std::string>();
-  r.seed = j.at("seed").get<std::uint64_t>();
-  r.status = j.at("status").get<std::string>();
-  r.status_detail = j.at("status_detail").get<std::string>();
-  has_metrics = j.contains("table3");
-  if (!has_metrics) return;
-  r.planner_params = j.at("planner").at("parameters_yaml").get<std::string>();
-  r.planner_resolved_params = j.at("planner").value("resolved_parameters_yaml", "");
-  r.scenario_resolved = j.at("scenario").value("resolved_yaml", "");
-  r.start_position = vector3(j.at("start_position_m"));
-  r.start_yaw = number(j.at("start_yaw_rad"));
-  r.end_time_s = number(j.at("end_time_s"));
-  r.end_position = vector3(j.at("end_position_m"));
-  r.takeoff_duration_s = number(j.at("takeoff_duration_s"));
-  const json& t = j.at("table3");
-  r.table3.duration_s = number(t.at("duration_s"));
-  r.table3.flight_length_m = number(t.at("flight_length_m"));
-  r.table3.average_velocity_mps = number(t.at("average_velocity_mps"));
-  r.table3.mapped_volume_m3 = number(t.at("mapped_volume_m3"));
-  r.table3.average_rate_of_mapping_m3ps = number(t.at("average_rate_of_mapping_m3ps"));
-  r.table3.mapping_efficiency_m3pm = number(t.at("mapping_efficiency_m3pm"));
-  const json& e = j.at("extras");
-  r.mapped_volume_unbounded_m3 = number(e.at("mapped_volume_unbounded_m3"));
-  r.true_free_volume_m3 = number(e.at("true_free_volume_m3"));
-  r.observable_volume_m3 = number(e.at("observable_volume_m3"));
-  r.coverage = number(e.at("coverage"));
-  r.reference_time_s = number(e.at("reference_time_s"));
-  r.mapped_volume_at_reference_time_m3 = number(e.at("mapped_volume_at_reference_time_m3"));
-  r.tracking_error_rms_m = number(e.at("tracking_error_rms_m"));
-  r.tracking_error_max_m = number(e.at("tracking_error_max_m"));
-  r.control_effort_jerk_sq = number(e.at("control_effort_jerk_sq"));
-  r.control_effort_snap_sq = number(e.at("control_effort_snap_sq"));
-  r.cycles = e.at("cycles").get<std::uint64_t>();
-  r.recoveries = e.at("recoveries").get<std::uint64_t>();
-  r.collisions = e.at("collisions").get<std::uint64_t>();
-  r.frames = e.at("frames").get<std::uint64_t>();
-  r.candidates_evaluated = e.at("candidates_evaluated").get<std::uint64_t>();
-  r.map_lookups = e.at("map_lookups").get<std::uint64_t>();
-  r.map_hash = e.at("map_hash").get<std::uint64_t>();
-  r.peak_reference_speed_mps = number(e.at("peak_reference_speed_mps"));
-  r.peak_reference_acceleration_mps2 = number(e.at("peak_reference_acceleration_mps2"));
-  r.speed_limit_violations = e.at("speed_limit_violations").get<std::uint64_t>();
-  r.acceleration_limit_violations = e.at("acceleration_limit_violations").get<std::uint64_t>();
-  for (const auto& [name, counter] : e.at("planner_counters").items()) {
-    r.planner_counters.push_back(
-        {name, number(counter.at("total")), number(counter.at("mean")), number(counter.at("max"))});
-  }
-}
-
-EpisodeTiming readTiming(const json& j) {
+EpisodeTiming readTiming(const StrictJson& j) {
   EpisodeTiming t;
-  const json& cpu = j.at("planning_cpu_ms");
-  t.planning_cpu_ms = {number(cpu.at("mean")), number(cpu.at("p50")), number(cpu.at("p99")),
-                       number(cpu.at("max"))};
-  t.wall_time_s = number(j.at("wall_time_s"));
-  t.real_time_factor = number(j.at("real_time_factor"));
+  t.planning_cpu_ms = {
+      j.numberOrNull({"planning_cpu_ms", "mean"}), j.numberOrNull({"planning_cpu_ms", "p50"}),
+      j.numberOrNull({"planning_cpu_ms", "p99"}), j.numberOrNull({"planning_cpu_ms", "max"})};
+  t.wall_time_s = j.nonNegative({"wall_time_s"});
+  t.real_time_factor = j.numberOrNull({"real_time_factor"});
   return t;
 }
 
+// volume.csv: the header, then "time,bounded,unbounded" lines of finite numbers, nothing else.
 std::vector<FrameSample> readVolume(const std::filesystem::path& file) {
   std::istringstream in(readText(file));
   std::string line;
   std::getline(in, line);
   if (line.rfind("time_s,mapped_volume_m3", 0) != 0)
-    throw std::runtime_error(file.string() + ": not a volume series");
+    throw env::InputError(file.string(), 1, "", "not a volume series (header)");
   std::vector<FrameSample> series;
+  int number = 1;
   while (std::getline(in, line)) {
+    ++number;
     FrameSample s;
     char comma1 = 0;
     char comma2 = 0;
     std::istringstream fields(line);
     if (!(fields >> s.time_s >> comma1 >> s.mapped_volume_m3 >> comma2 >>
-          s.mapped_volume_unbounded_m3))
-      throw std::runtime_error(file.string() + ": bad line '" + line + "'");
+          s.mapped_volume_unbounded_m3) ||
+        comma1 != ',' || comma2 != ',' || !(fields >> std::ws).eof() || !std::isfinite(s.time_s) ||
+        !std::isfinite(s.mapped_volume_m3) || !std::isfinite(s.mapped_volume_unbounded_m3))
+      throw env::InputError(file.string(), number, "",
+                            "expected three finite numbers, got '" + line + "'");
     series.push_back(s);
   }
   return series;
@@ -201,20 +216,19 @@ SuiteEpisode readSuiteEpisode(const std::filesystem::path& dir, bool with_volume
   SuiteEpisode e;
   e.id = dir.filename().string();
   e.meta = readMeta(dir / "suite_episode.json");
-  const std::filesystem::path record_file = dir / "episode.json";
-  const json record = readJson(record_file);
-  try {
-    readRecord(record, e.record, e.has_metrics);
-  } catch (const json::exception& error) {
-    throw std::runtime_error(record_file.string() + ": " + error.what());
+  const StrictJson record(dir / "episode.json");
+  readRecord(record, e.record, e.has_metrics);
+  // The record must be the episode its folder says it is (a copied or edited file is not).
+  if (e.record.mode != e.meta.mode) {
+    record.fail({"mode"},
+                "'" + e.record.mode + "', but suite_episode.json says '" + e.meta.mode + "'");
+  }
+  if (e.record.seed != e.meta.seed) {
+    record.fail({"seed"}, std::to_string(e.record.seed) + ", but suite_episode.json says " +
+                              std::to_string(e.meta.seed));
   }
   if (e.has_metrics) {
-    const std::filesystem::path timing_file = dir / "timing.json";
-    try {
-      e.timing = readTiming(readJson(timing_file));
-    } catch (const json::exception& error) {
-      throw std::runtime_error(timing_file.string() + ": " + error.what());
-    }
+    e.timing = readTiming(StrictJson(dir / "timing.json"));
     if (with_volume) e.volume = readVolume(dir / "volume.csv");
   }
   return e;

@@ -51,8 +51,10 @@ struct SuiteEpisode {
 };
 
 /// Reads suite_episode.json and episode.json (and timing.json, and volume.csv when
-/// with_volume) of dir. Throws std::runtime_error naming the file when one is missing, is not
-/// JSON or lacks a field.
+/// with_volume) of dir, strictly (metrics/strict_json.hpp): a missing, truncated or
+/// hand-edited file (a field deleted, of the wrong type, a null or NaN where the writer always
+/// writes a finite number, a record without table3 for a finished episode, a mode or seed that
+/// differs from suite_episode.json) is an env::InputError naming the file and the field.
 SuiteEpisode readSuiteEpisode(const std::filesystem::path& dir, bool with_volume);
 
 /// The spec hash of a completed episode folder, or nothing when the folder is missing,

@@ -117,6 +117,32 @@ TEST_F(PlanSnapshotTest, BadFilesAreInputErrors) {
   EXPECT_THROW(loadPlanSnapshot(dir_ / "absent.yaml"), env::InputError);
 }
 
+// Issue 14 item 3: a truncated, appended-to or bit-flipped snapshot.ot is refused naming the
+// .ot file before OctoMap reads it (which trusts its input), or by the hash check after.
+TEST_F(PlanSnapshotTest, ACorruptMapFileIsRefusedNamingIt) {
+  const auto fileOfError = [&] {
+    try {
+      loadPlanSnapshot(dir_ / "snapshot.yaml");
+    } catch (const env::InputError& e) {
+      return e.file();
+    }
+    return std::string("<no error>");
+  };
+  const std::string ot = (dir_ / "snapshot.ot").string();
+  const std::string& bytes = snapshot_.map_serialized;
+  writePlanSnapshot(dir_, snapshot_);
+  std::ofstream(ot, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 2);
+  EXPECT_EQ(fileOfError(), ot);
+  std::ofstream(ot, std::ios::binary | std::ios::trunc) << bytes << "tail";
+  EXPECT_EQ(fileOfError(), ot);
+  std::string flipped = bytes;
+  flipped[flipped.size() - 6] = static_cast<char>(flipped[flipped.size() - 6] ^ 0x40);
+  std::ofstream(ot, std::ios::binary | std::ios::trunc) << flipped;
+  EXPECT_NE(fileOfError(), "<no error>");           // a log-odds bit: the hash no longer matches
+  rewriteLine("map_file:", "map_file: /dev/zero");  // a device is never read (it never ends)
+  EXPECT_EQ(fileOfError(), "/dev/zero");
+}
+
 TEST(PlanSnapshotAsset, CommittedMazeSnapshotLoads) {
   // bench/data/maze_t60 is made by scripts/make_bench_assets.sh and read by
   // BM_PeacockScoreCycle: a cruise cycle in the maze.

@@ -8,6 +8,7 @@
 #include "bench/episode_files.hpp"
 #include "bench/episode_runner.hpp"
 #include "bench/waypoint_path.hpp"
+#include "env/input_error.hpp"
 #include "metrics/atomic_file.hpp"
 #include "metrics/suite_episode.hpp"
 #include "planners/scripted_planner.hpp"
@@ -50,6 +51,41 @@ TEST(SuiteReportFiles, WritesTablesOmplLogsAndBuildInfoFromTheFolders) {
   text << md.rdbuf();
   EXPECT_EQ(text.str().rfind("# Suite rep\n\n2 episodes", 0), 0u) << text.str();
   EXPECT_NE(text.str().find("| wall_test | scripted | - | kinematic | 2 |"), std::string::npos);
+}
+
+// Issue 14 item 3: a corrupt episode folder is refused by name, not left out of the averages.
+TEST(SuiteReportFiles, ACorruptEpisodeRefusesTheReportAndWritesNothing) {
+  const testing::TempScenario file;
+  const auto dir = file.dir() / "suite";
+  writeEpisodes(file, dir);
+  std::ofstream(dir / "episodes" / "ep1" / "timing.json", std::ios::trunc) << "{\"wall_time_s\": ";
+  std::ostringstream out, err;
+  EXPECT_THROW(writeSuiteReport(dir, false, out, err), env::InputError);
+  EXPECT_NE(err.str().find("ep1/timing.json"), std::string::npos) << err.str();
+  EXPECT_FALSE(std::filesystem::exists(dir / "table.md"));
+}
+
+TEST(SuiteReportFiles, ACorruptMapIsRefusedBeforeAnythingIsWritten) {
+  const testing::TempScenario file;
+  const auto dir = file.dir() / "suite";
+  writeEpisodes(file, dir);
+  for (const char* episode : {"ep0", "ep1"}) {
+    const auto map = dir / "episodes" / episode / "map.bt";
+    std::stringstream bytes;
+    bytes << std::ifstream(map, std::ios::binary).rdbuf();
+    std::ofstream(map, std::ios::binary | std::ios::trunc)
+        << bytes.str().substr(0, bytes.str().size() - 1);  // truncated
+  }
+  std::ostringstream out, err;
+  try {
+    writeSuiteReport(dir, true, out, err);
+    ADD_FAILURE() << "the report was written over a truncated map.bt";
+  } catch (const env::InputError& e) {
+    EXPECT_NE(e.file().find("map.bt"), std::string::npos) << e.what();
+    EXPECT_EQ(e.field(), "data");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "table.md"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "plots"));
 }
 
 TEST(SuiteReportFiles, PlotsEveryFigureWhenMatplotlibIsInstalled) {

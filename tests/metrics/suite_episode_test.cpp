@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
+
+#include "env/input_error.hpp"
 
 #include "metrics/episode_json.hpp"
 #include "metrics/mapping_collector.hpp"
@@ -27,6 +30,22 @@ class SuiteEpisodeFolder : public ::testing::Test {
   std::filesystem::path dir() const { return root_ / "wall__A__kinematic__seed3"; }
   std::filesystem::path root_;
 };
+
+// A whole episode folder: what `suite episode` writes for a finished episode.
+void writeWholeEpisode(const std::filesystem::path& dir, const SuiteEpisodeMeta& meta) {
+  EpisodeRecord r;
+  r.scenario_name = "wall";
+  r.planner = "peacock";
+  r.mode = "kinematic";
+  r.seed = 3;
+  r.status = "goal_reached";
+  r.table3.duration_s = 12.5;
+  r.planner_counters = {{"rays", 10, 2, 5}};
+  std::ofstream(dir / "episode.json") << episodeJson(r, BuildInfo{});
+  std::ofstream(dir / "timing.json") << timingJson(EpisodeTiming{{1, 2, 3, 4}, 5, 6});
+  std::ofstream(dir / "volume.csv") << volumeSeriesCsv({{0, 1, 2}, {0.1, 3, 4}});
+  std::ofstream(dir / "suite_episode.json") << suiteEpisodeMetaJson(meta);
+}
 
 TEST_F(SuiteEpisodeFolder, AWholeEpisodeReadsBackEveryFieldTheReportUses) {
   EpisodeRecord r;
@@ -112,6 +131,90 @@ TEST_F(SuiteEpisodeFolder, EpisodesAreSortedByGroupThenSeed) {
   EXPECT_EQ(episodes[2].id, "z2");
   EXPECT_EQ(episodes[3].id, "z1");
 }
+
+// One corruption of one result file: how the file is changed, and the field the error must name
+// ("" when the file is no longer JSON at all).
+struct Corruption {
+  std::string name;
+  std::string file;
+  std::string from;  // replaced by to (first occurrence); empty: truncate to half
+  std::string to;
+  std::string field;
+};
+
+class CorruptResultFile : public ::testing::TestWithParam<Corruption> {};
+
+TEST_P(CorruptResultFile, IsRefusedNamingTheFileAndFieldAndTheEpisodeIsNotComplete) {
+  const Corruption& c = GetParam();
+  const std::filesystem::path root = peacock::testing::uniqueTempPath("peacock_corrupt_result");
+  const std::filesystem::path dir = root / "wall__A__kinematic__seed3";
+  std::filesystem::create_directories(dir);
+  const SuiteEpisodeMeta meta{"s", "0123abcd", "wall", "peacock", "A", "", "kinematic", 3};
+  writeWholeEpisode(dir, meta);
+  ASSERT_EQ(completedSpecHash(dir), "0123abcd");  // intact, the folder is complete
+
+  std::stringstream text;
+  text << std::ifstream(dir / c.file).rdbuf();
+  std::string edited = text.str();
+  if (c.from.empty()) {
+    edited.resize(edited.size() / 2);
+  } else {
+    const auto at = edited.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from << " not in " << edited;
+    edited.replace(at, c.from.size(), c.to);
+  }
+  std::ofstream(dir / c.file, std::ios::trunc) << edited;
+
+  try {
+    readSuiteEpisode(dir, true);
+    ADD_FAILURE() << c.name << ": read without an error";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.file(), (dir / c.file).string()) << e.what();
+    EXPECT_EQ(e.field(), c.field) << e.what();
+  }
+  // suite run reruns a folder that is not complete; report, baseline and compare refuse it.
+  EXPECT_FALSE(completedSpecHash(dir).has_value());
+  std::vector<std::string> problems;
+  EXPECT_TRUE(readSuiteEpisodes(root, true, problems).empty());
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find(c.file), std::string::npos) << problems[0];
+  std::filesystem::remove_all(root);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryResultFile, CorruptResultFile,
+    ::testing::Values(
+        Corruption{"episode_truncated", "episode.json", "", "", ""},
+        Corruption{"episode_wrong_type", "episode.json", "\"duration_s\": 12.5",
+                   "\"duration_s\": \"12.5\"", "table3.duration_s"},
+        Corruption{"episode_deleted", "episode.json", "\"duration_s\": 12.5,", "",
+                   "table3.duration_s"},
+        Corruption{"episode_nan_literal", "episode.json", "\"duration_s\": 12.5",
+                   "\"duration_s\": NaN", ""},
+        Corruption{"episode_null", "episode.json", "\"duration_s\": 12.5", "\"duration_s\": null",
+                   "table3.duration_s"},
+        Corruption{"episode_negative_count", "episode.json", "\"cycles\": 0", "\"cycles\": -1",
+                   "extras.cycles"},
+        Corruption{"episode_table3_cut", "episode.json", "\"table3\"", "\"table3_\"", "table3"},
+        Corruption{"episode_other_seed", "episode.json", "\"seed\": 3", "\"seed\": 4", "seed"},
+        Corruption{"counter_wrong_type", "episode.json", "\"total\": 10", "\"total\": [10]",
+                   "extras.planner_counters.rays.total"},
+        Corruption{"timing_truncated", "timing.json", "", "", ""},
+        Corruption{"timing_wrong_type", "timing.json", "\"wall_time_s\": 5",
+                   "\"wall_time_s\": true", "wall_time_s"},
+        Corruption{"timing_deleted", "timing.json", "\"p99\": 3,", "", "planning_cpu_ms.p99"},
+        Corruption{"timing_nan_literal", "timing.json", "\"wall_time_s\": 5",
+                   "\"wall_time_s\": NaN", ""},
+        Corruption{"timing_null", "timing.json", "\"wall_time_s\": 5", "\"wall_time_s\": null",
+                   "wall_time_s"},
+        Corruption{"meta_truncated", "suite_episode.json", "", "", ""},
+        Corruption{"meta_wrong_type", "suite_episode.json", "\"seed\": 3", "\"seed\": \"3\"",
+                   "seed"},
+        Corruption{"meta_deleted", "suite_episode.json", "\"label\": \"A\",", "", "label"},
+        Corruption{"volume_truncated_line", "volume.csv", "0.1,3,4", "0.1,3", ""},
+        Corruption{"volume_nan", "volume.csv", "0.1,3,4", "0.1,nan,4", ""},
+        Corruption{"volume_trailing", "volume.csv", "0.1,3,4", "0.1,3,4,5", ""}),
+    [](const ::testing::TestParamInfo<Corruption>& param) { return param.param.name; });
 
 }  // namespace
 }  // namespace peacock::metrics

@@ -16,6 +16,10 @@ constexpr double kMaxTreeVertices = 1e5;  // the tree's vertex count, as its par
 constexpr int kMaxSamplingIters = 100000;
 constexpr double kMaxStepsPerPrimitive = 1000.0;
 constexpr double kMinGainStepDeg = 0.1;
+// Every state check visits the cells of the vehicle sphere (radius + clearance), and a larger
+// sphere rejects more draws, so the cycle grows faster than the sphere's volume: fuzzing found
+// clearance 5.35 m taking over 2 minutes for one cycle (ASan), 2 m 29 s, 1 m 8 s, 0.35 m 3 s.
+constexpr double kMaxClearance = 1.0;  // m: a 1.35 m sphere, about twice MBP's 0.7 m half width
 
 }  // namespace
 
@@ -72,6 +76,7 @@ std::vector<ParamProblem> validate(const MbpParams& p) {
   requireAtLeast(out, "max_sampling_iters", p.max_sampling_iters, 1);
   requireNonNegative(out, "min_vertex_separation", p.min_vertex_separation);
   requireNonNegative(out, "clearance", p.clearance);
+  requireAtMost(out, "clearance", p.clearance, kMaxClearance);
   requireNonNegative(out, "unknown_radius", p.unknown_radius);
   requirePositive(out, "local_box_xy", p.local_box_xy);
   requirePositive(out, "local_box_z", p.local_box_z);

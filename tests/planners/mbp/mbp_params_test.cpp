@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "env/input_error.hpp"
@@ -73,6 +75,27 @@ TEST(MbpParams, SizesOfAPlanningCycleAreBounded) {
             "gain_azimuth_step_deg;");
   // The published configuration stays well inside: 15 x 2^4 x 3 = 720 vertices at most.
   EXPECT_EQ(fieldsOf([](MbpParams&) {}), "");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.clearance = 1.0; }), "");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.clearance = 1.01; }), "clearance;");
+}
+
+// planner_params_fuzz's timeout (tests/fuzz/corpus/planner_params/timeout_mbp_clearance.yaml,
+// committed as found: the first byte picks mbp): clearance 5.35 m made one planning cycle take
+// minutes. It is refused now, naming the field.
+TEST(MbpParams, TheFuzzedClearanceTimeoutIsRefused) {
+  std::ifstream in(PEACOCK_SOURCE_DIR
+                   "/tests/fuzz/corpus/planner_params/timeout_mbp_clearance.yaml",
+                   std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  ASSERT_EQ(text.str().front(), '\x04');  // mbp in planner_params_fuzz's registry order
+  env::YamlFields fields(YAML::Load(text.str().substr(1)), "timeout_mbp_clearance.yaml");
+  try {
+    mbpParamsFromYaml(fields);
+    ADD_FAILURE() << "accepted";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.field(), "clearance") << e.what();
+  }
 }
 
 }  // namespace

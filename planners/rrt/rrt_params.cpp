@@ -4,6 +4,13 @@
 #include <string>
 
 namespace peacock::planners {
+namespace {
+
+// Every motion check visits the cells of the vehicle sphere (radius + clearance) at each
+// step: planner_params_fuzz found clearance 5.1 m taking minutes for one cycle (as mbp's).
+constexpr double kMaxClearance = 1.0;  // m
+
+}  // namespace
 
 std::vector<ParamProblem> validate(const RrtParams& p) {
   std::vector<ParamProblem> out;
@@ -17,6 +24,7 @@ std::vector<ParamProblem> validate(const RrtParams& p) {
   }
   requireAtLeast(out, "max_samples", p.max_samples, 1);
   requireNonNegative(out, "clearance", p.clearance);
+  requireAtMost(out, "clearance", p.clearance, kMaxClearance);
   requireNonNegative(out, "motion_step", p.motion_step);
   requirePositive(out, "gain_range", p.gain_range);
   requireNonNegative(out, "gain_unknown", p.gain_unknown);

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <yaml-cpp/yaml.h>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "env/input_error.hpp"
@@ -78,6 +80,25 @@ TEST(RrtParams, SizesOfAPlanningCycleAreBounded) {
   EXPECT_EQ(fieldsOf([](RrtParams& p) { p.gain_range = 1e6; }), "gain_range;");
   EXPECT_EQ(fieldsOf([](RrtParams& p) { p.motion_step = 1e-9; }), "motion_step;");
   EXPECT_EQ(fieldsOf([](RrtParams& p) { p.hold_duration = 1e6; }), "hold_duration;");
+  EXPECT_EQ(fieldsOf([](RrtParams& p) { p.clearance = 1.01; }), "clearance;");
+}
+
+// planner_params_fuzz's timeout (tests/fuzz/corpus/planner_params/timeout_rrt_clearance.yaml,
+// committed as found: the first byte picks rrt): clearance 5.1 m made one cycle take minutes.
+TEST(RrtParams, TheFuzzedClearanceTimeoutIsRefused) {
+  std::ifstream in(PEACOCK_SOURCE_DIR
+                   "/tests/fuzz/corpus/planner_params/timeout_rrt_clearance.yaml",
+                   std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  ASSERT_EQ(text.str().front(), '\x01');  // rrt in planner_params_fuzz's registry order
+  env::YamlFields fields(YAML::Load(text.str().substr(1)), "timeout_rrt_clearance.yaml");
+  try {
+    rrtParamsFromYaml(fields);
+    ADD_FAILURE() << "accepted";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.field(), "clearance") << e.what();
+  }
 }
 
 TEST(RrtParams, NonPositiveRangesAndBudgetsAreInputErrors) {

@@ -48,6 +48,10 @@ std::vector<ParamProblem> validate(const FrontierParams& p) {
   requireFraction(out, "viewpoint_decay", p.viewpoint_decay);
   requireNonNegative(out, "clearance", p.clearance);
   requireNonNegative(out, "viewpoint_clearance", p.viewpoint_clearance);
+  // Every path and viewpoint check visits the cells of the vehicle sphere (radius + clearance):
+  // the bound rrt and mbp have, where planner_params_fuzz found 5 m taking minutes a cycle.
+  requireAtMost(out, "clearance", p.clearance, 1.0);
+  requireAtMost(out, "viewpoint_clearance", p.viewpoint_clearance, 1.0);
   requireNonNegative(out, "w_dir", p.w_dir);
   requireAtLeast(out, "max_path_attempts", p.max_path_attempts, 1);
   if (p.path_planner != "rrtconnect" && p.path_planner != "rrtstar") {

@@ -20,6 +20,16 @@ constexpr double kMinGainStepDeg = 0.1;
 // sphere rejects more draws, so the cycle grows faster than the sphere's volume: fuzzing found
 // clearance 5.35 m taking over 2 minutes for one cycle (ASan), 2 m 29 s, 1 m 8 s, 0.35 m 3 s.
 constexpr double kMaxClearance = 1.0;  // m: a 1.35 m sphere, about twice MBP's 0.7 m half width
+// Every gain ray walks the cells out to gain_range, and every graph link checks its segment:
+// both grow with the length (rrt's gain_range has the same bound).
+constexpr double kMaxRange = 100.0;  // m: gain_range, graph_link_range
+// The local box only bounds where states may lie and gains count; the cells cached for it are
+// clipped to the map bounds, so the bound is generous (MBP's default half size is 20 m).
+constexpr double kMaxLocalBox = 1000.0;  // m
+// One braking test checks a state every braking_step until rest, (speed / deceleration) /
+// braking_step states; these two floors with the speed bound in setup() keep it finite.
+constexpr double kMinBrakingStep = 0.001;        // s
+constexpr double kMinBrakingDeceleration = 0.1;  // m/s^2
 
 }  // namespace
 
@@ -80,6 +90,8 @@ std::vector<ParamProblem> validate(const MbpParams& p) {
   requireNonNegative(out, "unknown_radius", p.unknown_radius);
   requirePositive(out, "local_box_xy", p.local_box_xy);
   requirePositive(out, "local_box_z", p.local_box_z);
+  requireAtMost(out, "local_box_xy", p.local_box_xy, kMaxLocalBox);
+  requireAtMost(out, "local_box_z", p.local_box_z, kMaxLocalBox);
   requireNonNegative(out, "gain_unknown", p.gain_unknown);
   requireNonNegative(out, "gain_free", p.gain_free);
   requireNonNegative(out, "gain_occupied", p.gain_occupied);
@@ -90,15 +102,29 @@ std::vector<ParamProblem> validate(const MbpParams& p) {
   requirePositive(out, "gain_azimuth_step_deg", p.gain_azimuth_step_deg);
   requirePositive(out, "gain_elevation_step_deg", p.gain_elevation_step_deg);
   requireNonNegative(out, "gain_range", p.gain_range);
+  requireAtMost(out, "gain_range", p.gain_range, kMaxRange);
   requireNonNegative(out, "cluster_range", p.cluster_range);
   requireNonNegative(out, "min_path_length", p.min_path_length);
   requireNonNegative(out, "braking_deceleration", p.braking_deceleration);
+  // The deceleration braking uses: braking_deceleration, or max_acceleration when it is 0.
+  const bool own_deceleration = p.braking_deceleration != 0.0;
+  const double deceleration = own_deceleration ? p.braking_deceleration : p.max_acceleration;
+  if (std::isfinite(deceleration) && deceleration > 0.0 && deceleration < kMinBrakingDeceleration) {
+    out.push_back({own_deceleration ? "braking_deceleration" : "max_acceleration",
+                   "expected a braking deceleration of at least 0.1 m/s^2, got " +
+                       std::to_string(deceleration)});
+  }
   requirePositive(out, "braking_step", p.braking_step);
+  if (std::isfinite(p.braking_step) && p.braking_step > 0.0 && p.braking_step < kMinBrakingStep) {
+    out.push_back(
+        {"braking_step", "expected at least 0.001 s, got " + std::to_string(p.braking_step)});
+  }
   requirePositive(out, "max_traverse_length", p.max_traverse_length);
   requireNonNegative(out, "replan_lead_time", p.replan_lead_time);
   requireAtLeast(out, "global_trigger_cycles", p.global_trigger_cycles, 1);
   requireNonNegative(out, "global_distance_decay", p.global_distance_decay);
   requirePositive(out, "graph_link_range", p.graph_link_range);
+  requireAtMost(out, "graph_link_range", p.graph_link_range, kMaxRange);
   requirePositive(out, "hold_duration", p.hold_duration);
   requireAtLeast(out, "max_failed_cycles", p.max_failed_cycles, 1);
   return out;

@@ -6,6 +6,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "env/input_error.hpp"
 #include "planners/common/brake.hpp"
 #include "planners/common/smooth_path.hpp"
 #include "planners/mbp/braking_check.hpp"
@@ -44,6 +45,17 @@ void MbpPlanner::setup(const PlannerContext& context) {
       params_.max_speed > 0.0 ? std::min(params_.max_speed, context.max_speed) : context.max_speed;
   braking_deceleration_ =
       params_.braking_deceleration > 0.0 ? params_.braking_deceleration : params_.max_acceleration;
+  // A braking test checks a state every braking_step until rest; at the scenario's top speed
+  // that is at most this many (the defaults: 2.5 m/s / 2 m/s^2 / 0.05 s = 25).
+  constexpr double kMaxBrakingStates = 1000.0;
+  const double braking_states = max_speed_ / braking_deceleration_ / params_.braking_step;
+  if (!(braking_states <= kMaxBrakingStates)) {
+    throw env::InputError("", 0, "braking_step",
+                          "expected at most 1000 braking states per test (max speed " +
+                              std::to_string(max_speed_) + " m/s / deceleration " +
+                              std::to_string(braking_deceleration_) +
+                              " m/s^2 / braking_step), got " + std::to_string(braking_states));
+  }
   rays_ = gainRays(context, params_);
   check_.emplace(context.flight_volume, context.map_bounds,
                  context.vehicle_radius + params_.clearance, params_.unknown_radius,

@@ -137,6 +137,12 @@ TEST(FrontierParams, SizesOfAPlanningCycleAreBounded) {
       hasProblem(problemsWith([](FrontierParams& p) { p.replan_period = 1e-9; }), "replan_period"));
   EXPECT_TRUE(hasProblem(problemsWith([](FrontierParams& p) { p.check_interval = 1e-9; }),
                          "check_interval"));
+  // Every path and viewpoint check visits the vehicle sphere's cells (rrt's and mbp's bound).
+  EXPECT_TRUE(
+      problemsWith([](FrontierParams& p) { p.clearance = p.viewpoint_clearance = 1.0; }).empty());
+  EXPECT_TRUE(hasProblem(problemsWith([](FrontierParams& p) { p.clearance = 5.1; }), "clearance"));
+  EXPECT_TRUE(hasProblem(problemsWith([](FrontierParams& p) { p.viewpoint_clearance = 5.35; }),
+                         "viewpoint_clearance"));
 }
 
 TEST(FrontierParams, InvalidValueFromYamlNamesTheField) {

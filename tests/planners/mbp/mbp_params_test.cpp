@@ -77,6 +77,18 @@ TEST(MbpParams, SizesOfAPlanningCycleAreBounded) {
   EXPECT_EQ(fieldsOf([](MbpParams&) {}), "");
   EXPECT_EQ(fieldsOf([](MbpParams& p) { p.clearance = 1.0; }), "");
   EXPECT_EQ(fieldsOf([](MbpParams& p) { p.clearance = 1.01; }), "clearance;");
+  // Gain rays and graph links walk their length; the local box only clips.
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.gain_range = 100.0; }), "");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.gain_range = 1e6; }), "gain_range;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.graph_link_range = 1e300; }), "graph_link_range;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.local_box_xy = 1e9; }), "local_box_xy;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.local_box_z = 1e9; }), "local_box_z;");
+  // A braking test checks (speed / deceleration) / braking_step states until rest.
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.braking_step = 1e-9; }), "braking_step;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.braking_deceleration = 1e-300; }),
+            "braking_deceleration;");
+  // braking_deceleration 0 brakes at max_acceleration, so that one is named.
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.max_acceleration = 1e-3; }), "max_acceleration;");
 }
 
 // planner_params_fuzz's timeout (tests/fuzz/corpus/planner_params/timeout_mbp_clearance.yaml,

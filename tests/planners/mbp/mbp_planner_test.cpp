@@ -5,6 +5,7 @@
 #include <string>
 
 #include "bench/episode_runner.hpp"
+#include "env/input_error.hpp"
 #include "env/scenario.hpp"
 #include "metrics/build_info.hpp"
 #include "metrics/episode_json.hpp"
@@ -130,6 +131,24 @@ TEST(MbpPlanner, ARootWithinTheClearanceOfAWallPlansWithTheBareSphere) {
   fresh.setup(hall.context);
   ASSERT_EQ(fresh.plan({at({2.25, 4.25, 2.25}), hall.map, 0.0, nullptr}).status, PlanStatus::ok);
   EXPECT_FALSE(fresh.lastCycle().bare_clearance);
+}
+
+// Each braking test checks (top speed / deceleration) / braking_step states: setup() knows the
+// scenario's top speed, so it refuses what would check over 1000 states per test.
+TEST(MbpPlanner, SetupRefusesBrakingTestsOfOverAThousandStates) {
+  const testing::MbpHall hall;
+  MbpParams slow;
+  slow.braking_deceleration = 0.1;
+  slow.braking_step = 0.001;  // each within its own bound
+  MbpPlanner planner{slow};
+  try {
+    planner.setup(hall.context);
+    ADD_FAILURE() << "accepted";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.field(), "braking_step") << e.what();
+  }
+  MbpPlanner defaults{MbpParams{}};
+  EXPECT_NO_THROW(defaults.setup(hall.context));
 }
 
 TEST(MbpPlanner, SameSeedSameCycles) {

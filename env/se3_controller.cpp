@@ -102,7 +102,7 @@ ControlInput Se3Controller::compute(const RigidBodyState& state, const Reference
                                 gains_.kv.cwiseProduct(velocity_error) + m * params_.gravity * e3 +
                                 m * ref.acceleration;
   // Tilt before yaw: the attitude loop never sees more than max_yaw_error of yaw error.
-  const double heading = std::atan2(R(1, 0), R(0, 0));
+  const double heading = headingOf(R);
   const double yaw_error = wrapAngle(yaw - heading);
   const double bounded_yaw = std::abs(yaw_error) <= gains_.max_yaw_error
                                  ? yaw

@@ -37,10 +37,6 @@ void checkInitial(const VehicleState& s) {
 
 }  // namespace
 
-double headingOf(const Eigen::Matrix3d& rotation) {
-  return std::atan2(rotation(1, 0), rotation(0, 0));
-}
-
 VehicleSimulator::VehicleSimulator(const QuadrotorParams& params, const ControllerGains& gains,
                                    VehicleMode mode, const VehicleState& initial)
     : dynamics_(params), controller_(params, gains), mode_(mode) {

@@ -78,7 +78,4 @@ class VehicleSimulator {
   bool diverged_ = false;
 };
 
-/// Heading of the body x-axis projected on the horizontal plane, rad.
-double headingOf(const Eigen::Matrix3d& rotation);
-
 }  // namespace peacock::env

@@ -16,6 +16,10 @@ double wrapAngle(double angle) {
   return wrapped;
 }
 
+double headingOf(const Eigen::Matrix3d& rotation) {
+  return std::atan2(rotation(1, 0), rotation(0, 0));
+}
+
 YawPolicy::YawPolicy(double initial_yaw, YawPolicyParams params) : params_(params) {
   if (!std::isfinite(params_.max_yaw_rate) || params_.max_yaw_rate <= 0.0) {
     throw InputError(

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <numbers>
 
 #include "env/trajectory.hpp"
@@ -8,6 +9,9 @@ namespace peacock::env {
 
 /// Wraps an angle to (-pi, pi].
 double wrapAngle(double angle);
+
+/// Heading of the body x-axis projected on the horizontal plane, rad.
+double headingOf(const Eigen::Matrix3d& rotation);
 
 /// Settings of the yaw reference policy.
 struct YawPolicyParams {

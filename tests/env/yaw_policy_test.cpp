@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -36,6 +37,16 @@ TEST(YawPolicy, WrapAngleMapsIntoHalfOpenInterval) {
   EXPECT_NEAR(wrapAngle(-1.5 * kPi), 0.5 * kPi, 1e-15);
   EXPECT_NEAR(wrapAngle(4 * kPi + 0.2), 0.2, 1e-14);
   EXPECT_EQ(wrapAngle(0.0), 0.0);
+}
+
+TEST(YawPolicy, HeadingOfIsTheBodyXAxisYawEvenWhenTilted) {
+  const Eigen::Matrix3d yawed = Eigen::AngleAxisd(2.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  EXPECT_NEAR(headingOf(yawed), 2.5, 1e-15);
+  // Pitching about the body y axis does not move the x axis's horizontal projection.
+  const Eigen::Matrix3d pitched = yawed * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY());
+  EXPECT_NEAR(headingOf(pitched), 2.5, 1e-14);
+  EXPECT_NEAR(headingOf(Eigen::AngleAxisd(-3.0, Eigen::Vector3d::UnitZ()).toRotationMatrix()), -3.0,
+              1e-15);
 }
 
 TEST(YawPolicy, DefaultRateIsOneEightyDegreesPerSecond) {

@@ -8,28 +8,10 @@ namespace peacock::env {
 
 namespace {
 
-// The rest of a walk that has just stepped to current: computeRayKeys' loop from its checks on.
-void finishWalk(octomap::OcTreeKey current, const octomap::OcTreeKey& key_end, const int step[3],
-                double t_max[3], const double t_delta[3], double length, KeyBoxSet& cells) {
-  while (true) {
-    if (current == key_end) return;
-    // Past the end's distance without reaching its cell (rounding): the ray stops here too.
-    if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length) return;
-    cells.insert(current);
-    unsigned dim = 0;
-    if (t_max[0] < t_max[1]) {
-      dim = t_max[0] < t_max[2] ? 0 : 2;
-    } else {
-      dim = t_max[1] < t_max[2] ? 1 : 2;
-    }
-    current[dim] = static_cast<octomap::key_type>(current[dim] + step[dim]);
-    t_max[dim] += t_delta[dim];
-  }
-}
-
-// computeRayKeys' loop from the origin's key on, key by key.
-void walkKeys(octomap::OcTreeKey current, const octomap::OcTreeKey& key_end, const int step[3],
-              double t_max[3], const double t_delta[3], double length, KeyBoxSet& cells) {
+// One DDA step of computeRayKeys: along the axis whose next cell border is nearest (ties go to
+// the later axis, as OctoMap's comparisons do).
+inline void stepToNextKey(octomap::OcTreeKey& current, const int step[3], double t_max[3],
+                          const double t_delta[3]) {
   unsigned dim = 0;
   if (t_max[0] < t_max[1]) {
     dim = t_max[0] < t_max[2] ? 0 : 2;
@@ -38,6 +20,24 @@ void walkKeys(octomap::OcTreeKey current, const octomap::OcTreeKey& key_end, con
   }
   current[dim] = static_cast<octomap::key_type>(current[dim] + step[dim]);
   t_max[dim] += t_delta[dim];
+}
+
+// The rest of a walk that has just stepped to current: computeRayKeys' loop from its checks on.
+void finishWalk(octomap::OcTreeKey current, const octomap::OcTreeKey& key_end, const int step[3],
+                double t_max[3], const double t_delta[3], double length, KeyBoxSet& cells) {
+  while (true) {
+    if (current == key_end) return;
+    // Past the end's distance without reaching its cell (rounding): the ray stops here too.
+    if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length) return;
+    cells.insert(current);
+    stepToNextKey(current, step, t_max, t_delta);
+  }
+}
+
+// computeRayKeys' loop from the origin's key on, key by key.
+void walkKeys(octomap::OcTreeKey current, const octomap::OcTreeKey& key_end, const int step[3],
+              double t_max[3], const double t_delta[3], double length, KeyBoxSet& cells) {
+  stepToNextKey(current, step, t_max, t_delta);
   finishWalk(current, key_end, step, t_max, t_delta, length, cells);
 }
 

@@ -349,11 +349,16 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
 
   if (candidates.empty()) {
     result = keepOrHold(start, elapsed, std::move(result), "", request.map);
-    result.status = PlanStatus::no_informative_move;
-    result.message = "no reachable cluster with a valid viewpoint left (" +
-                     std::to_string(clusters_.size()) + " clusters, " + std::to_string(dormant) +
-                     " without a valid viewpoint, " + std::to_string(blacklisted) +
-                     " viewpoints blacklisted as unreachable)";
+    // A blacklisted viewpoint is an informative view no path reached: infeasible, not done.
+    // Clusters without a valid viewpoint are FUEL's dormant frontiers, which it counts as
+    // explored (no free pose sees min_visible_cells of them).
+    result.status =
+        blacklisted > 0 ? PlanStatus::no_feasible_move : PlanStatus::no_informative_move;
+    result.message = std::string(blacklisted > 0 ? "every viewpoint left is unreachable"
+                                                 : "no cluster with a valid viewpoint left") +
+                     " (" + std::to_string(clusters_.size()) + " clusters, " +
+                     std::to_string(dormant) + " without a valid viewpoint, " +
+                     std::to_string(blacklisted) + " viewpoints blacklisted as unreachable)";
     return finish(result);
   }
 

@@ -110,7 +110,9 @@ TEST(FrontierPlanner, UnreachableTargetIsBlacklistedAndTheNextIsChosen) {
   }
 }
 
-TEST(FrontierPlanner, OnlyUnreachableTargetsEndsNoInformativeMove) {
+// Unreachable viewpoints are informative views that cannot be flown to: no_feasible_move, which
+// tables count apart from exploration_complete.
+TEST(FrontierPlanner, OnlyUnreachableTargetsEndsNoFeasibleMove) {
   const TwoRooms rooms(false);
   FrontierPlanner planner(roomParams());
   planner.setup(rooms.context);
@@ -121,7 +123,26 @@ TEST(FrontierPlanner, OnlyUnreachableTargetsEndsNoInformativeMove) {
   EXPECT_FALSE(result.trajectory.empty());
   // ... and nothing reachable is left on the next.
   result = planner.plan({rooms.state, rooms.map, result.replan_after, nullptr});
+  EXPECT_EQ(result.status, PlanStatus::no_feasible_move) << result.message;
+  EXPECT_NE(result.message.find("unreachable (1 clusters, 0 without a valid viewpoint"),
+            std::string::npos)
+      << result.message;
+}
+
+// Clusters no free pose sees enough of (FUEL's dormant frontiers) count as explored.
+TEST(FrontierPlanner, OnlyDormantClustersEndNoInformativeMove) {
+  const TwoRooms rooms(false);
+  FrontierParams p = roomParams();
+  p.min_visible_cells = 1000000;  // no viewpoint sees that many cells of a cluster
+  FrontierPlanner planner(p);
+  planner.setup(rooms.context);
+  const PlanResult result = planner.plan({rooms.state, rooms.map, 0.0, nullptr});
+  ASSERT_EQ(planner.clusters().size(), 1u);
   EXPECT_EQ(result.status, PlanStatus::no_informative_move) << result.message;
+  EXPECT_NE(result.message.find("no cluster with a valid viewpoint left (1 clusters, 1 without"),
+            std::string::npos)
+      << result.message;
+  EXPECT_EQ(planner.blacklist().size(), 0u);
 }
 
 TEST(FrontierPlanner, NoPathForSetCyclesFailsWithTheReason) {

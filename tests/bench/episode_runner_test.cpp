@@ -155,6 +155,27 @@ TEST(EpisodeRunner, TreeFieldAtVoxelDepthWholeCandidateIsStuckWhereBranchOnlyFli
   EXPECT_EQ(counterTotal(flew.record, "killed_second_step"), 0.0);
 }
 
+// README "A narrow corridor": in the 3 m corridor the straight candidate's second-step branches
+// reach the walls, so the literal rule leaves Peacock at the start; branch_only flies down the
+// first leg.
+TEST(EpisodeRunner, NarrowCorridorPeacockDefaultsAreStuckWhereBranchOnlyFlies) {
+  env::Scenario scenario = env::loadScenario(std::filesystem::path(PEACOCK_SOURCE_DIR) /
+                                             "env/scenarios/narrow_corridor.yaml");
+  scenario.time_limit = 20.0;  // the first leg is flown well before
+  const SimulatedWorld world = loadSimulatedWorld(scenario);
+  planners::PeacockPlanner literal{planners::PeacockParams{}};
+  const EpisodeOutput stuck = runEpisode(world, literal, {});
+  EXPECT_EQ(stuck.record.status, "no_feasible_move") << stuck.record.status_detail;
+  EXPECT_EQ(stuck.record.table3.flight_length_m, 0.0);
+  EXPECT_GT(counterTotal(stuck.record, "killed_second_step"), 0.0);
+  planners::PeacockParams branch_only;
+  branch_only.second_step_occupied = planners::SecondStepOccupied::branch_only;
+  planners::PeacockPlanner flying{branch_only};
+  const EpisodeOutput flew = runEpisode(world, flying, {});
+  EXPECT_GT(flew.record.table3.flight_length_m, 10.0) << flew.record.status_detail;
+  EXPECT_NE(flew.record.status, "crashed") << flew.record.status_detail;
+}
+
 TEST(EpisodeRunner, GoalRegionEndsTheEpisode) {
   const EpisodeOutput out = runScripted("", waypointTrajectory({{0, 0, 2}, {0, 9, 2}}, 2.0));
   EXPECT_EQ(out.record.status, "goal_reached");

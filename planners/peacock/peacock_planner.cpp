@@ -82,6 +82,26 @@ void PeacockPlanner::setup(const PlannerContext& context) {
     }
     spacing = context.map_resolution;
   }
+  // The bunch stores every step's sample points, so their number is its memory: each first step
+  // (from rest and moving) and second step is at most about 2 v T long (v T x the rest factor
+  // from rest), each stopping path v * recovery_brake_duration / 2. The paper's bunch has about
+  // 15,000 points; this bound is 2e6 (fuzzing: 1e7 points took 850 MB and 30 s under ASan).
+  constexpr double kMaxBunchPoints = 2e6;
+  const double first = static_cast<double>(params_.yaw_count) * params_.pitch_count;
+  const double step_points = 2.0 * params_.speed * params_.period *
+                                 std::max(1.0, params_.rest_start_period_factor) / spacing +
+                             1.0;
+  const double stop_points = 0.5 * params_.speed * params_.recovery_brake_duration / spacing + 1.0;
+  const double bunch_points =
+      (2.0 * first + first * params_.branch_count) * step_points + first * stop_points;
+  if (!(bunch_points <= kMaxBunchPoints)) {
+    throw env::InputError(
+        "", 0, "sample_spacing",
+        "expected a bunch of at most 2e6 sample points (yaw_count x pitch_count x (2 + "
+        "branch_count) steps of about 2 speed x period / sample_spacing points, and the "
+        "stopping paths), got about " +
+            std::to_string(bunch_points) + " at sample spacing " + std::to_string(spacing) + " m");
+  }
   bunch_.emplace(params_, spacing);
   if (params_.acceleration_check &&
       !(context.max_acceleration > 0.0 && std::isfinite(context.max_acceleration))) {

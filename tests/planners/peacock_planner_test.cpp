@@ -293,6 +293,32 @@ TEST_F(PeacockPlannerTest, SetupRejectsAContextThatContradictsTheParams) {
   EXPECT_THROW(planner.setup(bad_radius), env::InputError);
 }
 
+// planner_params_fuzz: 100 x 10 x 10 branches at 1 cm spacing over 2 s steps, each count
+// within its own bound, took 850 MB and 30 s to precompute. The bunch's point count is bounded
+// at setup, where the spacing (0 = the map resolution) and the speed are known.
+TEST_F(PeacockPlannerTest, SetupRefusesABunchOfMoreThanTwoMillionPoints) {
+  PeacockParams huge = literalParams();
+  huge.yaw_count = 100;
+  huge.pitch_count = 10;
+  huge.branch_count = 10;
+  huge.sample_spacing = 0.01;
+  huge.period = 2.0;
+  PeacockPlanner planner{huge};
+  try {
+    planner.setup(context());
+    ADD_FAILURE() << "accepted";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.field(), "sample_spacing") << e.what();
+  }
+  // A long recovery brake alone: its stopping paths.
+  PeacockParams long_brake = literalParams();
+  long_brake.recovery_brake_duration = 1e9;
+  PeacockPlanner braking{long_brake};
+  EXPECT_THROW(braking.setup(context()), env::InputError);
+  PeacockPlanner paper{literalParams()};
+  EXPECT_NO_THROW(paper.setup(context()));
+}
+
 TEST_F(PeacockPlannerTest, ConstructorRejectsInvalidParams) {
   PeacockParams p = literalParams();
   p.score_unknown = p.score_free;

@@ -33,6 +33,13 @@ constexpr double kMinBrakingDeceleration = 0.1;  // m/s^2
 
 }  // namespace
 
+double maxTreeVertices(const MbpParams& p) {
+  // Levels 2 .. 1 + branch_limit multiply the vertex count by later_level_samples.
+  const int branching = std::max(0, std::min(p.branch_limit, p.levels - 1));
+  return p.first_level_samples * std::pow(p.later_level_samples, branching) *
+         (1.0 + std::max(0, p.levels - 1 - branching));
+}
+
 std::vector<ParamProblem> validate(const MbpParams& p) {
   std::vector<ParamProblem> out;
   requireAtMost(out, "levels", p.levels, kMaxLevels);
@@ -42,10 +49,7 @@ std::vector<ParamProblem> validate(const MbpParams& p) {
   if (p.levels >= 1 && p.levels <= kMaxLevels && p.first_level_samples >= 1 &&
       p.later_level_samples >= 1 && p.first_level_samples <= kMaxSamples &&
       p.later_level_samples <= kMaxSamples) {
-    // Levels 2 .. 1 + branch_limit multiply the vertex count by later_level_samples.
-    const int branching = std::max(0, std::min(p.branch_limit, p.levels - 1));
-    const double vertices = p.first_level_samples * std::pow(p.later_level_samples, branching) *
-                            (1.0 + std::max(0, p.levels - 1 - branching));
+    const double vertices = maxTreeVertices(p);
     if (vertices > kMaxTreeVertices) {
       out.push_back({"later_level_samples",
                      "expected a tree of at most 1e5 vertices (first_level_samples x "

@@ -71,6 +71,10 @@ struct MbpParams {
   int max_failed_cycles = 6;   // cycles in a row at rest without any move before giving up
 };
 
+/// The most vertices the tree can have: first_level_samples x later_level_samples^branching
+/// x (1 + the levels after), branching = min(branch_limit, levels - 1).
+double maxTreeVertices(const MbpParams& params);
+
 std::vector<ParamProblem> validate(const MbpParams& params);
 
 /// Reads every key of `fields` (an unknown key is an error), then validate(); throws

@@ -151,6 +151,23 @@ TEST(MbpPlanner, SetupRefusesBrakingTestsOfOverAThousandStates) {
   EXPECT_NO_THROW(defaults.setup(hall.context));
 }
 
+// Every vertex casts every gain ray to the gain range: 0.1 deg steps over the camera are 270,000
+// rays per vertex, hours per cycle. setup() bounds vertices x rays x cells per ray at 5e7.
+TEST(MbpPlanner, SetupRefusesGainRaysOfOverFiftyMillionCellsPerCycle) {
+  const testing::MbpHall hall;
+  MbpParams fine;
+  fine.gain_azimuth_step_deg = 0.1;
+  fine.gain_elevation_step_deg = 0.1;
+  MbpPlanner planner{fine};
+  try {
+    planner.setup(hall.context);
+    ADD_FAILURE() << "accepted";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.field(), "gain_azimuth_step_deg") << e.what();
+  }
+  EXPECT_EQ(maxTreeVertices(MbpParams{}), 15.0 * 16.0 * 3.0);  // the published tree: 720
+}
+
 TEST(MbpPlanner, SameSeedSameCycles) {
   const testing::MbpHall hall(-1.0, 14.0);
   auto run = [&](std::uint64_t seed) {

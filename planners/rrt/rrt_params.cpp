@@ -39,6 +39,10 @@ std::vector<ParamProblem> validate(const RrtParams& p) {
   requireNonNegative(out, "replan_lead_time", p.replan_lead_time);
   requireAtLeast(out, "max_infeasible_cycles", p.max_infeasible_cycles, 1);
   requirePositive(out, "hold_duration", p.hold_duration);
+  if (!std::isfinite(p.recovery_yaw_step_deg) || std::abs(p.recovery_yaw_step_deg) > 180.0) {
+    out.push_back({"recovery_yaw_step_deg", "expected an angle in [-180, 180] degrees, got " +
+                                                std::to_string(p.recovery_yaw_step_deg)});
+  }
   requirePositive(out, "rewire_factor", p.rewire_factor);
   // Bounds on one cycle's cost (README "Bad input and resource limits"): the tree's linear
   // nearest-neighbour search and its gains grow with the node count, a gain with range^3.
@@ -74,6 +78,7 @@ RrtParams rrtParamsFromYaml(env::YamlFields& fields) {
   fields.read("anchor_at_reference", p.anchor_at_reference);
   fields.read("max_infeasible_cycles", p.max_infeasible_cycles);
   fields.read("hold_duration", p.hold_duration);
+  fields.read("recovery_yaw_step_deg", p.recovery_yaw_step_deg);
   fields.read("rewire_factor", p.rewire_factor);
   fields.finish();
 

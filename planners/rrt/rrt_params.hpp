@@ -64,6 +64,12 @@ struct RrtParams {
   // ends no_feasible_move.
   int max_infeasible_cycles = 5;
   double hold_duration = 0.5;  // s at rest between retries from rest
+  // deg. A cycle from rest whose tree has no edge at all turns in place by this step instead
+  // of holding: the camera then sees more of the space around the vehicle. This stands in for
+  // NBVP's initialisation motion, a full turn before its first plan (nbvplanner's exploration
+  // node). Without it, a start yawed 30-45 deg off the map grid grew no edge (README). 0 holds,
+  // as before 2026-12-18.
+  double recovery_yaw_step_deg = 90.0;
 
   // --- RRT* only ---
   // OMPL RRTstar's rewire factor (OMPL default 1.1); neighbours are the r-nearest, r no larger

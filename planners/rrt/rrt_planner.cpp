@@ -9,6 +9,7 @@
 #include "env/yaw_policy.hpp"
 #include "planners/common/brake.hpp"
 #include "planners/common/ompl_space.hpp"
+#include "planners/min_snap.hpp"
 #include "planners/rrt/branch_value.hpp"
 
 namespace peacock::planners {
@@ -139,6 +140,7 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
                         {"kept_previous", last_.kept_previous ? 1.0 : 0.0},
                         {"braked", last_.braked ? 1.0 : 0.0},
                         {"held", last_.held ? 1.0 : 0.0},
+                        {"turned", last_.turned ? 1.0 : 0.0},
                         {"unchecked_stop", last_.unchecked ? 1.0 : 0.0},
                         {"escaped", last_.escaped ? 1.0 : 0.0}};
   };
@@ -175,7 +177,9 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
     finish(r, best_value, nodes);
     return r;
   };
-  auto noMove = [&](const std::string& why, double best_value, std::size_t nodes) {
+  // look_around: the tree has no edge at all, so from rest turn in place rather than hold.
+  auto noMove = [&](const std::string& why, double best_value, std::size_t nodes,
+                    bool look_around = false) {
     PlanResult r;
     if (!at_rest) {
       for (const double factor : common::kBrakeDistanceFactors) {
@@ -219,6 +223,17 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
       r.message = why + " (from rest, " + std::to_string(infeasible_cycles_) + " cycles in a row)";
       finish(r, best_value, nodes);
       return r;
+    }
+    if (look_around && params_.recovery_yaw_step_deg != 0.0) {
+      last_.turned = true;
+      const double step = params_.recovery_yaw_step_deg * std::numbers::pi / 180.0;
+      // A rest-to-rest degree-7 profile peaks at 35/16 of the mean rate.
+      const double duration = 35.0 / 16.0 * std::abs(step) / context_.max_yaw_rate * 1.05;
+      return hand(env::Trajectory({yawInPlaceSegment(start.position, start_yaw, step, duration)}),
+                  PlanStatus::recovery,
+                  why + "; turning in place to see more (" + std::to_string(infeasible_cycles_) +
+                      " of " + std::to_string(params_.max_infeasible_cycles) + ")",
+                  best_value, nodes);
     }
     last_.held = true;
     return hand(common::holdAt(start.position, start_yaw, params_.hold_duration),
@@ -330,7 +345,7 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
   if (vertices.size() <= 1) {
     return noMove(
         "no edge could be grown from the start in " + std::to_string(last_.samples) + " samples",
-        0.0, vertices.size());
+        0.0, vertices.size(), true);
   }
   if (best < 0 && vertices.size() < static_cast<std::size_t>(params_.cutoff_nodes)) {
     // The sample budget ran out before the tree reached the cutoff: the tree could not grow

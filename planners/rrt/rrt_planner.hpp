@@ -49,6 +49,7 @@ class RrtPlanner final : public Planner {
     bool kept_previous = false;   // the cycle kept flying the previous trajectory
     bool braked = false;          // the cycle braked to rest (no acceptable move while moving)
     bool held = false;            // the cycle held at rest (no acceptable move from rest)
+    bool turned = false;          // the cycle turned in place (no edge from rest)
     bool unchecked = false;       // no checked stop: kept stopping along the previous plan
     bool escaped = false;         // from rest at an invalid start: a short move to a valid one
   };

@@ -35,7 +35,7 @@ TEST(RrtParams, EveryKeyIsReadAndEmptyGivesDefaults) {
       "clearance: 0.2\nmotion_step: 0.1\ngain_range: 6\ngain_unknown: 2\ngain_free: 0.5\n"
       "gain_occupied: 0.25\nlambda: 0.1\nexecute_length: 4\nreplan_lead_time: 0.3\n"
       "anchor_at_reference: false\nrewire_factor: 1.5\nmax_infeasible_cycles: 3\n"
-      "hold_duration: 0.25\n");
+      "hold_duration: 0.25\nrecovery_yaw_step_deg: -45\n");
   EXPECT_EQ(p.extension_range, 2.0);
   EXPECT_EQ(p.initial_nodes, 20);
   EXPECT_EQ(p.cutoff_nodes, 300);
@@ -53,6 +53,7 @@ TEST(RrtParams, EveryKeyIsReadAndEmptyGivesDefaults) {
   EXPECT_EQ(p.rewire_factor, 1.5);
   EXPECT_EQ(p.max_infeasible_cycles, 3);
   EXPECT_EQ(p.hold_duration, 0.25);
+  EXPECT_EQ(p.recovery_yaw_step_deg, -45.0);
   EXPECT_EQ(fromYaml("{}").extension_range, RrtParams{}.extension_range);
 }
 
@@ -81,6 +82,9 @@ TEST(RrtParams, SizesOfAPlanningCycleAreBounded) {
   EXPECT_EQ(fieldsOf([](RrtParams& p) { p.motion_step = 1e-9; }), "motion_step;");
   EXPECT_EQ(fieldsOf([](RrtParams& p) { p.hold_duration = 1e6; }), "hold_duration;");
   EXPECT_EQ(fieldsOf([](RrtParams& p) { p.clearance = 1.01; }), "clearance;");
+  EXPECT_EQ(fieldsOf([](RrtParams& p) { p.recovery_yaw_step_deg = 181.0; }),
+            "recovery_yaw_step_deg;");
+  EXPECT_EQ(fieldsOf([](RrtParams& p) { p.recovery_yaw_step_deg = 0.0; }), "");
 }
 
 // planner_params_fuzz's timeout (tests/fuzz/corpus/planner_params/timeout_rrt_clearance.yaml,

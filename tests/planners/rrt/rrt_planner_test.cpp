@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <string>
 
 #include "bench/episode_runner.hpp"
@@ -316,6 +318,7 @@ TEST_P(RrtPlannerTest, FromRestANoMoveCycleHoldsAndOnlyMaxInfeasibleCyclesInARow
   params.max_samples = 200;
   params.max_infeasible_cycles = 3;
   params.hold_duration = 0.25;
+  params.recovery_yaw_step_deg = 0.0;  // hold instead of turning
   RrtPlanner planner(params, GetParam());
   planner.setup(room.context);
   // An unmapped world: no edge leaves the cells the vehicle is in.
@@ -339,6 +342,32 @@ TEST_P(RrtPlannerTest, FromRestANoMoveCycleHoldsAndOnlyMaxInfeasibleCyclesInARow
   const PlanResult last = planner.plan({state, unknown, 1.5, nullptr});
   EXPECT_EQ(last.status, PlanStatus::no_feasible_move) << last.message;
   EXPECT_NE(last.message.find("3 cycles in a row"), std::string::npos) << last.message;
+}
+
+// A tree without a single edge from rest: turn in place by recovery_yaw_step_deg (NBVP's
+// initialisation turn) so the camera sees more, rather than hold where nothing changes.
+TEST_P(RrtPlannerTest, FromRestATreeWithoutAnEdgeTurnsInPlace) {
+  const RrtRoom room;
+  RrtParams params = testParams();
+  params.max_samples = 200;
+  params.max_infeasible_cycles = 5;
+  RrtPlanner planner(params, GetParam());
+  planner.setup(room.context);
+  const env::OccupancyMap unknown(common::testing::handMapParams());
+  const env::VehicleState state = at({1.0, 1.0, 1.5}, 0.4);
+  const PlanResult turn = planner.plan({state, unknown, 0.0, nullptr});
+  ASSERT_EQ(turn.status, PlanStatus::recovery) << turn.message;
+  EXPECT_EQ(counter(turn, "turned"), 1.0);
+  EXPECT_EQ(counter(turn, "held"), 0.0);
+  EXPECT_NE(turn.message.find("turning in place"), std::string::npos) << turn.message;
+  const env::ReferenceSample end = turn.trajectory.sample(turn.trajectory.duration());
+  EXPECT_LT((end.position - state.position).norm(), 1e-12);
+  EXPECT_NEAR(end.yaw, 0.4 + std::numbers::pi / 2.0, 1e-9);
+  EXPECT_LT(end.velocity.norm(), 1e-9);
+  EXPECT_DOUBLE_EQ(turn.replan_after, turn.trajectory.duration());
+  // Within the yaw-rate limit: the rest-to-rest profile peaks at 35/16 of the mean rate.
+  EXPECT_LE(35.0 / 16.0 * (std::numbers::pi / 2.0) / turn.trajectory.duration(),
+            room.context.max_yaw_rate);
 }
 
 TEST_P(RrtPlannerTest, TheRememberedBranchIsRecheckedAndItsGainsRecomputed) {

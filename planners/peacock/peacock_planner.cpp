@@ -84,8 +84,8 @@ void PeacockPlanner::setup(const PlannerContext& context) {
   }
   // The bunch stores every step's sample points, so their number is its memory: each first step
   // (from rest and moving) and second step is at most about 2 v T long (v T x the rest factor
-  // from rest), each stopping path v * recovery_brake_duration / 2. The paper's bunch has about
-  // 15,000 points; this bound is 2e6 (fuzzing: 1e7 points took 850 MB and 30 s under ASan).
+  // from rest), each stopping path v * recovery_brake_duration / 2. This estimate gives the
+  // paper's bunch 3e4 points; the bound is 2e6 (1e7 points took 850 MB and 30 s under ASan).
   constexpr double kMaxBunchPoints = 2e6;
   const double first = static_cast<double>(params_.yaw_count) * params_.pitch_count;
   const double step_points = 2.0 * params_.speed * params_.period *

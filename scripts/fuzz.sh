@@ -27,8 +27,12 @@ for pair in "${targets[@]}"; do
   target=${pair%%:*}
   corpus=${pair##*:}
   mkdir -p "$build_dir/corpus_$target"
-  # -rss_limit_mb and -timeout turn a memory blow-up or a hang into a finding too.
-  "$build_dir/${target}_fuzz" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+  # -rss_limit_mb and -timeout turn a memory blow-up or a hang into a finding too. A planning
+  # cycle runs about 200x slower in this build than in Release (an mbp cycle of 0.2 s took 43 s),
+  # so planner_params gets 120 s: about 0.6 s of a Release cycle.
+  timeout=20
+  [[ $target == planner_params ]] && timeout=120
+  "$build_dir/${target}_fuzz" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 \
     -dict="$root/tests/fuzz/$target.dict" -print_final_stats=1 \
     -artifact_prefix="$build_dir/${target}_" \
     "$build_dir/corpus_$target" "$root/tests/fuzz/corpus/$corpus"

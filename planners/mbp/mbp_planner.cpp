@@ -58,14 +58,15 @@ void MbpPlanner::setup(const PlannerContext& context) {
   }
   rays_ = gainRays(context, params_);
   // Every tree vertex casts every gain ray out to the gain range: bound the cells one cycle can
-  // walk (defaults: camera 180 rays, LiDAR 720, x 720 vertices x 30-40 cells = 4e6-2e7).
-  constexpr double kMaxGainCellsPerCycle = 5e7;
+  // walk (defaults: camera 180 rays, LiDAR 720, x 720 vertices x 31-41 cells = 4e6-2.1e7).
+  // planner_params_fuzz: 2.6e7 took 43 s for one cycle under ASan.
+  constexpr double kMaxGainCellsPerCycle = 2.5e7;
   const double gain_cells = maxTreeVertices(params_) *
                             static_cast<double>(rays_.directions.size()) *
                             (rays_.range / context.map_resolution + 1.0);
   if (!(gain_cells <= kMaxGainCellsPerCycle)) {
     throw env::InputError("", 0, "gain_azimuth_step_deg",
-                          "expected at most 5e7 gain-ray cells per cycle (tree vertices x gain "
+                          "expected at most 2.5e7 gain-ray cells per cycle (tree vertices x gain "
                           "rays x gain range / map resolution), got " +
                               std::to_string(gain_cells) + " (" +
                               std::to_string(rays_.directions.size()) + " rays)");

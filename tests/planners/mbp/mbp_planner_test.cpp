@@ -152,8 +152,9 @@ TEST(MbpPlanner, SetupRefusesBrakingTestsOfOverAThousandStates) {
 }
 
 // Every vertex casts every gain ray to the gain range: 0.1 deg steps over the camera are 270,000
-// rays per vertex, hours per cycle. setup() bounds vertices x rays x cells per ray at 5e7.
-TEST(MbpPlanner, SetupRefusesGainRaysOfOverFiftyMillionCellsPerCycle) {
+// rays per vertex, hours per cycle. setup() bounds vertices x rays x cells per ray at 2.5e7,
+// above the LiDAR defaults' 2.1e7.
+TEST(MbpPlanner, SetupRefusesGainRaysOfOver25MillionCellsPerCycle) {
   const testing::MbpHall hall;
   MbpParams fine;
   fine.gain_azimuth_step_deg = 0.1;

@@ -11,6 +11,7 @@
 #include "metrics/episode_json.hpp"
 #include "planners/min_snap.hpp"
 #include "planners/peacock/peacock_planner.hpp"
+#include "planners/rrt/rrt_planner.hpp"
 #include "planners/scripted_planner.hpp"
 #include "tests/bench/test_scenarios.hpp"
 
@@ -174,6 +175,28 @@ TEST(EpisodeRunner, NarrowCorridorPeacockDefaultsAreStuckWhereBranchOnlyFlies) {
   const EpisodeOutput flew = runEpisode(world, flying, {});
   EXPECT_GT(flew.record.table3.flight_length_m, 10.0) << flew.record.status_detail;
   EXPECT_NE(flew.record.status, "crashed") << flew.record.status_detail;
+}
+
+// README "An open field": from a start at 45 deg the tree grew no edge (the start's free cells
+// and the diagonal view cone leave unknown cells between them) and, holding at rest, rrt ended
+// no_feasible_move after 2 s with 0 m flown. It turns in place now, and flies.
+TEST(EpisodeRunner, OpenFieldRrtFromA45DegreeStartTurnsThenFlies) {
+  env::Scenario scenario = env::loadScenario(std::filesystem::path(PEACOCK_SOURCE_DIR) /
+                                             "env/scenarios/open_field.yaml");
+  scenario.time_limit = 15.0;
+  const SimulatedWorld world = loadSimulatedWorld(scenario);
+  planners::RrtPlanner planner(planners::RrtParams{}, planners::TreeKind::rrt);
+  const EpisodeOutput out = runEpisode(world, planner, {});
+  EXPECT_EQ(out.record.status, "time_limit") << out.record.status_detail;
+  EXPECT_GT(counterTotal(out.record, "turned"), 0.0);
+  EXPECT_GT(out.record.table3.flight_length_m, 5.0);
+  // Holding instead, as before: the episode ends where it started.
+  planners::RrtParams hold;
+  hold.recovery_yaw_step_deg = 0.0;
+  planners::RrtPlanner holding(hold, planners::TreeKind::rrt);
+  const EpisodeOutput held = runEpisode(world, holding, {});
+  EXPECT_EQ(held.record.status, "no_feasible_move") << held.record.status_detail;
+  EXPECT_EQ(held.record.table3.flight_length_m, 0.0);
 }
 
 TEST(EpisodeRunner, GoalRegionEndsTheEpisode) {

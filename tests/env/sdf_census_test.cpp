@@ -158,7 +158,8 @@ TEST(SdfCensus, VersionNewerThanLibsdformatIsRefused) {
 TEST(SdfCensus, ProjectWorldsPass) {
   const UriResolver none = [](const std::string&) { return std::string(); };
   for (const char* world : {"env/worlds/peacock_maze.world", "env/worlds/tree_field.world",
-                            "env/worlds/l_corridor.world", "env/worlds/narrow_corridor.world"}) {
+                            "env/worlds/l_corridor.world", "env/worlds/narrow_corridor.world",
+                            "env/worlds/open_field.world"}) {
     const SdfCensus census = checkSdfCensus(fs::path(PEACOCK_SOURCE_DIR) / world, none);
     EXPECT_GT(census.models, 0) << world;
   }

@@ -59,7 +59,7 @@ void MbpPlanner::setup(const PlannerContext& context) {
   rays_ = gainRays(context, params_);
   // Every tree vertex casts every gain ray out to the gain range: bound the cells one cycle can
   // walk (defaults: camera 180 rays, LiDAR 720, x 720 vertices x 31-41 cells = 4e6-2.1e7).
-  // planner_params_fuzz: 2.6e7 took 43 s for one cycle under ASan.
+  // (planner_params_fuzz: 1,544 vertices x 540 rays x 11 cells, 9e6, took 0.2 s in Release.)
   constexpr double kMaxGainCellsPerCycle = 2.5e7;
   const double gain_cells = maxTreeVertices(params_) *
                             static_cast<double>(rays_.directions.size()) *

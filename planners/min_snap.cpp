@@ -107,4 +107,8 @@ env::PolynomialSegment yawInPlaceSegment(const Eigen::Vector3d& p, double yaw0, 
   return segment;
 }
 
+double yawInPlaceDuration(double delta, double max_yaw_rate) {
+  return 35.0 / 16.0 * std::abs(delta) / max_yaw_rate * 1.05;
+}
+
 }  // namespace peacock::planners

@@ -50,6 +50,10 @@ env::PolynomialSegment minSnapSegment(const BoundaryState& start, const Boundary
 env::PolynomialSegment yawInPlaceSegment(const Eigen::Vector3d& p, double yaw0, double delta,
                                          double duration);
 
+/// Duration of a yawInPlaceSegment turning by delta whose peak rate (35/16 of the mean) stays
+/// 5% under max_yaw_rate: the planners' recovery turns.
+double yawInPlaceDuration(double delta, double max_yaw_rate);
+
 /// Analytic snap cost int_0^T |p''''(t)|^2 dt, summed over the three axes.
 double snapCost(const env::PolynomialSegment& segment);
 

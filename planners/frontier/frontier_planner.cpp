@@ -383,8 +383,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
     trajectory_ = env::Trajectory();
     target_cells_.clear();
     const double step = params_.recovery_yaw_step_deg * kDegToRad;
-    // A rest-to-rest degree-7 profile peaks at 35/16 of the mean rate.
-    const double duration = 35.0 / 16.0 * std::abs(step) / context_.max_yaw_rate * 1.05;
+    const double duration = yawInPlaceDuration(step, context_.max_yaw_rate);
     result.status = PlanStatus::recovery;
     result.trajectory =
         env::Trajectory({yawInPlaceSegment(start.boundary.position, start.yaw, step, duration)});

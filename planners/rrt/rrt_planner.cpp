@@ -227,8 +227,7 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
     if (look_around && params_.recovery_yaw_step_deg != 0.0) {
       last_.turned = true;
       const double step = params_.recovery_yaw_step_deg * std::numbers::pi / 180.0;
-      // A rest-to-rest degree-7 profile peaks at 35/16 of the mean rate.
-      const double duration = 35.0 / 16.0 * std::abs(step) / context_.max_yaw_rate * 1.05;
+      const double duration = yawInPlaceDuration(step, context_.max_yaw_rate);
       return hand(env::Trajectory({yawInPlaceSegment(start.position, start_yaw, step, duration)}),
                   PlanStatus::recovery,
                   why + "; turning in place to see more (" + std::to_string(infeasible_cycles_) +

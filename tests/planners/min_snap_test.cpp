@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <vector>
 
@@ -190,6 +191,16 @@ TEST(MinSnap, YawInPlaceHoldsPositionAndTurnsRestToRest) {
   EXPECT_NEAR(turn.sample(0.0).yaw_rate, 0.0, 1e-12);
   EXPECT_NEAR(turn.sample(2.0).yaw_rate, 0.0, 1e-12);
   EXPECT_NEAR(turn.sample(1.0).yaw_rate, 35.0 / 16.0 * 1.0 / 2.0, 1e-9);  // the peak, mid-turn
+}
+
+TEST(MinSnap, YawInPlaceDurationKeepsThePeakRateFivePercentUnderTheLimit) {
+  const double max_yaw_rate = 0.8;
+  for (const double delta : {std::numbers::pi / 2.0, -std::numbers::pi / 2.0, 0.3}) {
+    const double duration = yawInPlaceDuration(delta, max_yaw_rate);
+    const env::Trajectory turn({yawInPlaceSegment(Eigen::Vector3d::Zero(), 0.0, delta, duration)});
+    EXPECT_NEAR(std::abs(turn.sample(duration / 2.0).yaw_rate), max_yaw_rate / 1.05, 1e-9);
+  }
+  EXPECT_EQ(yawInPlaceDuration(0.0, max_yaw_rate), 0.0);
 }
 
 TEST(MinSnap, RejectsBadDurations) {

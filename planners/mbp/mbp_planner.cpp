@@ -84,6 +84,7 @@ void MbpPlanner::setup(const PlannerContext& context) {
   has_direction_ = false;
   zero_unknown_cycles_ = 0;
   failed_cycles_ = 0;
+  unreachable_frontiers_.clear();
   graph_.emplace(params_.graph_link_range, 0.5 * context.map_resolution);
   graph_yaw_.clear();
   last_root_vertex_ = -1;
@@ -92,6 +93,9 @@ void MbpPlanner::setup(const PlannerContext& context) {
 
 void MbpPlanner::growGraph(const std::vector<std::pair<double, int>>& ranked,
                            const std::vector<VertexGain>& gains) {
+  // The graph is global (mbplanner_ros links it in the whole map): this cycle's local box must
+  // not cut its links, or a climb of local_box_z leaves the older vertices unlinked.
+  check_->clearLocalBox();
   // The visited pose: this cycle's root, linked along the segment flown to it.
   const Eigen::Vector3d root = last_.root.position;
   const std::optional<int> from =
@@ -140,6 +144,7 @@ PlanResult MbpPlanner::brake(PlanResult result, const std::string& why) {
 
 PlanResult MbpPlanner::reposition(PlanResult result, const PlanRequest& request) {
   const Eigen::Vector3d at = last_.root.position;
+  check_->clearLocalBox();  // links and the path run in the whole map, as growGraph's
   const int start = graph_->addVertex(at, false, std::nullopt, {}, cells_, *check_);
   graph_yaw_.push_back(0.0);
   last_root_vertex_ = start;
@@ -154,7 +159,8 @@ PlanResult MbpPlanner::reposition(PlanResult result, const PlanRequest& request)
   limits.max_speed = max_speed_;
   limits.max_acceleration = std::min(limits.max_acceleration, params_.max_acceleration);
   constexpr int kAttempts = 3;
-  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+  int attempt = 0;
+  for (; attempt < kAttempts; ++attempt) {
     const std::optional<GlobalGraph::Target> target =
         graph_->bestFrontier(start, params_.global_distance_decay, unknownGain);
     if (!target) break;
@@ -162,6 +168,7 @@ PlanResult MbpPlanner::reposition(PlanResult result, const PlanRequest& request)
         globalPath(at, request.state.yaw, target->waypoints, limits, 1.0, cells_, *check_);
     if (!found) {
       graph_->dropFrontier(target->vertex);
+      unreachable_frontiers_.push_back(target->vertex);
       continue;
     }
     const env::Trajectory& path = *found;
@@ -180,8 +187,38 @@ PlanResult MbpPlanner::reposition(PlanResult result, const PlanRequest& request)
     last_.global_path = target->waypoints;
     return result;
   }
+  if (attempt == kAttempts) {
+    // Every attempt this cycle failed, and those frontiers are dropped: hold, and the next
+    // cycle tries the next ones rather than ending with frontiers untried.
+    result.status = PlanStatus::recovery;
+    result.trajectory = common::holdAt(at, request.state.yaw, params_.hold_duration);
+    result.replan_after = params_.hold_duration;
+    result.message = "global planner: the " + std::to_string(kAttempts) +
+                     " best frontiers had no smooth path; holding to try the next";
+    last_.held = true;
+    return result;
+  }
+  // Once per episode (it ends here): frontiers that still see unknown cells, dropped for want
+  // of a smooth path or left unconnected to the start by the graph's links.
+  int no_path = 0;
+  int unlinked = 0;
+  for (int v = 0; v < static_cast<int>(graph_->size()); ++v) {
+    if (v == start) continue;
+    const bool dropped = std::find(unreachable_frontiers_.begin(), unreachable_frontiers_.end(),
+                                   v) != unreachable_frontiers_.end();
+    if (!dropped && !graph_->isFrontier(v)) continue;
+    if (unknownGain(v) <= 0.0) continue;
+    ++(dropped ? no_path : unlinked);
+  }
+  if (no_path + unlinked > 0) {
+    result.status = PlanStatus::no_feasible_move;
+    result.message = "global planner: no frontier reachable; " + std::to_string(no_path) +
+                     " with unknown cells had no smooth path, " + std::to_string(unlinked) +
+                     " no graph link to the start";
+    return result;
+  }
   result.status = PlanStatus::no_informative_move;
-  result.message = "global planner: no reachable frontier with unknown cells left";
+  result.message = "global planner: no frontier with unknown cells left";
   return result;
 }
 
@@ -282,6 +319,7 @@ PlanResult MbpPlanner::plan(const PlanRequest& request) {
   }
   std::stable_sort(ranked.begin(), ranked.end(),
                    [](const auto& a, const auto& b) { return a.first > b.first; });
+  last_.positive_branches = ranked.size();
 
   std::uint64_t braking_checks = 0;
   int best = -1;
@@ -376,13 +414,27 @@ PlanResult MbpPlanner::fail(PlanResult result, const PlanRequest& request, bool 
   // At rest with nothing to fly: the global planner gets its chance before giving up.
   if (failed_cycles_ + 1 >= params_.max_failed_cycles && graph_->size() > 0) {
     PlanResult global = reposition(std::move(result), request);
-    if (global.status == PlanStatus::ok) return global;
+    if (global.status == PlanStatus::ok || global.status == PlanStatus::recovery) return global;
     result = std::move(global);
   }
   if (++failed_cycles_ >= params_.max_failed_cycles) {
-    result.status = tree_grew ? PlanStatus::no_informative_move : PlanStatus::no_feasible_move;
-    result.message = tree_grew ? "no branch with a positive, safely braked gain"
-                               : "no motion primitive leaves the start";
+    // Infeasible unless the tree grew, no branch saw anything and the global planner found
+    // nothing informative either.
+    const bool global_infeasible = result.status == PlanStatus::no_feasible_move;
+    const std::string global_why = global_infeasible ? "; " + result.message : "";
+    if (!tree_grew) {
+      result.status = PlanStatus::no_feasible_move;
+      result.message = "no motion primitive leaves the start" + global_why;
+    } else if (last_.positive_branches > 0) {
+      result.status = PlanStatus::no_feasible_move;
+      result.message = "every branch with a positive gain (" +
+                       std::to_string(last_.positive_branches) + ") fails a braking test" +
+                       global_why;
+    } else {
+      result.status =
+          global_infeasible ? PlanStatus::no_feasible_move : PlanStatus::no_informative_move;
+      result.message = "no branch with a positive gain" + global_why;
+    }
     return result;
   }
   const Eigen::Vector3d at =

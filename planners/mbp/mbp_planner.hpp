@@ -44,6 +44,7 @@ class MbpPlanner final : public Planner {
     std::vector<PrimitiveState> executed;  // states flown (root first)
     std::uint64_t best_unknown = 0;        // unknown cells seen along the best branch
     std::uint64_t braking_rejected = 0;    // candidate leaves failing a braking test
+    std::size_t positive_branches = 0;     // candidate leaves with a positive score
     bool braked = false;
     bool held = false;
     bool bare_clearance = false;               // the root needed the bare vehicle sphere
@@ -61,7 +62,9 @@ class MbpPlanner final : public Planner {
   // Records this cycle's root and its best leaves in the global graph.
   void growGraph(const std::vector<std::pair<double, int>>& ranked,
                  const std::vector<VertexGain>& gains);
-  // From rest: Dijkstra to the best frontier vertex and a smooth path there.
+  // From rest: Dijkstra to the best frontier vertex and a smooth path there. When none is
+  // left: no_feasible_move if a frontier that still sees unknown cells was unreachable, else
+  // no_informative_move.
   PlanResult reposition(PlanResult result, const PlanRequest& request);
   void updateExploringDirection(const Eigen::Vector3d& position);
 
@@ -93,6 +96,9 @@ class MbpPlanner final : public Planner {
   int last_root_vertex_ = -1;
   std::vector<Eigen::Vector3d> last_flown_;  // waypoints of the last executed segment
   int failed_cycles_ = 0;
+  // Frontier vertices dropped because no smooth path reached them: while one still sees
+  // unknown cells, running out of frontiers is "infeasible", not "nothing left to explore".
+  std::vector<int> unreachable_frontiers_;
   CycleRecord last_;
 };
 

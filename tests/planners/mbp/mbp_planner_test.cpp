@@ -114,8 +114,75 @@ TEST(MbpPlanner, WithNoBranchWhileMovingItBrakesAtTheEndOfTheSegmentThenHoldsAnd
   const PlanResult hold = planner.plan({at(stop.position), empty, 2.0, &stop});
   EXPECT_EQ(hold.status, PlanStatus::recovery);
   EXPECT_TRUE(planner.lastCycle().held);
-  EXPECT_EQ(planner.plan({at(stop.position), empty, 3.0, &stop}).status,
-            PlanStatus::no_feasible_move);
+  // The global planner's frontiers (the first cycle's leaves) still see unknown cells, but no
+  // link reaches them out of the box: that is infeasible too, and the message says both.
+  const PlanResult last = planner.plan({at(stop.position), empty, 3.0, &stop});
+  EXPECT_EQ(last.status, PlanStatus::no_feasible_move);
+  EXPECT_NE(last.message.find("no motion primitive leaves the start"), std::string::npos)
+      << last.message;
+  EXPECT_NE(last.message.find("; global planner: no frontier reachable; "), std::string::npos)
+      << last.message;
+}
+
+// "Nothing informative left" and "every candidate infeasible" are different endings: a tree
+// whose branches see unknown cells but all fail a braking test is infeasible...
+TEST(MbpPlanner, PositiveBranchesThatAllFailBrakingEndNoFeasibleMove) {
+  const testing::MbpHall hall(-1.0, 14.0);
+  MbpParams p;
+  p.braking_deceleration = 0.1;  // 31 m to stop from 2.5 m/s: no stop fits the hall
+  p.max_failed_cycles = 2;
+  MbpPlanner planner{p};
+  planner.setup(hall.context);
+  const env::VehicleState s = at({4.25, 4.25, 2.25});
+  const PlanResult hold = planner.plan({s, hall.map, 0.0, nullptr});
+  ASSERT_EQ(hold.status, PlanStatus::recovery) << hold.message;
+  EXPECT_GT(planner.lastCycle().positive_branches, 0u);
+  EXPECT_GT(planner.lastCycle().braking_rejected, 0u);
+  const PlanResult last = planner.plan({s, hall.map, 1.0, nullptr});
+  EXPECT_EQ(last.status, PlanStatus::no_feasible_move);
+  EXPECT_NE(last.message.find("fails a braking test"), std::string::npos) << last.message;
+}
+
+// ...while a fully known world is complete: branches that see nothing (free space scored 0)...
+TEST(MbpPlanner, BranchesThatSeeNothingEndNoInformativeMove) {
+  testing::MbpHall hall;  // the whole hall known free, and the map bounds are the hall
+  hall.context = testing::mbpContext({0, 0, 0}, {20, 8, 4});
+  MbpParams p;
+  p.gain_free = 0.0;
+  p.max_failed_cycles = 2;
+  MbpPlanner planner{p};
+  planner.setup(hall.context);
+  const env::VehicleState s = at({4.25, 4.25, 2.25});
+  const PlanResult hold = planner.plan({s, hall.map, 0.0, nullptr});
+  ASSERT_EQ(hold.status, PlanStatus::recovery) << hold.message;
+  EXPECT_GT(planner.lastCycle().nodes.size(), 1u);
+  EXPECT_EQ(planner.lastCycle().positive_branches, 0u);
+  const PlanResult last = planner.plan({s, hall.map, 1.0, nullptr});
+  EXPECT_EQ(last.status, PlanStatus::no_informative_move);
+  EXPECT_EQ(last.message, "no branch with a positive gain");
+}
+
+// ...and, at the defaults, flies a few zero-unknown cycles, then finds no frontier left.
+TEST(MbpPlanner, AFullyKnownWorldEndsInTheGlobalPlannerWithNoInformativeMove) {
+  testing::MbpHall hall;
+  hall.context = testing::mbpContext({0, 0, 0}, {20, 8, 4});
+  MbpPlanner planner{MbpParams{}};
+  planner.setup(hall.context);
+  env::VehicleState s = at({4.25, 4.25, 2.25});
+  const env::ReferenceSample* reference = nullptr;
+  env::ReferenceSample now;
+  double t = 0.0;
+  PlanResult r;
+  for (int cycle = 0; cycle < 20; ++cycle) {
+    r = planner.plan({s, hall.map, t, reference});
+    if (r.status != PlanStatus::ok && r.status != PlanStatus::recovery) break;
+    now = r.trajectory.sample(r.replan_after);
+    s = at(now.position, now.yaw);
+    reference = &now;
+    t += r.replan_after;
+  }
+  EXPECT_EQ(r.status, PlanStatus::no_informative_move) << r.message;
+  EXPECT_EQ(r.message, "global planner: no frontier with unknown cells left");
 }
 
 TEST(MbpPlanner, ARootWithinTheClearanceOfAWallPlansWithTheBareSphere) {

@@ -40,6 +40,19 @@ std::vector<ParamProblem> validate(const FrontierParams& p) {
                        std::to_string(p.viewpoint_radius_min) + " > " +
                        std::to_string(p.viewpoint_radius_max)});
   }
+  if (p.viewpoint_fallback_radius_max != 0.0) {
+    requirePositive(out, "viewpoint_fallback_radius_min", p.viewpoint_fallback_radius_min);
+    requirePositive(out, "viewpoint_fallback_radius_max", p.viewpoint_fallback_radius_max);
+    if (std::isfinite(p.viewpoint_fallback_radius_min) &&
+        std::isfinite(p.viewpoint_fallback_radius_max) &&
+        p.viewpoint_fallback_radius_min > p.viewpoint_fallback_radius_max) {
+      out.push_back({"viewpoint_fallback_radius_min",
+                     "expected viewpoint_fallback_radius_min <= viewpoint_fallback_radius_max, "
+                     "got " +
+                         std::to_string(p.viewpoint_fallback_radius_min) + " > " +
+                         std::to_string(p.viewpoint_fallback_radius_max)});
+    }
+  }
   requireAtLeast(out, "viewpoint_radius_count", p.viewpoint_radius_count, 1);
   requireAtLeast(out, "viewpoint_angle_count", p.viewpoint_angle_count, 1);
   requireAtLeast(out, "viewpoint_yaw_count", p.viewpoint_yaw_count, 1);
@@ -86,6 +99,7 @@ std::vector<ParamProblem> validate(const FrontierParams& p) {
                   1e5);
   }
   requireAtMost(out, "viewpoint_radius_max", p.viewpoint_radius_max, 100.0);
+  requireAtMost(out, "viewpoint_fallback_radius_max", p.viewpoint_fallback_radius_max, 100.0);
   requireAtMost(out, "viewpoints_per_cluster", p.viewpoints_per_cluster, 1000);
   requireAtMost(out, "max_path_attempts", p.max_path_attempts, 1000);
   requireAtMost(out, "path_iterations", p.path_iterations, 1e6);
@@ -110,6 +124,8 @@ FrontierParams frontierParamsFromYaml(env::YamlFields& fields) {
   fields.read("viewpoint_radius_min", p.viewpoint_radius_min);
   fields.read("viewpoint_radius_max", p.viewpoint_radius_max);
   fields.read("viewpoint_radius_count", p.viewpoint_radius_count);
+  fields.read("viewpoint_fallback_radius_min", p.viewpoint_fallback_radius_min);
+  fields.read("viewpoint_fallback_radius_max", p.viewpoint_fallback_radius_max);
   fields.read("viewpoint_angle_count", p.viewpoint_angle_count);
   fields.read("viewpoint_yaw_count", p.viewpoint_yaw_count);
   fields.read("min_visible_cells", p.min_visible_cells);

@@ -36,6 +36,11 @@ struct FrontierParams {
   double viewpoint_radius_min = 5.0;
   double viewpoint_radius_max = 8.3;
   int viewpoint_radius_count = 4;  // FUEL candidate_rnum = 3 steps: 4 radii, ends included
+  // m, rings tried for a cluster that gets no viewpoint on the rings above: FUEL's own
+  // candidate_rmin/rmax, unscaled. An addition: in a corridor 3 m wide the scaled rings lie in
+  // the walls (README "A narrow corridor"). viewpoint_fallback_radius_max 0 = no fallback.
+  double viewpoint_fallback_radius_min = 1.5;
+  double viewpoint_fallback_radius_max = 2.5;
   int viewpoint_angle_count = 24;  // FUEL candidate_dphi = 15 deg
   // Headings tried per viewpoint position (evenly spaced, plus the mean direction to the
   // cluster, which is FUEL's only one); the one seeing most cluster cells is kept.

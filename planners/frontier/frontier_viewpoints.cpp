@@ -44,42 +44,47 @@ ViewpointSearch findViewpoints(const FrontierCluster& cluster, const env::Occupa
   const common::UnknownCells unknown = params.viewpoint_unknown_blocks
                                            ? common::UnknownCells::blocking
                                            : common::UnknownCells::transparent;
-  for (int r = 0; r < radii; ++r) {
-    const double radius =
-        radii == 1
-            ? params.viewpoint_radius_min
-            : params.viewpoint_radius_min +
-                  (params.viewpoint_radius_max - params.viewpoint_radius_min) * r / (radii - 1);
-    for (int a = 0; a < params.viewpoint_angle_count; ++a) {
-      const double phi = -std::numbers::pi + kTwoPi * a / params.viewpoint_angle_count;
-      const Eigen::Vector3d p =
-          cluster.mean + radius * Eigen::Vector3d(std::cos(phi), std::sin(phi), 0.0);
-      ++search.positions_evaluated;
-      if (!validity.positionValid(map, p)) continue;
-      // One ray per cell that some heading could see (facing it directly keeps
-      // it in view iff its elevation and range fit the frustum).
-      for (std::size_t k = 0; k < points.size(); ++k) {
-        const Eigen::Vector3d d = points[k] - p;
-        clear[k] = 0;
-        if (!frustum.contains(p, std::atan2(d.y(), d.x()), points[k])) continue;
-        ++search.rays_cast;
-        clear[k] = common::lineOfSight(map, p, points[k], unknown, &search.map_lookups) ? 1 : 0;
-      }
-      yaws[0] = meanYaw(points, p);
-      for (int y = 0; y < params.viewpoint_yaw_count; ++y) {
-        yaws[static_cast<std::size_t>(y) + 1] =
-            -std::numbers::pi + kTwoPi * y / params.viewpoint_yaw_count;
-      }
-      Viewpoint best{p, yaws[0], -1};
-      for (double yaw : yaws) {
-        int seen = 0;
+  const auto searchRings = [&](double r_min, double r_max) {
+    for (int r = 0; r < radii; ++r) {
+      const double radius = radii == 1 ? r_min : r_min + (r_max - r_min) * r / (radii - 1);
+      for (int a = 0; a < params.viewpoint_angle_count; ++a) {
+        const double phi = -std::numbers::pi + kTwoPi * a / params.viewpoint_angle_count;
+        const Eigen::Vector3d p =
+            cluster.mean + radius * Eigen::Vector3d(std::cos(phi), std::sin(phi), 0.0);
+        ++search.positions_evaluated;
+        if (!validity.positionValid(map, p)) continue;
+        ++search.positions_valid;
+        // One ray per cell that some heading could see (facing it directly keeps
+        // it in view iff its elevation and range fit the frustum).
         for (std::size_t k = 0; k < points.size(); ++k) {
-          if (clear[k] != 0 && frustum.contains(p, yaw, points[k])) ++seen;
+          const Eigen::Vector3d d = points[k] - p;
+          clear[k] = 0;
+          if (!frustum.contains(p, std::atan2(d.y(), d.x()), points[k])) continue;
+          ++search.rays_cast;
+          clear[k] = common::lineOfSight(map, p, points[k], unknown, &search.map_lookups) ? 1 : 0;
         }
-        if (seen > best.visible) best = {p, yaw, seen};
+        yaws[0] = meanYaw(points, p);
+        for (int y = 0; y < params.viewpoint_yaw_count; ++y) {
+          yaws[static_cast<std::size_t>(y) + 1] =
+              -std::numbers::pi + kTwoPi * y / params.viewpoint_yaw_count;
+        }
+        Viewpoint best{p, yaws[0], -1};
+        for (double yaw : yaws) {
+          int seen = 0;
+          for (std::size_t k = 0; k < points.size(); ++k) {
+            if (clear[k] != 0 && frustum.contains(p, yaw, points[k])) ++seen;
+          }
+          if (seen > best.visible) best = {p, yaw, seen};
+        }
+        search.best_visible = std::max(search.best_visible, best.visible);
+        if (best.visible > params.min_visible_cells) search.viewpoints.push_back(best);
       }
-      if (best.visible > params.min_visible_cells) search.viewpoints.push_back(best);
     }
+  };
+  searchRings(params.viewpoint_radius_min, params.viewpoint_radius_max);
+  if (search.viewpoints.empty() && params.viewpoint_fallback_radius_max > 0.0) {
+    search.used_fallback_rings = true;
+    searchRings(params.viewpoint_fallback_radius_min, params.viewpoint_fallback_radius_max);
   }
   std::stable_sort(search.viewpoints.begin(), search.viewpoints.end(),
                    [](const Viewpoint& a, const Viewpoint& b) { return a.visible > b.visible; });

@@ -23,6 +23,9 @@ struct Viewpoint {
 struct ViewpointSearch {
   std::vector<Viewpoint> viewpoints;      // best first (visible, then sampling order)
   std::uint64_t positions_evaluated = 0;  // ring positions tested for validity
+  std::uint64_t positions_valid = 0;      // of them, in known free space with the clearance
+  int best_visible = 0;                   // most cluster cells one valid position sees
+  bool used_fallback_rings = false;       // none on the main rings: the fallback ones were tried
   std::uint64_t rays_cast = 0;            // line-of-sight tests
   std::uint64_t map_lookups = 0;          // cells the rays queried
 };
@@ -44,7 +47,8 @@ int countVisible(const std::vector<Eigen::Vector3d>& points, const env::Occupanc
 /// per cell and position, the headings then only test the frustum). Those
 /// seeing more than min_visible_cells are returned best first, cut to
 /// viewpoints_per_cluster and to at least viewpoint_decay times the best count.
-/// An empty result means the cluster is dormant.
+/// When the rings give none, the fallback rings (viewpoint_fallback_radius_min/max, if
+/// set) are searched the same way. An empty result means the cluster is dormant.
 ViewpointSearch findViewpoints(const FrontierCluster& cluster, const env::OccupancyMap& map,
                                const common::VehicleValidity& validity,
                                const common::Frustum& frustum, const FrontierParams& params);

@@ -167,7 +167,37 @@ TEST(FrontierViewpoints, AClusterWithNoValidPositionIsDormant) {
   FrontierParams p;
   p.viewpoint_radius_min = 20.0;  // every ring outside the bounds
   p.viewpoint_radius_max = 25.0;
-  EXPECT_TRUE(findViewpoints(cluster, room.map, validity, frustum, p).viewpoints.empty());
+  p.viewpoint_fallback_radius_max = 0.0;  // and no fallback
+  const ViewpointSearch search = findViewpoints(cluster, room.map, validity, frustum, p);
+  EXPECT_TRUE(search.viewpoints.empty());
+  EXPECT_EQ(search.positions_valid, 0u);
+  EXPECT_FALSE(search.used_fallback_rings);
+}
+
+// Where the scaled rings give nothing (a corridor's walls), FUEL's own 1.5-2.5 m rings are tried.
+TEST(FrontierViewpoints, AClusterWithNoViewpointOnTheRingsGetsThemOnTheFallbackRings) {
+  const PlannerContext context = smallContext();
+  const ColumnRoom room(false);
+  const FrontierCluster cluster = columnCluster(room.map, context);
+  const common::VehicleValidity validity(context, {});
+  const common::Frustum frustum = common::Frustum::fromCamera(context.camera, 15.0);
+  FrontierParams p;
+  p.viewpoint_radius_min = 20.0;
+  p.viewpoint_radius_max = 25.0;
+  const ViewpointSearch search = findViewpoints(cluster, room.map, validity, frustum, p);
+  EXPECT_TRUE(search.used_fallback_rings);
+  ASSERT_FALSE(search.viewpoints.empty());
+  EXPECT_GT(search.positions_valid, 0u);
+  EXPECT_EQ(search.positions_evaluated, 2u * 4u * 24u);  // both ring sets
+  for (const Viewpoint& vp : search.viewpoints) {
+    const double r = (vp.position - cluster.mean).head<2>().norm();
+    EXPECT_GE(r, 1.5 - 1e-9);
+    EXPECT_LE(r, 2.5 + 1e-9);
+  }
+  // Found on the main rings: the fallback is not searched.
+  FrontierParams defaults;
+  const ViewpointSearch main = findViewpoints(cluster, room.map, validity, frustum, defaults);
+  EXPECT_FALSE(main.used_fallback_rings);
 }
 
 }  // namespace

@@ -402,10 +402,9 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
     ok = acceptable(trajectory);
   }
   if (!ok) {
-    // The whole best branch seeds the next tree (from wherever the fallback leaves the vehicle).
-    for (std::size_t k = 1; k < branch.size(); ++k) {
-      remembered_.push_back({at(k), yaws[static_cast<std::size_t>(branch[k])]});
-    }
+    // Nothing is remembered: the first edge passed the tree's spaced checks but not the
+    // trajectory's finer ones, and re-inserted it would be the next tree's best again (from
+    // rest, the same failure every cycle until no_feasible_move).
     return noMove(
         "the smooth trajectory along the best branch's first edge leaves free space "
         "or exceeds a limit",

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <numbers>
 
 #include "bench/waypoint_path.hpp"
 #include "env/input_error.hpp"
@@ -197,6 +198,24 @@ TEST(EpisodeRunner, OpenFieldRrtFromA45DegreeStartTurnsThenFlies) {
   const EpisodeOutput held = runEpisode(world, holding, {});
   EXPECT_EQ(held.record.status, "no_feasible_move") << held.record.status_detail;
   EXPECT_EQ(held.record.table3.flight_length_m, 0.0);
+}
+
+// Maze seed 5 (bench/suites/paper.yaml's jitter): the best branch's first edge passes the tree's
+// spaced checks but not the trajectory's finer ones. Re-inserting that branch made it the next
+// tree's best again, from rest, until no_feasible_move at 2 s with 0 m flown.
+TEST(EpisodeRunner, PaperMazeRrtSeed5DoesNotReinsertABranchWhoseFirstEdgeFailed) {
+  env::Scenario scenario = env::loadScenario(std::filesystem::path(PEACOCK_SOURCE_DIR) /
+                                             "env/scenarios/paper_maze.yaml");
+  scenario.time_limit = 8.0;
+  scenario.start_jitter_position = 1.0;
+  scenario.start_jitter_yaw = 10.0 * std::numbers::pi / 180.0;
+  const SimulatedWorld world = loadSimulatedWorld(scenario);
+  planners::RrtPlanner planner(planners::RrtParams{}, planners::TreeKind::rrt);
+  EpisodeOptions options;
+  options.seed = 5;
+  const EpisodeOutput out = runEpisode(world, planner, options);
+  EXPECT_EQ(out.record.status, "time_limit") << out.record.status_detail;
+  EXPECT_GT(out.record.table3.flight_length_m, 1.0);
 }
 
 TEST(EpisodeRunner, GoalRegionEndsTheEpisode) {

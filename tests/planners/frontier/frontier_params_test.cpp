@@ -116,6 +116,28 @@ TEST(FrontierParams, NonPositiveSizesAndRadiiAreErrors) {
   EXPECT_TRUE(hasProblem(validate(inverted), "viewpoint_radius_min"));
 }
 
+TEST(FrontierParams, FallbackRingsAreFuelsOwnReadAndCheckedAndZeroSwitchesThemOff) {
+  const FrontierParams defaults;
+  EXPECT_EQ(defaults.viewpoint_fallback_radius_min, 1.5);  // FUEL candidate_rmin, unscaled
+  EXPECT_EQ(defaults.viewpoint_fallback_radius_max, 2.5);  // FUEL candidate_rmax
+  const FrontierParams read =
+      fromYaml("viewpoint_fallback_radius_min: 1\nviewpoint_fallback_radius_max: 2\n");
+  EXPECT_EQ(read.viewpoint_fallback_radius_min, 1.0);
+  EXPECT_EQ(read.viewpoint_fallback_radius_max, 2.0);
+  FrontierParams off;
+  off.viewpoint_fallback_radius_min = -7.0;  // ignored: no fallback
+  off.viewpoint_fallback_radius_max = 0.0;
+  EXPECT_TRUE(validate(off).empty());
+  FrontierParams inverted;
+  inverted.viewpoint_fallback_radius_min = 3.0;
+  EXPECT_TRUE(hasProblem(validate(inverted), "viewpoint_fallback_radius_min"));
+  FrontierParams bad;
+  bad.viewpoint_fallback_radius_max = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(hasProblem(validate(bad), "viewpoint_fallback_radius_max"));
+  bad.viewpoint_fallback_radius_max = 1000.0;
+  EXPECT_TRUE(hasProblem(validate(bad), "viewpoint_fallback_radius_max"));
+}
+
 TEST(FrontierParams, SizesOfAPlanningCycleAreBounded) {
   const auto problemsWith = [](auto change) {
     FrontierParams p;

@@ -143,6 +143,7 @@ bool collectEuclidean(const octomap::OcTree& tree, const ScanFrame& frame, doubl
 struct OccupancyMap::InsertionBuffers {
   FrameCells cells;
   BatchedTreeUpdate batch;
+  ScanFrame offset_frame;  // the frame with map.surface_offset applied to its hits
 };
 
 const char* toString(RangeModel model) {
@@ -172,6 +173,13 @@ void MapParams::validate() const {
     throw InputError("", 0, "map.max_range",
                      "expected a finite number > 0, got " + std::to_string(p.max_range));
   }
+  if (!std::isfinite(p.surface_offset) || p.surface_offset < 0.0 ||
+      p.surface_offset > 0.5 * p.resolution) {
+    throw InputError(
+        "", 0, "map.surface_offset",
+        "expected a number in [0, resolution / 2 = " + std::to_string(0.5 * p.resolution) +
+            "], got " + std::to_string(p.surface_offset));
+  }
 }
 
 OccupancyMap::OccupancyMap(const MapParams& params) : params_(params) {
@@ -190,7 +198,24 @@ OccupancyMap::~OccupancyMap() = default;
 OccupancyMap::OccupancyMap(OccupancyMap&&) noexcept = default;
 OccupancyMap& OccupancyMap::operator=(OccupancyMap&&) noexcept = default;
 
-void OccupancyMap::insert(const ScanFrame& frame) {
+const ScanFrame& OccupancyMap::withSurfaceOffset(const ScanFrame& frame) {
+  if (params_.surface_offset == 0.0) return frame;
+  ScanFrame& out = buffers_->offset_frame;
+  out.origin = frame.origin;
+  out.axis = frame.axis;
+  out.free_ray_ends = frame.free_ray_ends;
+  out.hits.resize(frame.hits.size());
+  for (std::size_t i = 0; i < frame.hits.size(); ++i) {
+    const Eigen::Vector3d ray = frame.hits[i] - frame.origin;
+    const double length = ray.norm();
+    out.hits[i] =
+        length > 0.0 ? frame.hits[i] + (params_.surface_offset / length) * ray : frame.hits[i];
+  }
+  return out;
+}
+
+void OccupancyMap::insert(const ScanFrame& input) {
+  const ScanFrame& frame = withSurfaceOffset(input);
   FrameCells& cells = buffers_->cells;
   BatchedTreeUpdate& batch = buffers_->batch;
   if (params_.range_model == RangeModel::depth) {
@@ -202,7 +227,7 @@ void OccupancyMap::insert(const ScanFrame& frame) {
     }
     for (const auto& key : cells.occupied_set) batch.add(key, true);
   } else if (!collectEuclidean(*tree_, frame, params_.max_range, cells, batch)) {
-    insertWithOctomap(frame);
+    insertPointsWithOctomap(frame);
     return;
   }
   batch.apply(*tree_);
@@ -222,6 +247,10 @@ void OccupancyMap::countNewlyKnown(const octomap::OcTreeKey& key) {
 }
 
 void OccupancyMap::insertWithOctomap(const ScanFrame& frame) {
+  insertPointsWithOctomap(withSurfaceOffset(frame));
+}
+
+void OccupancyMap::insertPointsWithOctomap(const ScanFrame& frame) {
   octomap::KeySet free_cells;
   octomap::KeySet occupied_cells;
   if (params_.range_model == RangeModel::depth) {

@@ -46,6 +46,11 @@ struct MapParams {
   double max_range = 15.0;  // m, insertion range (Table 2), measured as range_model says
   // euclidean: the paper's pipeline (a depth camera into octomap_server), see RangeModel.
   RangeModel range_model = RangeModel::euclidean;
+  // m each hit is moved along its ray, into the surface, before it is discretised. 0 (the
+  // default, OctoMap's own insertion): a hit exactly on a cell face goes to the cell on that
+  // face's positive side, so a wall whose face lies on the grid and faces -x, -y or -z grows one
+  // cell into free space (README "A narrow corridor"). An addition, at most resolution / 2.
+  double surface_offset = 0.0;
 
   /// Throws InputError (field "map.<name>") for resolution <= 0, hit <= miss, ...
   void validate() const;
@@ -127,6 +132,10 @@ class OccupancyMap {
  private:
   struct InsertionBuffers;  // insert()'s key sets and update queue, reused across frames
 
+  // The frame itself, or a copy whose hits are moved surface_offset along their rays.
+  const ScanFrame& withSurfaceOffset(const ScanFrame& frame);
+  // insertWithOctomap() of a frame whose offset is already applied.
+  void insertPointsWithOctomap(const ScanFrame& frame);
   // Adds a voxel that no node covered before to the tracked volumes.
   void countNewlyKnown(const octomap::OcTreeKey& key);
 

@@ -58,6 +58,7 @@ void readMap(YamlFields& fields, MapParams& map) {
   fields.read("clamping_max", map.clamping_max);
   fields.read("occupancy_threshold", map.occupancy_threshold);
   fields.read("max_range", map.max_range);
+  fields.read("surface_offset", map.surface_offset);
   std::string range_model = toString(map.range_model);
   fields.read("range_model", range_model);
   if (range_model == "euclidean") {

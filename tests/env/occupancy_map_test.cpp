@@ -110,6 +110,53 @@ TEST(OccupancyMapParams, RejectsBadMaxRange) {
   EXPECT_EQ(fieldOfError(p), "map.max_range");
 }
 
+TEST(OccupancyMapParams, RejectsASurfaceOffsetOutsideHalfACell) {
+  MapParams p;
+  for (const double bad : {-0.001, 0.2501, std::numeric_limits<double>::quiet_NaN(),
+                           std::numeric_limits<double>::infinity()}) {
+    p.surface_offset = bad;
+    EXPECT_EQ(fieldOfError(p), "map.surface_offset") << bad;
+  }
+  p.surface_offset = 0.25;
+  EXPECT_NO_THROW(p.validate());
+}
+
+// Hits exactly on the face y = -1.5 of a wall that lies below it, and on the face x = 4 of a
+// wall beyond it, seen from y, x > 0. OctoMap's keys put a point on a face into the cell on its
+// positive side: the -y wall's hits land in free space, the +x wall's in the wall.
+ScanFrame gridFacesFrame() {
+  ScanFrame frame;
+  frame.origin = Eigen::Vector3d(0.25, 0.25, 0.25);
+  frame.hits.emplace_back(0.25, -1.5, 0.25);
+  frame.hits.emplace_back(4.0, 0.25, 0.25);
+  return frame;
+}
+
+TEST(OccupancyMap, ASurfaceOffsetPutsHitsOnACellFaceIntoTheSurfacesCell) {
+  for (const bool octomap_path : {false, true}) {
+    OccupancyMap as_octomap{MapParams{}};
+    MapParams p;
+    p.surface_offset = 0.001;
+    OccupancyMap offset{p};
+    for (OccupancyMap* map : {&as_octomap, &offset}) {
+      if (octomap_path) {
+        map->insertWithOctomap(gridFacesFrame());
+      } else {
+        map->insert(gridFacesFrame());
+      }
+    }
+    // The default: the -y face's hit marks the free cell [-1.5, -1] occupied.
+    EXPECT_EQ(as_octomap.state(Eigen::Vector3d(0.25, -1.25, 0.25), 16), CellState::occupied);
+    EXPECT_EQ(as_octomap.state(Eigen::Vector3d(0.25, -1.75, 0.25), 16), CellState::unknown);
+    EXPECT_EQ(as_octomap.state(Eigen::Vector3d(4.25, 0.25, 0.25), 16), CellState::occupied);
+    // With the offset, both walls' own cells, and the cells in front of them free.
+    EXPECT_EQ(offset.state(Eigen::Vector3d(0.25, -1.75, 0.25), 16), CellState::occupied);
+    EXPECT_EQ(offset.state(Eigen::Vector3d(0.25, -1.25, 0.25), 16), CellState::free);
+    EXPECT_EQ(offset.state(Eigen::Vector3d(4.25, 0.25, 0.25), 16), CellState::occupied);
+    EXPECT_EQ(offset.state(Eigen::Vector3d(3.75, 0.25, 0.25), 16), CellState::free);
+  }
+}
+
 // A wall of hits at x = 5.25 in front of the origin, plus one no-hit ray along -y.
 ScanFrame wallFrame() {
   ScanFrame frame;

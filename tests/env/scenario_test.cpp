@@ -114,6 +114,16 @@ TEST(Scenario, RangeModelIsReadAndChecked) {
       << message;
 }
 
+TEST(Scenario, SurfaceOffsetIsReadAndChecked) {
+  EXPECT_EQ(loadScenario(kPaperMaze).map.surface_offset, 0.0);  // OctoMap's own insertion
+  const ScenarioFile file(kMinimal + "map: {surface_offset: 0.001}\n");
+  EXPECT_EQ(loadScenario(file.path()).map.surface_offset, 0.001);
+  const std::string message = errorOf("map: {surface_offset: 0.3}\n");
+  EXPECT_NE(message.find("field 'map.surface_offset': expected a number in [0, resolution / 2"),
+            std::string::npos)
+      << message;
+}
+
 TEST(Scenario, WrongTypeNamesField) {
   EXPECT_NE(errorOf("time_limit: forever\n").find("field 'time_limit': expected a finite number"),
             std::string::npos);

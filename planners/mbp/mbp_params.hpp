@@ -40,8 +40,10 @@ struct MbpParams {
   // m, cells closer to the centre than this block when unknown (occupied cells block within
   // the whole vehicle sphere). ADDITION: MBP blocks unknown in its whole box; a LiDAR's
   // +-15 deg beams leave cells right above and below the vehicle unknown (README: 0.7 mapped
-  // half as much in the first 60 s of the maze).
-  double unknown_radius = 0.25;
+  // half as much in the first 60 s of the maze). 0 = the scenario's vehicle radius; setup()
+  // refuses less, which let the vehicle into a wall it had not seen (README "A narrow
+  // corridor": 0.25 crashed into one beside the ball).
+  double unknown_radius = 0.0;
   double local_box_xy = 20.0;  // m, half size of the local box around the root (Local min/max)
   double local_box_z = 3.0;    // m
   // --- Volumetric gain (MBParams *_voxel_gain, SensorParams resolution) ---

@@ -71,11 +71,20 @@ void MbpPlanner::setup(const PlannerContext& context) {
                               std::to_string(gain_cells) + " (" +
                               std::to_string(rays_.directions.size()) + " rays)");
   }
+  const double unknown_radius =
+      params_.unknown_radius == 0.0 ? context.vehicle_radius : params_.unknown_radius;
+  if (unknown_radius < context.vehicle_radius) {
+    throw env::InputError("", 0, "unknown_radius",
+                          "expected 0 (the vehicle radius) or at least the vehicle radius " +
+                              std::to_string(context.vehicle_radius) +
+                              " m: unknown cells nearer the centre may be walls, got " +
+                              std::to_string(params_.unknown_radius));
+  }
   check_.emplace(context.flight_volume, context.map_bounds,
-                 context.vehicle_radius + params_.clearance, params_.unknown_radius,
+                 context.vehicle_radius + params_.clearance, unknown_radius,
                  context.map_resolution);
   bare_check_.emplace(context.flight_volume, context.map_bounds, context.vehicle_radius,
-                      params_.unknown_radius, context.map_resolution);
+                      unknown_radius, context.map_resolution);
   tree_.emplace(params_, max_speed_);
   cycle_ = 0;
   current_ = env::Trajectory();

@@ -14,7 +14,7 @@ max_sampling_iters: 90
 min_vertex_separation: 0.25
 x_bias: true
 clearance: 0.35
-unknown_radius: 0.25
+unknown_radius: 0.35
 local_box_xy: 20
 local_box_z: 3
 gain_unknown: 50

@@ -236,6 +236,27 @@ TEST(MbpPlanner, SetupRefusesGainRaysOfOver25MillionCellsPerCycle) {
   EXPECT_EQ(maxTreeVertices(MbpParams{}), 15.0 * 16.0 * 3.0);  // the published tree: 720
 }
 
+// Unknown cells nearer the centre than the vehicle radius may be a wall not yet seen: with 0.25
+// (< 0.35) mbp flew into one in the narrow corridor. 0 means the vehicle radius.
+TEST(MbpPlanner, SetupRefusesAnUnknownRadiusBelowTheVehicleRadius) {
+  const testing::MbpHall hall;  // vehicle radius 0.35
+  MbpParams small;
+  small.unknown_radius = 0.25;
+  MbpPlanner planner{small};
+  try {
+    planner.setup(hall.context);
+    ADD_FAILURE() << "accepted";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.field(), "unknown_radius") << e.what();
+  }
+  for (const double fine : {0.0, 0.35, 0.7}) {
+    MbpParams p;
+    p.unknown_radius = fine;
+    MbpPlanner ok{p};
+    EXPECT_NO_THROW(ok.setup(hall.context)) << fine;
+  }
+}
+
 TEST(MbpPlanner, SameSeedSameCycles) {
   const testing::MbpHall hall(-1.0, 14.0);
   auto run = [&](std::uint64_t seed) {

@@ -402,9 +402,15 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
     ok = acceptable(trajectory);
   }
   if (!ok) {
-    // Nothing is remembered: the first edge passed the tree's spaced checks but not the
-    // trajectory's finer ones, and re-inserted it would be the next tree's best again (from
-    // rest, the same failure every cycle until no_feasible_move).
+    // Moving, the best branch seeds the next tree (from wherever the brake leaves the vehicle).
+    // At rest, the next tree starts here again: its first edge passed the tree's spaced checks
+    // but not the trajectory's finer ones, and re-inserted it would be the best again, every
+    // cycle until no_feasible_move (maze seed 5).
+    if (!at_rest) {
+      for (std::size_t k = 1; k < branch.size(); ++k) {
+        remembered_.push_back({at(k), yaws[static_cast<std::size_t>(branch[k])]});
+      }
+    }
     return noMove(
         "the smooth trajectory along the best branch's first edge leaves free space "
         "or exceeds a limit",

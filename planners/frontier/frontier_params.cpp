@@ -14,6 +14,15 @@ void requireFraction(Problems& out, const char* field, double v) {
   }
 }
 
+// A [min, max] pair: min <= max when both are finite (each is checked on its own elsewhere).
+void requireOrdered(Problems& out, const char* min_field, double min, const char* max_field,
+                    double max) {
+  if (std::isfinite(min) && std::isfinite(max) && min > max) {
+    out.push_back({min_field, std::string("expected ") + min_field + " <= " + max_field + ", got " +
+                                  std::to_string(min) + " > " + std::to_string(max)});
+  }
+}
+
 }  // namespace
 
 const char* toString(TargetChoice choice) {
@@ -32,26 +41,13 @@ std::vector<ParamProblem> validate(const FrontierParams& p) {
   requirePositive(out, "cluster_split_distance", p.cluster_split_distance);
   requirePositive(out, "viewpoint_radius_min", p.viewpoint_radius_min);
   requirePositive(out, "viewpoint_radius_max", p.viewpoint_radius_max);
-  if (std::isfinite(p.viewpoint_radius_min) && std::isfinite(p.viewpoint_radius_max) &&
-      p.viewpoint_radius_min > p.viewpoint_radius_max) {
-    out.push_back({"viewpoint_radius_min",
-                   "expected viewpoint_radius_min <= viewpoint_radius_max"
-                   ", got " +
-                       std::to_string(p.viewpoint_radius_min) + " > " +
-                       std::to_string(p.viewpoint_radius_max)});
-  }
+  requireOrdered(out, "viewpoint_radius_min", p.viewpoint_radius_min, "viewpoint_radius_max",
+                 p.viewpoint_radius_max);
   if (p.viewpoint_fallback_radius_max != 0.0) {
     requirePositive(out, "viewpoint_fallback_radius_min", p.viewpoint_fallback_radius_min);
     requirePositive(out, "viewpoint_fallback_radius_max", p.viewpoint_fallback_radius_max);
-    if (std::isfinite(p.viewpoint_fallback_radius_min) &&
-        std::isfinite(p.viewpoint_fallback_radius_max) &&
-        p.viewpoint_fallback_radius_min > p.viewpoint_fallback_radius_max) {
-      out.push_back({"viewpoint_fallback_radius_min",
-                     "expected viewpoint_fallback_radius_min <= viewpoint_fallback_radius_max, "
-                     "got " +
-                         std::to_string(p.viewpoint_fallback_radius_min) + " > " +
-                         std::to_string(p.viewpoint_fallback_radius_max)});
-    }
+    requireOrdered(out, "viewpoint_fallback_radius_min", p.viewpoint_fallback_radius_min,
+                   "viewpoint_fallback_radius_max", p.viewpoint_fallback_radius_max);
   }
   requireAtLeast(out, "viewpoint_radius_count", p.viewpoint_radius_count, 1);
   requireAtLeast(out, "viewpoint_angle_count", p.viewpoint_angle_count, 1);

@@ -48,6 +48,17 @@ FrontierCluster columnCluster(const env::OccupancyMap& map, const PlannerContext
   return clusters.front();
 }
 
+// The column room, its one frontier cluster, the vehicle check and the 15 m camera frustum.
+struct ColumnScene {
+  explicit ColumnScene(bool wall)
+      : room(wall), cluster(columnCluster(room.map, context)), validity(context, {}) {}
+  PlannerContext context = smallContext();
+  ColumnRoom room;
+  FrontierCluster cluster;
+  common::VehicleValidity validity;
+  common::Frustum frustum = common::Frustum::fromCamera(context.camera, 15.0);
+};
+
 TEST(FrontierViewpoints, AViewpointBehindAWallSeesNothing) {
   const PlannerContext context = smallContext();
   const ColumnRoom room(true);
@@ -121,11 +132,7 @@ TEST(FrontierViewpoints, UnknownCellsOnTheWayBlockAViewOnlyWhenAsked) {
 }
 
 TEST(FrontierViewpoints, RingsGiveValidViewpointsFacingTheCluster) {
-  const PlannerContext context = smallContext();
-  const ColumnRoom room(true);
-  const FrontierCluster cluster = columnCluster(room.map, context);
-  const common::VehicleValidity validity(context, {});
-  const common::Frustum frustum = common::Frustum::fromCamera(context.camera, 15.0);
+  const ColumnScene scene(true);
   FrontierParams p;
   p.viewpoint_radius_min = 2.0;
   p.viewpoint_radius_max = 4.0;
@@ -133,16 +140,17 @@ TEST(FrontierViewpoints, RingsGiveValidViewpointsFacingTheCluster) {
   p.min_visible_cells = 3;
   p.viewpoints_per_cluster = 100;
   p.viewpoint_decay = 0.01;
-  const ViewpointSearch search = findViewpoints(cluster, room.map, validity, frustum, p);
+  const ViewpointSearch search =
+      findViewpoints(scene.cluster, scene.room.map, scene.validity, scene.frustum, p);
   EXPECT_EQ(search.positions_evaluated, 3u * 24u);
   ASSERT_FALSE(search.viewpoints.empty());
   for (std::size_t k = 0; k < search.viewpoints.size(); ++k) {
     const Viewpoint& vp = search.viewpoints[k];
-    EXPECT_TRUE(validity.positionValid(room.map, vp.position));
-    EXPECT_NEAR(vp.position.z(), cluster.mean.z(), 1e-9);
+    EXPECT_TRUE(scene.validity.positionValid(scene.room.map, vp.position));
+    EXPECT_NEAR(vp.position.z(), scene.cluster.mean.z(), 1e-9);
     EXPECT_GT(vp.visible, 3);
-    EXPECT_EQ(vp.visible, countVisible(cluster.points, room.map, vp.position, vp.yaw, frustum,
-                                       common::UnknownCells::blocking));
+    EXPECT_EQ(vp.visible, countVisible(scene.cluster.points, scene.room.map, vp.position, vp.yaw,
+                                       scene.frustum, common::UnknownCells::blocking));
     if (k > 0) {
       EXPECT_LE(vp.visible, search.viewpoints[k - 1].visible);
     }
@@ -151,24 +159,24 @@ TEST(FrontierViewpoints, RingsGiveValidViewpointsFacingTheCluster) {
   }
   // The decay and the count cut the list.
   p.viewpoints_per_cluster = 2;
-  EXPECT_EQ(findViewpoints(cluster, room.map, validity, frustum, p).viewpoints.size(), 2u);
+  EXPECT_EQ(findViewpoints(scene.cluster, scene.room.map, scene.validity, scene.frustum, p)
+                .viewpoints.size(),
+            2u);
   p.viewpoints_per_cluster = 100;
   p.viewpoint_decay = 1.0;
-  for (const Viewpoint& vp : findViewpoints(cluster, room.map, validity, frustum, p).viewpoints)
+  for (const Viewpoint& vp :
+       findViewpoints(scene.cluster, scene.room.map, scene.validity, scene.frustum, p).viewpoints)
     EXPECT_EQ(vp.visible, search.viewpoints.front().visible);
 }
 
 TEST(FrontierViewpoints, AClusterWithNoValidPositionIsDormant) {
-  const PlannerContext context = smallContext();
-  const ColumnRoom room(false);
-  const FrontierCluster cluster = columnCluster(room.map, context);
-  const common::VehicleValidity validity(context, {});
-  const common::Frustum frustum = common::Frustum::fromCamera(context.camera, 15.0);
+  const ColumnScene scene(false);
   FrontierParams p;
   p.viewpoint_radius_min = 20.0;  // every ring outside the bounds
   p.viewpoint_radius_max = 25.0;
   p.viewpoint_fallback_radius_max = 0.0;  // and no fallback
-  const ViewpointSearch search = findViewpoints(cluster, room.map, validity, frustum, p);
+  const ViewpointSearch search =
+      findViewpoints(scene.cluster, scene.room.map, scene.validity, scene.frustum, p);
   EXPECT_TRUE(search.viewpoints.empty());
   EXPECT_EQ(search.positions_valid, 0u);
   EXPECT_FALSE(search.used_fallback_rings);
@@ -176,27 +184,25 @@ TEST(FrontierViewpoints, AClusterWithNoValidPositionIsDormant) {
 
 // Where the scaled rings give nothing (a corridor's walls), FUEL's own 1.5-2.5 m rings are tried.
 TEST(FrontierViewpoints, AClusterWithNoViewpointOnTheRingsGetsThemOnTheFallbackRings) {
-  const PlannerContext context = smallContext();
-  const ColumnRoom room(false);
-  const FrontierCluster cluster = columnCluster(room.map, context);
-  const common::VehicleValidity validity(context, {});
-  const common::Frustum frustum = common::Frustum::fromCamera(context.camera, 15.0);
+  const ColumnScene scene(false);
   FrontierParams p;
   p.viewpoint_radius_min = 20.0;
   p.viewpoint_radius_max = 25.0;
-  const ViewpointSearch search = findViewpoints(cluster, room.map, validity, frustum, p);
+  const ViewpointSearch search =
+      findViewpoints(scene.cluster, scene.room.map, scene.validity, scene.frustum, p);
   EXPECT_TRUE(search.used_fallback_rings);
   ASSERT_FALSE(search.viewpoints.empty());
   EXPECT_GT(search.positions_valid, 0u);
   EXPECT_EQ(search.positions_evaluated, 2u * 4u * 24u);  // both ring sets
   for (const Viewpoint& vp : search.viewpoints) {
-    const double r = (vp.position - cluster.mean).head<2>().norm();
+    const double r = (vp.position - scene.cluster.mean).head<2>().norm();
     EXPECT_GE(r, 1.5 - 1e-9);
     EXPECT_LE(r, 2.5 + 1e-9);
   }
   // Found on the main rings: the fallback is not searched.
   FrontierParams defaults;
-  const ViewpointSearch main = findViewpoints(cluster, room.map, validity, frustum, defaults);
+  const ViewpointSearch main =
+      findViewpoints(scene.cluster, scene.room.map, scene.validity, scene.frustum, defaults);
   EXPECT_FALSE(main.used_fallback_rings);
 }
 

@@ -34,6 +34,17 @@ bool sameTrajectory(const env::Trajectory& a, const env::Trajectory& b) {
   return true;
 }
 
+// The field setup() names when it refuses the parameters ("" when it accepts them).
+std::string setupErrorField(const MbpParams& params, const PlannerContext& context) {
+  MbpPlanner planner{params};
+  try {
+    planner.setup(context);
+  } catch (const env::InputError& e) {
+    return e.field();
+  }
+  return "";
+}
+
 TEST(MbpPlanner, FliesTheFirstTenMetresOfTheBestBranchWithinTheLimitsAndBrakesSafely) {
   const testing::MbpHall hall(-1.0, 14.0);  // unknown beyond x = 14
   MbpPlanner planner{MbpParams{}};
@@ -124,23 +135,37 @@ TEST(MbpPlanner, WithNoBranchWhileMovingItBrakesAtTheEndOfTheSegmentThenHoldsAnd
       << last.message;
 }
 
+// Two planning cycles at rest in the hall with max_failed_cycles 2: the first holds, the second
+// is the episode's last.
+struct TwoCyclesAtRest {
+  PlanResult hold;
+  MbpPlanner::CycleRecord first;
+  PlanResult last;
+};
+TwoCyclesAtRest twoCyclesAtRest(MbpParams params, const testing::MbpHall& hall) {
+  params.max_failed_cycles = 2;
+  MbpPlanner planner{params};
+  planner.setup(hall.context);
+  const env::VehicleState s = at({4.25, 4.25, 2.25});
+  TwoCyclesAtRest run;
+  run.hold = planner.plan({s, hall.map, 0.0, nullptr});
+  run.first = planner.lastCycle();
+  run.last = planner.plan({s, hall.map, 1.0, nullptr});
+  return run;
+}
+
 // "Nothing informative left" and "every candidate infeasible" are different endings: a tree
 // whose branches see unknown cells but all fail a braking test is infeasible...
 TEST(MbpPlanner, PositiveBranchesThatAllFailBrakingEndNoFeasibleMove) {
   const testing::MbpHall hall(-1.0, 14.0);
   MbpParams p;
   p.braking_deceleration = 0.1;  // 31 m to stop from 2.5 m/s: no stop fits the hall
-  p.max_failed_cycles = 2;
-  MbpPlanner planner{p};
-  planner.setup(hall.context);
-  const env::VehicleState s = at({4.25, 4.25, 2.25});
-  const PlanResult hold = planner.plan({s, hall.map, 0.0, nullptr});
-  ASSERT_EQ(hold.status, PlanStatus::recovery) << hold.message;
-  EXPECT_GT(planner.lastCycle().positive_branches, 0u);
-  EXPECT_GT(planner.lastCycle().braking_rejected, 0u);
-  const PlanResult last = planner.plan({s, hall.map, 1.0, nullptr});
-  EXPECT_EQ(last.status, PlanStatus::no_feasible_move);
-  EXPECT_NE(last.message.find("fails a braking test"), std::string::npos) << last.message;
+  const TwoCyclesAtRest run = twoCyclesAtRest(p, hall);
+  ASSERT_EQ(run.hold.status, PlanStatus::recovery) << run.hold.message;
+  EXPECT_GT(run.first.positive_branches, 0u);
+  EXPECT_GT(run.first.braking_rejected, 0u);
+  EXPECT_EQ(run.last.status, PlanStatus::no_feasible_move);
+  EXPECT_NE(run.last.message.find("fails a braking test"), std::string::npos) << run.last.message;
 }
 
 // ...while a fully known world is complete: branches that see nothing (free space scored 0)...
@@ -149,17 +174,12 @@ TEST(MbpPlanner, BranchesThatSeeNothingEndNoInformativeMove) {
   hall.context = testing::mbpContext({0, 0, 0}, {20, 8, 4});
   MbpParams p;
   p.gain_free = 0.0;
-  p.max_failed_cycles = 2;
-  MbpPlanner planner{p};
-  planner.setup(hall.context);
-  const env::VehicleState s = at({4.25, 4.25, 2.25});
-  const PlanResult hold = planner.plan({s, hall.map, 0.0, nullptr});
-  ASSERT_EQ(hold.status, PlanStatus::recovery) << hold.message;
-  EXPECT_GT(planner.lastCycle().nodes.size(), 1u);
-  EXPECT_EQ(planner.lastCycle().positive_branches, 0u);
-  const PlanResult last = planner.plan({s, hall.map, 1.0, nullptr});
-  EXPECT_EQ(last.status, PlanStatus::no_informative_move);
-  EXPECT_EQ(last.message, "no branch with a positive gain");
+  const TwoCyclesAtRest run = twoCyclesAtRest(p, hall);
+  ASSERT_EQ(run.hold.status, PlanStatus::recovery) << run.hold.message;
+  EXPECT_GT(run.first.nodes.size(), 1u);
+  EXPECT_EQ(run.first.positive_branches, 0u);
+  EXPECT_EQ(run.last.status, PlanStatus::no_informative_move);
+  EXPECT_EQ(run.last.message, "no branch with a positive gain");
 }
 
 // ...and, at the defaults, flies a few zero-unknown cycles, then finds no frontier left.
@@ -207,13 +227,7 @@ TEST(MbpPlanner, SetupRefusesBrakingTestsOfOverAThousandStates) {
   MbpParams slow;
   slow.braking_deceleration = 0.1;
   slow.braking_step = 0.001;  // each within its own bound
-  MbpPlanner planner{slow};
-  try {
-    planner.setup(hall.context);
-    ADD_FAILURE() << "accepted";
-  } catch (const env::InputError& e) {
-    EXPECT_EQ(e.field(), "braking_step") << e.what();
-  }
+  EXPECT_EQ(setupErrorField(slow, hall.context), "braking_step");
   MbpPlanner defaults{MbpParams{}};
   EXPECT_NO_THROW(defaults.setup(hall.context));
 }
@@ -226,13 +240,7 @@ TEST(MbpPlanner, SetupRefusesGainRaysOfOver25MillionCellsPerCycle) {
   MbpParams fine;
   fine.gain_azimuth_step_deg = 0.1;
   fine.gain_elevation_step_deg = 0.1;
-  MbpPlanner planner{fine};
-  try {
-    planner.setup(hall.context);
-    ADD_FAILURE() << "accepted";
-  } catch (const env::InputError& e) {
-    EXPECT_EQ(e.field(), "gain_azimuth_step_deg") << e.what();
-  }
+  EXPECT_EQ(setupErrorField(fine, hall.context), "gain_azimuth_step_deg");
   EXPECT_EQ(maxTreeVertices(MbpParams{}), 15.0 * 16.0 * 3.0);  // the published tree: 720
 }
 
@@ -242,13 +250,7 @@ TEST(MbpPlanner, SetupRefusesAnUnknownRadiusBelowTheVehicleRadius) {
   const testing::MbpHall hall;  // vehicle radius 0.35
   MbpParams small;
   small.unknown_radius = 0.25;
-  MbpPlanner planner{small};
-  try {
-    planner.setup(hall.context);
-    ADD_FAILURE() << "accepted";
-  } catch (const env::InputError& e) {
-    EXPECT_EQ(e.field(), "unknown_radius") << e.what();
-  }
+  EXPECT_EQ(setupErrorField(small, hall.context), "unknown_radius");
   for (const double fine : {0.0, 0.35, 0.7}) {
     MbpParams p;
     p.unknown_radius = fine;

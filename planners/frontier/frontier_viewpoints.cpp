@@ -76,7 +76,6 @@ ViewpointSearch findViewpoints(const FrontierCluster& cluster, const env::Occupa
           }
           if (seen > best.visible) best = {p, yaw, seen};
         }
-        search.best_visible = std::max(search.best_visible, best.visible);
         if (best.visible > params.min_visible_cells) search.viewpoints.push_back(best);
       }
     }

@@ -24,7 +24,6 @@ struct ViewpointSearch {
   std::vector<Viewpoint> viewpoints;      // best first (visible, then sampling order)
   std::uint64_t positions_evaluated = 0;  // ring positions tested for validity
   std::uint64_t positions_valid = 0;      // of them, in known free space with the clearance
-  int best_visible = 0;                   // most cluster cells one valid position sees
   bool used_fallback_rings = false;       // none on the main rings: the fallback ones were tried
   std::uint64_t rays_cast = 0;            // line-of-sight tests
   std::uint64_t map_lookups = 0;          // cells the rays queried

@@ -10,11 +10,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=${1:-60}
 build_dir=${2:-"$root/build-fuzz"}
 shift $(($# > 2 ? 2 : $#))
-# target:corpus folder under tests/fuzz/corpus; the dictionary is tests/fuzz/<target>.dict.
-all=(scenario_yaml:scenario sdf_world:sdf planner_params:planner_params suite_file:suite
-  waypoint_csv:waypoints plan_snapshot:snapshot)
+source "$root/scripts/fuzz_targets.sh"
 targets=()
-for pair in "${all[@]}"; do
+for pair in "${fuzz_targets[@]}"; do
   if (($# == 0)) || [[ " $* " == *" ${pair%%:*} "* ]]; then targets+=("$pair"); fi
 done
 compiler=$(command -v clang++-14 || command -v clang++)
@@ -27,11 +25,8 @@ for pair in "${targets[@]}"; do
   target=${pair%%:*}
   corpus=${pair##*:}
   mkdir -p "$build_dir/corpus_$target"
-  # -rss_limit_mb and -timeout turn a memory blow-up or a hang into a finding too. A planning
-  # cycle runs about 200x slower in this build than in Release (an mbp cycle of 0.2 s took 43 s),
-  # so planner_params gets 120 s: about 0.6 s of a Release cycle.
-  timeout=20
-  [[ $target == planner_params ]] && timeout=120
+  # -rss_limit_mb and -timeout turn a memory blow-up or a hang into a finding too.
+  timeout=$(fuzz_timeout "$target")
   "$build_dir/${target}_fuzz" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 \
     -dict="$root/tests/fuzz/$target.dict" -print_final_stats=1 \
     -artifact_prefix="$build_dir/${target}_" \

@@ -10,19 +10,21 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 target=${1:?target, e.g. waypoint_csv}
 budget=${2:?CPU seconds, e.g. 1800}
 build_dir=${3:-"$root/build-fuzz"}
-declare -A seeds=([scenario_yaml]=scenario [sdf_world]=sdf [planner_params]=planner_params
-  [suite_file]=suite [waypoint_csv]=waypoints [plan_snapshot]=snapshot)
-if [[ -z ${seeds[$target]:-} || ! -x $build_dir/${target}_fuzz ]]; then
+source "$root/scripts/fuzz_targets.sh"
+corpus=""
+for pair in "${fuzz_targets[@]}"; do
+  [[ ${pair%%:*} == "$target" ]] && corpus=${pair##*:}
+done
+if [[ -z $corpus || ! -x $build_dir/${target}_fuzz ]]; then
   echo "fuzz_cpu_budget.sh: no target '$target' in $build_dir (run scripts/fuzz.sh first)" >&2
   exit 2
 fi
-timeout=20 # as scripts/fuzz.sh: planner_params gets 120 s (a cycle is ~200x slower here)
-[[ $target == planner_params ]] && timeout=120
+timeout=$(fuzz_timeout "$target")
 mkdir -p "$build_dir/corpus_$target"
 "$build_dir/${target}_fuzz" -max_total_time=86400 -timeout="$timeout" -rss_limit_mb=2048 \
   -dict="$root/tests/fuzz/$target.dict" -print_final_stats=1 \
   -artifact_prefix="$build_dir/${target}_" \
-  "$build_dir/corpus_$target" "$root/tests/fuzz/corpus/${seeds[$target]}" &
+  "$build_dir/corpus_$target" "$root/tests/fuzz/corpus/$corpus" &
 pid=$!
 ticks=$(getconf CLK_TCK)
 while kill -0 "$pid" 2>/dev/null; do

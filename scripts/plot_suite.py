@@ -12,6 +12,7 @@ Usage: plot_suite.py DIR. `peacock-bench suite report DIR --plots` calls it afte
 DIR/plots/data/ (each group's median-duration episode and its occupied cells)."""
 import csv
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -130,6 +131,17 @@ def height_map(cells):
     return top, extent
 
 
+def map_bounds_xy(record):
+    """(xmin, xmax, ymin, ymax) of the scenario's map_bounds, from the resolved scenario that
+    episode.json records (its own emitter writes them on one line), or None."""
+    text = record.get("scenario", {}).get("resolved_yaml", "")
+    found = re.search(r"^map_bounds: \{min: \[([^\]]*)\], max: \[([^\]]*)\]\}", text, re.M)
+    if not found:
+        return None
+    lo, hi = ([float(v) for v in group.split(",")] for group in found.groups())
+    return lo[0], hi[0], lo[1], hi[1]
+
+
 def plot_maps(root, episodes):
     index_file = root / "plots" / "data" / "median_episodes.csv"
     if not index_file.exists():
@@ -159,8 +171,13 @@ def plot_maps(root, episodes):
             ax.set_xlabel("x (m)")
             ax.set_ylabel("y (m)")
             ax.legend(fontsize=8, loc="upper right")
-        # One extent for every panel (the union of the maps), so the panels compare.
-        spans = [height_map(c)[1] for c in cells if len(c)]
+        # One extent for every panel, so the panels compare: the scenario's map bounds (the
+        # same for both modes), else the union of the maps (a map that covers a corner only
+        # gave squashed panels and a clipped colour-bar label).
+        records = {str(e["dir"].name): e["record"] for e in episodes}
+        spans = [map_bounds_xy(records.get(r["episode"], {})) for r in chosen]
+        if not spans or None in spans:
+            spans = [height_map(c)[1] for c in cells if len(c)]
         if spans:
             for ax in list(axes.flat)[:len(chosen)]:
                 ax.set_xlim(min(e[0] for e in spans), max(e[1] for e in spans))

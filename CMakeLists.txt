@@ -25,6 +25,10 @@ find_package(embree 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)  # header-only: reading episode.json back
+# SLEEF (libsleef-dev) has no CMake package: its deterministic pure-C kernels stand in for
+# glibc's CPU-dispatched libm (env/pinned_libm.cpp).
+find_path(SLEEF_INCLUDE_DIR sleef.h REQUIRED)
+find_library(SLEEF_LIBRARY sleef REQUIRED)
 
 set(PEACOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
     -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2
@@ -33,6 +37,9 @@ set(PEACOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-
 if(PEACOCK_WERROR)
   list(APPEND PEACOCK_WARNINGS -Werror)
 endif()
+# Same bits on every host (README "Determinism"): no fused multiply-add contraction, whatever
+# -march a user adds; the default x86-64 baseline has no FMA to contract to anyway.
+add_compile_options(-ffp-contract=off)
 if(PEACOCK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   # ASan instrumentation makes GCC 12 report false -Wmaybe-uninitialized inside libstdc++'s
@@ -57,6 +64,20 @@ target_include_directories(peacock_third_party SYSTEM INTERFACE
 target_link_libraries(peacock_third_party INTERFACE
   Eigen3::Eigen ${OCTOMAP_LIBRARIES} fcl sdformat12::sdformat12 embree yaml-cpp)
 
+# Every executable takes env/pinned_libm.cpp as an object (peacock_executable below): its sin,
+# exp, pow, ... interpose glibc's CPU-dispatched ones for our code and every library loaded.
+add_library(peacock_pinned_libm OBJECT env/pinned_libm.cpp)
+target_include_directories(peacock_pinned_libm SYSTEM PRIVATE ${SLEEF_INCLUDE_DIR})
+target_compile_options(peacock_pinned_libm PRIVATE ${PEACOCK_WARNINGS} -fno-builtin)
+target_link_libraries(peacock_pinned_libm INTERFACE ${SLEEF_LIBRARY} ${CMAKE_DL_LIBS})
+
+# An executable of the project: warnings, and the pinned libm linked in.
+function(peacock_executable name)
+  add_executable(${name} ${ARGN})
+  target_compile_options(${name} PRIVATE ${PEACOCK_WARNINGS})
+  target_link_libraries(${name} PRIVATE peacock_pinned_libm)
+endfunction()
+
 # The commit in every result's build info is read at build time (cmake/git_commit.cmake), so a
 # build after a commit names that commit without reconfiguring.
 set(PEACOCK_GIT_COMMIT_HEADER ${PROJECT_BINARY_DIR}/generated/peacock_git_commit.hpp)
@@ -68,7 +89,7 @@ add_custom_target(peacock_git_commit ALL COMMAND ${PEACOCK_GIT_COMMIT_COMMAND}
 
 function(peacock_library name)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARGN})
-  list(FILTER sources EXCLUDE REGEX "(_bench|_main)\\.cpp$")
+  list(FILTER sources EXCLUDE REGEX "(_bench|_main|pinned_libm)\\.cpp$")
   if(NOT sources)  # a folder whose first source has not landed yet
     set(sources ${PROJECT_BINARY_DIR}/${name}_empty.cpp)
     file(WRITE ${sources} "")
@@ -96,14 +117,12 @@ target_include_directories(peacock_metrics PRIVATE ${PROJECT_BINARY_DIR}/generat
 peacock_library(peacock_runner ${PROJECT_SOURCE_DIR}/bench/*.cpp)
 target_link_libraries(peacock_runner PUBLIC peacock_planners peacock_metrics CLI11::CLI11)
 
-add_executable(peacock-bench bench/peacock_bench_main.cpp)
-target_compile_options(peacock-bench PRIVATE ${PEACOCK_WARNINGS})
+peacock_executable(peacock-bench bench/peacock_bench_main.cpp)
 target_link_libraries(peacock-bench PRIVATE peacock_runner)
 
 file(GLOB microbench_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*_bench.cpp)
 if(microbench_sources)
-  add_executable(peacock_microbench ${microbench_sources})
-  target_compile_options(peacock_microbench PRIVATE ${PEACOCK_WARNINGS})
+  peacock_executable(peacock_microbench ${microbench_sources})
   target_link_libraries(peacock_microbench PRIVATE peacock_runner benchmark::benchmark_main)
 endif()
 
@@ -113,8 +132,7 @@ include(GoogleTest)
 foreach(folder env planners metrics bench)
   file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${folder}/*_test.cpp)
   if(test_sources)
-    add_executable(${folder}_tests ${test_sources})
-    target_compile_options(${folder}_tests PRIVATE ${PEACOCK_WARNINGS})
+    peacock_executable(${folder}_tests ${test_sources})
     target_link_libraries(${folder}_tests PRIVATE peacock_runner GTest::gtest_main GTest::gmock)
     target_compile_definitions(${folder}_tests PRIVATE
       PEACOCK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
@@ -129,8 +147,7 @@ if(PEACOCK_FUZZ)
   file(GLOB fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/*_fuzz.cpp)
   foreach(source ${fuzz_sources})
     get_filename_component(name ${source} NAME_WE)
-    add_executable(${name} ${source})
-    target_compile_options(${name} PRIVATE ${PEACOCK_WARNINGS})
+    peacock_executable(${name} ${source})
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
     # peacock_runner brings the planners and bench/ loaders; the env-only targets link it too.
     target_link_libraries(${name} PRIVATE peacock_runner)

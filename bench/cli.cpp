@@ -23,12 +23,15 @@
 #include "bench/suite_report_files.hpp"
 #include "bench/suite_runner.hpp"
 #include "bench/waypoint_path.hpp"
+#include "env/embree_isa_probe.hpp"
 #include "env/input_error.hpp"
+#include "env/libm_probe.hpp"
 #include "env/resource_limits.hpp"
 #include "env/scenario.hpp"
 #include "env/yaml_fields.hpp"
 #include "metrics/atomic_file.hpp"
 #include "metrics/build_info.hpp"
+#include "metrics/host_info.hpp"
 #include "metrics/scenario_yaml.hpp"
 #include "metrics/suite_compare.hpp"
 #include "metrics/suite_episode.hpp"
@@ -412,10 +415,25 @@ int suiteBaselineCommand(const std::string& dir, const std::string& file, std::o
   return 0;
 }
 
-int suiteCompareCommand(const std::string& dir, const std::string& file, std::ostream& out) {
-  const metrics::BaselineComparison c = metrics::compareToBaseline(allEpisodes(dir), file);
+int suiteCompareCommand(const std::string& dir, const std::string& file, bool exact,
+                        std::ostream& out) {
+  const metrics::BaselineComparison c = metrics::compareToBaseline(allEpisodes(dir), file, exact);
   out << c.report;
   return c.regressions == 0 ? 0 : 1;
+}
+
+// The host record, and with `probe` the hashes scripts/host_emulation.sh checks.
+int hostCommand(bool probe, std::ostream& out) {
+  const metrics::HostInfo host = metrics::currentHostInfo();
+  out << "cpu_model: " << host.cpu_model << "\nisa_level: " << host.isa_level
+      << "\nembree_isa: " << host.embree_isa << "\nglibc_tunables: " << host.glibc_tunables
+      << "\nlibm: " << host.libm << "\n";
+  if (!probe) return 0;
+  out << "embree_native_hash: " << env::embreeNativeHitHash()
+      << "\nembree_exact_hash: " << env::exactSceneHitHash()
+      << "\nlibm_glibc_hash: " << env::libmProbeHash(env::LibmSource::glibc)
+      << "\nlibm_process_hash: " << env::libmProbeHash(env::LibmSource::process) << "\n";
+  return 0;
 }
 
 }  // namespace
@@ -530,6 +548,15 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
       "compare", "compare DIR with a baseline: exit 1 on a regression, 2 on bad input");
   suite_compare->add_option("dir", compare_dir, "results folder")->required();
   suite_compare->add_option("baseline", compare_file, "baseline JSON")->required();
+  bool compare_exact = false;
+  suite_compare->add_flag("--exact", compare_exact,
+                          "every difference is a regression: any metric, any map hash");
+
+  bool host_probe = false;
+  CLI::App* host = app.add_subcommand(
+      "host", "print this host's record (CPU, x86-64 level, Embree ISA, libm) as results keep it");
+  host->add_flag("--probe", host_probe,
+                 "also print the ISA probe hashes (scripts/host_emulation.sh reads them)");
 
   EpisodeJob episode_job;
   std::string episode_out;
@@ -551,9 +578,9 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
 
   // CLI11 reads an unknown first word as an extra argument ("A subcommand is required").
   if (!args.empty() && !args.front().starts_with("-") && args.front() != "fly" &&
-      args.front() != "run" && args.front() != "suite") {
+      args.front() != "run" && args.front() != "suite" && args.front() != "host") {
     err << "peacock-bench: unknown command '" << args.front()
-        << "' (expected fly, run or suite; see --help)\n";
+        << "' (expected fly, run, suite or host; see --help)\n";
     return env::kBadInputExitStatus;
   }
   std::vector<std::string> reversed(args.rbegin(), args.rend());
@@ -579,7 +606,8 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
       return 0;
     }
     if (*suite_baseline) return suiteBaselineCommand(baseline_dir, baseline_file, out);
-    if (*suite_compare) return suiteCompareCommand(compare_dir, compare_file, out);
+    if (*suite_compare) return suiteCompareCommand(compare_dir, compare_file, compare_exact, out);
+    if (*host) return hostCommand(host_probe, out);
     if (*suite_episode) {
       episode_job.out = episode_out;
       return suiteEpisodeCommand(episode_job, err);

@@ -163,10 +163,11 @@ std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::
                                       nowUtc()};
   for (const metrics::OmplExperimentLog& log : metrics::omplBenchmarkLogs(episodes, header))
     metrics::writeFileAtomically(dir / ("ompl_benchmark." + safeName(log.name) + ".log"), log.text);
-  metrics::writeFileAtomically(dir / "build.txt", "git_commit: " + build.git_commit +
-                                                      "\ncompiler: " + build.compiler +
-                                                      "\nbuild_type: " + build.build_type +
-                                                      "\nlibraries: " + build.libraries + "\n");
+  metrics::writeFileAtomically(dir / "build.txt",
+                               "git_commit: " + build.git_commit + "\ncompiler: " + build.compiler +
+                                   "\nbuild_type: " + build.build_type +
+                                   "\nlibraries: " + build.libraries +
+                                   "\nhost: " + metrics::hostSummary(build.host) + "\n");
   if (plots) {
     const std::string python = plottingPython();
     if (python.empty()) {

@@ -35,6 +35,7 @@ BuildInfo currentBuildInfo() {
       "." + std::to_string(EIGEN_MINOR_VERSION) + ", ompl " + std::to_string(OMPL_MAJOR_VERSION) +
       "." + std::to_string(OMPL_MINOR_VERSION) + "." + std::to_string(OMPL_PATCH_VERSION) +
       ", fcl " FCL_VERSION ", sdformat " SDF_VERSION_FULL ", embree " RTC_VERSION_STRING;
+  info.host = currentHostInfo();
   return info;
 }
 

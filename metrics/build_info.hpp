@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "metrics/host_info.hpp"
+
 namespace peacock::metrics {
 
 /// Reproducibility facts of this build.
@@ -10,6 +12,7 @@ struct BuildInfo {
   std::string compiler;
   std::string build_type;
   std::string libraries;
+  HostInfo host;  // the machine of this run: recorded, never an input (README "Determinism")
 };
 
 BuildInfo currentBuildInfo();

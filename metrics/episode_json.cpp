@@ -42,6 +42,7 @@ std::string episodeJson(const EpisodeRecord& r, const BuildInfo& build) {
   json.key("build_type").value(build.build_type);
   json.key("libraries").value(build.libraries);
   json.endObject();
+  writeHostJson(json, build.host);
 
   json.key("status").value(r.status);
   json.key("status_detail").value(r.status_detail);

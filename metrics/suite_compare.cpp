@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "env/input_error.hpp"
@@ -31,12 +32,45 @@ struct Entry {
   bool has_metrics = false;
 };
 
-std::map<std::string, Entry> readBaseline(const std::filesystem::path& file) {
+// The baseline's host record, or nullopt for a baseline written before hosts were recorded.
+std::optional<HostInfo> readHost(const json& doc) {
+  if (!doc.contains("host")) return std::nullopt;
+  const json& h = doc.at("host");
+  HostInfo host;
+  host.cpu_model = h.at("cpu_model").get<std::string>();
+  host.isa_level = h.at("isa_level").get<std::string>();
+  host.embree_isa = h.at("embree_isa").get<std::string>();
+  host.glibc_tunables = h.at("glibc_tunables").get<std::string>();
+  host.libm = h.at("libm").get<std::string>();
+  return host;
+}
+
+// The report's first line: which hosts made the baseline and this run.
+std::string hostLine(const std::optional<HostInfo>& baseline_host, const HostInfo& now) {
+  if (!baseline_host)
+    return "Host: the baseline records none; this run: " + hostSummary(now) + ".\n";
+  const HostInfo& b = *baseline_host;
+  const bool same = b.cpu_model == now.cpu_model && b.isa_level == now.isa_level &&
+                    b.embree_isa == now.embree_isa && b.glibc_tunables == now.glibc_tunables &&
+                    b.libm == now.libm;
+  if (same) return "Host: the same as the baseline's (" + hostSummary(now) + ").\n";
+  return "Host: DIFFERENT from the baseline's; results must still be identical (README "
+         "\"Determinism\"). Baseline: " +
+         hostSummary(b) + ". This run: " + hostSummary(now) + ".\n";
+}
+
+struct Baseline {
+  std::map<std::string, Entry> entries;
+  std::optional<HostInfo> host;
+};
+
+Baseline readBaseline(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw env::InputError(file.string(), 0, "baseline", "file not found");
   std::stringstream text;
   text << in.rdbuf();
-  std::map<std::string, Entry> entries;
+  Baseline baseline;
+  std::map<std::string, Entry>& entries = baseline.entries;
   try {
     const json doc = json::parse(text.str());
     if (doc.at("schema").get<std::string>() != "peacock-bench/baseline/1")
@@ -54,10 +88,11 @@ std::map<std::string, Entry> readBaseline(const std::filesystem::path& file) {
       }
       entries[e.at("id").get<std::string>()] = entry;
     }
+    baseline.host = readHost(doc);
   } catch (const json::exception& e) {
     throw env::InputError(file.string(), 0, "baseline", std::string("not a baseline: ") + e.what());
   }
-  return entries;
+  return baseline;
 }
 
 }  // namespace
@@ -95,6 +130,7 @@ std::string baselineJson(const std::vector<SuiteEpisode>& episodes, const BuildI
   w.key("build_type").value(build.build_type);
   w.key("libraries").value(build.libraries);
   w.endObject();
+  writeHostJson(w, build.host);
   w.key("episodes").beginArray();
   for (const SuiteEpisode& e : episodes) {
     w.beginObject();
@@ -114,14 +150,19 @@ std::string baselineJson(const std::vector<SuiteEpisode>& episodes, const BuildI
 }
 
 BaselineComparison compareToBaseline(const std::vector<SuiteEpisode>& episodes,
-                                     const std::filesystem::path& baseline_file) {
-  const std::map<std::string, Entry> baseline = readBaseline(baseline_file);
+                                     const std::filesystem::path& baseline_file, bool exact) {
+  const Baseline read = readBaseline(baseline_file);
+  const std::map<std::string, Entry>& baseline = read.entries;
   BaselineComparison c;
   std::string rows;
   const auto row = [&](const std::string& id, const std::string& what, const std::string& old_value,
                        const std::string& new_value, const std::string& change, bool regression) {
     rows += "| " + id + " | " + what + " | " + old_value + " | " + new_value + " | " + change +
-            " | " + (regression ? "REGRESSION" : "within tolerance") + " |\n";
+            " | " +
+            (regression           ? "REGRESSION"
+             : what == "map_hash" ? "information"
+                                  : "within tolerance") +
+            " |\n";
     c.regressions += regression ? 1 : 0;
   };
   std::map<std::string, const SuiteEpisode*> by_id;
@@ -142,6 +183,10 @@ BaselineComparison compareToBaseline(const std::vector<SuiteEpisode>& episodes,
     }
     if (!old.has_metrics || !e.has_metrics) continue;
     c.identical_maps += old.map_hash == e.record.map_hash ? 1 : 0;
+    if (old.map_hash != e.record.map_hash) {
+      row(e.id, "map_hash", std::to_string(old.map_hash), std::to_string(e.record.map_hash), "",
+          exact);
+    }
     for (const BaselineMetric& m : baselineMetrics()) {
       const double before = old.values.at(m.name);
       const double after = m.value(e.record);
@@ -155,16 +200,18 @@ BaselineComparison compareToBaseline(const std::vector<SuiteEpisode>& episodes,
       const double relative = change / std::max(std::abs(before), 1e-12);
       row(e.id, m.name, fixed(before), fixed(after),
           (after > before ? "+" : "-") + fixed(100.0 * relative) + "%",
-          change > m.absolute_tolerance && change > m.relative_tolerance * std::abs(before));
+          exact ||
+              (change > m.absolute_tolerance && change > m.relative_tolerance * std::abs(before)));
     }
   }
-  c.report = rows.empty() ? "Nothing moved.\n"
-                          : "| Episode | Metric | Baseline | Now | Change | Verdict |\n"
-                            "|---|---|---:|---:|---:|---|\n" +
-                                rows;
+  c.report = hostLine(read.host, currentHostInfo());
+  c.report += rows.empty() ? "Nothing moved.\n"
+                           : "| Episode | Metric | Baseline | Now | Change | Verdict |\n"
+                             "|---|---|---:|---:|---:|---|\n" +
+                                 rows;
   c.report += "\n" + std::to_string(c.compared) + " episodes compared, " +
               std::to_string(c.regressions) + " regressions; map hashes identical for " +
-              std::to_string(c.identical_maps) + " (information: equal only on one toolchain).\n";
+              std::to_string(c.identical_maps) + (exact ? " (exact comparison).\n" : ".\n");
   return c;
 }
 

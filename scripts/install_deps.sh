@@ -7,6 +7,8 @@ packages=(
   libeigen3-dev liboctomap-dev libompl-dev libfcl-dev
   libbenchmark-dev libgtest-dev libgmock-dev
   libsdformat-dev libembree-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  # env/pinned_libm.cpp: SLEEF's deterministic kernels in place of glibc's CPU-dispatched libm
+  libsleef-dev
   # suite report --plots (scripts/plot_suite.py) and the GNU parallel suite example
   python3-matplotlib python3-numpy parallel
   # scripts/fuzz.sh (the libFuzzer pass scripts/test.sh runs): clang 14 and its fuzzer runtime

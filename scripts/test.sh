@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs dependencies, builds, and runs every test twice: a plain Release build and an
 # ASan + UBSan build. Between the two, the regression suite is compared with
-# results/baseline.json (README "CI regression check"). Last, a short fuzz pass: every
+# results/baseline.json (README "CI regression check") and the host emulation test runs
+# (README "Determinism"). Last, a short fuzz pass: every
 # libFuzzer target (clang 14) for 40 s (README "Bad input and resource limits"); a finding
 # fails. Usage: scripts/test.sh  (from anywhere)
 set -euo pipefail
@@ -12,6 +13,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 ctest --test-dir "$root/build" --output-on-failure --parallel "$(nproc)"
 # Planner results against the committed baseline (README "CI regression check").
 "$root/scripts/regression.sh" "$root/build"
+# The same results under other hosts' Embree kernels and libm variants (README "Determinism").
+"$root/scripts/host_emulation.sh" "$root/build"
 
 "$root/scripts/build.sh" "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEACOCK_SANITIZE=ON
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \

@@ -4,8 +4,12 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "env/input_error.hpp"
 
@@ -47,13 +51,13 @@ World worldOf(std::initializer_list<Shape> shapes) {
 
 TEST(EmbreeScene, EmptyWorldHasNoHits) {
   const EmbreeScene scene(World{});
-  EXPECT_EQ(scene.triangleCount(), 0u);
+  EXPECT_EQ(scene.primitiveCount(), 0u);
   EXPECT_EQ(scene.castRay(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()), kInf);
 }
 
 TEST(EmbreeScene, BoxDistances) {
   const EmbreeScene scene(worldOf({box({10, 0, 0}, {2, 4, 6})}));
-  EXPECT_EQ(scene.triangleCount(), 12u);
+  EXPECT_EQ(scene.primitiveCount(), 1u);
   const Eigen::Vector3d o = Eigen::Vector3d::Zero();
   EXPECT_NEAR(scene.castRay(o, Eigen::Vector3d::UnitX()), 9.0, kTol);
   // t is in units of |direction|.
@@ -71,8 +75,8 @@ TEST(EmbreeScene, BoxDistances) {
 }
 
 TEST(EmbreeScene, RotatedBoxCornerIsHit) {
-  // A 2 m cube yawed 45 deg presents its vertical edge at x = 10 - sqrt(2); robust traversal
-  // must not let the ray slip between the two faces meeting there.
+  // A 2 m cube yawed 45 deg presents its vertical edge at x = 10 - sqrt(2); the ray along it
+  // must not slip between the two faces meeting there.
   const EmbreeScene scene(worldOf({box({10, 0, 0}, {2, 2, 2}, std::numbers::pi / 4)}));
   EXPECT_NEAR(scene.castRay(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()),
               10.0 - std::sqrt(2.0), kTol);
@@ -84,7 +88,7 @@ TEST(EmbreeScene, RotatedBoxCornerIsHit) {
 TEST(EmbreeScene, CylinderIsAnalytic) {
   const Eigen::Isometry3d upright(Eigen::Translation3d(5, 0, 0));
   const EmbreeScene scene(worldOf({cylinder(upright, 1.0, 2.0)}));
-  EXPECT_EQ(scene.cylinderCount(), 1u);
+  EXPECT_EQ(scene.primitiveCount(), 1u);
   const Eigen::Vector3d o = Eigen::Vector3d::Zero();
   EXPECT_NEAR(scene.castRay(o, Eigen::Vector3d::UnitX()), 4.0, kTol);
   // Near-tangent ray at y = 0.99: hits the side at x = 5 - sqrt(1 - 0.99^2); a 64-segment
@@ -119,8 +123,7 @@ TEST(EmbreeScene, SphereAndPlane) {
   side.plane_normal = Eigen::Vector3d::UnitX();
   side.plane_size = Eigen::Vector2d(10, 10);
   const EmbreeScene scene(worldOf({sphere, ground, side}));
-  EXPECT_EQ(scene.sphereCount(), 1u);
-  EXPECT_EQ(scene.triangleCount(), 4u);
+  EXPECT_EQ(scene.primitiveCount(), 3u);
   const Eigen::Vector3d o = Eigen::Vector3d::Zero();
   EXPECT_NEAR(scene.castRay(o, Eigen::Vector3d::UnitY()), 4.0, kTol);
   EXPECT_NEAR(scene.castRay(o, -Eigen::Vector3d::UnitZ()), 1.0, kTol);
@@ -165,55 +168,103 @@ TEST(EmbreeScene, PacketMatchesSingleRays) {
   }
 }
 
-// castPacket skips the cylinders for a packet that cannot reach them within t_far. The hits
-// must be those of the full scene: a cylinder just within reach (behind the camera, so never
-// hit) makes the packets traverse the full scene, one far away lets them skip it, and every ray
-// must give bit-identical t in both, and in the world without a cylinder.
-TEST(EmbreeScene, PacketsOutOfCylinderReachGiveTheFullScenesHits) {
-  const auto withCylinderAt = [](double x) {
-    return worldOf({box({10, 0, 0}, {2, 4, 6}), box({6, -5, 0}, {1, 3, 2}, 0.4),
-                    cylinder(Eigen::Isometry3d(Eigen::Translation3d(x, 0, 0)), 1.0, 3.0)});
-  };
-  const float t_far = 15.0f;
-  // Directions up to |d| = 1.2 reach 18 m: the cylinder at x = -18 (its bounding sphere
-  // 1.8 m) is within reach, the one at x = -30 is not.
-  const EmbreeScene full_traversal(withCylinderAt(-18.0));
-  const EmbreeScene culled(withCylinderAt(-30.0));
-  const EmbreeScene no_cylinder(
-      worldOf({box({10, 0, 0}, {2, 4, 6}), box({6, -5, 0}, {1, 3, 2}, 0.4)}));
-  const float org[3] = {0.1f, -0.2f, 0.3f};
-  int hits = 0;
-  for (int packet = 0; packet < 40; ++packet) {
-    float dx[16];
-    float dy[16];
-    float dz[16];
+// A fan of packets from near the origin over a scene of every primitive kind.
+struct FanScene {
+  World world = worldOf({box({10, 0, 0}, {2, 4, 6}), box({6, -5, 0}, {1, 3, 2}, 0.4),
+                         cylinder(Eigen::Isometry3d(Eigen::Translation3d(4, 4, 0)), 1.0, 3.0)});
+  FanScene() {
+    Shape ball;
+    ball.type = ShapeType::sphere;
+    ball.pose = Eigen::Translation3d(7, 2.5, 1) * Eigen::Isometry3d::Identity();
+    ball.radius = 0.7;
+    Shape ground;
+    ground.type = ShapeType::plane;
+    ground.pose = Eigen::Translation3d(0, 0, -1.5) * Eigen::Isometry3d::Identity();
+    world.shapes.push_back(ball);
+    world.shapes.push_back(ground);
+  }
+  static constexpr float kOrigin[3] = {0.1f, -0.2f, 0.3f};
+  // Packet p's ray i: yaw across the scene, pitch down onto the ground and up over the boxes.
+  static void directions(int p, float dx[16], float dy[16], float dz[16]) {
     for (int i = 0; i < 16; ++i) {
-      const double yaw = -0.9 + 0.003 * (16 * packet + i);
-      const double pitch = 0.05 * (i % 4) - 0.1;
+      const double yaw = -0.9 + 0.003 * (16 * p + i);
+      const double pitch = 0.07 * (i % 8) - 0.3;
       dx[i] = 1.0f;
       dy[i] = static_cast<float>(std::tan(yaw));
       dz[i] = static_cast<float>(std::tan(pitch));
     }
-    float t_full[16];
-    float t_culled[16];
-    float t_none[16];
-    full_traversal.castPacket(org, dx, dy, dz, 16, t_far, t_full);
-    culled.castPacket(org, dx, dy, dz, 16, t_far, t_culled);
-    no_cylinder.castPacket(org, dx, dy, dz, 16, t_far, t_none);
+  }
+  static constexpr int kPackets = 40;
+};
+
+// Every hit is the exact double-precision hit of ray_primitives, rounded to float once: the
+// same bits whatever Embree computed in float on the way.
+TEST(EmbreeScene, PacketHitsAreTheExactPrimitiveHits) {
+  const FanScene fan;
+  const EmbreeScene scene(fan.world);
+  int hits = 0;
+  for (int p = 0; p < FanScene::kPackets; ++p) {
+    float dx[16], dy[16], dz[16], t[16];
+    FanScene::directions(p, dx, dy, dz);
+    scene.castPacket(FanScene::kOrigin, dx, dy, dz, 16, 15.0f, t);
     for (int i = 0; i < 16; ++i) {
-      EXPECT_EQ(t_full[i], t_culled[i]) << packet << " " << i;
-      EXPECT_EQ(t_none[i], t_culled[i]) << packet << " " << i;
-      hits += std::isinf(t_full[i]) ? 0 : 1;
+      const Eigen::Vector3d o(FanScene::kOrigin[0], FanScene::kOrigin[1], FanScene::kOrigin[2]);
+      const Eigen::Vector3d d(dx[i], dy[i], dz[i]);
+      double nearest = kInf;
+      for (const Shape& s : fan.world.shapes) {
+        const double each = EmbreeScene(worldOf({s})).castRay(o, d, 0.0, 15.0);
+        nearest = std::min(nearest, each);
+      }
+      const float expected = std::isinf(nearest) ? std::numeric_limits<float>::infinity()
+                                                 : static_cast<float>(nearest);
+      EXPECT_EQ(t[i], expected) << p << " " << i;
+      hits += std::isinf(nearest) ? 0 : 1;
     }
   }
   EXPECT_GT(hits, 100);
-  EXPECT_LT(hits, 640);
-  // Within reach and in view, the cylinder is hit: packets are not culled there.
-  const float towards[1] = {-1.0f};
-  const float zero[1] = {0.0f};
-  float t[1];
-  full_traversal.castPacket(org, towards, zero, zero, 1, 20.0f, t);
-  EXPECT_NEAR(static_cast<double>(t[0]), 0.1 + 18.0 - std::sqrt(1.0 - 0.04), 1e-4);
+  EXPECT_LT(hits, 16 * FanScene::kPackets);
+}
+
+// The ISAs of Embree's kernels this CPU can run.
+std::vector<std::string> supportedEmbreeIsas() {
+  std::vector<std::string> isas = {"sse2"};
+  if (__builtin_cpu_supports("sse4.2")) isas.push_back("sse4.2");
+  if (__builtin_cpu_supports("avx")) isas.push_back("avx");
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) isas.push_back("avx2");
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+      __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq"))
+    isas.push_back("avx512");
+  return isas;
+}
+
+// Embree's kernels differ by ISA (scripts/host_emulation.sh shows its own float hits do); the
+// scene's hits must not.
+TEST(EmbreeScene, HitsAreTheSameUnderEveryEmbreeIsa) {
+  const FanScene fan;
+  std::vector<float> reference;
+  for (const std::string& isa : supportedEmbreeIsas()) {
+    ::setenv(EmbreeScene::kIsaVariable, isa.c_str(), 1);
+    const EmbreeScene scene(fan.world);
+    ::unsetenv(EmbreeScene::kIsaVariable);
+    std::vector<float> all;
+    for (int p = 0; p < FanScene::kPackets; ++p) {
+      float dx[16], dy[16], dz[16], t[16];
+      FanScene::directions(p, dx, dy, dz);
+      scene.castPacket(FanScene::kOrigin, dx, dy, dz, 16, 15.0f, t);
+      all.insert(all.end(), t, t + 16);
+    }
+    if (reference.empty()) reference = all;
+    EXPECT_EQ(all, reference) << "isa=" << isa;
+  }
+}
+
+TEST(EmbreeScene, DeviceConfigTakesAForcedIsaAndRefusesAnUnknownOne) {
+  ::setenv(EmbreeScene::kIsaVariable, "avx2", 1);
+  EXPECT_EQ(EmbreeScene::deviceConfig(), "threads=1,verbose=0,isa=avx2");
+  ::setenv(EmbreeScene::kIsaVariable, "avx3", 1);
+  EXPECT_THROW(EmbreeScene::deviceConfig(), std::runtime_error);
+  ::unsetenv(EmbreeScene::kIsaVariable);
+  EXPECT_EQ(EmbreeScene::deviceConfig(), "threads=1,verbose=0");
 }
 
 TEST(EmbreeScene, RejectsBadShapes) {

@@ -18,7 +18,8 @@ class SuiteCompareTest : public ::testing::Test {
  protected:
   void SetUp() override {
     file_ = peacock::testing::uniqueTempPath("peacock_baseline", ".json");
-    std::ofstream(file_) << baselineJson(base_, BuildInfo{"abc", "gcc", "Release", ""});
+    std::ofstream(file_) << baselineJson(base_,
+                                         BuildInfo{"abc", "gcc", "Release", "", currentHostInfo()});
   }
   void TearDown() override { std::filesystem::remove(file_); }
   std::vector<SuiteEpisode> base_ = {episode("A", 0, "goal_reached", 10, 100),
@@ -33,6 +34,32 @@ TEST_F(SuiteCompareTest, AnUnchangedRunPasses) {
   EXPECT_EQ(c.compared, 3u);
   EXPECT_EQ(c.identical_maps, 2u);
   EXPECT_NE(c.report.find("Nothing moved."), std::string::npos);
+}
+
+TEST_F(SuiteCompareTest, ExactFailsOnAnyChangeAndOnAMapHashTheDefaultOnlyReports) {
+  std::vector<SuiteEpisode> now = base_;
+  now[0].record.table3.duration_s += 0.001;  // far within tolerance
+  now[1].record.map_hash += 1;
+  const BaselineComparison tolerant = compareToBaseline(now, file_);
+  EXPECT_EQ(tolerant.regressions, 0u) << tolerant.report;
+  EXPECT_NE(tolerant.report.find("| A_kinematic_1 | map_hash |"), std::string::npos);
+  EXPECT_NE(tolerant.report.find("| information |"), std::string::npos) << tolerant.report;
+  const BaselineComparison exact = compareToBaseline(now, file_, true);
+  EXPECT_EQ(exact.regressions, 2u) << exact.report;
+  EXPECT_EQ(compareToBaseline(base_, file_, true).regressions, 0u);
+}
+
+TEST_F(SuiteCompareTest, TheFirstLineNamesTheHostsAndSaysWhenTheyDiffer) {
+  const BaselineComparison same = compareToBaseline(base_, file_);
+  EXPECT_EQ(same.report.rfind("Host: the same as the baseline's", 0), 0u) << same.report;
+  const BuildInfo other{"abc", "gcc", "Release", "",
+                        HostInfo{"Other CPU", "x86-64-v3", "auto", "", currentHostInfo().libm}};
+  std::ofstream(file_) << baselineJson(base_, other);
+  const BaselineComparison different = compareToBaseline(base_, file_);
+  EXPECT_EQ(different.report.rfind("Host: DIFFERENT from the baseline's", 0), 0u)
+      << different.report;
+  EXPECT_NE(different.report.find("Other CPU, x86-64-v3"), std::string::npos);
+  EXPECT_EQ(different.regressions, 0u);
 }
 
 TEST_F(SuiteCompareTest, AChangedStatusOrAMetricBeyondToleranceFails) {

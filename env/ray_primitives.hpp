@@ -1,0 +1,58 @@
+#pragma once
+
+#include <Eigen/Core>
+
+namespace peacock::env {
+
+/// Exact ray tests of the world's primitives, in double precision and plain IEEE arithmetic
+/// (no reciprocal estimates, no fused multiply-add: the project builds with -ffp-contract=off
+/// for the x86-64 baseline), so a hit distance is the same bits on every x86-64 host.
+/// EmbreeScene traverses with Embree, whose float kernels differ by the CPU's ISA and vendor,
+/// but takes every hit distance from these functions.
+///
+/// Each returns the smallest t in [t_near, t_far] at which origin + t * direction lies on the
+/// primitive's surface (in units of |direction|), or NaN when there is none. A ray that starts
+/// inside a solid meets its surface on the way out. direction need not be normalised.
+
+/// An oriented box: its frame in the world (rotation, centre) and half the edge lengths.
+struct RayBox {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d half_size = Eigen::Vector3d::Zero();
+};
+
+/// A cylinder about its frame's z axis.
+struct RayCylinder {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+  double half_length = 0.0;  // along the cylinder's local z
+};
+
+struct RaySphere {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 0.0;
+};
+
+/// A rectangle in its frame's xy plane (an SDF plane of finite extent).
+struct RayRectangle {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  // local z is the normal
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector2d half_size = Eigen::Vector2d::Zero();
+};
+
+double intersect(const RayBox& box, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                 double t_near, double t_far);
+double intersect(const RayCylinder& cylinder, const Eigen::Vector3d& origin,
+                 const Eigen::Vector3d& direction, double t_near, double t_far);
+double intersect(const RaySphere& sphere, const Eigen::Vector3d& origin,
+                 const Eigen::Vector3d& direction, double t_near, double t_far);
+double intersect(const RayRectangle& rectangle, const Eigen::Vector3d& origin,
+                 const Eigen::Vector3d& direction, double t_near, double t_far);
+
+/// Half extents of each primitive's world-axis-aligned bounding box about its centre.
+Eigen::Vector3d boundingHalfExtent(const RayBox& box);
+Eigen::Vector3d boundingHalfExtent(const RayCylinder& cylinder);
+Eigen::Vector3d boundingHalfExtent(const RayRectangle& rectangle);
+
+}  // namespace peacock::env

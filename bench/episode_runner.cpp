@@ -126,6 +126,9 @@ class Episode {
   std::vector<TraceSample> trace_;
   std::int64_t steps_per_frame_ = 1;
   double takeoff_end_s_ = 0.0;
+  // What the planner plans with (NaN until setup()).
+  planners::PlannerLimits effective_limits_{std::numeric_limits<double>::quiet_NaN(),
+                                            std::numeric_limits<double>::quiet_NaN()};
   std::string status_;
   std::string detail_;
   std::uint64_t collisions_ = 0;
@@ -253,6 +256,7 @@ EpisodeOutput Episode::run() {
 
   if (running) {
     planner_.setup(plannerContext(s_, derivedSeed(options_.seed, kPlannerStream)));
+    effective_limits_ = planner_.effectiveLimits();
     sense(takeoff.trajectory().sample(vehicle_.time()), true);  // the map at t = 0
   }
   while (running) {
@@ -315,6 +319,8 @@ EpisodeOutput Episode::run() {
   r.end_time_s = episodeTime();
   r.end_position = vehicle_.state().position;
   r.takeoff_duration_s = takeoff_end_s_;
+  r.planner_max_speed_mps = effective_limits_.max_speed;
+  r.planner_max_acceleration_mps2 = effective_limits_.max_acceleration;
   r.collisions = collisions_;
   flight_.finish(r, out.timing);
   mapping_.finish(r, out.timing);  // after flight_: it needs duration and length

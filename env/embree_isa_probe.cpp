@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "env/embree_packet.hpp"
 #include "env/embree_scene.hpp"
 
 namespace peacock::env {
@@ -81,30 +82,11 @@ std::uint64_t embreeNativeHitHash() {
     rayPacket(rng, origin, dx, dy, dz);
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
-    alignas(64) RTCRayHit16 rh;
-    alignas(64) int valid[kPacket];
+    EmbreePacket packet(origin, dx.data(), dy.data(), dz.data(), kPacket, 100.0f);
+    rtcIntersect16(packet.valid, scene, &context, &packet.rays);
     for (int i = 0; i < kPacket; ++i) {
-      valid[i] = -1;
-      rh.ray.org_x[i] = origin[0];
-      rh.ray.org_y[i] = origin[1];
-      rh.ray.org_z[i] = origin[2];
-      rh.ray.dir_x[i] = dx[static_cast<std::size_t>(i)];
-      rh.ray.dir_y[i] = dy[static_cast<std::size_t>(i)];
-      rh.ray.dir_z[i] = dz[static_cast<std::size_t>(i)];
-      rh.ray.tnear[i] = 0.0f;
-      rh.ray.tfar[i] = 100.0f;
-      rh.ray.time[i] = 0.0f;
-      rh.ray.mask[i] = 0xFFFFFFFFu;
-      rh.ray.id[i] = static_cast<unsigned int>(i);
-      rh.ray.flags[i] = 0;
-      rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-    }
-    rtcIntersect16(valid, scene, &context, &rh);
-    for (int i = 0; i < kPacket; ++i) {
-      const bool hit = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;  // else u is unset
-      mix(hash, hit ? rh.ray.tfar[i] : -1.0f);
-      mix(hash, hit ? rh.hit.u[i] : -1.0f);
+      mix(hash, packet.hit(i) ? packet.rays.ray.tfar[i] : -1.0f);
+      mix(hash, packet.hit(i) ? packet.rays.hit.u[i] : -1.0f);
     }
   }
   rtcReleaseScene(scene);

@@ -12,6 +12,7 @@
 #include <string>
 #include <utility>
 
+#include "env/embree_packet.hpp"
 #include "env/input_error.hpp"
 
 namespace peacock::env {
@@ -272,27 +273,8 @@ void EmbreeScene::castPacket(const float origin[3], const float* dir_x, const fl
   context.t_near = 0.0;
   context.t_far = t_far;
   context.best.fill(kInf);
-  alignas(64) RTCRayHit16 rh;
-  alignas(64) int valid[kPacketSize];
-  for (int i = 0; i < kPacketSize; ++i) {
-    const bool active = i < count;
-    valid[i] = active ? -1 : 0;
-    rh.ray.org_x[i] = origin[0];
-    rh.ray.org_y[i] = origin[1];
-    rh.ray.org_z[i] = origin[2];
-    rh.ray.dir_x[i] = active ? dir_x[i] : 1.0f;
-    rh.ray.dir_y[i] = active ? dir_y[i] : 0.0f;
-    rh.ray.dir_z[i] = active ? dir_z[i] : 0.0f;
-    rh.ray.tnear[i] = 0.0f;
-    rh.ray.tfar[i] = t_far;
-    rh.ray.time[i] = 0.0f;
-    rh.ray.mask[i] = 0xFFFFFFFFu;
-    rh.ray.id[i] = static_cast<unsigned int>(i);
-    rh.ray.flags[i] = 0;
-    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-  }
-  rtcIntersect16(valid, scene_, &context.embree, &rh);
+  EmbreePacket packet(origin, dir_x, dir_y, dir_z, count, t_far);
+  rtcIntersect16(packet.valid, scene_, &context.embree, &packet.rays);
   for (int i = 0; i < count; ++i) {
     const double t = context.best[static_cast<std::size_t>(i)];
     t_out[i] = std::isinf(t) ? std::numeric_limits<float>::infinity() : static_cast<float>(t);

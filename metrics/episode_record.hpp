@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,10 @@ struct EpisodeRecord {
   double peak_reference_acceleration_mps2 = 0.0;
   std::uint64_t speed_limit_violations = 0;  // cycles whose reference exceeded vehicle.max_speed
   std::uint64_t acceleration_limit_violations = 0;  // ... vehicle.max_acceleration
+  // The limits the planner reported it plans with after setup() (Planner::effectiveLimits):
+  // infinity when it does not keep one, NaN when it was never set up (a take-off crash).
+  double planner_max_speed_mps = std::numeric_limits<double>::quiet_NaN();
+  double planner_max_acceleration_mps2 = std::numeric_limits<double>::quiet_NaN();
 
   // What ran, resolved: every planner parameter with its value, defaults included (YAML; ""
   // when the planner cannot list them), and every scenario value (YAML).

@@ -76,6 +76,17 @@ struct PlanResult {
   std::string message;  // why, when status is not ok
 };
 
+/// The vehicle limits a planner plans with after setup(). The harness's rule (README "Fair
+/// baselines"): at its defaults every planner plans with the scenario's vehicle.max_speed and
+/// vehicle.max_acceleration; a parameter may only lower one, in a labelled variant, and setup()
+/// refuses one above the scenario's. The runner records these in episode.json
+/// (planner.effective_limits), and PlannerLimits tests check every registered planner at its
+/// defaults. Infinity: a variant that does not keep that limit (its check switched off).
+struct PlannerLimits {
+  double max_speed = 0.0;         // m/s, the reference's peak speed
+  double max_acceleration = 0.0;  // m/s^2, the reference's peak acceleration magnitude
+};
+
 /// The interface every planner implements (Peacock, RRT, RRT*, frontier).
 /// Termination inside plan() must be by deterministic budgets (iterations, nodes), never by
 /// the wall clock.
@@ -87,6 +98,8 @@ class Planner {
   virtual void setup(const PlannerContext& context) = 0;
   /// Once per cycle.
   virtual PlanResult plan(const PlanRequest& request) = 0;
+  /// The limits it plans with; valid after setup().
+  virtual PlannerLimits effectiveLimits() const = 0;
 };
 
 }  // namespace peacock::planners

@@ -16,4 +16,6 @@ PlanResult ScriptedPlanner::plan(const PlanRequest& /*request*/) {
   return result;
 }
 
+PlannerLimits ScriptedPlanner::effectiveLimits() const { return limits_; }
+
 }  // namespace peacock::planners

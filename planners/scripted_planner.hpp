@@ -12,12 +12,17 @@ class ScriptedPlanner final : public Planner {
   explicit ScriptedPlanner(env::Trajectory path) : path_(std::move(path)) {}
 
   std::string name() const override { return "scripted"; }
-  void setup(const PlannerContext& /*context*/) override { done_ = false; }
+  void setup(const PlannerContext& context) override {
+    done_ = false;
+    limits_ = {context.max_speed, context.max_acceleration};
+  }
   PlanResult plan(const PlanRequest& request) override;
+  PlannerLimits effectiveLimits() const override;
 
  private:
   env::Trajectory path_;
   bool done_ = false;
+  PlannerLimits limits_;  // the scenario's: the `fly` command times its path within them
 };
 
 }  // namespace peacock::planners

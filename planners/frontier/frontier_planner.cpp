@@ -475,4 +475,9 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
   return finish(result);
 }
 
+PlannerLimits FrontierPlanner::effectiveLimits() const {
+  const common::MotionLimits limits = common::limitsOf(context_);
+  return {limits.max_speed, limits.max_acceleration};
+}
+
 }  // namespace peacock::planners

@@ -48,6 +48,7 @@ class FrontierPlanner final : public Planner {
   /// resolution, speed or yaw-rate limit, bad radius, invalid map bounds).
   void setup(const PlannerContext& context) override;
   PlanResult plan(const PlanRequest& request) override;
+  PlannerLimits effectiveLimits() const override;
 
   const FrontierParams& params() const { return params_; }
   /// Of the latest plan(): clusters found, and the target chosen (when a replan

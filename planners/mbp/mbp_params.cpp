@@ -81,7 +81,7 @@ std::vector<ParamProblem> validate(const MbpParams& p) {
   requireAtLeast(out, "first_level_samples", p.first_level_samples, 1);
   requireAtLeast(out, "later_level_samples", p.later_level_samples, 1);
   requireAtLeast(out, "branch_limit", p.branch_limit, 0);
-  requirePositive(out, "max_acceleration", p.max_acceleration);
+  requireNonNegative(out, "max_acceleration", p.max_acceleration);
   requireNonNegative(out, "max_vertical_acceleration", p.max_vertical_acceleration);
   requireNonNegative(out, "acceleration_cone", p.acceleration_cone);
   requireNonNegative(out, "vertical_cone", p.vertical_cone);
@@ -110,7 +110,8 @@ std::vector<ParamProblem> validate(const MbpParams& p) {
   requireNonNegative(out, "cluster_range", p.cluster_range);
   requireNonNegative(out, "min_path_length", p.min_path_length);
   requireNonNegative(out, "braking_deceleration", p.braking_deceleration);
-  // The deceleration braking uses: braking_deceleration, or max_acceleration when it is 0.
+  // The deceleration braking uses: braking_deceleration, or max_acceleration when it is 0 (and
+  // the scenario's when that is 0 too, which setup() checks).
   const bool own_deceleration = p.braking_deceleration != 0.0;
   const double deceleration = own_deceleration ? p.braking_deceleration : p.max_acceleration;
   if (std::isfinite(deceleration) && deceleration > 0.0 && deceleration < kMinBrakingDeceleration) {

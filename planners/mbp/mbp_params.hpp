@@ -21,11 +21,15 @@ struct MbpParams {
   // Levels after the first with later_level_samples children (MBParams branch_limit 4: levels
   // 2..5); deeper levels get one child per node.
   int branch_limit = 4;
-  double max_acceleration = 2.0;           // m/s^2, horizontal magnitude in [0, this] (ay_max)
+  // m/s^2, horizontal magnitude in [0, this] (ay_max). 0 = the scenario's max_acceleration,
+  // as every planner plans with (README "Fair baselines"): MBParams' 2.0 went with the
+  // authors' robot and its v_max 1.75 m/s. A value > 0 may only lower the scenario's.
+  double max_acceleration = 0.0;
   double max_vertical_acceleration = 0.3;  // m/s^2, |az| bound (az_min/az_max)
   double acceleration_cone = 1.7;          // rad, children's heading around the parent's (a_cone)
   double vertical_cone = 0.8;              // m/s^2, children's az around the parent's (mbtree.cpp)
-  // m/s, speed clip. 0 = the scenario's max_speed (MBParams v_max 1.75 was the authors' robot).
+  // m/s, speed clip. 0 = the scenario's max_speed (MBParams v_max 1.75 was the authors' robot);
+  // a value > 0 may only lower it.
   double max_speed = 0.0;
   // Steps a primitive must keep before a collision or unknown cell, else it is rejected
   // (MBParams min_edge_length 3); at the last level an unknown cell only truncates.

@@ -41,10 +41,21 @@ MbpPlanner::MbpPlanner(const MbpParams& params) : params_(params) {
 
 void MbpPlanner::setup(const PlannerContext& context) {
   context_ = context;
-  max_speed_ =
-      params_.max_speed > 0.0 ? std::min(params_.max_speed, context.max_speed) : context.max_speed;
+  // The scenario's limits unless a parameter lowers one (README "Fair baselines").
+  const auto limit = [](double configured, double scenario, const char* field) {
+    if (configured > scenario) {
+      throw env::InputError("", 0, field,
+                            "expected 0 (the scenario's " + std::to_string(scenario) +
+                                ") or at most the scenario's: a planner parameter may only lower "
+                                "a vehicle limit, got " +
+                                std::to_string(configured));
+    }
+    return configured > 0.0 ? configured : scenario;
+  };
+  max_speed_ = limit(params_.max_speed, context.max_speed, "max_speed");
+  max_acceleration_ = limit(params_.max_acceleration, context.max_acceleration, "max_acceleration");
   braking_deceleration_ =
-      params_.braking_deceleration > 0.0 ? params_.braking_deceleration : params_.max_acceleration;
+      params_.braking_deceleration > 0.0 ? params_.braking_deceleration : max_acceleration_;
   // A braking test checks a state every braking_step until rest; at the scenario's top speed
   // that is at most this many (the defaults: 2.5 m/s / 2 m/s^2 / 0.05 s = 25).
   constexpr double kMaxBrakingStates = 1000.0;
@@ -85,7 +96,7 @@ void MbpPlanner::setup(const PlannerContext& context) {
                  context.map_resolution);
   bare_check_.emplace(context.flight_volume, context.map_bounds, context.vehicle_radius,
                       unknown_radius, context.map_resolution);
-  tree_.emplace(params_, max_speed_);
+  tree_.emplace(params_, max_speed_, max_acceleration_);
   cycle_ = 0;
   current_ = env::Trajectory();
   elapsed_ = 0.0;
@@ -166,7 +177,7 @@ PlanResult MbpPlanner::reposition(PlanResult result, const PlanRequest& request)
   };
   common::MotionLimits limits = common::limitsOf(context_);
   limits.max_speed = max_speed_;
-  limits.max_acceleration = std::min(limits.max_acceleration, params_.max_acceleration);
+  limits.max_acceleration = max_acceleration_;
   constexpr int kAttempts = 3;
   int attempt = 0;
   for (; attempt < kAttempts; ++attempt) {
@@ -455,5 +466,7 @@ PlanResult MbpPlanner::fail(PlanResult result, const PlanRequest& request, bool 
   last_.held = true;
   return result;
 }
+
+PlannerLimits MbpPlanner::effectiveLimits() const { return {max_speed_, max_acceleration_}; }
 
 }  // namespace peacock::planners

@@ -32,6 +32,7 @@ class MbpPlanner final : public Planner {
   std::string name() const override { return "mbp"; }
   void setup(const PlannerContext& context) override;
   PlanResult plan(const PlanRequest& request) override;
+  PlannerLimits effectiveLimits() const override;
 
   /// What the last cycle did, for tests and benchmarks.
   struct CycleRecord {
@@ -70,7 +71,9 @@ class MbpPlanner final : public Planner {
 
   MbpParams params_;
   PlannerContext context_;
+  // The limits it plans with: the scenario's, or the parameters' when they lower them.
   double max_speed_ = 1.0;
+  double max_acceleration_ = 1.0;
   double braking_deceleration_ = 2.0;
   GainRays rays_;
   LocalCells cells_;

@@ -11,9 +11,10 @@ constexpr double kExpDirSpread = 0.1747;  // rad, mbtree.cpp: +-10 deg around th
 
 }  // namespace
 
-PrimitiveTree::PrimitiveTree(const MbpParams& params, double max_speed)
+PrimitiveTree::PrimitiveTree(const MbpParams& params, double max_speed, double max_acceleration)
     : params_(params),
       max_speed_(max_speed),
+      max_acceleration_(max_acceleration),
       steps_per_primitive_(std::max(
           1, static_cast<int>(std::floor(params.primitive_time / params.step_time + 1e-9)))) {}
 
@@ -58,7 +59,7 @@ Eigen::Vector3d PrimitiveTree::sampleChild(const TreeNode& parent, bool first, b
                                            int slot, int& exp_dir_left, double& exp_delta,
                                            double exploration_direction,
                                            std::mt19937_64& rng) const {
-  const double amax = params_.max_acceleration;
+  const double amax = max_acceleration_;
   const double azmax = params_.max_vertical_acceleration;
   std::uniform_real_distribution<double> magnitude(0.0, amax);
   if (first_level) {

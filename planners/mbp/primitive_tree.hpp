@@ -57,7 +57,7 @@ struct TreeCounts {
 /// draw is redrawn up to max_sampling_iters times per vertex (x4 on the first level).
 class PrimitiveTree {
  public:
-  PrimitiveTree(const MbpParams& params, double max_speed);
+  PrimitiveTree(const MbpParams& params, double max_speed, double max_acceleration);
 
   void build(const PrimitiveState& root, double exploration_direction, const LocalCells& cells,
              const VehicleCheck& check, std::mt19937_64& rng);
@@ -84,6 +84,7 @@ class PrimitiveTree {
 
   MbpParams params_;
   double max_speed_;
+  double max_acceleration_;  // horizontal command magnitude bound, resolved (> 0)
   int steps_per_primitive_;
   std::vector<TreeNode> nodes_;
   TreeCounts counts_;

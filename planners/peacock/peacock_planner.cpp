@@ -114,6 +114,7 @@ void PeacockPlanner::setup(const PlannerContext& context) {
   max_acceleration_ = context.max_acceleration > 0.0 && std::isfinite(context.max_acceleration)
                           ? context.max_acceleration
                           : std::numeric_limits<double>::infinity();
+  max_speed_ = context.max_speed;
   clearance_ = context.vehicle_radius + params_.safety_margin;
   brake_peak_per_unit_ = unitBrakePeakAcceleration();
   flight_volume_ = params_.flight_volume_check ? context.flight_volume : std::vector<env::Aabb>{};
@@ -279,6 +280,13 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
                    std::to_string(params_.max_consecutive_recoveries) + ": yaw in place by " +
                    std::to_string(yaw_step) + " deg";
   return result;
+}
+
+PlannerLimits PeacockPlanner::effectiveLimits() const {
+  // The speed and acceleration checks keep the limits; a variant with a check off does not.
+  constexpr double kUnkept = std::numeric_limits<double>::infinity();
+  return {params_.speed_check ? max_speed_ : kUnkept,
+          params_.acceleration_check ? max_acceleration_ : kUnkept};
 }
 
 }  // namespace peacock::planners

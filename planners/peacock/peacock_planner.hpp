@@ -40,6 +40,7 @@ class PeacockPlanner final : public Planner {
   /// (speed above max_speed, non-positive resolution with sample_spacing = 0, bad radius).
   void setup(const PlannerContext& context) override;
   PlanResult plan(const PlanRequest& request) override;
+  PlannerLimits effectiveLimits() const override;
 
   const PeacockParams& params() const { return params_; }
   bool isSetUp() const { return bunch_.has_value(); }
@@ -68,6 +69,7 @@ class PeacockPlanner final : public Planner {
   std::optional<PeacockScorer> scorer_;
   double clearance_ = 0.0;                // vehicle radius + safety margin, m
   double max_acceleration_ = 0.0;         // the context's limit (+infinity when not given)
+  double max_speed_ = 0.0;                // the context's limit
   double brake_peak_per_unit_ = 0.0;      // brake's peak acceleration x duration / speed
   std::vector<env::Aabb> flight_volume_;  // empty: no limit (or flight_volume_check off)
   ScoreResult last_score_;

@@ -432,4 +432,8 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
   return result;
 }
 
+PlannerLimits RrtPlanner::effectiveLimits() const {
+  return {limits_.max_speed, limits_.max_acceleration};
+}
+
 }  // namespace peacock::planners

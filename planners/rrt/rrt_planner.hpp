@@ -29,6 +29,7 @@ class RrtPlanner final : public Planner {
   std::string name() const override { return toString(kind_); }
   void setup(const PlannerContext& context) override;
   PlanResult plan(const PlanRequest& request) override;
+  PlannerLimits effectiveLimits() const override;
 
   /// One remembered vertex of the previous best branch.
   struct BranchNode {

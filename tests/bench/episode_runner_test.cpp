@@ -29,6 +29,9 @@ class FunctionPlanner final : public planners::Planner {
   std::string name() const override { return "function"; }
   void setup(const planners::PlannerContext& context) override { context_ = context; }
   planners::PlanResult plan(const planners::PlanRequest& request) override { return f_(request); }
+  planners::PlannerLimits effectiveLimits() const override {
+    return {context_.max_speed, context_.max_acceleration};
+  }
   planners::PlannerContext context_;
 
  private:

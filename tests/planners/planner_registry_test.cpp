@@ -4,9 +4,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <string>
 
+#include "bench/planner_context.hpp"
 #include "env/input_error.hpp"
+#include "env/scenario.hpp"
 #include "planners/frontier/frontier_planner.hpp"
 #include "planners/peacock/peacock_planner.hpp"
 
@@ -60,6 +64,63 @@ TEST(PlannerRegistry, EveryPlannersResolvedParametersReadBackToThemselves) {
     EXPECT_NO_THROW(createPlanner(name, back)) << name;
     EXPECT_EQ(back.resolvedYaml(), resolved) << name;
   }
+}
+
+// The harness's rule (README "Fair baselines"): at its defaults every registered planner plans
+// with the scenario's speed and acceleration limits, or refuses the scenario at setup with a
+// named field; it never plans with lower limits of its own.
+TEST(PlannerLimits, EveryPlannerAtItsDefaultsPlansWithTheScenariosLimits) {
+  int checked = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(PEACOCK_SOURCE_DIR) + "/env/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const env::Scenario scenario = env::loadScenario(entry.path());
+    for (const std::string& name : plannerNames()) {
+      env::YamlFields defaults(YAML::Node(), "params.yaml");
+      const std::unique_ptr<Planner> planner = createPlanner(name, defaults);
+      const std::string where = name + " on " + entry.path().filename().string();
+      try {
+        planner->setup(bench::plannerContext(scenario, 0));
+      } catch (const env::InputError& e) {
+        // Peacock's nominal 5 m/s (Table 2) above a slower scenario's limit: refused, named.
+        EXPECT_EQ(name, "peacock") << where << ": " << e.what();
+        EXPECT_EQ(e.field(), "speed") << where;
+        EXPECT_LT(scenario.max_speed, 5.0) << where;
+        continue;
+      }
+      const PlannerLimits limits = planner->effectiveLimits();
+      EXPECT_EQ(limits.max_speed, scenario.max_speed) << where;
+      EXPECT_EQ(limits.max_acceleration, scenario.max_acceleration) << where;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 5 * 6 - 1);  // every planner on the six scenarios but peacock on one
+}
+
+// A lower limit is a labelled variant's parameter, reported as such; a higher one is refused.
+TEST(PlannerLimits, AParameterMayOnlyLowerALimit) {
+  const env::Scenario maze =
+      env::loadScenario(std::string(PEACOCK_SOURCE_DIR) + "/env/scenarios/paper_maze.yaml");
+  env::YamlFields lower(YAML::Load("max_acceleration: 2.0\nmax_speed: 1.75\n"), "params.yaml");
+  const std::unique_ptr<Planner> mbp = createPlanner("mbp", lower);
+  mbp->setup(bench::plannerContext(maze, 0));
+  EXPECT_EQ(mbp->effectiveLimits().max_acceleration, 2.0);
+  EXPECT_EQ(mbp->effectiveLimits().max_speed, 1.75);
+  env::YamlFields higher(YAML::Load("max_acceleration: 12.0\n"), "params.yaml");
+  const std::unique_ptr<Planner> fast = createPlanner("mbp", higher);
+  try {
+    fast->setup(bench::plannerContext(maze, 0));
+    ADD_FAILURE() << "a max_acceleration above the scenario's was accepted";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.field(), "max_acceleration");
+  }
+  // Peacock with its checks off keeps neither limit, and says so.
+  env::YamlFields unchecked(YAML::Load("speed_check: false\nacceleration_check: false\n"),
+                            "params.yaml");
+  const std::unique_ptr<Planner> peacock = createPlanner("peacock", unchecked);
+  peacock->setup(bench::plannerContext(maze, 0));
+  EXPECT_TRUE(std::isinf(peacock->effectiveLimits().max_speed));
+  EXPECT_TRUE(std::isinf(peacock->effectiveLimits().max_acceleration));
 }
 
 TEST(PlannerRegistry, UnknownNameListsTheKnownOnes) {

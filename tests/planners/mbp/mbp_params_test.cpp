@@ -20,7 +20,7 @@ TEST(MbpParams, DefaultsAreMbplannerConfigAndValid) {
   EXPECT_EQ(p.first_level_samples, 15);
   EXPECT_EQ(p.later_level_samples, 2);
   EXPECT_EQ(p.branch_limit, 4);
-  EXPECT_EQ(p.max_acceleration, 2.0);
+  EXPECT_EQ(p.max_acceleration, 0.0);  // the scenario's (README "Fair baselines")
   EXPECT_EQ(p.acceleration_cone, 1.7);
   EXPECT_EQ(p.gain_unknown, 50.0);
   EXPECT_EQ(p.gain_free, 1.0);
@@ -52,7 +52,7 @@ std::string fieldsOf(Mutate mutate) {
 TEST(MbpParams, ValidateNamesEachBadField) {
   EXPECT_EQ(fieldsOf([](MbpParams& p) { p.levels = 0; }), "levels;");
   EXPECT_EQ(fieldsOf([](MbpParams& p) { p.step_time = 2.0; }), "step_time;");
-  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.max_acceleration = 0.0; }), "max_acceleration;");
+  EXPECT_EQ(fieldsOf([](MbpParams& p) { p.max_acceleration = -1.0; }), "max_acceleration;");
   EXPECT_EQ(fieldsOf([](MbpParams& p) { p.gain_unknown = p.gain_free = 0.0; }), "gain_unknown;");
   EXPECT_EQ(fieldsOf([](MbpParams& p) { p.max_traverse_length = -1.0; }), "max_traverse_length;");
   EXPECT_EQ(fieldsOf([](MbpParams& p) { p.braking_step = 0.0; }), "braking_step;");

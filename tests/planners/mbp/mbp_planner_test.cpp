@@ -60,7 +60,8 @@ TEST(MbpPlanner, FliesTheFirstTenMetresOfTheBestBranchWithinTheLimitsAndBrakesSa
   EXPECT_EQ(r.trajectory.sample(0.0).velocity, Eigen::Vector3d::Zero());
   const common::TrajectoryPeaks peaks = common::samplePeaks(r.trajectory, 0.01);
   EXPECT_LE(peaks.speed, 2.5 + 1e-9);
-  EXPECT_LE(peaks.acceleration, std::hypot(2.0, 0.3) + 1e-9);
+  // The scenario's acceleration limit (README "Fair baselines"), the vertical range on top.
+  EXPECT_LE(peaks.acceleration, std::hypot(hall.context.max_acceleration, 0.3) + 1e-9);
   // At most max_traverse_length (the state that crosses it included).
   double length = 0.0;
   for (std::size_t i = 1; i < cycle.executed.size(); ++i)
@@ -71,9 +72,11 @@ TEST(MbpPlanner, FliesTheFirstTenMetresOfTheBestBranchWithinTheLimitsAndBrakesSa
   LocalCells cells;
   cells.reset(hall.map, hall.context.map_bounds, 0.5);
   VehicleCheck check(hall.context.flight_volume, hall.context.map_bounds, 0.7, 0.25, 0.5);
-  EXPECT_TRUE(brakingSafe(cells, check, cycle.executed.back(), 2.0, 0.05));
+  EXPECT_TRUE(
+      brakingSafe(cells, check, cycle.executed.back(), hall.context.max_acceleration, 0.05));
   EXPECT_TRUE(brakingSafe(cells, check,
-                          cycle.nodes[static_cast<std::size_t>(cycle.best_leaf)].state, 2.0, 0.05));
+                          cycle.nodes[static_cast<std::size_t>(cycle.best_leaf)].state,
+                          hall.context.max_acceleration, 0.05));
   for (std::size_t i = 1; i < cycle.executed.size(); ++i)
     EXPECT_EQ(check.check(cells, cycle.executed[i].position), Footprint::free);
   // The best branch's score is the largest among candidates that passed.
@@ -119,7 +122,8 @@ TEST(MbpPlanner, WithNoBranchWhileMovingItBrakesAtTheEndOfTheSegmentThenHoldsAnd
   EXPECT_TRUE(planner.lastCycle().braked);
   const env::ReferenceSample stop = braking.trajectory.sample(braking.trajectory.duration());
   EXPECT_NEAR(stop.velocity.norm(), 0.0, 1e-9);
-  EXPECT_NEAR((stop.position - brakingPosition(end, 2.0, 1e9)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((stop.position - brakingPosition(end, hall.context.max_acceleration, 1e9)).norm(),
+              0.0, 1e-9);
   EXPECT_DOUBLE_EQ(braking.replan_after, braking.trajectory.duration());
   // From rest: hold, then no_feasible_move after max_failed_cycles.
   const PlanResult hold = planner.plan({at(stop.position), empty, 2.0, &stop});

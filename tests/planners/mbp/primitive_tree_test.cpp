@@ -10,6 +10,9 @@
 namespace peacock::planners {
 namespace {
 
+// mbplanner_config.yaml's ay_max, with its v_max-scale speeds: the tree's shape as MBP's.
+constexpr double kMbpAcceleration = 2.0;
+
 struct Fixture {
   testing::MbpHall hall;
   LocalCells cells;
@@ -30,7 +33,7 @@ PrimitiveState movingAt(double x) {
 
 TEST(PrimitiveTree, APrimitiveIntoAWallIsTruncatedAtItsLastFreeStateOrRejectedWhenShort) {
   Fixture f(6.0);  // wall cells x in [6, 6.5]: a 0.7 m sphere touches them from x > 5.3
-  PrimitiveTree tree(MbpParams{}, 2.5);
+  PrimitiveTree tree(MbpParams{}, 2.5, kMbpAcceleration);
   const Eigen::Vector3d a(2, 0, 0);  // at 2.5 m/s already: 0.625 m per step
   const PrimitiveRollout r = tree.rollout(movingAt(2.0), a, false, f.cells, f.check);
   EXPECT_EQ(r.end, PrimitiveEnd::truncated);
@@ -46,7 +49,7 @@ TEST(PrimitiveTree, APrimitiveIntoAWallIsTruncatedAtItsLastFreeStateOrRejectedWh
 
 TEST(PrimitiveTree, APrimitiveIntoUnknownSpaceIsTruncatedAndOnlyTheLastLevelKeepsShortOnes) {
   Fixture f(-1.0, 6.0);  // unknown from x = 6: within unknown_radius 0.25 from x >= 5.75
-  PrimitiveTree tree(MbpParams{}, 2.5);
+  PrimitiveTree tree(MbpParams{}, 2.5, kMbpAcceleration);
   const Eigen::Vector3d a(2, 0, 0);
   const PrimitiveRollout r = tree.rollout(movingAt(2.0), a, false, f.cells, f.check);
   EXPECT_EQ(r.end, PrimitiveEnd::truncated);
@@ -64,7 +67,7 @@ TEST(PrimitiveTree, APrimitiveIntoUnknownSpaceIsTruncatedAndOnlyTheLastLevelKeep
 TEST(PrimitiveTree, LevelsBranchAsMbpAndEveryStateIsFreeWithinTheLimits) {
   Fixture f;
   const MbpParams p;
-  PrimitiveTree tree(p, 2.5);
+  PrimitiveTree tree(p, 2.5, kMbpAcceleration);
   std::mt19937_64 rng(5);
   PrimitiveState root;
   root.position = Eigen::Vector3d(10.25, 4.25, 2.25);
@@ -79,7 +82,7 @@ TEST(PrimitiveTree, LevelsBranchAsMbpAndEveryStateIsFreeWithinTheLimits) {
     if (n.level == 1) ++first_level;
     const std::size_t max_children = n.level == 0 ? 15u : (n.level <= 4 ? 2u : 1u);
     EXPECT_LE(n.children.size(), max_children) << "level " << n.level;
-    EXPECT_LE(n.command.head<2>().norm(), p.max_acceleration + 1e-12);
+    EXPECT_LE(n.command.head<2>().norm(), kMbpAcceleration + 1e-12);
     EXPECT_LE(std::abs(n.command.z()), p.max_vertical_acceleration + 1e-12);
     if (n.level >= 2) {  // the heading stays in the cone around the parent's command
       const Eigen::Vector3d& pc = nodes[static_cast<std::size_t>(n.parent)].command;
@@ -124,7 +127,7 @@ TEST(PrimitiveTree, SameSeedSameTree) {
   PrimitiveState root;
   root.position = Eigen::Vector3d(10.25, 4.25, 2.25);
   auto grow = [&](std::uint64_t seed) {
-    PrimitiveTree tree(MbpParams{}, 2.5);
+    PrimitiveTree tree(MbpParams{}, 2.5, kMbpAcceleration);
     std::mt19937_64 rng(seed);
     tree.build(root, 0.3, f.cells, f.check, rng);
     std::vector<Eigen::Vector3d> ends;

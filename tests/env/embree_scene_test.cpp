@@ -42,6 +42,22 @@ Shape cylinder(const Eigen::Isometry3d& pose, double radius, double length) {
   return s;
 }
 
+Shape sphereAt(const Eigen::Vector3d& centre, double radius) {
+  Shape s;
+  s.type = ShapeType::sphere;
+  s.pose = Eigen::Translation3d(centre) * Eigen::Isometry3d::Identity();
+  s.radius = radius;
+  return s;
+}
+
+// A horizontal plane at height z (SDF planes are infinite; the scene makes a 1 km square).
+Shape groundAt(double z) {
+  Shape s;
+  s.type = ShapeType::plane;
+  s.pose = Eigen::Translation3d(0, 0, z) * Eigen::Isometry3d::Identity();
+  return s;
+}
+
 World worldOf(std::initializer_list<Shape> shapes) {
   World w;
   w.source_file = "test.world";
@@ -110,13 +126,8 @@ TEST(EmbreeScene, CylinderIsAnalytic) {
 }
 
 TEST(EmbreeScene, SphereAndPlane) {
-  Shape sphere;
-  sphere.type = ShapeType::sphere;
-  sphere.pose = Eigen::Translation3d(0, 5, 0) * Eigen::Isometry3d::Identity();
-  sphere.radius = 1.0;
-  Shape ground;
-  ground.type = ShapeType::plane;
-  ground.pose = Eigen::Translation3d(0, 0, -1) * Eigen::Isometry3d::Identity();
+  const Shape sphere = sphereAt({0, 5, 0}, 1.0);
+  const Shape ground = groundAt(-1.0);
   Shape side;  // vertical plane x = -3 facing +x, given a 10 m visual size
   side.type = ShapeType::plane;
   side.pose = Eigen::Translation3d(-3, 0, 0) * Eigen::Isometry3d::Identity();
@@ -173,15 +184,8 @@ struct FanScene {
   World world = worldOf({box({10, 0, 0}, {2, 4, 6}), box({6, -5, 0}, {1, 3, 2}, 0.4),
                          cylinder(Eigen::Isometry3d(Eigen::Translation3d(4, 4, 0)), 1.0, 3.0)});
   FanScene() {
-    Shape ball;
-    ball.type = ShapeType::sphere;
-    ball.pose = Eigen::Translation3d(7, 2.5, 1) * Eigen::Isometry3d::Identity();
-    ball.radius = 0.7;
-    Shape ground;
-    ground.type = ShapeType::plane;
-    ground.pose = Eigen::Translation3d(0, 0, -1.5) * Eigen::Isometry3d::Identity();
-    world.shapes.push_back(ball);
-    world.shapes.push_back(ground);
+    world.shapes.push_back(sphereAt({7, 2.5, 1}, 0.7));
+    world.shapes.push_back(groundAt(-1.5));
   }
   static constexpr float kOrigin[3] = {0.1f, -0.2f, 0.3f};
   // Packet p's ray i: yaw across the scene, pitch down onto the ground and up over the boxes.

@@ -57,7 +57,9 @@ for isa in "${isas[@]}"; do
   seen_native[$(field embree_native_hash <<<"$result")]=$isa
   echo "host_emulation: isa=$isa: Embree config ISA:$config; native hits $(field embree_native_hash <<<"$result"); EmbreeScene hits unchanged"
 done
-if ((${#isas[@]} > 1)); then
+# Embree's kernels with and without FMA round differently (SSE2, SSE4.2 and AVX agree here):
+# on a CPU with AVX2 some forcing must change Embree's own hits.
+if [[ " ${isas[*]} " == *" avx2 "* ]]; then
   ((${#seen_native[@]} > 1)) || fail "Embree's own kernels gave the same hits under every forced ISA"
 fi
 masked=$(probe GLIBC_TUNABLES="$glibc_mask")

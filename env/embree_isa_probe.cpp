@@ -4,12 +4,12 @@
 
 #include <Eigen/Geometry>
 #include <array>
-#include <cstring>
 #include <stdexcept>
 #include <vector>
 
 #include "env/embree_packet.hpp"
 #include "env/embree_scene.hpp"
+#include "env/probe_hash.hpp"
 
 namespace peacock::env {
 namespace {
@@ -17,24 +17,8 @@ namespace {
 constexpr int kPackets = 2048;  // of 16 rays
 constexpr int kPacket = EmbreeScene::kPacketSize;
 
-struct Xorshift {
-  std::uint64_t state = 0x9E3779B97F4A7C15ull;
-  double uniform(double lo, double hi) {
-    state ^= state << 13;
-    state ^= state >> 7;
-    state ^= state << 17;
-    return lo + (hi - lo) * (static_cast<double>(state >> 11) / 9007199254740992.0);
-  }
-};
-
-void mix(std::uint64_t& hash, float value) {
-  std::uint32_t bits = 0;
-  std::memcpy(&bits, &value, sizeof bits);
-  hash = (hash ^ bits) * 1099511628211ull;
-}
-
 // Ray k of the fixed set: from near the origin into the scene, every direction.
-void rayPacket(Xorshift& rng, float origin[3], std::array<float, kPacket>& dx,
+void rayPacket(ProbeRandom& rng, float origin[3], std::array<float, kPacket>& dx,
                std::array<float, kPacket>& dy, std::array<float, kPacket>& dz) {
   for (int a = 0; a < 3; ++a) origin[a] = static_cast<float>(rng.uniform(-1.0, 1.0));
   const Eigen::Vector3d axis =
@@ -61,7 +45,7 @@ std::uint64_t embreeNativeHitHash() {
       geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * kTriangles));
   auto* index = static_cast<unsigned int*>(rtcSetNewGeometryBuffer(
       geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned int), kTriangles));
-  Xorshift rng;
+  ProbeRandom rng(0x9E3779B97F4A7C15ull);
   for (unsigned int t = 0; t < kTriangles; ++t) {
     const Eigen::Vector3d centre(rng.uniform(-20, 20), rng.uniform(-20, 20), rng.uniform(-20, 20));
     for (unsigned int k = 0; k < 3; ++k) {
@@ -75,7 +59,7 @@ std::uint64_t embreeNativeHitHash() {
   rtcReleaseGeometry(geom);
   rtcCommitScene(scene);
 
-  std::uint64_t hash = 1469598103934665603ull;
+  ProbeHash hash;
   std::array<float, kPacket> dx{}, dy{}, dz{};
   float origin[3];
   for (int p = 0; p < kPackets; ++p) {
@@ -85,17 +69,17 @@ std::uint64_t embreeNativeHitHash() {
     EmbreePacket packet(origin, dx.data(), dy.data(), dz.data(), kPacket, 100.0f);
     rtcIntersect16(packet.valid, scene, &context, &packet.rays);
     for (int i = 0; i < kPacket; ++i) {
-      mix(hash, packet.hit(i) ? packet.rays.ray.tfar[i] : -1.0f);
-      mix(hash, packet.hit(i) ? packet.rays.hit.u[i] : -1.0f);
+      hash.add(packet.hit(i) ? packet.rays.ray.tfar[i] : -1.0f);
+      hash.add(packet.hit(i) ? packet.rays.hit.u[i] : -1.0f);
     }
   }
   rtcReleaseScene(scene);
   rtcReleaseDevice(device);
-  return hash;
+  return hash.value();
 }
 
 std::uint64_t exactSceneHitHash() {
-  Xorshift rng;
+  ProbeRandom rng(0x9E3779B97F4A7C15ull);
   World world;
   world.source_file = "embree_isa_probe";
   for (int k = 0; k < 400; ++k) {
@@ -122,16 +106,16 @@ std::uint64_t exactSceneHitHash() {
   world.shapes.push_back(ground);
   const EmbreeScene scene(world);
 
-  std::uint64_t hash = 1469598103934665603ull;
+  ProbeHash hash;
   std::array<float, kPacket> dx{}, dy{}, dz{};
   std::array<float, kPacket> t{};
   float origin[3];
   for (int p = 0; p < kPackets; ++p) {
     rayPacket(rng, origin, dx, dy, dz);
     scene.castPacket(origin, dx.data(), dy.data(), dz.data(), kPacket, 100.0f, t.data());
-    for (const float value : t) mix(hash, value);
+    for (const float value : t) hash.add(value);
   }
-  return hash;
+  return hash.value();
 }
 
 }  // namespace peacock::env

@@ -90,10 +90,7 @@ Eigen::Vector3d centreOf(const ScenePrimitive& p) {
 }
 
 Eigen::Vector3d halfExtentOf(const ScenePrimitive& p) {
-  if (const auto* s = std::get_if<RaySphere>(&p)) return Eigen::Vector3d::Constant(s->radius);
-  if (const auto* b = std::get_if<RayBox>(&p)) return boundingHalfExtent(*b);
-  if (const auto* c = std::get_if<RayCylinder>(&p)) return boundingHalfExtent(*c);
-  return boundingHalfExtent(std::get<RayRectangle>(p));
+  return std::visit([](const auto& shape) { return boundingHalfExtent(shape); }, p);
 }
 
 // Embree's intersect context, extended with each ray's nearest exact hit so far (by ray id).
@@ -103,6 +100,13 @@ struct ExactHitContext {
   double t_near = 0.0;
   double t_far = kInf;
   std::array<double, EmbreeScene::kPacketSize> best{};
+
+  ExactHitContext(double near, double far, RTCIntersectContextFlags flags)
+      : t_near(near), t_far(far) {
+    rtcInitIntersectContext(&embree);
+    embree.flags = flags;
+    best.fill(kInf);
+  }
 };
 static_assert(offsetof(ExactHitContext, embree) == 0);
 
@@ -242,11 +246,7 @@ EmbreeScene& EmbreeScene::operator=(EmbreeScene&& other) noexcept {
 
 double EmbreeScene::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                             double t_near, double t_far) const {
-  ExactHitContext context;
-  rtcInitIntersectContext(&context.embree);
-  context.t_near = t_near;
-  context.t_far = t_far;
-  context.best.fill(kInf);
+  ExactHitContext context(t_near, t_far, RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT);
   RTCRayHit rh{};
   rh.ray.org_x = static_cast<float>(origin.x());
   rh.ray.org_y = static_cast<float>(origin.y());
@@ -267,12 +267,7 @@ double EmbreeScene::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d
 
 void EmbreeScene::castPacket(const float origin[3], const float* dir_x, const float* dir_y,
                              const float* dir_z, int count, float t_far, float* t_out) const {
-  ExactHitContext context;
-  rtcInitIntersectContext(&context.embree);
-  context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  context.t_near = 0.0;
-  context.t_far = t_far;
-  context.best.fill(kInf);
+  ExactHitContext context(0.0, t_far, RTC_INTERSECT_CONTEXT_FLAG_COHERENT);
   EmbreePacket packet(origin, dir_x, dir_y, dir_z, count, t_far);
   rtcIntersect16(packet.valid, scene_, &context.embree, &packet.rays);
   for (int i = 0; i < count; ++i) {

@@ -2,10 +2,12 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <array>
-#include <cstring>
 #include <stdexcept>
 #include <string>
+
+#include "env/probe_hash.hpp"
 
 namespace peacock::env {
 namespace {
@@ -29,20 +31,6 @@ void* lookup(void* where, const char* name) {
   return symbol;
 }
 
-// xorshift64: the arguments are the same on every run and host.
-double nextUniform(std::uint64_t& state) {
-  state ^= state << 13;
-  state ^= state >> 7;
-  state ^= state << 17;
-  return static_cast<double>(state >> 11) / 9007199254740992.0;  // [0, 1)
-}
-
-void mix(std::uint64_t& hash, double value) {
-  std::uint64_t bits = 0;
-  std::memcpy(&bits, &value, sizeof bits);
-  hash = (hash ^ bits) * 1099511628211ull;  // FNV-1a over whole words
-}
-
 // An argument range each function is accurate and finite on.
 double argumentFor(const std::string& name, double u) {
   if (name == "asin" || name == "acos") return 2.0 * u - 1.0;
@@ -54,33 +42,31 @@ double argumentFor(const std::string& name, double u) {
 }  // namespace
 
 bool libmIsPinned() {
-  for (const char* name : kUnary) {
-    if (lookup(RTLD_DEFAULT, name) == lookup(glibcLibm(), name)) return false;
-  }
-  for (const char* name : kBinary) {
-    if (lookup(RTLD_DEFAULT, name) == lookup(glibcLibm(), name)) return false;
-  }
-  return true;
+  const auto pinned = [](const char* name) {
+    return lookup(RTLD_DEFAULT, name) != lookup(glibcLibm(), name);
+  };
+  return std::all_of(kUnary.begin(), kUnary.end(), pinned) &&
+         std::all_of(kBinary.begin(), kBinary.end(), pinned);
 }
 
 std::uint64_t libmProbeHash(LibmSource source) {
   void* where = source == LibmSource::glibc ? glibcLibm() : RTLD_DEFAULT;
   constexpr int kArguments = 200000;  // enough that glibc's FMA and SSE2 variants disagree
-  std::uint64_t hash = 1469598103934665603ull;
-  std::uint64_t state = 88172645463325252ull;
+  ProbeHash hash;
+  ProbeRandom random(88172645463325252ull);
   for (const char* name : kUnary) {
     const auto f = reinterpret_cast<Unary>(lookup(where, name));
-    for (int i = 0; i < kArguments; ++i) mix(hash, f(argumentFor(name, nextUniform(state))));
+    for (int i = 0; i < kArguments; ++i) hash.add(f(argumentFor(name, random.uniform())));
   }
   for (const char* name : kBinary) {
     const auto f = reinterpret_cast<Binary>(lookup(where, name));
     for (int i = 0; i < kArguments; ++i) {
-      const double x = 10.0 * nextUniform(state);
-      const double y = 10.0 * nextUniform(state) - 5.0;
-      mix(hash, f(x, y));
+      const double x = random.uniform(0.0, 10.0);
+      const double y = random.uniform(-5.0, 5.0);
+      hash.add(f(x, y));
     }
   }
-  return hash;
+  return hash.value();
 }
 
 }  // namespace peacock::env

@@ -118,6 +118,10 @@ Eigen::Vector3d boundingHalfExtent(const RayCylinder& c) {
   return extent;
 }
 
+Eigen::Vector3d boundingHalfExtent(const RaySphere& s) {
+  return Eigen::Vector3d::Constant(s.radius);
+}
+
 Eigen::Vector3d boundingHalfExtent(const RayRectangle& r) {
   return r.rotation.leftCols<2>().cwiseAbs() * r.half_size;
 }

@@ -53,6 +53,7 @@ double intersect(const RayRectangle& rectangle, const Eigen::Vector3d& origin,
 /// Half extents of each primitive's world-axis-aligned bounding box about its centre.
 Eigen::Vector3d boundingHalfExtent(const RayBox& box);
 Eigen::Vector3d boundingHalfExtent(const RayCylinder& cylinder);
+Eigen::Vector3d boundingHalfExtent(const RaySphere& sphere);
 Eigen::Vector3d boundingHalfExtent(const RayRectangle& rectangle);
 
 }  // namespace peacock::env

@@ -12,6 +12,8 @@ struct HostInfo {
   std::string embree_isa;      // PEACOCK_EMBREE_ISA if set, else "auto" (Embree picks by the CPU)
   std::string glibc_tunables;  // GLIBC_TUNABLES, "" when unset
   std::string libm;            // which implementation sin, exp, ... resolve to in this process
+
+  bool operator==(const HostInfo&) const = default;
 };
 
 HostInfo currentHostInfo();

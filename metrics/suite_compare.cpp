@@ -50,10 +50,7 @@ std::string hostLine(const std::optional<HostInfo>& baseline_host, const HostInf
   if (!baseline_host)
     return "Host: the baseline records none; this run: " + hostSummary(now) + ".\n";
   const HostInfo& b = *baseline_host;
-  const bool same = b.cpu_model == now.cpu_model && b.isa_level == now.isa_level &&
-                    b.embree_isa == now.embree_isa && b.glibc_tunables == now.glibc_tunables &&
-                    b.libm == now.libm;
-  if (same) return "Host: the same as the baseline's (" + hostSummary(now) + ").\n";
+  if (b == now) return "Host: the same as the baseline's (" + hostSummary(now) + ").\n";
   return "Host: DIFFERENT from the baseline's; results must still be identical (README "
          "\"Determinism\"). Baseline: " +
          hostSummary(b) + ". This run: " + hostSummary(now) + ".\n";

@@ -111,7 +111,7 @@ std::vector<ParamProblem> validate(const MbpParams& p) {
   requireNonNegative(out, "min_path_length", p.min_path_length);
   requireNonNegative(out, "braking_deceleration", p.braking_deceleration);
   // The deceleration braking uses: braking_deceleration, or max_acceleration when it is 0 (and
-  // the scenario's when that is 0 too, which setup() checks).
+  // the scenario's when that is 0 too: setup() then bounds the braking states it checks).
   const bool own_deceleration = p.braking_deceleration != 0.0;
   const double deceleration = own_deceleration ? p.braking_deceleration : p.max_acceleration;
   if (std::isfinite(deceleration) && deceleration > 0.0 && deceleration < kMinBrakingDeceleration) {

@@ -54,6 +54,7 @@ TEST(RayPrimitives, SphereNearAndFarSide) {
   EXPECT_EQ(intersect(s, {0, 5, 0}, Eigen::Vector3d::UnitY(), 0.0, kInf), 1.0);  // from inside
   EXPECT_TRUE(std::isnan(intersect(s, kOrigin, kX, 0.0, kInf)));
   EXPECT_TRUE(std::isnan(intersect(s, kOrigin, Eigen::Vector3d::Zero(), 0.0, kInf)));
+  EXPECT_EQ(boundingHalfExtent(s), Eigen::Vector3d(1, 1, 1));
 }
 
 TEST(RayPrimitives, RectangleWithinItsSidesOnly) {

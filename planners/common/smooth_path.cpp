@@ -94,6 +94,13 @@ MotionLimits limitsOf(const PlannerContext& context) {
 env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
                            const BoundaryState& start, double start_yaw,
                            std::optional<double> final_yaw, const MotionLimits& limits) {
+  return smoothPath(waypoints, start, start_yaw, final_yaw, limits, SmoothPathOptions{});
+}
+
+env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
+                           const BoundaryState& start, double start_yaw,
+                           std::optional<double> final_yaw, const MotionLimits& limits,
+                           const SmoothPathOptions& options) {
   if (waypoints.empty()) throw std::invalid_argument("smoothPath: no waypoints");
   if (!(limits.max_speed > 0.0) || !(limits.max_acceleration > 0.0) ||
       !(limits.max_yaw_rate > 0.0) || !std::isfinite(limits.max_speed) ||
@@ -114,8 +121,22 @@ env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
   const std::size_t legs = points.size() - 1;
   std::vector<double> times(legs);
   for (std::size_t i = 0; i < legs; ++i) {
-    times[i] = std::max(kMinSegmentTime, trapezoidTime((points[i + 1] - points[i]).norm(),
-                                                       limits.max_speed, limits.max_acceleration));
+    const double d = (points[i + 1] - points[i]).norm();
+    if (options.allocation == TimeAllocation::rest_to_rest) {
+      times[i] =
+          std::max(kMinSegmentTime, trapezoidTime(d, limits.max_speed, limits.max_acceleration));
+      continue;
+    }
+    // A trapezoid from speed u to v spends (v - u)^2 / (2 a v) longer than cruising at v.
+    const double v = limits.max_speed;
+    const double a = limits.max_acceleration;
+    double t = d / v;
+    if (i == 0) {
+      const double u = std::min(start.velocity.norm(), v);
+      t += (v - u) * (v - u) / (2.0 * a * v);
+    }
+    if (i + 1 == legs) t += v / (2.0 * a);
+    times[i] = std::max(kMinSegmentTime, t);
   }
   // The yaw turn needs T >= (15/8) |turn| / max_yaw_rate.
   const double turn = final_yaw ? env::wrapAngle(*final_yaw - start_yaw) : 0.0;
@@ -162,8 +183,18 @@ env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
   segments = std::move(best);
 
   if (final_yaw) {
+    // The turn's duration: the first yaw_segments segments (all when 0), extended segment by
+    // segment until it is at least the yaw-rate limit's minimum.
+    const std::size_t turning = options.yaw_segments == 0
+                                    ? segments.size()
+                                    : std::min(options.yaw_segments, segments.size());
     total = 0.0;
-    for (const env::PolynomialSegment& s : segments) total += s.duration;
+    std::size_t turn_segments = 0;
+    for (const env::PolynomialSegment& s : segments) {
+      if (turn_segments >= turning && total >= yaw_time) break;
+      total += s.duration;
+      ++turn_segments;
+    }
     // yaw(t) = start_yaw + turn * (10 u^3 - 15 u^4 + 6 u^5), u = t / total.
     Eigen::Matrix<double, 1, 8> global = Eigen::Matrix<double, 1, 8>::Zero();
     global[0] = start_yaw;
@@ -171,9 +202,15 @@ env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
     global[4] = -15.0 * turn / std::pow(total, 4);
     global[5] = 6.0 * turn / std::pow(total, 5);
     double t0 = 0.0;
-    for (env::PolynomialSegment& s : segments) {
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      env::PolynomialSegment& s = segments[i];
       s.explicit_yaw = true;
-      s.yaw_coefficients = shifted(global, t0);
+      if (i < turn_segments) {
+        s.yaw_coefficients = shifted(global, t0);
+      } else {
+        s.yaw_coefficients = Eigen::Matrix<double, 1, 8>::Zero();
+        s.yaw_coefficients[0] = start_yaw + turn;
+      }
       t0 += s.duration;
     }
   }

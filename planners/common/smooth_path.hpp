@@ -18,6 +18,25 @@ struct MotionLimits {
 
 MotionLimits limitsOf(const PlannerContext& context);
 
+/// How smoothPath gives each leg its first time before scaling.
+enum class TimeAllocation {
+  // Every leg the rest-to-rest trapezoid time: interior waypoints are passed at about the legs'
+  // average speeds of such profiles (a 3 m leg at 5 m/s and 10 m/s^2: 2.7 m/s).
+  rest_to_rest,
+  // Each leg at max_speed, plus the trapezoid's extra time only where speed must change: from
+  // the start's speed up to max_speed on the first leg, down to rest on the last. A path flown
+  // through its waypoints (planners/common/waypoint_execution) then cruises near max_speed.
+  cruise,
+};
+
+struct SmoothPathOptions {
+  TimeAllocation allocation = TimeAllocation::rest_to_rest;
+  // With final_yaw: the turn ends at the end of this many segments (or of the first later
+  // segment by which the yaw-rate limit allows it), holding final_yaw after. 0 = over the
+  // whole trajectory. A planner that replans at a waypoint turns there, not at the path's end.
+  std::size_t yaw_segments = 0;
+};
+
 /// Minimum-snap piecewise trajectory (one planners/min_snap degree-7 segment per waypoint
 /// pair) from `start` through the waypoints, ending at rest at the last one. A first waypoint
 /// within 1e-6 m of start.position is skipped (callers may pass the branch root).
@@ -43,6 +62,11 @@ MotionLimits limitsOf(const PlannerContext& context);
 env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
                            const BoundaryState& start, double start_yaw,
                            std::optional<double> final_yaw, const MotionLimits& limits);
+/// The same with a time allocation and a yaw horizon (the overload above uses the defaults).
+env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
+                           const BoundaryState& start, double start_yaw,
+                           std::optional<double> final_yaw, const MotionLimits& limits,
+                           const SmoothPathOptions& options);
 
 /// The part of `trajectory` from time t (clamped to its duration) on, re-timed to start at 0:
 /// a planner that keeps flying its previous plan hands this over. At the end: a short hold.

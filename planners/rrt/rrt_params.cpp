@@ -26,7 +26,7 @@ std::vector<ParamProblem> validate(const RrtParams& p) {
   requireNonNegative(out, "clearance", p.clearance);
   requireAtMost(out, "clearance", p.clearance, kMaxClearance);
   requireNonNegative(out, "motion_step", p.motion_step);
-  requirePositive(out, "gain_range", p.gain_range);
+  requireNonNegative(out, "gain_range", p.gain_range);
   requireNonNegative(out, "gain_unknown", p.gain_unknown);
   requireNonNegative(out, "gain_free", p.gain_free);
   requireNonNegative(out, "gain_occupied", p.gain_occupied);
@@ -34,7 +34,8 @@ std::vector<ParamProblem> validate(const RrtParams& p) {
       std::isfinite(p.gain_occupied) && p.gain_unknown + p.gain_free + p.gain_occupied <= 0.0) {
     out.push_back({"gain_unknown", "expected at least one gain weight > 0, all are 0"});
   }
-  requireNonNegative(out, "lambda", p.lambda);
+  requireNonNegative(out, "lambda_per_extension", p.lambda_per_extension);
+  requireAtMost(out, "lambda_per_extension", p.lambda_per_extension, 100.0);
   requireNonNegative(out, "execute_length", p.execute_length);
   requireNonNegative(out, "replan_lead_time", p.replan_lead_time);
   requireAtLeast(out, "max_infeasible_cycles", p.max_infeasible_cycles, 1);
@@ -72,7 +73,14 @@ RrtParams rrtParamsFromYaml(env::YamlFields& fields) {
   fields.read("gain_unknown", p.gain_unknown);
   fields.read("gain_free", p.gain_free);
   fields.read("gain_occupied", p.gain_occupied);
-  fields.read("lambda", p.lambda);
+  fields.read("lambda_per_extension", p.lambda_per_extension);
+  std::string execution = common::toString(p.execution);
+  fields.read("execution", execution);
+  if (const auto pattern = common::executionPatternFromString(execution)) {
+    p.execution = *pattern;
+  } else {
+    fields.fail("execution", "expected continuous or stop_and_go, got '" + execution + "'");
+  }
   fields.read("execute_length", p.execute_length);
   fields.read("replan_lead_time", p.replan_lead_time);
   fields.read("anchor_at_reference", p.anchor_at_reference);

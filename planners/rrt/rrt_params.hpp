@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "env/yaml_fields.hpp"
+#include "planners/common/waypoint_execution.hpp"
 #include "planners/param_problem.hpp"
 
 namespace peacock::planners {
@@ -35,21 +36,33 @@ struct RrtParams {
   double motion_step = 0.0;
 
   // --- Gain (NBVP gain/*) ---
-  // m, radius of the gain volume inside the camera frustum. NBVP gain/range 1.5 with a 5 m
-  // sensor; scaled x3 with the 15 m camera: 4.5 m.
-  double gain_range = 4.5;
+  // m, radius of the gain volume inside the sensor's view; 0 = the scenario sensor's max_range
+  // (the camera's 15 m), as frontier and mbp score views. NBVP's gain/range 1.5 is a value for
+  // its 5 m sensor and 0.2 m/s; 4.5 m (that, x3) before 2026-12-21 left rrt a third of the
+  // camera's reach (README "Fair baselines").
+  double gain_range = 0.0;
   double gain_unknown = 1.0;   // NBVP gain/unmapped
   double gain_free = 0.0;      // NBVP gain/free
   double gain_occupied = 0.0;  // NBVP gain/occupied
-  // 1/m, NBVP gain/degressive_coeff: value(n) = value(parent) + gain(n) * exp(-lambda * d(n)).
-  double lambda = 0.5;
+  // NBVP gain/degressive_coeff per edge length: value(n) = value(parent) +
+  // gain(n) * exp(-lambda_per_extension * d(n) / extension_range), d the path length from the
+  // root. NBVP's 0.5 /m with its 1 m extension_range is 0.5 per edge; as a ratio it scales with
+  // the tree's length scale (a fixed 0.5 /m at 3 m edges discounted the first edge by
+  // e^-1.5 = 0.22 instead of NBVP's e^-0.5 = 0.61).
+  double lambda_per_extension = 0.5;
 
   // --- Execution ---
+  // continuous: fly through the executed prefix's end at speed and plan the next cycle from the
+  // moving reference there (NBVP's constant-speed execution); stop_and_go: to rest at its end,
+  // the next cycle replan_lead_time before (the executor before 2026-12-21, a labelled variant).
+  // planners/common/waypoint_execution.hpp; README "Fair baselines".
+  common::ExecutionPattern execution = common::ExecutionPattern::continuous;
   // m of the best branch flown per cycle; 0 = its first edge, as NBVP executes.
   double execute_length = 0.0;
-  // s before the end of the executed trajectory at which the next cycle plans, from the moving
-  // reference. 0 is NBVP's stop at every executed vertex; 0.3 s mapped 31% more of the maze by
-  // 140.24 s (median of 3 seeds, README sweep). At most half the trajectory.
+  // s before the end of a trajectory that rests at the prefix's end (stop_and_go, or a forced
+  // rest when continuous) at which the next cycle plans, from the moving reference. 0 is NBVP's
+  // stop at every executed vertex; 0.3 s mapped 31% more of the maze by 140.24 s with
+  // stop_and_go (median of 3 seeds, README sweep). At most half the trajectory.
   double replan_lead_time = 0.3;
   // true: plan from the previous plan's reference (position and derivatives), so the reference
   // stays continuous in dynamic mode; false: from the measured state.

@@ -9,6 +9,7 @@
 #include "env/yaw_policy.hpp"
 #include "planners/common/brake.hpp"
 #include "planners/common/ompl_space.hpp"
+#include "planners/common/waypoint_execution.hpp"
 #include "planners/min_snap.hpp"
 #include "planners/rrt/branch_value.hpp"
 
@@ -66,7 +67,8 @@ void RrtPlanner::setup(const PlannerContext& context) {
     validity_.emplace(context, validity);
     validity.clearance = 0.0;
     bare_validity_.emplace(context, validity);
-    frustum_ = common::Frustum::fromSensor(context, params_.gain_range);
+    frustum_ = common::Frustum::fromSensor(
+        context, params_.gain_range > 0.0 ? params_.gain_range : common::sensorRange(context));
   } catch (const std::exception& e) {
     setup_error_ = e.what();
   }
@@ -142,7 +144,9 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
                         {"held", last_.held ? 1.0 : 0.0},
                         {"turned", last_.turned ? 1.0 : 0.0},
                         {"unchecked_stop", last_.unchecked ? 1.0 : 0.0},
-                        {"escaped", last_.escaped ? 1.0 : 0.0}};
+                        {"escaped", last_.escaped ? 1.0 : 0.0},
+                        {"rest_at_waypoint", last_.rest_at_waypoint ? 1.0 : 0.0},
+                        {"look_ahead", last_.look_ahead ? 1.0 : 0.0}};
   };
 
   // Acceptable: every sampled point a valid vehicle position, and within the limits (or no
@@ -314,7 +318,8 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
       rays_cast += g.rays_cast;
       gain_lookups += g.map_lookups;
     }
-    values = discountedValues(vertices, gains, params_.lambda);
+    values =
+        discountedValues(vertices, gains, params_.lambda_per_extension / params_.extension_range);
     best = bestVertex(values, vertices);
   };
 
@@ -390,18 +395,34 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
     if (params_.execute_length <= 0.0 || flown >= params_.execute_length) break;
   }
 
-  const double final_yaw = yaws[static_cast<std::size_t>(branch[final_vertex])];
-  env::Trajectory trajectory = common::smoothPath(waypoints, start, start_yaw, final_yaw, limits_);
-  bool ok = acceptable(trajectory);
-  if (!ok && waypoints.size() > 1) {
+  // The executor (planners/common/waypoint_execution): continuous flies on past the prefix's
+  // end along the rest of the branch, else a straight look-ahead of one extension_range, and
+  // rests there only when nothing past it passes the check.
+  auto execute = [&](std::vector<Eigen::Vector3d> executed, std::size_t end_index,
+                     std::size_t yaw_index) {
+    common::ExecutionRequest execution;
+    execution.executed = std::move(executed);
+    for (std::size_t k = end_index + 1; k < branch.size(); ++k) {
+      execution.continuation.push_back(at(k));
+    }
+    execution.look_ahead = params_.extension_range;
+    execution.start = start;
+    execution.start_yaw = start_yaw;
+    execution.final_yaw = yaws[static_cast<std::size_t>(branch[yaw_index])];
+    execution.limits = limits_;
+    execution.pattern = params_.execution;
+    execution.lead_time = params_.replan_lead_time;
+    return common::planExecution(execution, acceptable);
+  };
+  // (A prefix cut inside an edge continues along the rest of that edge.)
+  std::optional<common::ExecutionPlan> plan = execute(waypoints, executed_end, final_vertex);
+  if (!plan && waypoints.size() > 1) {
     // The smooth curve through several edges left the checked corridor: fly the first edge.
     waypoints = {at(1)};
     executed_end = 1;
-    trajectory = common::smoothPath(waypoints, start, start_yaw,
-                                    yaws[static_cast<std::size_t>(branch[1])], limits_);
-    ok = acceptable(trajectory);
+    plan = execute(waypoints, executed_end, 1);
   }
-  if (!ok) {
+  if (!plan) {
     // Moving, the best branch seeds the next tree (from wherever the brake leaves the vehicle).
     // At rest, the next tree starts here again: its first edge passed the tree's spaced checks
     // but not the trajectory's finer ones, and re-inserted it would be the best again, every
@@ -416,6 +437,8 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
         "or exceeds a limit",
         best_value, vertices.size());
   }
+  last_.rest_at_waypoint = plan->rests_at_prefix_end;
+  last_.look_ahead = plan->used_look_ahead;
 
   // Remember the rest of the best branch for the next tree.
   for (std::size_t k = executed_end + 1; k < branch.size(); ++k) {
@@ -423,11 +446,10 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
   }
   result.status = PlanStatus::ok;
   infeasible_cycles_ = 0;
-  previous_ = trajectory;
+  previous_ = plan->trajectory;
   previous_time_ = request.sim_time;
-  result.trajectory = std::move(trajectory);
-  result.replan_after = std::max(0.5 * result.trajectory.duration(),
-                                 result.trajectory.duration() - params_.replan_lead_time);
+  result.trajectory = std::move(plan->trajectory);
+  result.replan_after = plan->replan_after;
   finish(result, best_value, vertices.size());
   return result;
 }

@@ -21,7 +21,9 @@ namespace peacock::planners {
 /// space until initial_nodes with a positive value (or cutoff_nodes: no_informative_move),
 /// value each vertex by its discounted visibility gain, and fly the best branch's first edge
 /// (or first execute_length metres) as a smooth trajectory, turning toward the yaw sampled at
-/// its end. Deterministic: every random draw comes from (context.seed, cycle).
+/// its end; with the continuous executor (the default) the trajectory goes on past that edge
+/// and the next cycle plans from the moving reference as it passes the edge's end. Deterministic:
+/// every random draw comes from (context.seed, cycle).
 class RrtPlanner final : public Planner {
  public:
   RrtPlanner(const RrtParams& params, TreeKind kind);
@@ -46,13 +48,15 @@ class RrtPlanner final : public Planner {
     std::size_t reseeded = 0;    // remembered vertices re-inserted
     std::size_t remembered = 0;  // remembered vertices offered
     std::uint64_t samples = 0;
-    bool bare_clearance = false;  // the start needed the bare vehicle sphere
-    bool kept_previous = false;   // the cycle kept flying the previous trajectory
-    bool braked = false;          // the cycle braked to rest (no acceptable move while moving)
-    bool held = false;            // the cycle held at rest (no acceptable move from rest)
-    bool turned = false;          // the cycle turned in place (no edge from rest)
-    bool unchecked = false;       // no checked stop: kept stopping along the previous plan
-    bool escaped = false;         // from rest at an invalid start: a short move to a valid one
+    bool bare_clearance = false;    // the start needed the bare vehicle sphere
+    bool kept_previous = false;     // the cycle kept flying the previous trajectory
+    bool braked = false;            // the cycle braked to rest (no acceptable move while moving)
+    bool held = false;              // the cycle held at rest (no acceptable move from rest)
+    bool turned = false;            // the cycle turned in place (no edge from rest)
+    bool unchecked = false;         // no checked stop: kept stopping along the previous plan
+    bool escaped = false;           // from rest at an invalid start: a short move to a valid one
+    bool rest_at_waypoint = false;  // the move rests at the executed prefix's end
+    bool look_ahead = false;        // it continues past the prefix along a straight look-ahead
   };
 
   const RrtParams& params() const { return params_; }

@@ -190,5 +190,56 @@ TEST(SmoothPath, LimitsComeFromTheContext) {
   EXPECT_EQ(l.max_yaw_rate, 0.7);
 }
 
+TEST(SmoothPath, CruiseAllocationPassesAStraightWaypointNearTheSpeedLimitWithinTheLimits) {
+  const BoundaryState start;  // at rest at the origin
+  const std::vector<Eigen::Vector3d> waypoints{{3, 0, 0}, {6, 0, 0}, {9, 0, 0}};
+  const env::Trajectory rest = smoothPath(waypoints, start, 0.0, std::nullopt, kLimits);
+  const env::Trajectory cruise =
+      smoothPath(waypoints, start, 0.0, std::nullopt, kLimits, {TimeAllocation::cruise, 0});
+  const auto speedAtSecond = [](const env::Trajectory& t) {
+    return t.sample(t.segments()[0].duration + t.segments()[1].duration).velocity.norm();
+  };
+  EXPECT_GT(speedAtSecond(cruise), speedAtSecond(rest) + 0.5);
+  EXPECT_LT(cruise.duration(), rest.duration());
+  const TrajectoryPeaks peaks = samplePeaks(cruise, 1e-3);
+  EXPECT_LE(peaks.speed, kLimits.max_speed);
+  EXPECT_LE(peaks.acceleration, kLimits.max_acceleration);
+  EXPECT_LT((cruise.sample(cruise.duration()).position - waypoints.back()).norm(), 1e-9);
+  EXPECT_LT(cruise.sample(cruise.duration()).velocity.norm(), 1e-9);
+}
+
+TEST(SmoothPath, DefaultOptionsAreTheFiveArgumentPathExactly) {
+  BoundaryState start;
+  start.velocity = {1.0, 0.5, 0.0};
+  const std::vector<Eigen::Vector3d> waypoints{{2, 1, 0}, {3, 3, 1}, {1, 4, 1}};
+  const env::Trajectory a = smoothPath(waypoints, start, 0.2, 1.5, kLimits);
+  const env::Trajectory b = smoothPath(waypoints, start, 0.2, 1.5, kLimits, SmoothPathOptions{});
+  ASSERT_EQ(a.segments().size(), b.segments().size());
+  for (std::size_t i = 0; i < a.segments().size(); ++i) {
+    EXPECT_EQ(a.segments()[i].duration, b.segments()[i].duration);
+    EXPECT_EQ(a.segments()[i].coefficients, b.segments()[i].coefficients);
+    EXPECT_EQ(a.segments()[i].yaw_coefficients, b.segments()[i].yaw_coefficients);
+  }
+}
+
+TEST(SmoothPath, YawSegmentsEndTheTurnAtThatWaypointAndHoldIt) {
+  const BoundaryState start;
+  const std::vector<Eigen::Vector3d> waypoints{{4, 0, 0}, {8, 0, 0}, {12, 0, 0}};
+  const env::Trajectory t =
+      smoothPath(waypoints, start, 0.0, 0.6, kLimits, {TimeAllocation::cruise, 1});
+  const double first = t.segments()[0].duration;
+  EXPECT_NEAR(t.sample(first).yaw, 0.6, 1e-9);
+  EXPECT_NEAR(t.sample(first).yaw_rate, 0.0, 1e-9);
+  EXPECT_NEAR(t.sample(0.5 * first).yaw, 0.3, 1e-9);  // the smoothstep's midpoint
+  for (double s = first; s <= t.duration(); s += 0.05) EXPECT_NEAR(t.sample(s).yaw, 0.6, 1e-12);
+  EXPECT_LE(samplePeaks(t, 1e-3).yaw_rate, kLimits.max_yaw_rate);
+  // A turn the first segment is too short for runs on into the next ones, within the rate.
+  const env::Trajectory wide =
+      smoothPath(waypoints, start, 0.0, 3.0, kLimits, {TimeAllocation::cruise, 1});
+  EXPECT_LE(samplePeaks(wide, 1e-3).yaw_rate, kLimits.max_yaw_rate);
+  EXPECT_LT(std::abs(wide.sample(wide.segments()[0].duration).yaw - 3.0), 3.0);
+  EXPECT_NEAR(wide.sample(wide.duration()).yaw, 3.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace peacock::planners::common

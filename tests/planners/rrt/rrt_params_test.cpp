@@ -20,9 +20,11 @@ RrtParams fromYaml(const std::string& text) {
 TEST(RrtParams, DefaultsAreValidAndFollowNbvp) {
   const RrtParams p;
   EXPECT_TRUE(validate(p).empty());
-  EXPECT_EQ(p.initial_nodes, 15);  // NBVP tree/initial_iterations
-  EXPECT_EQ(p.cutoff_nodes, 200);  // NBVP tree/cuttoff_iterations
-  EXPECT_EQ(p.lambda, 0.5);        // NBVP gain/degressive_coeff
+  EXPECT_EQ(p.initial_nodes, 15);          // NBVP tree/initial_iterations
+  EXPECT_EQ(p.cutoff_nodes, 200);          // NBVP tree/cuttoff_iterations
+  EXPECT_EQ(p.lambda_per_extension, 0.5);  // NBVP gain/degressive_coeff x its 1 m extension
+  EXPECT_EQ(p.gain_range, 0.0);            // the sensor's range, as frontier and mbp
+  EXPECT_EQ(p.execution, common::ExecutionPattern::continuous);
   EXPECT_EQ(p.gain_unknown, 1.0);  // NBVP gain/unmapped
   EXPECT_EQ(p.gain_free, 0.0);
   EXPECT_EQ(p.gain_occupied, 0.0);
@@ -33,7 +35,8 @@ TEST(RrtParams, EveryKeyIsReadAndEmptyGivesDefaults) {
   const RrtParams p = fromYaml(
       "extension_range: 2.0\ninitial_nodes: 20\ncutoff_nodes: 300\nmax_samples: 100\n"
       "clearance: 0.2\nmotion_step: 0.1\ngain_range: 6\ngain_unknown: 2\ngain_free: 0.5\n"
-      "gain_occupied: 0.25\nlambda: 0.1\nexecute_length: 4\nreplan_lead_time: 0.3\n"
+      "gain_occupied: 0.25\nlambda_per_extension: 0.1\nexecute_length: 4\nreplan_lead_time: 0.3\n"
+      "execution: stop_and_go\n"
       "anchor_at_reference: false\nrewire_factor: 1.5\nmax_infeasible_cycles: 3\n"
       "hold_duration: 0.25\nrecovery_yaw_step_deg: -45\n");
   EXPECT_EQ(p.extension_range, 2.0);
@@ -46,7 +49,8 @@ TEST(RrtParams, EveryKeyIsReadAndEmptyGivesDefaults) {
   EXPECT_EQ(p.gain_unknown, 2.0);
   EXPECT_EQ(p.gain_free, 0.5);
   EXPECT_EQ(p.gain_occupied, 0.25);
-  EXPECT_EQ(p.lambda, 0.1);
+  EXPECT_EQ(p.lambda_per_extension, 0.1);
+  EXPECT_EQ(p.execution, common::ExecutionPattern::stop_and_go);
   EXPECT_EQ(p.execute_length, 4.0);
   EXPECT_EQ(p.replan_lead_time, 0.3);
   EXPECT_FALSE(p.anchor_at_reference);
@@ -59,7 +63,7 @@ TEST(RrtParams, EveryKeyIsReadAndEmptyGivesDefaults) {
 
 TEST(RrtParams, UnknownKeyNamesItsLine) {
   try {
-    fromYaml("lambda: 0.5\nextension: 2\n");
+    fromYaml("lambda_per_extension: 0.5\nextension: 2\n");
     FAIL() << "expected InputError";
   } catch (const env::InputError& e) {
     EXPECT_EQ(e.field(), "planner.params.extension");
@@ -106,10 +110,11 @@ TEST(RrtParams, TheFuzzedClearanceTimeoutIsRefused) {
 }
 
 TEST(RrtParams, NonPositiveRangesAndBudgetsAreInputErrors) {
-  for (const char* bad : {"extension_range: 0", "gain_range: -1", "initial_nodes: 0",
-                          "cutoff_nodes: 10", "max_samples: 0", "lambda: -0.1",
-                          "execute_length: .nan", "rewire_factor: 0", "max_infeasible_cycles: 0",
-                          "hold_duration: 0", "gain_unknown: 0\ngain_free: 0\ngain_occupied: 0"}) {
+  for (const char* bad :
+       {"extension_range: 0", "gain_range: -1", "initial_nodes: 0", "cutoff_nodes: 10",
+        "max_samples: 0", "lambda_per_extension: -0.1", "execution: stop", "lambda: 0.5",
+        "execute_length: .nan", "rewire_factor: 0", "max_infeasible_cycles: 0", "hold_duration: 0",
+        "gain_unknown: 0\ngain_free: 0\ngain_occupied: 0"}) {
     EXPECT_THROW(fromYaml(bad), env::InputError) << bad;
   }
   try {

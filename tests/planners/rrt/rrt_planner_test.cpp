@@ -78,13 +78,18 @@ TEST_P(RrtPlannerTest, FliesTheBestBranchTowardTheUnknownPocketWithinTheLimits) 
     through_gap = through_gap || cycle.vertices[static_cast<std::size_t>(v)].position.y() > 3.9;
   }
   EXPECT_TRUE(through_gap);
-  // The flight: from the start, its first edge, ending at rest, within the limits, turned to the
-  // first vertex's sampled yaw.
+  // The flight (continuous executor): from the start through the first edge's end at speed,
+  // where the next cycle plans, then on along the rest of the branch (or a look-ahead) to rest,
+  // within the limits, turned to the first vertex's sampled yaw.
   EXPECT_LT((r.trajectory.sample(0.0).position - state.position).norm(), 1e-12);
   const Eigen::Vector3d first =
       cycle.vertices[static_cast<std::size_t>(cycle.best_branch[1])].position;
+  const env::ReferenceSample replan = r.trajectory.sample(r.replan_after);
+  EXPECT_LT((replan.position - first).norm(), 1e-9);
+  EXPECT_GT(replan.velocity.norm(), 0.5);
+  EXPECT_EQ(counter(r, "rest_at_waypoint"), 0.0);
   const env::ReferenceSample end = r.trajectory.sample(r.trajectory.duration());
-  EXPECT_LT((end.position - first).norm(), 1e-9);
+  EXPECT_GT((end.position - first).norm(), 0.1);
   EXPECT_LT(end.velocity.norm(), 1e-9);
   EXPECT_NEAR(env::wrapAngle(end.yaw - cycle.yaws[static_cast<std::size_t>(cycle.best_branch[1])]),
               0.0, 1e-9);
@@ -92,8 +97,6 @@ TEST_P(RrtPlannerTest, FliesTheBestBranchTowardTheUnknownPocketWithinTheLimits) 
   EXPECT_LE(peaks.speed, room.context.max_speed);
   EXPECT_LE(peaks.acceleration, room.context.max_acceleration);
   EXPECT_LE(peaks.yaw_rate, room.context.max_yaw_rate);
-  EXPECT_DOUBLE_EQ(r.replan_after,
-                   std::max(0.5 * r.trajectory.duration(), r.trajectory.duration() - 0.3));
   // The rest of the branch is remembered for the next tree.
   EXPECT_EQ(planner.rememberedBranch().size(), cycle.best_branch.size() - 2);
   // Counters.
@@ -111,6 +114,62 @@ TEST_P(RrtPlannerTest, FliesTheBestBranchTowardTheUnknownPocketWithinTheLimits) 
     EXPECT_TRUE(validity.motionValid(
         room.map, cycle.vertices[static_cast<std::size_t>(v.parent)].position, v.position));
   }
+}
+
+TEST_P(RrtPlannerTest, TheStopAndGoVariantRestsAtTheFirstEdgesEndAndReplansBefore) {
+  const RrtRoom room;
+  RrtParams params = testParams();
+  params.execution = common::ExecutionPattern::stop_and_go;
+  RrtPlanner planner(params, GetParam());
+  planner.setup(room.context);
+  const PlanResult r = planner.plan({at({1.0, 1.0, 1.5}), room.map, 0.0, nullptr});
+  ASSERT_EQ(r.status, PlanStatus::ok) << r.message;
+  const auto& cycle = planner.lastCycle();
+  const Eigen::Vector3d first =
+      cycle.vertices[static_cast<std::size_t>(cycle.best_branch[1])].position;
+  const env::ReferenceSample end = r.trajectory.sample(r.trajectory.duration());
+  EXPECT_LT((end.position - first).norm(), 1e-9);
+  EXPECT_LT(end.velocity.norm(), 1e-9);
+  EXPECT_DOUBLE_EQ(r.replan_after,
+                   std::max(0.5 * r.trajectory.duration(), r.trajectory.duration() - 0.3));
+  EXPECT_EQ(counter(r, "rest_at_waypoint"), 1.0);
+  // The same tree as the continuous executor's: only the flight differs.
+  RrtPlanner continuous(testParams(), GetParam());
+  continuous.setup(room.context);
+  ASSERT_EQ(continuous.plan({at({1.0, 1.0, 1.5}), room.map, 0.0, nullptr}).status, PlanStatus::ok);
+  EXPECT_EQ(continuous.lastCycle().best_branch, cycle.best_branch);
+}
+
+// Over a chain of cycles flown from the moving reference, the continuous executor rests at an
+// executed vertex only when its check forced it (counted), and the reference's speed at every
+// other replan is well above rest.
+TEST_P(RrtPlannerTest, ChainedContinuousCyclesRestOnlyWhenForced) {
+  const RrtRoom room;  // the static map keeps the pocket unknown: every cycle heads for it
+  RrtPlanner planner(testParams(), GetParam());
+  planner.setup(room.context);
+  env::VehicleState state = at({1.0, 1.0, 1.5});
+  std::optional<env::ReferenceSample> reference;
+  int cycles = 0;
+  int rests = 0;
+  int moving_replans = 0;
+  for (int i = 0; i < 12; ++i) {
+    const PlanResult r = planner.plan({state, room.map, 0.0, reference ? &*reference : nullptr});
+    if (r.status != PlanStatus::ok) break;
+    ++cycles;
+    const env::ReferenceSample next = r.trajectory.sample(r.replan_after);
+    if (counter(r, "rest_at_waypoint") == 1.0) {
+      ++rests;
+    } else if (counter(r, "kept_previous") == 0.0) {
+      EXPECT_GT(next.velocity.norm(), 0.5) << "cycle " << i;
+      ++moving_replans;
+    }
+    state.position = next.position;
+    state.velocity = next.velocity;
+    state.yaw = next.explicit_yaw ? next.yaw : state.yaw;
+    reference = next;
+  }
+  EXPECT_GT(cycles, 0);
+  EXPECT_GT(moving_replans, rests);
 }
 
 TEST_P(RrtPlannerTest, ExecuteLengthFliesSeveralEdgesAndCutsTheLastOne) {
@@ -236,7 +295,11 @@ bool staysValid(const RrtRoom& room, const env::Trajectory& t, const Eigen::Vect
 
 TEST_P(RrtPlannerTest, AnInfeasibleTrajectoryFromAMovingStartBrakesToRestAndReplansFromThere) {
   const RrtRoom room;
-  RrtPlanner planner(testParams(), GetParam());
+  // stop_and_go: the continuous executor's longer candidates find a checked way back here, and
+  // the brake is what this test is about (both executors share it).
+  RrtParams params = testParams();
+  params.execution = common::ExecutionPattern::stop_and_go;
+  RrtPlanner planner(params, GetParam());
   planner.setup(room.context);
   // 4 m/s toward the room's x = 0 side, 2.2 m from it: a stop straight ahead fits (the vehicle
   // sphere needs x >= 0.45), but every branch of the tree lies behind, and a smooth trajectory

@@ -4,11 +4,11 @@ cutoff_nodes: 200
 max_samples: 5000
 clearance: 0.1
 motion_step: 0
-gain_range: 4.5
+gain_range: 0
 gain_unknown: 1
 gain_free: 0
 gain_occupied: 0
-lambda: 0.5
+lambda_per_extension: 0.5
 execute_length: 0
 replan_lead_time: 0.3
 anchor_at_reference: true

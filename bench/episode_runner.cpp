@@ -134,6 +134,10 @@ class Episode {
   std::uint64_t collisions_ = 0;
   env::ReferenceSample last_reference_;  // the tracked reference at the current time
   bool has_reference_ = false;
+  // Scenario planning_latency: simulated seconds charged over the episode's cycles, and the
+  // largest jump of the reference when a plan takes over after its latency (m).
+  double latency_charged_s_ = 0.0;
+  double latency_max_switch_m_ = 0.0;
   std::optional<PlanSnapshot> snapshot_;
 };
 
@@ -254,6 +258,16 @@ EpisodeOutput Episode::run() {
   }
   takeoff_end_s_ = vehicle_.time();
 
+  const env::PlanningLatency& latency = s_.planning_latency;
+  if (latency.mode == env::LatencyMode::fixed && !latency.fixedFor(planner_.name())) {
+    throw env::InputError(s_.file, 0, "planning_latency.fixed_s",
+                          "mode fixed has no time for planner '" + planner_.name() +
+                              "' (give fixed_s a number, or an entry for it)");
+  }
+  // What the vehicle flies while a cycle's latency runs: the take-off's hover at first, then
+  // each plan past its replan time.
+  env::Trajectory flying = takeoff.trajectory();
+  double flying_tau = vehicle_.time();
   if (running) {
     planner_.setup(plannerContext(s_, derivedSeed(options_.seed, kPlannerStream)));
     effective_limits_ = planner_.effectiveLimits();
@@ -296,12 +310,31 @@ EpisodeOutput Episode::run() {
                                 "vehicle radius): a jump, not a path");
       break;
     }
-    // Track the plan for replan_after seconds (at least one step), counting steps exactly.
+    // The cycle's latency (whole physics steps) is flown on the previous reference; the plan
+    // then takes over at its own time of that age and is tracked until replan_after (at least
+    // one step), counting steps exactly. Without latency this is the plan from its t = 0.
     const double dt = vehicle_.dt();
-    const auto steps = std::max<std::int64_t>(1, std::llround(plan.replan_after / dt));
-    for (std::int64_t i = 1; running && i <= steps; ++i) {
-      running = step(plan.trajectory, static_cast<double>(i - 1) * dt, true);
+    const double charged = latency.chargedSeconds(planner_.name(), cpu);
+    const auto delay = std::llround(charged / dt);
+    latency_charged_s_ += static_cast<double>(delay) * dt;
+    for (std::int64_t i = 0; running && i < delay; ++i) {
+      running = step(flying, flying_tau + static_cast<double>(i) * dt, true);
     }
+    if (!running) break;
+    if (delay > 0) {
+      const double switch_jump =
+          (plan.trajectory.sample(static_cast<double>(delay) * dt).position -
+           flying.sample(flying_tau + static_cast<double>(delay) * dt).position)
+              .norm();
+      latency_max_switch_m_ = std::max(latency_max_switch_m_, switch_jump);
+    }
+    const auto steps = std::max<std::int64_t>(delay + 1, std::llround(plan.replan_after / dt));
+    std::int64_t i = delay;
+    for (; running && i < steps; ++i) {
+      running = step(plan.trajectory, static_cast<double>(i) * dt, true);
+    }
+    flying = plan.trajectory;
+    flying_tau = static_cast<double>(i) * dt;
   }
 
   EpisodeOutput out;
@@ -322,6 +355,9 @@ EpisodeOutput Episode::run() {
   r.planner_max_speed_mps = effective_limits_.max_speed;
   r.planner_max_acceleration_mps2 = effective_limits_.max_acceleration;
   r.collisions = collisions_;
+  r.planning_latency_mode = env::toString(latency.mode);
+  r.planning_latency_charged_s = latency_charged_s_;
+  r.planning_latency_max_switch_m = latency_max_switch_m_;
   flight_.finish(r, out.timing);
   mapping_.finish(r, out.timing);  // after flight_: it needs duration and length
   planning_.finish(r, out.timing);

@@ -324,7 +324,14 @@ void checkSuite(const SuiteFile& suite) {
       env::YamlFields fields(params, suite.file,
                              "planners[" + other.label + "].params" +
                                  (other.variant.empty() ? "" : " (" + other.variant + ")"));
-      planners::createPlanner(other.planner, fields)->setup(plannerContext(scenario, 0));
+      const auto planner = planners::createPlanner(other.planner, fields);
+      planner->setup(plannerContext(scenario, 0));
+      if (scenario.planning_latency.mode == env::LatencyMode::fixed &&
+          !scenario.planning_latency.fixedFor(planner->name())) {
+        throw env::InputError(e.scenario_file, 0, "planning_latency.fixed_s",
+                              "mode fixed has no time for planner '" + planner->name() +
+                                  "' (planners[" + other.label + "])");
+      }
     }
   }
 }

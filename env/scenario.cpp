@@ -280,6 +280,8 @@ Scenario loadScenario(const std::filesystem::path& file) {
   if (!(s.time_limit > 0.0)) root.fail("time_limit", "expected a number > 0");
   if (!(s.reference_time >= 0.0)) root.fail("reference_time", "expected a number >= 0");
 
+  YamlFields latency = root.child("planning_latency");
+  s.planning_latency = readPlanningLatency(latency);
   YamlFields vehicle = root.child("vehicle");
   readVehicle(vehicle, s);
   YamlFields controller = root.child("controller");

@@ -10,6 +10,7 @@
 #include "env/depth_camera.hpp"
 #include "env/lidar.hpp"
 #include "env/occupancy_map.hpp"
+#include "env/planning_latency.hpp"
 #include "env/quadrotor_params.hpp"
 #include "env/sensor_kind.hpp"
 #include "env/yaw_policy.hpp"
@@ -43,6 +44,9 @@ struct Scenario {
   // README "Choices"): 10 = 1 g, which an Iris-class vehicle with thrust-to-weight 2 tracks with
   // thrust to spare for feedback (tilt <= 45 deg level, thrust never below zero).
   double max_acceleration = 10.0;
+  // Simulated time a planning cycle costs (key planning_latency; none by default: the clock
+  // stops while plan() runs).
+  PlanningLatency planning_latency;
   YawPolicyParams yaw;  // the camera faces the direction of travel, rate-limited
   // The sensor that maps (key `sensor`, camera by default); the other one's settings are
   // read and validated but unused. A LiDAR needs map.range_model euclidean.

@@ -74,6 +74,16 @@ bool YamlFields::has(const std::string& key) const {
   return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
 }
 
+std::vector<std::string> YamlFields::keys() const {
+  std::vector<std::string> out;
+  if (node_ && node_.IsMap()) {
+    for (const auto& entry : node_) out.push_back(entry.first.Scalar());
+  }
+  return out;
+}
+
+bool YamlFields::isMapping(const std::string& key) const { return has(key) && node_[key].IsMap(); }
+
 int YamlFields::lineOf(const std::string& key) const {
   if (node_ && node_.IsMap()) {
     for (const auto& entry : node_) {

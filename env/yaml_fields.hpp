@@ -20,6 +20,10 @@ class YamlFields {
   YamlFields(const YAML::Node& node, std::string file, std::string path = "");
 
   bool has(const std::string& key) const;
+  /// The mapping's keys in file order (a mapping whose keys are data: names, not fields).
+  std::vector<std::string> keys() const;
+  /// Whether key holds a mapping (a field that takes a number or a mapping).
+  bool isMapping(const std::string& key) const;
 
   void read(const std::string& key, double& value);
   void read(const std::string& key, int& value);

@@ -57,6 +57,11 @@ std::string episodeJson(const EpisodeRecord& r, const BuildInfo& build) {
   for (int i = 0; i < 3; ++i) json.value(r.end_position[i]);
   json.endArray();
   json.key("takeoff_duration_s").value(r.takeoff_duration_s);
+  json.key("planning_latency").beginObject();
+  json.key("mode").value(r.planning_latency_mode);
+  json.key("charged_s").value(r.planning_latency_charged_s);
+  json.key("max_switch_m").value(r.planning_latency_max_switch_m);
+  json.endObject();
 
   json.key("table3").beginObject();
   json.key("duration_s").value(r.table3.duration_s);

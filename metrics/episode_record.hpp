@@ -94,6 +94,11 @@ struct EpisodeRecord {
   // infinity when it does not keep one, NaN when it was never set up (a take-off crash).
   double planner_max_speed_mps = std::numeric_limits<double>::quiet_NaN();
   double planner_max_acceleration_mps2 = std::numeric_limits<double>::quiet_NaN();
+  // Scenario planning_latency: its mode, the simulated time charged to planning over the
+  // episode, and the largest jump of the reference when a plan took over after its latency.
+  std::string planning_latency_mode = "none";
+  double planning_latency_charged_s = 0.0;
+  double planning_latency_max_switch_m = 0.0;
 
   // What ran, resolved: every planner parameter with its value, defaults included (YAML; ""
   // when the planner cannot list them), and every scenario value (YAML).

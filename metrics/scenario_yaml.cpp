@@ -84,6 +84,17 @@ std::string scenarioYaml(const env::Scenario& s) {
   y.add("takeoff_altitude", s.takeoff_altitude);
   y.add("time_limit", s.time_limit);
   y.add("reference_time", s.reference_time);
+  y.section("planning_latency");
+  y.add("mode", std::string(env::toString(s.planning_latency.mode)));
+  if (s.planning_latency.all_s) {
+    y.add("fixed_s", *s.planning_latency.all_s);
+  } else if (!s.planning_latency.by_planner_s.empty()) {
+    y.section("fixed_s");
+    for (const auto& [name, seconds] : s.planning_latency.by_planner_s)
+      y.add(name.c_str(), seconds);
+    y.end();
+  }
+  y.end();
   y.section("vehicle");
   y.add("radius", s.vehicle_radius);
   y.add("max_speed", s.max_speed);

@@ -221,6 +221,84 @@ TEST(EpisodeRunner, PaperMazeRrtSeed5DoesNotReinsertABranchWhoseFirstEdgeFailed)
   EXPECT_GT(out.record.table3.flight_length_m, 1.0);
 }
 
+// Each cycle flies 1 m/s from the request's reference, alternating +x and +y, replanning after
+// 1 s, for 3 cycles; then exploration_complete.
+planners::PlanResult alternatingCycle(const planners::PlanRequest& request, int& cycle) {
+  planners::PlanResult result;
+  if (cycle == 3) {
+    result.status = planners::PlanStatus::no_informative_move;
+    return result;
+  }
+  const Eigen::Vector3d from =
+      request.reference ? request.reference->position : request.state.position;
+  result.status = planners::PlanStatus::ok;
+  result.trajectory = constantVelocity(
+      from, cycle % 2 == 0 ? Eigen::Vector3d(1, 0, 0) : Eigen::Vector3d(0, 1, 0), 10.0);
+  result.replan_after = 1.0;
+  ++cycle;
+  return result;
+}
+
+TEST(EpisodeRunner, FixedPlanningLatencyDelaysEachNewReferenceByExactlyTheSetTime) {
+  const auto run = [](const std::string& latency) {
+    const TempScenario file(latency);
+    const SimulatedWorld world = loadSimulatedWorld(env::loadScenario(file.path()));
+    int cycle = 0;
+    FunctionPlanner planner(
+        [&cycle](const planners::PlanRequest& r) { return alternatingCycle(r, cycle); });
+    return runEpisode(world, planner, {});
+  };
+  const EpisodeOutput none = run("");
+  const EpisodeOutput fixed = run("planning_latency: {mode: fixed, fixed_s: 0.25}\n");
+  EXPECT_EQ(none.record.planning_latency_mode, "none");
+  EXPECT_EQ(none.record.planning_latency_charged_s, 0.0);
+  EXPECT_EQ(fixed.record.planning_latency_mode, "fixed");
+  // Three moves; the fourth cycle ends the episode, so nothing is flown on it.
+  EXPECT_NEAR(fixed.record.planning_latency_charged_s, 3 * 0.25, 1e-9);
+  // The second plan (+y) is requested at t = 1 s. Without latency it flies +y from then on;
+  // with 0.25 s the vehicle keeps flying +x until 1.25 s, then the +y plan takes over at its
+  // own t = 0.25 s (0.25 m along y), a jump of 0.25 sqrt(2) m.
+  ASSERT_FALSE(none.trace.empty());
+  const Eigen::Vector3d p0 = none.trace.front().position;
+  int during = 0;
+  int after = 0;
+  for (const EpisodeOutput* out : {&none, &fixed}) {
+    for (const TraceSample& s : out->trace) {
+      const double t = s.time_s;
+      if (t < 1.01 || t > 1.95) continue;
+      Eigen::Vector3d expected = p0 + Eigen::Vector3d(1.0, t - 1.0, 0.0);
+      if (out == &fixed && t < 1.25) {
+        expected = p0 + Eigen::Vector3d(t, 0.0, 0.0);
+        ++during;
+      } else if (out == &fixed && t > 1.26) {
+        ++after;
+      }
+      EXPECT_LT((s.position - expected).norm(), 1e-9)
+          << (out == &fixed ? "fixed" : "none") << " at " << t;
+    }
+  }
+  EXPECT_GE(during, 2);
+  EXPECT_GE(after, 5);
+  EXPECT_NEAR(fixed.record.planning_latency_max_switch_m, 0.25 * std::sqrt(2.0), 1e-9);
+  // The episode is as long: the latency is flown, not added.
+  EXPECT_NEAR(fixed.record.table3.duration_s, none.record.table3.duration_s, 1e-9);
+}
+
+TEST(EpisodeRunner, FixedLatencyWithoutATimeForThePlannerIsAnInputError) {
+  const TempScenario file("planning_latency: {mode: fixed, fixed_s: {rrt: 0.1}}\n");
+  const SimulatedWorld world = loadSimulatedWorld(env::loadScenario(file.path()));
+  int cycle = 0;
+  FunctionPlanner planner(
+      [&cycle](const planners::PlanRequest& r) { return alternatingCycle(r, cycle); });
+  try {
+    runEpisode(world, planner, {});
+    ADD_FAILURE() << "ran";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.field(), "planning_latency.fixed_s");
+    EXPECT_NE(std::string(e.what()).find("'function'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(EpisodeRunner, GoalRegionEndsTheEpisode) {
   const EpisodeOutput out = runScripted("", waypointTrajectory({{0, 0, 2}, {0, 9, 2}}, 2.0));
   EXPECT_EQ(out.record.status, "goal_reached");

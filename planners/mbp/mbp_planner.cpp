@@ -157,7 +157,9 @@ PlanResult MbpPlanner::brake(PlanResult result, const std::string& why) {
   current_ = std::move(trajectory);
   elapsed_ = result.replan_after;
   moving_ = false;
-  last_flown_.clear();
+  // The flight since the last graph vertex goes on to the segment's end, then straight ahead
+  // to rest: the next vertex links along both (mbplanner's global graph is the flown one).
+  last_flown_.push_back(pending_end_.position);
   last_.braked = true;
   return result;
 }
@@ -165,7 +167,17 @@ PlanResult MbpPlanner::brake(PlanResult result, const std::string& why) {
 PlanResult MbpPlanner::reposition(PlanResult result, const PlanRequest& request) {
   const Eigen::Vector3d at = last_.root.position;
   check_->clearLocalBox();  // links and the path run in the whole map, as growGraph's
-  const int start = graph_->addVertex(at, false, std::nullopt, {}, cells_, *check_);
+  // The start joins the graph along the path flown to it from the last visited vertex (this
+  // cycle's root when growGraph ran, else the one before), as every visited pose does: a start
+  // beside unknown cells has no free straight link, and before 2026-12-21 it had only those
+  // (63-77 frontiers ended "no graph link to the start" on the maze).
+  std::optional<int> from;
+  std::vector<Eigen::Vector3d> via;
+  if (last_root_vertex_ >= 0) {
+    from = last_root_vertex_;
+    if ((graph_->position(last_root_vertex_) - at).norm() > 1e-6) via = last_flown_;
+  }
+  const int start = graph_->addVertex(at, false, from, via, cells_, *check_);
   graph_yaw_.push_back(0.0);
   last_root_vertex_ = start;
   last_flown_.clear();
@@ -205,6 +217,10 @@ PlanResult MbpPlanner::reposition(PlanResult result, const PlanRequest& request)
     failed_cycles_ = 0;
     last_.global = true;
     last_.global_path = target->waypoints;
+    // The next root (the target, where the path ends at rest) links along the graph path.
+    last_flown_.assign(target->waypoints.begin(), target->waypoints.empty()
+                                                      ? target->waypoints.end()
+                                                      : target->waypoints.end() - 1);
     return result;
   }
   if (attempt == kAttempts) {

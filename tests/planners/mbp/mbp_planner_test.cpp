@@ -129,10 +129,21 @@ TEST(MbpPlanner, WithNoBranchWhileMovingItBrakesAtTheEndOfTheSegmentThenHoldsAnd
   const PlanResult hold = planner.plan({at(stop.position), empty, 2.0, &stop});
   EXPECT_EQ(hold.status, PlanStatus::recovery);
   EXPECT_TRUE(planner.lastCycle().held);
-  // The global planner's frontiers (the first cycle's leaves) still see unknown cells, but no
-  // link reaches them out of the box: that is infeasible too, and the message says both.
-  const PlanResult last = planner.plan({at(stop.position), empty, 3.0, &stop});
+  // The global planner's frontiers (the first cycle's leaves) still see unknown cells. The
+  // graph reaches them along the flown path (segment, then the straight brake), but no smooth
+  // path leaves the box: the three best are tried and dropped, then that is infeasible too,
+  // and the message says both.
+  const PlanResult tried = planner.plan({at(stop.position), empty, 3.0, &stop});
+  EXPECT_EQ(tried.status, PlanStatus::recovery) << tried.message;
+  EXPECT_NE(tried.message.find("the 3 best frontiers had no smooth path"), std::string::npos)
+      << tried.message;
+  const PlanResult last = planner.plan({at(stop.position), empty, 3.5, &stop});
   EXPECT_EQ(last.status, PlanStatus::no_feasible_move);
+  // Before 2026-12-21 the start was linked by free straight segments only: "0 ... had no
+  // smooth path, 3 no graph link to the start".
+  EXPECT_NE(last.message.find("3 with unknown cells had no smooth path, 0 no graph link"),
+            std::string::npos)
+      << last.message;
   EXPECT_NE(last.message.find("no motion primitive leaves the start"), std::string::npos)
       << last.message;
   EXPECT_NE(last.message.find("; global planner: no frontier reachable; "), std::string::npos)

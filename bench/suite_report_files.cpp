@@ -19,6 +19,7 @@
 #include "metrics/ompl_benchmark_log.hpp"
 #include "metrics/suite_episode.hpp"
 #include "metrics/suite_tables.hpp"
+#include "metrics/tuning_choice.hpp"
 
 namespace peacock::bench {
 namespace {
@@ -158,6 +159,11 @@ std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::
   metrics::writeFileAtomically(dir / "table.csv", metrics::suiteTableCsv(episodes));
   metrics::writeFileAtomically(dir / "timing.md", "# Suite " + name + ": measured costs\n\n" +
                                                       metrics::suiteTimingMarkdown(episodes));
+  // A suite with a parameter grid: the tuning protocol's choice (README "Fair baselines").
+  const std::string tuning = metrics::tuningMarkdown(episodes);
+  if (!tuning.empty())
+    metrics::writeFileAtomically(dir / "tuning.md",
+                                 "# Suite " + name + ": tuning protocol\n\n" + tuning);
   const metrics::BuildInfo build = metrics::currentBuildInfo();
   const metrics::OmplLogHeader header{"peacock-bench version " + build.git_commit, hostname(),
                                       nowUtc()};

@@ -8,4 +8,7 @@ namespace peacock::metrics {
 /// every result file, so equal values always give equal bytes.
 void appendShortest(std::string& out, double value);
 
+/// value with `digits` decimals (printf "%.*f"): the tables' display format.
+std::string fixedDigits(double value, int digits);
+
 }  // namespace peacock::metrics

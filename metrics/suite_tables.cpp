@@ -12,11 +12,7 @@
 namespace peacock::metrics {
 namespace {
 
-std::string fixed(double value, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
-}
+std::string fixed(double value, int digits) { return fixedDigits(value, digits); }
 
 std::string shortest(double value) {
   std::string out;

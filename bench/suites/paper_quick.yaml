@@ -26,7 +26,7 @@ planners:
     params: {second_step_occupied: branch_only}
   # The baselines, each with the defaults its README section justifies.
   - name: rrt
-  - name: rrtstar
+  # rrtstar is not flown in the paper suites (README "Fair baselines")
   - name: frontier
 modes: [kinematic, dynamic]
 seeds: 3

@@ -45,6 +45,10 @@ std::vector<ParamProblem> validate(const RrtParams& p) {
                                                 std::to_string(p.recovery_yaw_step_deg)});
   }
   requirePositive(out, "rewire_factor", p.rewire_factor);
+  requireAtLeast(out, "yaw_samples", p.yaw_samples, 0);
+  requireAtMost(out, "yaw_samples", p.yaw_samples, 36);
+  requireAtLeast(out, "rewire_neighbours", p.rewire_neighbours, 1);
+  requireAtMost(out, "rewire_neighbours", p.rewire_neighbours, 1000);
   // Bounds on one cycle's cost (README "Bad input and resource limits"): the tree's linear
   // nearest-neighbour search and its gains grow with the node count, a gain with range^3.
   requireAtMost(out, "cutoff_nodes", p.cutoff_nodes, 10000);
@@ -87,7 +91,10 @@ RrtParams rrtParamsFromYaml(env::YamlFields& fields) {
   fields.read("max_infeasible_cycles", p.max_infeasible_cycles);
   fields.read("hold_duration", p.hold_duration);
   fields.read("recovery_yaw_step_deg", p.recovery_yaw_step_deg);
+  fields.read("yaw_samples", p.yaw_samples);
   fields.read("rewire_factor", p.rewire_factor);
+  fields.read("value_rewiring", p.value_rewiring);
+  fields.read("rewire_neighbours", p.rewire_neighbours);
   fields.finish();
 
   failOnProblems(fields, validate(p));

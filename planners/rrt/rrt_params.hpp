@@ -84,10 +84,22 @@ struct RrtParams {
   // as before 2026-12-18.
   double recovery_yaw_step_deg = 90.0;
 
+  // Yaws a vertex's gain is evaluated at (evenly spaced from its drawn yaw); the best one is its
+  // yaw. 0 = by kind: 1 for rrt (NBVP draws one yaw per vertex), 4 for rrtstar
+  // (mav_active_3d_planning's yaw-planning evaluator: the best of several directions).
+  int yaw_samples = 0;
+
   // --- RRT* only ---
   // OMPL RRTstar's rewire factor (OMPL default 1.1); neighbours are the r-nearest, r no larger
   // than extension_range (mav_active_3d_planning: max_rewire_range 1.6 for 1.5 m extension).
   double rewire_factor = 1.1;
+  // true: parents are chosen and neighbours rewired on the exploration value
+  // (planners/rrt/value_rewiring.hpp), as mav_active_3d_planning's RRTStar does, among the
+  // rewire_neighbours nearest vertices within extension_range + 0.1 m (its max_rewire_range
+  // default); false: OMPL's RRT* rewiring on path length only (before 2026-12-21, a labelled
+  // variant: it made rrtstar a second draw of rrt).
+  bool value_rewiring = true;
+  int rewire_neighbours = 10;  // mav_active_3d_planning n_neighbors
 };
 
 std::vector<ParamProblem> validate(const RrtParams& params);

@@ -12,6 +12,7 @@
 #include "planners/common/waypoint_execution.hpp"
 #include "planners/min_snap.hpp"
 #include "planners/rrt/branch_value.hpp"
+#include "planners/rrt/value_rewiring.hpp"
 
 namespace peacock::planners {
 namespace {
@@ -23,6 +24,9 @@ constexpr std::uint64_t kYawStream = 2;
 // A start slower than this is at rest (a reference that ended its trajectory is exactly 0).
 constexpr double kAtRestSpeed = 0.05;        // m/s
 constexpr double kAtRestAcceleration = 0.1;  // m/s^2
+// m beyond extension_range within which value rewiring looks for parents
+// (mav_active_3d_planning's max_rewire_range default: max_extension_range + 0.1).
+constexpr double kRewireRangeMargin = 0.1;
 // Lengths (m) tried, shortest first, for an escape from a start that is no longer valid.
 constexpr double kEscapeLengths[] = {0.25, 0.5, 0.75, 1.0};
 
@@ -146,7 +150,8 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
                         {"unchecked_stop", last_.unchecked ? 1.0 : 0.0},
                         {"escaped", last_.escaped ? 1.0 : 0.0},
                         {"rest_at_waypoint", last_.rest_at_waypoint ? 1.0 : 0.0},
-                        {"look_ahead", last_.look_ahead ? 1.0 : 0.0}};
+                        {"look_ahead", last_.look_ahead ? 1.0 : 0.0},
+                        {"value_rewired", static_cast<double>(last_.value_rewired)}};
   };
 
   // Acceptable: every sampled point a valid vehicle position, and within the limits (or no
@@ -306,20 +311,45 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
   std::vector<TreeVertex> vertices;
   std::vector<BranchValue> values;
   int best = -1;
+  const double lambda = params_.lambda_per_extension / params_.extension_range;
+  const int yaw_samples =
+      params_.yaw_samples > 0 ? params_.yaw_samples : (kind_ == TreeKind::rrtstar ? 4 : 1);
+  std::optional<ValueRewiring> rewiring;
+  if (kind_ == TreeKind::rrtstar && params_.value_rewiring) {
+    rewiring.emplace(params_.extension_range + kRewireRangeMargin, params_.rewire_neighbours,
+                     lambda);
+  }
   auto evaluate = [&] {
     vertices = tree.vertices();
     while (yaws.size() < vertices.size()) yaws.push_back(drawYaw(yaw_rng));
     for (std::size_t i = gains.size(); i < vertices.size(); ++i) {
-      const common::GainResult g = common::visibilityGain(map, vertices[i].position, yaws[i],
-                                                          *frustum_, context_.map_bounds, weights_);
-      gains.push_back(g.gain);
-      ++gain_evaluations;
-      cells_visited += g.cells_visited;
-      rays_cast += g.rays_cast;
-      gain_lookups += g.map_lookups;
+      // The best of yaw_samples evenly spaced yaws from the drawn one (ties: the first).
+      double best_gain = -1.0;
+      const double drawn = yaws[i];
+      for (int k = 0; k < yaw_samples; ++k) {
+        const double yaw =
+            k == 0 ? drawn : env::wrapAngle(drawn + 2.0 * std::numbers::pi * k / yaw_samples);
+        const common::GainResult g = common::visibilityGain(
+            map, vertices[i].position, yaw, *frustum_, context_.map_bounds, weights_);
+        ++gain_evaluations;
+        cells_visited += g.cells_visited;
+        rays_cast += g.rays_cast;
+        gain_lookups += g.map_lookups;
+        if (g.gain > best_gain) {
+          best_gain = g.gain;
+          yaws[i] = yaw;
+        }
+      }
+      gains.push_back(best_gain);
     }
-    values =
-        discountedValues(vertices, gains, params_.lambda_per_extension / params_.extension_range);
+    if (rewiring) {
+      rewiring->update(vertices, gains, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+        return validity.motionValid(map, a, b);
+      });
+      vertices = rewiring->vertices();
+      last_.value_rewired = rewiring->rewired();
+    }
+    values = discountedValues(vertices, gains, lambda);
     best = bestVertex(values, vertices);
   };
 

@@ -57,6 +57,7 @@ class RrtPlanner final : public Planner {
     bool escaped = false;           // from rest at an invalid start: a short move to a valid one
     bool rest_at_waypoint = false;  // the move rests at the executed prefix's end
     bool look_ahead = false;        // it continues past the prefix along a straight look-ahead
+    std::size_t value_rewired = 0;  // rrtstar: vertices given another parent than OMPL's
   };
 
   const RrtParams& params() const { return params_; }

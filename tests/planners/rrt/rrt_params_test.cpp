@@ -36,7 +36,7 @@ TEST(RrtParams, EveryKeyIsReadAndEmptyGivesDefaults) {
       "extension_range: 2.0\ninitial_nodes: 20\ncutoff_nodes: 300\nmax_samples: 100\n"
       "clearance: 0.2\nmotion_step: 0.1\ngain_range: 6\ngain_unknown: 2\ngain_free: 0.5\n"
       "gain_occupied: 0.25\nlambda_per_extension: 0.1\nexecute_length: 4\nreplan_lead_time: 0.3\n"
-      "execution: stop_and_go\n"
+      "execution: stop_and_go\nyaw_samples: 3\nvalue_rewiring: false\nrewire_neighbours: 5\n"
       "anchor_at_reference: false\nrewire_factor: 1.5\nmax_infeasible_cycles: 3\n"
       "hold_duration: 0.25\nrecovery_yaw_step_deg: -45\n");
   EXPECT_EQ(p.extension_range, 2.0);
@@ -51,6 +51,9 @@ TEST(RrtParams, EveryKeyIsReadAndEmptyGivesDefaults) {
   EXPECT_EQ(p.gain_occupied, 0.25);
   EXPECT_EQ(p.lambda_per_extension, 0.1);
   EXPECT_EQ(p.execution, common::ExecutionPattern::stop_and_go);
+  EXPECT_EQ(p.yaw_samples, 3);
+  EXPECT_FALSE(p.value_rewiring);
+  EXPECT_EQ(p.rewire_neighbours, 5);
   EXPECT_EQ(p.execute_length, 4.0);
   EXPECT_EQ(p.replan_lead_time, 0.3);
   EXPECT_FALSE(p.anchor_at_reference);
@@ -113,7 +116,8 @@ TEST(RrtParams, NonPositiveRangesAndBudgetsAreInputErrors) {
   for (const char* bad :
        {"extension_range: 0", "gain_range: -1", "initial_nodes: 0", "cutoff_nodes: 10",
         "max_samples: 0", "lambda_per_extension: -0.1", "execution: stop", "lambda: 0.5",
-        "execute_length: .nan", "rewire_factor: 0", "max_infeasible_cycles: 0", "hold_duration: 0",
+        "yaw_samples: -1", "yaw_samples: 37", "rewire_neighbours: 0", "execute_length: .nan",
+        "rewire_factor: 0", "max_infeasible_cycles: 0", "hold_duration: 0",
         "gain_unknown: 0\ngain_free: 0\ngain_occupied: 0"}) {
     EXPECT_THROW(fromYaml(bad), env::InputError) << bad;
   }

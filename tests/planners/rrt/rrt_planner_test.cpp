@@ -101,7 +101,10 @@ TEST_P(RrtPlannerTest, FliesTheBestBranchTowardTheUnknownPocketWithinTheLimits) 
   EXPECT_EQ(planner.rememberedBranch().size(), cycle.best_branch.size() - 2);
   // Counters.
   EXPECT_EQ(counter(r, "tree_nodes"), static_cast<double>(cycle.vertices.size()));
-  EXPECT_EQ(counter(r, "gain_evaluations"), static_cast<double>(cycle.vertices.size() - 1));
+  // rrtstar evaluates each vertex at 4 yaws (mav_active_3d_planning's yaw planning).
+  const double yaws_per_vertex = GetParam() == TreeKind::rrtstar ? 4.0 : 1.0;
+  EXPECT_EQ(counter(r, "gain_evaluations"),
+            yaws_per_vertex * static_cast<double>(cycle.vertices.size() - 1));
   EXPECT_GT(counter(r, "cells_visited"), 0.0);
   EXPECT_GT(counter(r, "rays_cast"), 0.0);
   EXPECT_GT(counter(r, "best_gain"), 0.0);
@@ -170,6 +173,43 @@ TEST_P(RrtPlannerTest, ChainedContinuousCyclesRestOnlyWhenForced) {
   }
   EXPECT_GT(cycles, 0);
   EXPECT_GT(moving_replans, rests);
+}
+
+// rrtstar as mav_active_3d_planning's RRT*: each vertex's yaw is the best of 4 evenly spaced
+// ones, and parents are chosen on value (some differ from OMPL's length-based ones); with
+// value_rewiring off and one yaw it is OMPL's RRT* as before 2026-12-21.
+TEST(RrtStar, YawsAreTheBestOfFourAndParentsAreChosenOnValue) {
+  const RrtRoom room;
+  RrtParams params = testParams();
+  params.initial_nodes = 80;  // a denser tree, where value and length disagree more often
+  RrtPlanner planner(params, TreeKind::rrtstar);
+  planner.setup(room.context);
+  const PlanResult r = planner.plan({at({1.0, 1.0, 1.5}), room.map, 0.0, nullptr});
+  ASSERT_EQ(r.status, PlanStatus::ok) << r.message;
+  const auto& c = planner.lastCycle();
+  const common::Frustum frustum =
+      common::Frustum::fromSensor(room.context, common::sensorRange(room.context));
+  for (std::size_t i = 1; i < c.vertices.size(); ++i) {
+    for (int k = 1; k < 4; ++k) {
+      const double other = c.yaws[i] + k * std::numbers::pi / 2.0;
+      const double g = common::visibilityGain(room.map, c.vertices[i].position, other, frustum,
+                                              room.context.map_bounds, {1.0, 0.0, 0.0})
+                           .gain;
+      EXPECT_LE(g, c.gains[i] + 1e-9) << "vertex " << i << " yaw step " << k;
+    }
+  }
+  EXPECT_GT(counter(r, "value_rewired"), 0.0);
+
+  RrtParams ompl = params;
+  ompl.value_rewiring = false;
+  ompl.yaw_samples = 1;
+  RrtPlanner plain(ompl, TreeKind::rrtstar);
+  plain.setup(room.context);
+  const PlanResult p = plain.plan({at({1.0, 1.0, 1.5}), room.map, 0.0, nullptr});
+  ASSERT_EQ(p.status, PlanStatus::ok) << p.message;
+  EXPECT_EQ(counter(p, "value_rewired"), 0.0);
+  EXPECT_EQ(counter(p, "gain_evaluations"),
+            static_cast<double>(plain.lastCycle().vertices.size() - 1));
 }
 
 TEST_P(RrtPlannerTest, ExecuteLengthFliesSeveralEdgesAndCutsTheLastOne) {

@@ -46,6 +46,26 @@ const char* toString(SecondStepOccupied mode) {
   return "unknown";
 }
 
+const char* toString(LimitRule rule) {
+  switch (rule) {
+    case LimitRule::time_scale:
+      return "time_scale";
+    case LimitRule::kill:
+      return "kill";
+  }
+  return "unknown";
+}
+
+const char* toString(SpeedIs reading) {
+  switch (reading) {
+    case SpeedIs::nominal:
+      return "nominal";
+    case SpeedIs::peak:
+      return "peak";
+  }
+  return "unknown";
+}
+
 PeacockParams literalAlgorithm1Params() {
   PeacockParams p;
   p.unknown_first_step_blocks = false;
@@ -65,6 +85,8 @@ constexpr int kMaxGridCount = 1000;           // yaw_count, pitch_count, branch_
 constexpr double kMaxBranches = 1e5;          // yaw_count x pitch_count x branch_count
 constexpr double kMinSampleSpacing = 0.01;    // m, when not 0 (= the map resolution)
 constexpr double kMaxRestStartFactor = 10.0;  // rest_start_period_factor
+constexpr int kMaxSpeedLevels = 20;           // speed_levels: each adds a first-step set
+constexpr double kMaxTimeScale = 10.0;        // time_scale_max
 
 std::vector<ParamProblem> validate(const PeacockParams& p) {
   std::vector<ParamProblem> out;
@@ -126,6 +148,15 @@ std::vector<ParamProblem> validate(const PeacockParams& p) {
     out.push_back({"rest_start_period_factor",
                    "expected a number >= 1, got " + std::to_string(p.rest_start_period_factor)});
   }
+  if (p.speed_levels < 1 || p.speed_levels > kMaxSpeedLevels) {
+    out.push_back({"speed_levels", "expected an integer in 1.." + std::to_string(kMaxSpeedLevels) +
+                                       ", got " + std::to_string(p.speed_levels)});
+  }
+  if (!std::isfinite(p.time_scale_max) || p.time_scale_max < 1.0 ||
+      p.time_scale_max > kMaxTimeScale) {
+    out.push_back({"time_scale_max", "expected a number in [1, " + str(kMaxTimeScale) + "], got " +
+                                         str(p.time_scale_max)});
+  }
   if (p.max_consecutive_recoveries < 0) {
     out.push_back({"max_consecutive_recoveries", "expected an integer >= 0, got " +
                                                      std::to_string(p.max_consecutive_recoveries)});
@@ -161,6 +192,26 @@ PeacockParams peacockParamsFromYaml(env::YamlFields& fields) {
     fields.fail("second_step_occupied",
                 "expected whole_candidate or branch_only, got '" + mode + "'");
   }
+  std::string speed_is = toString(p.speed_is);
+  fields.read("speed_is", speed_is);
+  if (speed_is == "nominal") {
+    p.speed_is = SpeedIs::nominal;
+  } else if (speed_is == "peak") {
+    p.speed_is = SpeedIs::peak;
+  } else {
+    fields.fail("speed_is", "expected nominal or peak, got '" + speed_is + "'");
+  }
+  std::string rule = toString(p.limit_rule);
+  fields.read("limit_rule", rule);
+  if (rule == "time_scale") {
+    p.limit_rule = LimitRule::time_scale;
+  } else if (rule == "kill") {
+    p.limit_rule = LimitRule::kill;
+  } else {
+    fields.fail("limit_rule", "expected time_scale or kill, got '" + rule + "'");
+  }
+  fields.read("speed_levels", p.speed_levels);
+  fields.read("time_scale_max", p.time_scale_max);
   fields.read("safety_check", p.safety_check);
   fields.read("safety_margin", p.safety_margin);
   fields.read("unknown_first_step_blocks", p.unknown_first_step_blocks);

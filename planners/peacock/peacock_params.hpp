@@ -16,15 +16,50 @@ enum class SecondStepOccupied {
 
 const char* toString(SecondStepOccupied mode);
 
+/// What a first step whose sampled peak speed or acceleration exceeds a checked limit becomes.
+enum class LimitRule {
+  time_scale,  // its duration is stretched (and its end speed may drop) until it is within
+  kill,        // it is blocked: the behaviour before time scaling existed, bunch for bunch
+};
+
+const char* toString(LimitRule rule);
+
+/// How Table 2's "Max Velocity v = 5 m/s (Ours)" is read.
+enum class SpeedIs {
+  nominal,  // it is v of Eq. 4-5: steps end at v and cover vT; turns and climbs peak above it
+  peak,     // it bounds every first step's peak speed: the whole bunch is slowed uniformly
+};
+
+const char* toString(SpeedIs reading);
+
 /// Parameters of the Peacock planner (Lee, Choi, Myung: "Peacock Exploration", Section 3 and
 /// Table 2). Angles are in degrees as in the paper; every default is the paper's value where it
 /// gives one, otherwise a documented choice. YAML keys are exactly the field names.
+//
+/// What the paper leaves open (Section 3.1, Table 2) and where each reading lives here:
+///  - whether v = 5 m/s is the nominal speed of Eq. 4 or the vehicle's peak speed: speed_is;
+///  - T: never given. Eq. 4-5 as printed mix vT (x, y) and v (z, second step); only T = 1 s makes
+///    both agree, so period = 1 s is the one value consistent with the text;
+///  - the steps' end velocities: Section 3.1 says the linear systems fix "position, velocity,
+///    acceleration, and jerk constraints at the time T" but gives only positions. We end every
+///    step at speed v along its horizontal heading with zero acceleration and jerk (so the next
+///    cycle's first step continues it, and the second steps can hold z); a time-scaled step
+///    (limit_rule) may end slower, at one of speed_levels speeds. No parameter switches the
+///    direction: ending at rest would make every cycle stop-and-go by construction;
+///  - whether the trajectories respect any speed or acceleration limit: not stated. The checks
+///    and limit_rule below are this harness's additions.
 struct PeacockParams {
   // --- Bunch geometry (Eq. 4-5) ---
-  double speed = 5.0;   // m/s, v: Table 2 "Max Velocity v = 5 m/s (Ours)"
-  double period = 1.0;  // s, T. Eq. 4-5 as printed mix vT (x, y) and v (z, second step); with
-                        // T = 1 s both readings agree, so 1 s is the paper's value. We use vT.
-  int yaw_count = 9;    // Table 2 "Columns (psi_i) 9"
+  double speed = 5.0;   // m/s, v: Table 2 "Max Velocity v = 5 m/s (Ours)"; see speed_is
+  double period = 1.0;  // s, T (see above). We use vT in all three axes.
+  // The paper's v read as the nominal speed (default: Eq. 4 uses v as the step's speed) or as
+  // the peak. peak: the bunch is time-scaled as a whole, v' = speed / s and T' = period * s,
+  // by the smallest s >= 1 at which no first step (either start) peaks above speed: the
+  // geometry (vT = speed x period) is the paper's, every speed is divided by s and every
+  // acceleration by s^2 (at Table 2 values s = 1.70: cruise at 2.94 m/s). Our reading, since
+  // the paper does not say; limit_rule still applies to what remains above a limit.
+  SpeedIs speed_is = SpeedIs::nominal;
+  int yaw_count = 9;           // Table 2 "Columns (psi_i) 9"
   double yaw_min_deg = -60.0;  // Table 2 [-60, 60]
   double yaw_max_deg = 60.0;
   int pitch_count = 9;           // Table 2 "Rows (theta_j) 9"
@@ -84,6 +119,25 @@ struct PeacockParams {
   // its ends (up to 5.35 m/s among the candidates within 10 m/s^2 at v = 5 m/s, 8.5 m/s
   // without the acceleration check). Off reproduces the paper's bunch unfiltered.
   bool speed_check = true;
+  // What a first step above a checked limit (acceleration_check, speed_check) becomes. An
+  // ADDITION (the paper has no limits). time_scale (default): the step keeps its end point and
+  // heading, and its duration is stretched, up to time_scale_max times the nominal one, to the
+  // shortest that is within both limits; its end speed may drop to one of speed_levels levels
+  // (v k / speed_levels, k = 1..speed_levels), the level whose shortest duration plus the time
+  // the lost speed costs afterwards ((v - u)^2 / (2 a_max v), regaining v at max_acceleration)
+  // is least. Its second steps start from that end state. At v = max_speed every turning or
+  // climbing cruise step exceeds a limit, so with kill the cruise bunch keeps one candidate
+  // (straight and level) and each turn costs a brake and a start from rest (issue 23 item 8).
+  // kill: such a step is blocked, exactly the bunch before time scaling existed.
+  LimitRule limit_rule = LimitRule::time_scale;
+  // Number of moving start/end speed levels with time_scale (a step ending slower than v makes
+  // the next cycle start from that level's precomputed bunch). 5 at v = 5 m/s: 1 m/s apart. The
+  // bunch is still precomputed once; it holds (speed_levels + 1) first-step sets.
+  int speed_levels = 5;
+  // Longest stretch of a first step's nominal duration (T moving, rest_start_period_factor x T
+  // from rest). 3: at Table 2 values every cruise step fits within 10 m/s^2 and 5 m/s by 2.9 T
+  // even ending at v; a step that does not fit is blocked as with kill.
+  double time_scale_max = 3.0;
   // true: a candidate is blocked unless the straight stopping path beyond its first step (the
   // recovery brake from cruise speed: v * recovery_brake_duration / 2 along the end velocity)
   // passes the same tests as a first-step point; those points add nothing to the score. An

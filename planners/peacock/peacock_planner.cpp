@@ -87,13 +87,19 @@ void PeacockPlanner::setup(const PlannerContext& context) {
   // from rest), each stopping path v * recovery_brake_duration / 2. This estimate gives the
   // paper's bunch 3e4 points; the bound is 2e6 (1e7 points took 850 MB and 30 s under ASan).
   constexpr double kMaxBunchPoints = 2e6;
+  // With time_scale there are speed_levels + 1 first-step sets and up to speed_levels
+  // second-step sets; a stretched step is no longer than about twice its chord either.
+  const bool time_scale = params_.limit_rule == LimitRule::time_scale;
+  const double first_sets = time_scale ? params_.speed_levels + 1.0 : 2.0;
+  const double second_sets = time_scale ? params_.speed_levels : 1.0;
   const double first = static_cast<double>(params_.yaw_count) * params_.pitch_count;
   const double step_points = 2.0 * params_.speed * params_.period *
                                  std::max(1.0, params_.rest_start_period_factor) / spacing +
                              1.0;
   const double stop_points = 0.5 * params_.speed * params_.recovery_brake_duration / spacing + 1.0;
   const double bunch_points =
-      (2.0 * first + first * params_.branch_count) * step_points + first * stop_points;
+      (first_sets * first + second_sets * first * params_.branch_count) * step_points +
+      first * stop_points;
   if (!(bunch_points <= kMaxBunchPoints)) {
     throw env::InputError(
         "", 0, "sample_spacing",
@@ -102,13 +108,16 @@ void PeacockPlanner::setup(const PlannerContext& context) {
         "stopping paths), got about " +
             std::to_string(bunch_points) + " at sample spacing " + std::to_string(spacing) + " m");
   }
-  bunch_.emplace(params_, spacing);
   if (params_.acceleration_check &&
       !(context.max_acceleration > 0.0 && std::isfinite(context.max_acceleration))) {
     throw env::InputError(
         "", 0, "max_acceleration",
         "expected a finite number > 0 (m/s^2), got " + std::to_string(context.max_acceleration));
   }
+  // time_scale stretches steps to the limits that are checked (none when both checks are off).
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  bunch_.emplace(params_, spacing, params_.speed_check ? context.max_speed : kNone,
+                 params_.acceleration_check ? context.max_acceleration : kNone);
   scorer_.emplace(params_, context.vehicle_radius, context.flight_volume, context.max_acceleration,
                   context.max_speed);
   max_acceleration_ = context.max_acceleration > 0.0 && std::isfinite(context.max_acceleration)
@@ -119,7 +128,7 @@ void PeacockPlanner::setup(const PlannerContext& context) {
   brake_peak_per_unit_ = unitBrakePeakAcceleration();
   flight_volume_ = params_.flight_volume_check ? context.flight_volume : std::vector<env::Aabb>{};
   last_score_ = ScoreResult{};
-  last_start_ = BunchStart::rest;
+  last_level_ = 0;
   recoveries_ = 0;
   recovery_sense_ = 1;
   braked_ = false;
@@ -222,26 +231,32 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
     result.message = "PeacockPlanner::plan: non-finite vehicle state";
     return result;
   }
-  // Cruise bunch when the vehicle already flies at about v, anchored at its direction of
-  // travel so the new reference continues the current velocity (the camera's yaw lags it
-  // in turns); from rest, anchored at the body heading.
+  // A moving level when the vehicle already flies (at about v, or at the end speed of a
+  // time-scaled step), anchored at its direction of travel so the new reference continues the
+  // current velocity (the camera's yaw lags it in turns); from rest, at the body heading.
   const double horizontal_speed = state.velocity.head<2>().norm();
-  last_start_ = horizontal_speed >= 0.5 * params_.speed ? BunchStart::cruise : BunchStart::rest;
-  const double anchor_yaw = last_start_ == BunchStart::cruise
-                                ? std::atan2(state.velocity.y(), state.velocity.x())
-                                : state.yaw;
+  const int previous_level = last_level_;  // 0 before the first cycle
+  last_level_ = bunch_->levelFor(horizontal_speed);
+  const double anchor_yaw =
+      last_level_ > 0 ? std::atan2(state.velocity.y(), state.velocity.x()) : state.yaw;
 
-  last_score_ = scorer_->score(*bunch_, last_start_, request.map, state.position, anchor_yaw);
+  last_score_ = scorer_->score(*bunch_, last_level_, request.map, state.position, anchor_yaw);
   result.stats.candidates_evaluated = last_score_.candidates;
   result.stats.map_lookups = last_score_.lookups;
   result.stats.counters = killCounters(last_score_.killed);
+  // Cycles planned from rest (take-off, recoveries, after a brake), and of them those right
+  // after a moving one: the vehicle came to rest, the stop-and-go count.
+  result.stats.counters.emplace_back("from_rest", last_level_ == 0 ? 1.0 : 0.0);
+  result.stats.counters.emplace_back("stops", last_level_ == 0 && previous_level > 0 ? 1.0 : 0.0);
 
   if (last_score_.max_score > 0.0) {
     recoveries_ = 0;
     braked_ = false;
     const int candidate = bunch_->index(last_score_.best_row, last_score_.best_col);
     result.status = PlanStatus::ok;
-    result.trajectory = env::Trajectory({bunch_->firstStep(last_start_, candidate)})
+    result.stats.counters.emplace_back("time_scaled",
+                                       bunch_->timeScaled(last_level_, candidate) ? 1.0 : 0.0);
+    result.trajectory = env::Trajectory({bunch_->firstStep(last_level_, candidate)})
                             .transformed(anchor_yaw, state.position);
     result.replan_after = result.trajectory.duration();
     return result;

@@ -14,9 +14,10 @@ namespace peacock::planners {
 /// trajectories scored against the OctoMap by Algorithm 1; the best first step is tracked as
 /// a receding-horizon move.
 ///
-/// plan(): picks the bunch start from the vehicle's speed along its heading (>= v/2: cruise,
-/// else rest, i.e. the first cycle and after a recovery), scores, and returns the best first
-/// step re-anchored at the current position and yaw with replan_after = its whole duration.
+/// plan(): picks the bunch's start level from the vehicle's horizontal speed (the nearest level;
+/// with limit_rule kill: >= v/2 cruise, else rest, i.e. the first cycle and after a recovery),
+/// scores, and returns the best first step re-anchored at the current position and yaw with
+/// replan_after = its whole duration.
 /// When every candidate scores 0 it returns a recovery (PlanStatus::recovery). A moving vehicle
 /// with recovery_stop_first only brakes to rest (once) and re-plans from rest. Otherwise: brake
 /// from the current velocity to rest over recovery_brake_duration (skipped at rest), then yaw in
@@ -28,8 +29,9 @@ namespace peacock::planners {
 /// cycle was killed by a rule (the counts by rule are in the message), else no_informative_move
 /// (with a brake-or-hold trajectory, so a runner that keeps tracking stays put). Any move resets
 /// the count. Every cycle reports the candidates killed by each rule as PlanStats::counters
-/// (killed_acceleration, killed_speed, ...). The recovery brake never asks more than the
-/// context's max_acceleration.
+/// (killed_acceleration, killed_speed, ...), whether it started from rest (from_rest) right
+/// after a moving cycle (stops), and a move whether its step was time-scaled (time_scaled). The
+/// recovery brake never asks more than the context's max_acceleration.
 class PeacockPlanner final : public Planner {
  public:
   /// Throws std::invalid_argument listing every problem of validate(params).
@@ -48,7 +50,9 @@ class PeacockPlanner final : public Planner {
   const PeacockBunch& bunch() const;
   /// Score of the latest plan() (empty matrix before the first).
   const ScoreResult& lastScore() const { return last_score_; }
-  BunchStart lastStart() const { return last_start_; }
+  /// rest for level 0, else cruise (a moving start, at v or, with time_scale, slower).
+  BunchStart lastStart() const { return last_level_ == 0 ? BunchStart::rest : BunchStart::cruise; }
+  int lastLevel() const { return last_level_; }
   int consecutiveRecoveries() const { return recoveries_; }
   /// +1 (counter-clockwise) or -1: the side, left or right of the heading, with more unknown
   /// cells in view (rays every 15 deg from 45 to 135 deg off the heading at the vehicle's
@@ -73,7 +77,7 @@ class PeacockPlanner final : public Planner {
   double brake_peak_per_unit_ = 0.0;      // brake's peak acceleration x duration / speed
   std::vector<env::Aabb> flight_volume_;  // empty: no limit (or flight_volume_check off)
   ScoreResult last_score_;
-  BunchStart last_start_ = BunchStart::rest;
+  int last_level_ = 0;
   int recoveries_ = 0;
   int recovery_sense_ = 1;
   bool braked_ = false;  // the latest plan was a brake-only recovery (recovery_stop_first)

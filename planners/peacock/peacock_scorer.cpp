@@ -162,9 +162,8 @@ PeacockScorer::Point PeacockScorer::classify(const env::OccupancyMap& map, const
   return state == kUnknown ? Point::unknown : Point::free;
 }
 
-ScoreResult PeacockScorer::score(const PeacockBunch& bunch, BunchStart start,
-                                 const env::OccupancyMap& map, const Eigen::Vector3d& position,
-                                 double yaw) {
+ScoreResult PeacockScorer::score(const PeacockBunch& bunch, int start, const env::OccupancyMap& map,
+                                 const Eigen::Vector3d& position, double yaw) {
   ScoreResult r;
   r.matrix = Eigen::MatrixXd::Zero(bunch.rows(), bunch.cols());
 
@@ -232,7 +231,7 @@ ScoreResult PeacockScorer::score(const PeacockBunch& bunch, BunchStart start,
     for (int branch = 0; killed_by == nullptr && branch < bunch.branches(); ++branch) {
       double sum = 0.0;
       bool branch_dead = false;
-      for (const Eigen::Vector3d& p : bunch.secondStepPoints(c, branch)) {
+      for (const Eigen::Vector3d& p : bunch.secondStepPoints(start, c, branch)) {
         const Point cls = classify(map, world(p), false, r);
         if (blocked(cls)) {
           branch_dead = true;

@@ -101,8 +101,14 @@ class PeacockScorer {
                 double max_acceleration = std::numeric_limits<double>::infinity(),
                 double max_speed = std::numeric_limits<double>::infinity());
 
-  ScoreResult score(const PeacockBunch& bunch, BunchStart start, const env::OccupancyMap& map,
+  /// Scores the first steps of start level `level` (PeacockBunch::levels()) with their second
+  /// steps (those after each step's own end state).
+  ScoreResult score(const PeacockBunch& bunch, int level, const env::OccupancyMap& map,
                     const Eigen::Vector3d& position, double yaw);
+  ScoreResult score(const PeacockBunch& bunch, BunchStart start, const env::OccupancyMap& map,
+                    const Eigen::Vector3d& position, double yaw) {
+    return score(bunch, bunch.level(start), map, position, yaw);
+  }
 
   double safetyRadius() const { return safety_radius_; }
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -299,6 +300,210 @@ TEST(PeacockBunch, RejectsInvalidParamsAndSpacing) {
   EXPECT_THROW(PeacockBunch(p, 0.5), std::invalid_argument);
   EXPECT_THROW(PeacockBunch(PeacockParams{}, 0.0), std::invalid_argument);
   EXPECT_THROW(PeacockBunch(PeacockParams{}, std::nan("")), std::invalid_argument);
+}
+
+// --- Limit rule: time scaling (issue 23 item 6) --------------------------------------------------
+
+constexpr double kMaxSpeed = 5.0;          // the paper maze's vehicle.max_speed
+constexpr double kMaxAcceleration = 10.0;  // ... and vehicle.max_acceleration
+
+// Peaks sampled far more densely than the bunch's own 65 samples.
+struct DensePeaks {
+  double speed = 0.0;
+  double acceleration = 0.0;
+};
+DensePeaks densePeaks(const env::PolynomialSegment& s) {
+  const env::Trajectory t({s});
+  DensePeaks p;
+  for (int k = 0; k <= 2000; ++k) {
+    const env::ReferenceSample r = t.sample(s.duration * k / 2000);
+    p.speed = std::max(p.speed, r.velocity.norm());
+    p.acceleration = std::max(p.acceleration, r.acceleration.norm());
+  }
+  return p;
+}
+
+TEST(PeacockBunchTimeScale, CurvedAndClimbingFirstStepsMeetBothLimitsAndKeepTheirEndPoint) {
+  const PeacockParams params;  // limit_rule time_scale
+  ASSERT_EQ(params.limit_rule, LimitRule::time_scale);
+  const PeacockBunch scaled(params, 0.5, kMaxSpeed, kMaxAcceleration);
+  const PeacockBunch nominal(params, 0.5);  // no limits given: nothing to stretch
+  const int cruise = scaled.level(BunchStart::cruise);
+  // A 60 deg turn and a 40 deg climb exceed both limits at their nominal 1 s.
+  for (const int c : {scaled.index(8, 4), scaled.index(4, 8), scaled.index(0, 0)}) {
+    const DensePeaks before = densePeaks(nominal.firstStep(BunchStart::cruise, c));
+    EXPECT_GT(before.speed, 1.1 * kMaxSpeed) << c;
+    EXPECT_GT(before.acceleration, 1.5 * kMaxAcceleration) << c;
+    EXPECT_TRUE(scaled.timeScaled(cruise, c)) << c;
+    EXPECT_GT(scaled.firstStep(cruise, c).duration, 1.0) << c;
+  }
+  int stretched = 0;
+  for (int level = 0; level < scaled.levels(); ++level) {
+    if (!scaled.levelBuilt(level)) continue;
+    const double nominal_duration = level == 0 ? 2.0 : 1.0;
+    for (int c = 0; c < scaled.candidates(); ++c) {
+      const env::PolynomialSegment& step = scaled.firstStep(level, c);
+      const env::Trajectory t({step});
+      const DensePeaks peaks = densePeaks(step);
+      // The harness counts a violation beyond 1% over a limit; the bunch's 65 samples are exact.
+      EXPECT_LE(peaks.speed, kMaxSpeed * 1.005) << level << " " << c;
+      EXPECT_LE(peaks.acceleration, kMaxAcceleration * 1.005) << level << " " << c;
+      EXPECT_LE(scaled.peakSpeed(level, c), kMaxSpeed * (1 + 1e-9));
+      EXPECT_LE(scaled.peakAcceleration(level, c), kMaxAcceleration);
+      // Geometry kept: the same end point as the nominal step; heading kept, speed a level's.
+      const env::ReferenceSample end = t.sample(step.duration);
+      EXPECT_NEAR((end.position - scaled.firstStepEnd(c).position).norm(), 0.0, 1e-9);
+      const double psi = scaled.yaw(c / 9);
+      const double end_speed = scaled.levelSpeed(scaled.endLevel(level, c));
+      EXPECT_GT(end_speed, 0.0);
+      EXPECT_NEAR(
+          (end.velocity - end_speed * Eigen::Vector3d(std::cos(psi), std::sin(psi), 0)).norm(), 0.0,
+          1e-9);
+      EXPECT_NEAR((end.velocity - scaled.firstStepEnd(level, c).velocity).norm(), 0.0, 1e-12);
+      EXPECT_NEAR(end.acceleration.norm(), 0.0, 1e-9);
+      // Starts in the level's state, continuing the previous step.
+      const env::ReferenceSample start = t.sample(0.0);
+      EXPECT_NEAR(start.position.norm(), 0.0, 1e-12);
+      EXPECT_NEAR((start.velocity - Eigen::Vector3d(scaled.levelSpeed(level), 0, 0)).norm(), 0.0,
+                  1e-9);
+      EXPECT_NEAR(start.acceleration.norm(), 0.0, 1e-9);
+      // Stretched, never shortened, and at most time_scale_max times.
+      EXPECT_GE(step.duration, nominal_duration - 1e-12);
+      EXPECT_LE(step.duration, params.time_scale_max * nominal_duration + 1e-9);
+      if (scaled.timeScaled(level, c)) ++stretched;
+      EXPECT_NEAR((scaled.firstStepPoints(level, c).back() - end.position).norm(), 0.0, 1e-12);
+    }
+  }
+  EXPECT_GT(stretched, 80);
+  // A time-scaled step that ends slower makes the next cycle start from that speed's set.
+  EXPECT_TRUE(scaled.levelBuilt(scaled.endLevel(cruise, scaled.index(4, 8))));
+  EXPECT_LT(scaled.endLevel(cruise, scaled.index(4, 8)), cruise);
+}
+
+TEST(PeacockBunchTimeScale, SecondStepsStartFromTheTimeScaledEndState) {
+  const PeacockBunch b(PeacockParams{}, 0.5, kMaxSpeed, kMaxAcceleration);
+  for (int level = 0; level < b.levels(); ++level) {
+    if (!b.levelBuilt(level)) continue;
+    for (int c = 0; c < b.candidates(); ++c) {
+      const env::Trajectory first({b.firstStep(level, c)});
+      const env::ReferenceSample end = first.sample(first.duration());
+      for (int branch = 0; branch < b.branches(); ++branch) {
+        const env::Trajectory second({b.secondStep(level, c, branch)});
+        const env::ReferenceSample s0 = second.sample(0.0);
+        EXPECT_NEAR((s0.position - end.position).norm(), 0.0, 1e-9);
+        EXPECT_NEAR((s0.velocity - end.velocity).norm(), 0.0, 1e-9);
+        EXPECT_NEAR(s0.acceleration.norm(), 0.0, 1e-9);
+        const env::ReferenceSample s1 = second.sample(second.duration());
+        EXPECT_NEAR((s1.position - b.secondStepEnd(c, branch).position).norm(), 0.0, 1e-9);
+        EXPECT_NEAR(s1.position.z(), end.position.z(), 1e-9);  // altitude held (Eq. 5)
+        const auto points = b.secondStepPoints(level, c, branch);
+        EXPECT_NEAR((points.back() - s1.position).norm(), 0.0, 1e-9);
+      }
+    }
+  }
+}
+
+// Checksums of today's bunch (the kill rule, Table 2 values, 0.5 m spacing) as computed by the
+// code before time scaling existed (commit 3ef3254) with this project's compile flags.
+struct BunchSums {
+  double coefficients = 0, points = 0, peaks = 0, second = 0, stopping = 0, durations = 0;
+};
+BunchSums sumsOf(const PeacockBunch& b) {
+  BunchSums s;
+  for (const BunchStart start : {BunchStart::cruise, BunchStart::rest}) {
+    for (int c = 0; c < b.candidates(); ++c) {
+      const env::PolynomialSegment& seg = b.firstStep(start, c);
+      s.durations += seg.duration;
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 8; ++k)
+          s.coefficients += seg.coefficients(i, k) * (1 + 0.001 * (i * 8 + k + c));
+      for (const Eigen::Vector3d& q : b.firstStepPoints(start, c))
+        s.points += q.x() + 2 * q.y() + 3 * q.z();
+      s.peaks += b.peakSpeed(start, c) + 2 * b.peakAcceleration(start, c);
+    }
+  }
+  for (int c = 0; c < b.candidates(); ++c) {
+    for (int branch = 0; branch < b.branches(); ++branch) {
+      const env::PolynomialSegment& seg = b.secondStep(c, branch);
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 8; ++k) s.second += seg.coefficients(i, k) * (1 + 0.001 * (i * 8 + k));
+      for (const Eigen::Vector3d& q : b.secondStepPoints(c, branch))
+        s.second += q.x() + 2 * q.y() + 3 * q.z();
+    }
+    for (const Eigen::Vector3d& q : b.stoppingPoints(c))
+      s.stopping += q.x() + 2 * q.y() + 3 * q.z();
+  }
+  return s;
+}
+
+void expectTodaysBunch(const PeacockBunch& b) {
+  int built = 0;
+  for (int level = 0; level < b.levels(); ++level) built += b.levelBuilt(level) ? 1 : 0;
+  EXPECT_EQ(built, 2);  // rest and cruise only
+  EXPECT_EQ(b.pointCount(), 7094u);
+  const BunchSums s = sumsOf(b);
+  EXPECT_DOUBLE_EQ(s.coefficients, 340.75111614480141);
+  EXPECT_DOUBLE_EQ(s.points, 3466.0611755106743);
+  EXPECT_DOUBLE_EQ(s.peaks, 5366.5987166527748);
+  EXPECT_DOUBLE_EQ(s.second, 38695.429912326472);
+  EXPECT_DOUBLE_EQ(s.stopping, 1913.4165653013804);
+  EXPECT_EQ(s.durations, 243.0);  // 81 x 1 s cruise + 81 x 2 s from rest
+  EXPECT_EQ(b.horizontalReach(), 10.0);
+  EXPECT_DOUBLE_EQ(b.maxZ(), 3.2139380484326963);
+  EXPECT_DOUBLE_EQ(b.minZ(), -3.2139380484326963);
+  for (const BunchStart start : {BunchStart::rest, BunchStart::cruise}) {
+    const int level = b.level(start);
+    for (int c = 0; c < b.candidates(); ++c) {
+      EXPECT_FALSE(b.timeScaled(level, c));
+      EXPECT_EQ(b.endLevel(level, c), b.level(BunchStart::cruise));
+      // Exactly the nominal solve, bit for bit.
+      const MinSnapBoundarySolver solver(start == BunchStart::rest ? 2.0 : 1.0);
+      const env::PolynomialSegment expected =
+          solver.solve(b.firstStepStart(start), b.firstStepEnd(c));
+      EXPECT_TRUE(
+          (b.firstStep(level, c).coefficients.array() == expected.coefficients.array()).all())
+          << level << " " << c;
+    }
+  }
+}
+
+TEST(PeacockBunchTimeScale, KillVariantIsTodaysBunch) {
+  PeacockParams kill;
+  kill.limit_rule = LimitRule::kill;
+  // The planner passes the scenario's limits; kill must not act on them.
+  expectTodaysBunch(PeacockBunch(kill, 0.5, kMaxSpeed, kMaxAcceleration));
+  expectTodaysBunch(PeacockBunch(kill, 0.5));
+  // time_scale with nothing above a limit builds no extra level and changes no step.
+  expectTodaysBunch(PeacockBunch(PeacockParams{}, 0.5));
+  // ... but with the limits it does: the checksums can tell the bunches apart.
+  const BunchSums scaled = sumsOf(PeacockBunch(PeacockParams{}, 0.5, kMaxSpeed, kMaxAcceleration));
+  EXPECT_NE(scaled.coefficients, 340.75111614480141);
+  EXPECT_GT(scaled.durations, 243.0);
+}
+
+TEST(PeacockBunchTimeScale, SpeedIsPeakSlowsTheWholeBunchUniformly) {
+  PeacockParams p;
+  p.speed_is = SpeedIs::peak;
+  const PeacockBunch peak(p, 0.5);
+  const PeacockBunch nominal(PeacockParams{}, 0.5);
+  // The worst nominal first step (60 deg turn with a 40 deg climb from cruise) peaks at 8.5 m/s.
+  EXPECT_NEAR(peak.speedScale(), 8.52 / 5.0, 0.01);
+  EXPECT_NEAR(peak.speed() * peak.period(), 5.0, 1e-12);  // the paper's geometry, vT = 5 m
+  double worst = 0.0;
+  for (const BunchStart start : {BunchStart::cruise, BunchStart::rest}) {
+    for (int c = 0; c < peak.candidates(); ++c) {
+      worst = std::max(worst, peak.peakSpeed(start, c));
+      // Same path, slower: every speed / s, every acceleration / s^2.
+      EXPECT_NEAR(peak.peakSpeed(start, c) * peak.speedScale(), nominal.peakSpeed(start, c), 1e-9);
+      EXPECT_NEAR(peak.peakAcceleration(start, c) * peak.speedScale() * peak.speedScale(),
+                  nominal.peakAcceleration(start, c), 1e-9);
+      EXPECT_NEAR(
+          (peak.firstStepPoints(start, c).back() - nominal.firstStepPoints(start, c).back()).norm(),
+          0.0, 1e-9);
+    }
+  }
+  EXPECT_NEAR(worst, 5.0, 1e-9);
+  EXPECT_EQ(PeacockBunch(PeacockParams{}, 0.5).speedScale(), 1.0);
 }
 
 }  // namespace

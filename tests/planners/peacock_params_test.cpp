@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -46,6 +47,10 @@ TEST(PeacockParams, DefaultsAreTable2AndValid) {
   EXPECT_TRUE(p.acceleration_check);
   EXPECT_TRUE(p.speed_check);
   EXPECT_EQ(p.max_consecutive_recoveries, 8);
+  EXPECT_EQ(p.limit_rule, LimitRule::time_scale);
+  EXPECT_EQ(p.speed_is, SpeedIs::nominal);
+  EXPECT_EQ(p.speed_levels, 5);
+  EXPECT_EQ(p.time_scale_max, 3.0);
   EXPECT_TRUE(validate(p).empty());
 }
 
@@ -129,6 +134,10 @@ recovery_yaw_step_deg: -30
 recovery_yaw_duration: 2
 recovery_brake_duration: 1.5
 max_consecutive_recoveries: 12
+limit_rule: kill
+speed_is: peak
+speed_levels: 3
+time_scale_max: 2.5
 )");
   EXPECT_EQ(p.speed, 4.0);
   EXPECT_EQ(p.period, 1.5);
@@ -157,6 +166,10 @@ max_consecutive_recoveries: 12
   EXPECT_EQ(p.recovery_yaw_duration, 2.0);
   EXPECT_EQ(p.recovery_brake_duration, 1.5);
   EXPECT_EQ(p.max_consecutive_recoveries, 12);
+  EXPECT_EQ(p.limit_rule, LimitRule::kill);
+  EXPECT_EQ(p.speed_is, SpeedIs::peak);
+  EXPECT_EQ(p.speed_levels, 3);
+  EXPECT_EQ(p.time_scale_max, 2.5);
 }
 
 TEST(PeacockParams, EmptyYamlKeepsDefaults) {
@@ -231,7 +244,32 @@ TEST(PeacockParams, SizesOfAPlanningCycleAreBounded) {
                          "rest_start_period_factor"));
 }
 
+TEST(PeacockParams, LimitRuleKeysAreValidated) {
+  EXPECT_THROW(fromYaml("limit_rule: stretch\n"), env::InputError);
+  EXPECT_THROW(fromYaml("speed_is: average\n"), env::InputError);
+  const auto problemsWith = [](auto change) {
+    PeacockParams p;
+    change(p);
+    return validate(p);
+  };
+  EXPECT_TRUE(
+      hasProblem(problemsWith([](PeacockParams& p) { p.speed_levels = 0; }), "speed_levels"));
+  EXPECT_TRUE(
+      hasProblem(problemsWith([](PeacockParams& p) { p.speed_levels = 21; }), "speed_levels"));
+  EXPECT_TRUE(
+      hasProblem(problemsWith([](PeacockParams& p) { p.time_scale_max = 0.9; }), "time_scale_max"));
+  EXPECT_TRUE(
+      hasProblem(problemsWith([](PeacockParams& p) { p.time_scale_max = 11; }), "time_scale_max"));
+  EXPECT_TRUE(hasProblem(problemsWith([](PeacockParams& p) { p.time_scale_max = std::nan(""); }),
+                         "time_scale_max"));
+  EXPECT_TRUE(problemsWith([](PeacockParams& p) { p.time_scale_max = 1.0; }).empty());
+}
+
 TEST(PeacockParams, ModeNames) {
+  EXPECT_STREQ(toString(LimitRule::time_scale), "time_scale");
+  EXPECT_STREQ(toString(LimitRule::kill), "kill");
+  EXPECT_STREQ(toString(SpeedIs::nominal), "nominal");
+  EXPECT_STREQ(toString(SpeedIs::peak), "peak");
   EXPECT_STREQ(toString(SecondStepOccupied::whole_candidate), "whole_candidate");
   EXPECT_STREQ(toString(SecondStepOccupied::branch_only), "branch_only");
 }

@@ -462,6 +462,7 @@ TEST_F(PeacockPlannerTest, RecoveryTurnsTowardTheSideWithMoreUnknownSpace) {
 TEST_F(PeacockPlannerTest, AccelerationCheckKeepsTheChosenStepWithinTheLimit) {
   PeacockParams p = literalParams();
   p.acceleration_check = true;
+  p.limit_rule = LimitRule::kill;  // steps above the limit are blocked (time_scale: see below)
   PeacockPlanner planner{p};
   PlannerContext c = context();
   c.max_acceleration = 10.0;
@@ -477,6 +478,38 @@ TEST_F(PeacockPlannerTest, AccelerationCheckKeepsTheChosenStepWithinTheLimit) {
   EXPECT_LE(peak, 10.0 + 1e-9);
   c.max_acceleration = 0.0;
   EXPECT_THROW(planner.setup(c), env::InputError);
+}
+
+// A first step of a time-scaled bunch, re-anchored and flown, continues the reference and stays
+// within both limits; a step that ends slower makes the next cycle start from its end speed.
+TEST_F(PeacockPlannerTest, TimeScaledStepsChainWithoutStoppingAndWithinTheLimits) {
+  PeacockParams p = literalParams();
+  p.acceleration_check = true;
+  p.speed_check = true;
+  PeacockPlanner planner{p};
+  planner.setup(context());  // max_speed 5, max_acceleration 10
+  // All unknown and no unknown-blocking: the literal score prefers extreme pitches and yaws,
+  // exactly the steps the limits used to kill.
+  env::VehicleState s = stateAt(position, yaw, 5.0);
+  bool slowed = false;
+  for (int cycle = 0; cycle < 6; ++cycle) {
+    const PlanResult r = planner.plan({s, map, static_cast<double>(cycle)});
+    ASSERT_EQ(r.status, PlanStatus::ok) << cycle << " " << r.message;
+    EXPECT_GT(planner.lastLevel(), 0);  // never from rest
+    const env::ReferenceSample start = r.trajectory.sample(0.0);
+    EXPECT_NEAR((start.velocity - s.velocity).norm(), 0.0, 1e-9) << cycle;
+    for (int k = 0; k <= 2000; ++k) {
+      const env::ReferenceSample q = r.trajectory.sample(r.trajectory.duration() * k / 2000);
+      EXPECT_LE(q.velocity.norm(), 5.0 * 1.005) << cycle;
+      EXPECT_LE(q.acceleration.norm(), 10.0 * 1.005) << cycle;
+    }
+    const env::ReferenceSample end = r.trajectory.sample(r.trajectory.duration());
+    EXPECT_GT(end.velocity.norm(), 0.5);  // not at rest
+    slowed = slowed || end.velocity.norm() < 4.9;
+    s = stateAt(end.position, std::atan2(end.velocity.y(), end.velocity.x()), 0.0);
+    s.velocity = end.velocity;
+  }
+  EXPECT_TRUE(slowed);  // the chain went through a slower level and came back
 }
 
 }  // namespace

@@ -579,5 +579,39 @@ TEST_F(PeacockScorerTest, ScoringIsDeterministic) {
   EXPECT_EQ(a.lookups, b.lookups);
 }
 
+// Issue 23 item 8: at v = max_speed = 5 m/s only the straight, level cruise step is within
+// both limits, so the vehicle stopped at every turn. With time_scale every one is.
+TEST_F(PeacockScorerTest, TimeScaledCruiseBunchKeepsManyCandidatesWithinTheLimitsInOpenSpace) {
+  // Open space: every cell the first steps, their safety balls and stopping paths touch known
+  // free (the defaults block on unknown first-step cells); the second steps may see unknown.
+  markFreeBox(map, position + Eigen::Vector3d(-1.5, -8, -4.5),
+              position + Eigen::Vector3d(8.5, 8, 4.5), 0.5);
+  PeacockParams defaults;  // every addition on, limit_rule time_scale
+  PeacockParams kill = defaults;
+  kill.limit_rule = LimitRule::kill;
+  const auto count = [&](const PeacockParams& p) {
+    const PeacockBunch b(p, 0.5, 5.0, 10.0);
+    PeacockScorer scorer(p, 0.35, {}, 10.0, 5.0);
+    const ScoreResult r = scorer.score(b, BunchStart::cruise, map, position, 0.0);
+    int within = 0;
+    for (int c = 0; c < b.candidates(); ++c) {
+      if (r.matrix(c / 9, c % 9) == 0.0) continue;
+      EXPECT_LE(b.peakSpeed(BunchStart::cruise, c), 5.0 * (1 + 1e-9)) << c;
+      EXPECT_LE(b.peakAcceleration(BunchStart::cruise, c), 10.0) << c;
+      ++within;
+    }
+    EXPECT_EQ(r.killed.first_step_occupied + r.killed.first_step_unknown + r.killed.flight_volume +
+                  r.killed.stopping_path + r.killed.second_step,
+              0u);  // open space kills nothing by the map
+    return std::pair{within, r.killed.speed + r.killed.acceleration};
+  };
+  const auto [scaled, scaled_killed] = count(defaults);
+  const auto [killed, kill_killed] = count(kill);
+  EXPECT_EQ(killed, 1);  // straight and level only
+  EXPECT_EQ(kill_killed, 80u);
+  EXPECT_EQ(scaled, 81);
+  EXPECT_EQ(scaled_killed, 0u);
+}
+
 }  // namespace
 }  // namespace peacock::planners

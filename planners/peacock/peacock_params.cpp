@@ -75,6 +75,7 @@ PeacockParams literalAlgorithm1Params() {
   p.speed_check = false;
   p.recovery_stop_first = false;
   p.recovery_toward_unknown = false;
+  p.recovery_change_height = false;
   return p;
 }
 
@@ -157,6 +158,7 @@ std::vector<ParamProblem> validate(const PeacockParams& p) {
     out.push_back({"time_scale_max", "expected a number in [1, " + str(kMaxTimeScale) + "], got " +
                                          str(p.time_scale_max)});
   }
+  requirePositive(out, "recovery_height_step", p.recovery_height_step);
   if (p.max_consecutive_recoveries < 0) {
     out.push_back({"max_consecutive_recoveries", "expected an integer >= 0, got " +
                                                      std::to_string(p.max_consecutive_recoveries)});
@@ -229,6 +231,8 @@ PeacockParams peacockParamsFromYaml(env::YamlFields& fields) {
   fields.read("recovery_yaw_duration", p.recovery_yaw_duration);
   fields.read("recovery_brake_duration", p.recovery_brake_duration);
   fields.read("max_consecutive_recoveries", p.max_consecutive_recoveries);
+  fields.read("recovery_change_height", p.recovery_change_height);
+  fields.read("recovery_height_step", p.recovery_height_step);
   fields.finish();
 
   failOnProblems(fields, validate(p));

@@ -174,6 +174,14 @@ struct PeacockParams {
   // Consecutive recoveries after which a further all-zero cycle reports no_informative_move.
   // 8 x 45 deg = one full turn without finding anything.
   int max_consecutive_recoveries = 8;
+  // true: before each recovery yaw, probe heights (every recovery_height_step, nearest first,
+  // up to recovery_probe_range away, within the flight volume) along a clear vertical path and
+  // move there, at rest and within the limits, if the rest bunch scores > 0 at that height with
+  // the current heading. An ADDITION: the old recovery (false) only yaws at the vehicle's own
+  // height, so a vehicle stopped before a wall it must climb over or duck under (the maze's
+  // lower- and upper-blocked walls: 3.2 m is the most one 40 deg step climbs) turned back.
+  bool recovery_change_height = true;
+  double recovery_height_step = 0.5;  // m, the map resolution of Table 2
 };
 
 /// The paper's literal Algorithm 1: the defaults with every addition that blocks candidates or

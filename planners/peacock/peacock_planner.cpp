@@ -5,7 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "env/input_error.hpp"
@@ -30,6 +32,23 @@ double unitBrakePeakAcceleration() {
   for (int i = 0; i <= kSamples; ++i)
     peak = std::max(peak, brake.sample(static_cast<double>(i) / kSamples).acceleration.norm());
   return peak;
+}
+
+// Peak speed and acceleration of the rest-to-rest minimum-snap move over distance 1 in 1 s:
+// 35/16 and about 7.5; they scale as distance / duration and distance / duration^2.
+std::pair<double, double> unitMovePeaks() {
+  BoundaryState to;
+  to.position = Eigen::Vector3d::UnitX();
+  const env::Trajectory move({minSnapSegment(BoundaryState{}, to, 1.0)});
+  double speed = 0.0;
+  double acceleration = 0.0;
+  constexpr int kSamples = 1000;
+  for (int i = 0; i <= kSamples; ++i) {
+    const env::ReferenceSample s = move.sample(static_cast<double>(i) / kSamples);
+    speed = std::max(speed, s.velocity.norm());
+    acceleration = std::max(acceleration, s.acceleration.norm());
+  }
+  return {speed, acceleration};
 }
 
 // The counts of candidates killed by each rule, for the plan's counters and messages.
@@ -126,12 +145,14 @@ void PeacockPlanner::setup(const PlannerContext& context) {
   max_speed_ = context.max_speed;
   clearance_ = context.vehicle_radius + params_.safety_margin;
   brake_peak_per_unit_ = unitBrakePeakAcceleration();
+  std::tie(move_peak_speed_per_unit_, move_peak_acceleration_per_unit_) = unitMovePeaks();
   flight_volume_ = params_.flight_volume_check ? context.flight_volume : std::vector<env::Aabb>{};
   last_score_ = ScoreResult{};
   last_level_ = 0;
   recoveries_ = 0;
   recovery_sense_ = 1;
   braked_ = false;
+  height_tried_ = false;
 }
 
 const PeacockBunch& PeacockPlanner::bunch() const {
@@ -252,6 +273,7 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
   if (last_score_.max_score > 0.0) {
     recoveries_ = 0;
     braked_ = false;
+    height_tried_ = false;
     const int candidate = bunch_->index(last_score_.best_row, last_score_.best_col);
     result.status = PlanStatus::ok;
     result.stats.counters.emplace_back("time_scaled",
@@ -285,8 +307,25 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
     result.message = why + "; braking to re-plan from rest";
     return result;
   }
+  if (params_.recovery_change_height && !height_tried_ && state.velocity.norm() <= kAtRest) {
+    height_tried_ = true;  // once per heading: a yaw step re-arms it
+    int probes = 0;
+    std::optional<env::Trajectory> move = heightMove(state, request.map, probes);
+    result.stats.counters.emplace_back("height_probes", static_cast<double>(probes));
+    if (move) {
+      result.status = PlanStatus::recovery;
+      const double dz = move->sample(move->duration()).position.z() - state.position.z();
+      result.trajectory = std::move(*move);
+      result.replan_after = result.trajectory.duration();
+      result.stats.counters.emplace_back("height_moves", 1.0);
+      result.message = why + "; recovery: " + (dz > 0.0 ? "climbing" : "descending") + " by " +
+                       std::to_string(std::abs(dz)) + " m, where the rest bunch scores > 0";
+      return result;
+    }
+  }
   if (recoveries_ == 0) recovery_sense_ = recoverySense(state, request.map);
   ++recoveries_;
+  height_tried_ = false;
   result.status = PlanStatus::recovery;
   const double yaw_step = recovery_sense_ * params_.recovery_yaw_step_deg;
   result.trajectory = stopTrajectory(state, request.map, yaw_step * kDegToRad, 0.0);
@@ -295,6 +334,49 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
                    std::to_string(params_.max_consecutive_recoveries) + ": yaw in place by " +
                    std::to_string(yaw_step) + " deg";
   return result;
+}
+
+std::optional<env::Trajectory> PeacockPlanner::heightMove(const env::VehicleState& state,
+                                                          const env::OccupancyMap& map,
+                                                          int& probes) {
+  const double step = params_.recovery_height_step;
+  const int max_k = static_cast<int>(std::floor(params_.recovery_probe_range / step + 1e-9));
+  bool open[2] = {true, true};  // up, down: a blocked vertical path ends that direction
+  double best_dz = 0.0;
+  double best_score = 0.0;
+  for (int k = 1; k <= max_k && best_score == 0.0 && (open[0] || open[1]); ++k) {
+    for (int side = 0; side < 2; ++side) {
+      if (!open[side]) continue;
+      const double sign = side == 0 ? 1.0 : -1.0;
+      const Eigen::Vector3d from = state.position + Eigen::Vector3d(0, 0, sign * (k - 1) * step);
+      const Eigen::Vector3d to = state.position + Eigen::Vector3d(0, 0, sign * k * step);
+      if (!scorer_->segmentClear(map, from, to)) {
+        open[side] = false;
+        continue;
+      }
+      ++probes;
+      const ScoreResult r = scorer_->score(*bunch_, 0, map, to, state.yaw);
+      if (r.max_score > best_score) {  // strict: up wins a tie
+        best_score = r.max_score;
+        best_dz = sign * k * step;
+      }
+    }
+  }
+  if (best_score == 0.0) return std::nullopt;
+  // Shortest rest-to-rest duration within both limits (peaks scale as d / T and d / T^2).
+  const double d = std::abs(best_dz);
+  const double duration =
+      std::max({move_peak_speed_per_unit_ * d / max_speed_,
+                std::sqrt(move_peak_acceleration_per_unit_ * d / max_acceleration_), 1e-3});
+  BoundaryState from;
+  from.position = state.position;
+  BoundaryState to;
+  to.position = state.position + Eigen::Vector3d(0.0, 0.0, best_dz);
+  env::PolynomialSegment move = minSnapSegment(from, to, duration);
+  move.explicit_yaw = true;  // hold the heading the probe scored
+  move.yaw_coefficients.setZero();
+  move.yaw_coefficients(0) = state.yaw;
+  return env::Trajectory({move});
 }
 
 PlannerLimits PeacockPlanner::effectiveLimits() const {

@@ -28,9 +28,12 @@ namespace peacock::planners {
 /// in a row, a further all-zero cycle returns no_feasible_move when every candidate of that
 /// cycle was killed by a rule (the counts by rule are in the message), else no_informative_move
 /// (with a brake-or-hold trajectory, so a runner that keeps tracking stays put). Any move resets
-/// the count. Every cycle reports the candidates killed by each rule as PlanStats::counters
-/// (killed_acceleration, killed_speed, ...), whether it started from rest (from_rest) right
-/// after a moving cycle (stops), and a move whether its step was time-scaled (time_scaled). The
+/// the count. With recovery_change_height, a recovery at rest first tries a vertical move
+/// (heightMove(); once per heading: again only after a yaw step), which does not count toward
+/// max_consecutive_recoveries (the yaws bound it). Every cycle reports the candidates killed by
+/// each rule as PlanStats::counters (killed_acceleration, killed_speed, ...), whether it started
+/// from rest (from_rest) right after a moving cycle (stops), and a move whether its step was
+/// time-scaled (time_scaled); a height probe reports height_probes and height_moves. The
 /// recovery brake never asks more than the context's max_acceleration.
 class PeacockPlanner final : public Planner {
  public:
@@ -65,22 +68,32 @@ class PeacockPlanner final : public Planner {
   // before the first cell ahead that is not known free or leaves the flight volume
   // (recovery_brake_duration at most).
   double brakeDuration(const env::VehicleState& state, const env::OccupancyMap& map) const;
+  // A vertical move at rest to the nearest height (recovery_height_step apart, up first on a
+  // tie of distance and score, at most recovery_probe_range away) reached along a clear
+  // vertical path at which the rest bunch scores > 0 with the current yaw; empty when none.
+  // The move is the rest-to-rest minimum-snap profile, timed within max_speed and
+  // max_acceleration, holding the yaw. probes counts the heights scored.
+  std::optional<env::Trajectory> heightMove(const env::VehicleState& state,
+                                            const env::OccupancyMap& map, int& probes);
   env::Trajectory stopTrajectory(const env::VehicleState& state, const env::OccupancyMap& map,
                                  double yaw_step, double hold) const;
 
   PeacockParams params_;
   std::optional<PeacockBunch> bunch_;
   std::optional<PeacockScorer> scorer_;
-  double clearance_ = 0.0;                // vehicle radius + safety margin, m
-  double max_acceleration_ = 0.0;         // the context's limit (+infinity when not given)
-  double max_speed_ = 0.0;                // the context's limit
-  double brake_peak_per_unit_ = 0.0;      // brake's peak acceleration x duration / speed
-  std::vector<env::Aabb> flight_volume_;  // empty: no limit (or flight_volume_check off)
+  double clearance_ = 0.0;                 // vehicle radius + safety margin, m
+  double max_acceleration_ = 0.0;          // the context's limit (+infinity when not given)
+  double max_speed_ = 0.0;                 // the context's limit
+  double brake_peak_per_unit_ = 0.0;       // brake's peak acceleration x duration / speed
+  double move_peak_speed_per_unit_ = 0.0;  // rest-to-rest move: peak speed x duration / distance
+  double move_peak_acceleration_per_unit_ = 0.0;  // ... peak acceleration x duration^2 / distance
+  std::vector<env::Aabb> flight_volume_;          // empty: no limit (or flight_volume_check off)
   ScoreResult last_score_;
   int last_level_ = 0;
   int recoveries_ = 0;
   int recovery_sense_ = 1;
-  bool braked_ = false;  // the latest plan was a brake-only recovery (recovery_stop_first)
+  bool braked_ = false;        // the latest plan was a brake-only recovery (recovery_stop_first)
+  bool height_tried_ = false;  // heightMove() ran since the last yaw step or move
 };
 
 }  // namespace peacock::planners

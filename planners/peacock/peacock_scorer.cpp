@@ -162,6 +162,30 @@ PeacockScorer::Point PeacockScorer::classify(const env::OccupancyMap& map, const
   return state == kUnknown ? Point::unknown : Point::free;
 }
 
+bool PeacockScorer::segmentClear(const env::OccupancyMap& map, const Eigen::Vector3d& a,
+                                 const Eigen::Vector3d& b) {
+  score_grid_.depth = params_.search_depth;
+  safety_grid_.depth = params_.safety_search_depth;
+  const double coarse =
+      map.params().resolution *
+      std::ldexp(1.0, kTreeDepth - static_cast<int>(std::min(params_.search_depth,
+                                                             params_.safety_search_depth)));
+  const double pad = safety_radius_ + coarse;
+  const Eigen::Vector3d lo = a.cwiseMin(b).array() - pad;
+  const Eigen::Vector3d hi = a.cwiseMax(b).array() + pad;
+  score_grid_.reset(lo, hi, map.params().resolution);
+  if (safety_radius_ > 0.0) safety_grid_.reset(lo, hi, map.params().resolution);
+  ScoreResult r;
+  const double length = (b - a).norm();
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(length / (0.25 * map.params().resolution))));
+  for (int k = 1; k <= steps; ++k) {
+    if (blocked(classify(map, a + (b - a) * (static_cast<double>(k) / steps), true, r)))
+      return false;
+  }
+  return true;
+}
+
 ScoreResult PeacockScorer::score(const PeacockBunch& bunch, int start, const env::OccupancyMap& map,
                                  const Eigen::Vector3d& position, double yaw) {
   ScoreResult r;

@@ -110,6 +110,14 @@ class PeacockScorer {
     return score(bunch, bunch.level(start), map, position, yaw);
   }
 
+  /// Whether every point of the straight segment from a to b (at most a quarter of the map
+  /// resolution apart, b included) passes the first-step tests: inside the flight volume,
+  /// known free, and (safety_check) no occupied or, with unknown_in_safety_ball_blocks,
+  /// unknown cell within the safety ball. The recovery's vertical moves use it. Clears the
+  /// per-cycle cache.
+  bool segmentClear(const env::OccupancyMap& map, const Eigen::Vector3d& a,
+                    const Eigen::Vector3d& b);
+
   double safetyRadius() const { return safety_radius_; }
 
  private:

@@ -51,6 +51,8 @@ TEST(PeacockParams, DefaultsAreTable2AndValid) {
   EXPECT_EQ(p.speed_is, SpeedIs::nominal);
   EXPECT_EQ(p.speed_levels, 5);
   EXPECT_EQ(p.time_scale_max, 3.0);
+  EXPECT_TRUE(p.recovery_change_height);
+  EXPECT_EQ(p.recovery_height_step, 0.5);
   EXPECT_TRUE(validate(p).empty());
 }
 
@@ -63,6 +65,7 @@ TEST(PeacockParams, LiteralAlgorithm1SwitchesOffTheAdditionsOnly) {
   EXPECT_FALSE(literal.speed_check);
   EXPECT_FALSE(literal.recovery_stop_first);
   EXPECT_FALSE(literal.recovery_toward_unknown);
+  EXPECT_FALSE(literal.recovery_change_height);
   EXPECT_TRUE(literal.safety_check);
   EXPECT_TRUE(literal.flight_volume_check);
   const PeacockParams defaults;
@@ -138,6 +141,8 @@ limit_rule: kill
 speed_is: peak
 speed_levels: 3
 time_scale_max: 2.5
+recovery_change_height: false
+recovery_height_step: 1.0
 )");
   EXPECT_EQ(p.speed, 4.0);
   EXPECT_EQ(p.period, 1.5);
@@ -170,6 +175,8 @@ time_scale_max: 2.5
   EXPECT_EQ(p.speed_is, SpeedIs::peak);
   EXPECT_EQ(p.speed_levels, 3);
   EXPECT_EQ(p.time_scale_max, 2.5);
+  EXPECT_FALSE(p.recovery_change_height);
+  EXPECT_EQ(p.recovery_height_step, 1.0);
 }
 
 TEST(PeacockParams, EmptyYamlKeepsDefaults) {
@@ -262,6 +269,8 @@ TEST(PeacockParams, LimitRuleKeysAreValidated) {
       hasProblem(problemsWith([](PeacockParams& p) { p.time_scale_max = 11; }), "time_scale_max"));
   EXPECT_TRUE(hasProblem(problemsWith([](PeacockParams& p) { p.time_scale_max = std::nan(""); }),
                          "time_scale_max"));
+  EXPECT_TRUE(hasProblem(problemsWith([](PeacockParams& p) { p.recovery_height_step = 0; }),
+                         "recovery_height_step"));
   EXPECT_TRUE(problemsWith([](PeacockParams& p) { p.time_scale_max = 1.0; }).empty());
 }
 

@@ -512,5 +512,132 @@ TEST_F(PeacockPlannerTest, TimeScaledStepsChainWithoutStoppingAndWithinTheLimits
   EXPECT_TRUE(slowed);  // the chain went through a slower level and came back
 }
 
+// --- Recovery that changes height ------------------------------------------------------------
+
+// A map whose every cell is known (max_range 0.3 m: a frame clears or marks exactly one leaf).
+struct WallWorld {
+  env::OccupancyMap map{[] {
+    env::MapParams m;
+    m.max_range = 0.3;
+    return m;
+  }()};
+  static Eigen::Vector3d leaf(const Eigen::Vector3d& p) {
+    return ((p / 0.5).array().floor() + 0.5) * 0.5;
+  }
+  void free(const Eigen::Vector3d& p) {
+    env::ScanFrame f;
+    f.origin = leaf(p);
+    f.free_ray_ends = {f.origin + Eigen::Vector3d(100.0, 0.0, 0.0)};
+    map.insert(f);
+  }
+  void occupy(const Eigen::Vector3d& p) {
+    env::ScanFrame f;
+    f.origin = leaf(p);
+    f.hits = {f.origin};
+    for (int i = 0; i < 3; ++i) map.insert(f);
+  }
+  // Known free space x in [-3, 13], y in [-12, 12], z in [0.5, 8.5] with a wall across it at
+  // x in [3, 3.5] from the ground up to wall_top: 4.25 m above a vehicle at 2.25 m, more than
+  // the 3.2 m one 40 deg rest step climbs.
+  explicit WallWorld(double wall_top) {
+    for (double x = -2.75; x < 13; x += 0.5)
+      for (double y = -11.75; y < 12; y += 0.5)
+        for (double z = 0.75; z < 8.5; z += 0.5) free({x, y, z});
+    for (double y = -11.75; y < 12; y += 0.5)
+      for (double z = 0.25; z < wall_top; z += 0.5) occupy({3.25, y, z});
+  }
+};
+
+PlannerContext wallContext() {
+  PlannerContext c = context();
+  env::Aabb volume;
+  volume.min = Eigen::Vector3d(-100, -100, 1.0);
+  volume.max = Eigen::Vector3d(100, 100, 8.0);  // the maze's flight volume in z
+  c.flight_volume = {volume};
+  return c;
+}
+
+TEST_F(PeacockPlannerTest, RecoveryClimbsOverAWallTheBunchCannotClimbInOneStep) {
+  const WallWorld world(6.0);
+  const Eigen::Vector3d start(0.25, 0.25, 2.25);
+  const PeacockParams defaults;  // recovery_change_height on
+  ASSERT_TRUE(defaults.recovery_change_height);
+  PeacockPlanner planner{defaults};
+  planner.setup(wallContext());
+  const env::VehicleState at_rest = stateAt(start, 0.0, 0.0);
+  const PlanResult climb = planner.plan({at_rest, world.map, 0.0});
+  ASSERT_EQ(climb.status, PlanStatus::recovery) << climb.message;
+  EXPECT_EQ(planner.lastScore().max_score, 0.0);  // the wall blocks every candidate
+  const env::ReferenceSample end = climb.trajectory.sample(climb.trajectory.duration());
+  EXPECT_NEAR((end.position.head<2>() - start.head<2>()).norm(), 0.0, 1e-9);  // straight up
+  // Up to the nearest height (0.5 m steps) from which a rest step climbs over the wall.
+  EXPECT_GT(end.position.z(), start.z() + 0.25);
+  EXPECT_LE(end.position.z(), 8.0);
+  EXPECT_NEAR(end.velocity.norm(), 0.0, 1e-9);
+  EXPECT_NEAR(end.yaw, 0.0, 1e-12);               // heading held
+  EXPECT_EQ(planner.consecutiveRecoveries(), 0);  // yaws bound the recovery, not height moves
+  for (int k = 0; k <= 1000; ++k) {
+    const env::ReferenceSample q = climb.trajectory.sample(climb.trajectory.duration() * k / 1000);
+    EXPECT_LE(q.velocity.norm(), 5.0 * 1.005);
+    EXPECT_LE(q.acceleration.norm(), 10.0 * 1.005);
+    EXPECT_NEAR(q.yaw, 0.0, 1e-12);
+  }
+  // From the new height the way over the wall scores: the vehicle flies on, facing +x.
+  const PlanResult over = planner.plan({stateAt(end.position, 0.0, 0.0), world.map, 2.0});
+  ASSERT_EQ(over.status, PlanStatus::ok) << over.message;
+  const env::ReferenceSample beyond = over.trajectory.sample(over.trajectory.duration());
+  EXPECT_GT(beyond.position.x(), 3.5);         // past the wall
+  EXPECT_GT(beyond.position.z() - 0.45, 6.0);  // above it, safety ball included
+
+  // The old recovery (switch off) yaws in place at the vehicle's own height.
+  PeacockParams old = defaults;
+  old.recovery_change_height = false;
+  PeacockPlanner yawing{old};
+  yawing.setup(wallContext());
+  const PlanResult turn = yawing.plan({at_rest, world.map, 0.0});
+  ASSERT_EQ(turn.status, PlanStatus::recovery);
+  const env::ReferenceSample turned = turn.trajectory.sample(turn.trajectory.duration());
+  EXPECT_NEAR((turned.position - start).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(std::abs(turned.yaw), 45 * kDeg, 1e-9);
+}
+
+TEST_F(PeacockPlannerTest, RecoveryDescendsUnderAnUpperBlockedWallAndYawsWhenNoHeightHelps) {
+  // An upper-blocked wall (the maze's w205): occupied from 3 m up, free below. A vehicle at
+  // 7.25 m must descend 4.5 m to pass under it.
+  WallWorld world(0.0);
+  for (double y = -11.75; y < 12; y += 0.5)
+    for (double z = 3.25; z < 8.5; z += 0.5) world.occupy({3.25, y, z});
+  const Eigen::Vector3d start(0.25, 0.25, 7.25);
+  PeacockPlanner planner{PeacockParams{}};
+  planner.setup(wallContext());
+  const PlanResult duck = planner.plan({stateAt(start, 0.0, 0.0), world.map, 0.0});
+  ASSERT_EQ(duck.status, PlanStatus::recovery) << duck.message;
+  const env::ReferenceSample end = duck.trajectory.sample(duck.trajectory.duration());
+  EXPECT_LT(end.position.z(), start.z() - 0.25);
+  EXPECT_GE(end.position.z(), 1.0);
+  EXPECT_NEAR((end.position.head<2>() - start.head<2>()).norm(), 0.0, 1e-9);
+  const PlanResult under = planner.plan({stateAt(end.position, 0.0, 0.0), world.map, 2.0});
+  ASSERT_EQ(under.status, PlanStatus::ok) << under.message;
+  const env::ReferenceSample beyond = under.trajectory.sample(under.trajectory.duration());
+  EXPECT_GT(beyond.position.x(), 3.5);
+  EXPECT_LT(beyond.position.z() + 0.45, 3.0);
+
+  // A full-height wall: no height helps, so the recovery yaws (once per heading it probes).
+  const WallWorld full(8.5);
+  PeacockPlanner blocked{PeacockParams{}};
+  blocked.setup(wallContext());
+  const PlanResult r =
+      blocked.plan({stateAt(Eigen::Vector3d(0.25, 0.25, 2.25), 0.0, 0.0), full.map, 0.0});
+  ASSERT_EQ(r.status, PlanStatus::recovery);
+  EXPECT_EQ(blocked.consecutiveRecoveries(), 1);
+  const env::ReferenceSample turned = r.trajectory.sample(r.trajectory.duration());
+  EXPECT_NEAR(turned.position.z(), 2.25, 1e-9);
+  EXPECT_NEAR(std::abs(turned.yaw), 45 * kDeg, 1e-9);
+  bool probed = false;
+  for (const auto& [name, value] : r.stats.counters)
+    probed = probed || (name == "height_probes" && value > 0.0);
+  EXPECT_TRUE(probed);
+}
+
 }  // namespace
 }  // namespace peacock::planners

@@ -107,17 +107,18 @@ struct PeacockParams {
   // Points outside the union of PlannerContext::flight_volume boxes are blocked like occupied
   // ones (the maze is open to the sky). An empty flight volume means no limit.
   bool flight_volume_check = true;
-  // true: a candidate whose first step needs a peak acceleration above the scenario's
-  // vehicle.max_acceleration (PlannerContext::max_acceleration) is blocked. An ADDITION: with
-  // T = 1 s at 5 m/s the paper's bunch asks up to 33 m/s^2 (a 60 deg turn or a 40 deg climb
-  // within one second), which no real quadrotor tracks; the dynamic vehicle fell behind such
-  // references and hit the ground. Off reproduces the paper's bunch unfiltered.
+  // true: a first step whose peak acceleration exceeds the scenario's vehicle.max_acceleration
+  // (PlannerContext::max_acceleration) is time-scaled within it or blocked (limit_rule). An
+  // ADDITION: with T = 1 s at 5 m/s the paper's bunch asks up to 33 m/s^2 (a 60 deg turn or a
+  // 40 deg climb within one second), which no real quadrotor tracks; the dynamic vehicle fell
+  // behind such references and hit the ground. Off reproduces the paper's bunch unfiltered.
   bool acceleration_check = true;
-  // true: a candidate whose first step's peak speed exceeds the scenario's vehicle.max_speed
-  // (PlannerContext::max_speed) is blocked. An ADDITION: the nominal speed v <= max_speed is
-  // checked at setup, but a minimum-snap first step that turns or climbs overshoots v between
-  // its ends (up to 5.35 m/s among the candidates within 10 m/s^2 at v = 5 m/s, 8.5 m/s
-  // without the acceleration check). Off reproduces the paper's bunch unfiltered.
+  // true: a first step whose peak speed exceeds the scenario's vehicle.max_speed
+  // (PlannerContext::max_speed) is time-scaled within it or blocked (limit_rule). An ADDITION:
+  // the nominal speed v <= max_speed is checked at setup, but a minimum-snap first step that
+  // turns or climbs overshoots v between its ends (up to 5.35 m/s among the candidates within
+  // 10 m/s^2 at v = 5 m/s, 8.5 m/s without the acceleration check). Off reproduces the paper's
+  // bunch unfiltered.
   bool speed_check = true;
   // What a first step above a checked limit (acceleration_check, speed_check) becomes. An
   // ADDITION (the paper has no limits). time_scale (default): the step keeps its end point and

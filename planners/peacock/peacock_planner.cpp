@@ -5,7 +5,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "env/input_error.hpp"
@@ -30,6 +32,23 @@ double unitBrakePeakAcceleration() {
   for (int i = 0; i <= kSamples; ++i)
     peak = std::max(peak, brake.sample(static_cast<double>(i) / kSamples).acceleration.norm());
   return peak;
+}
+
+// Peak speed and acceleration of the rest-to-rest minimum-snap move over distance 1 in 1 s:
+// 35/16 and about 7.5; they scale as distance / duration and distance / duration^2.
+std::pair<double, double> unitMovePeaks() {
+  BoundaryState to;
+  to.position = Eigen::Vector3d::UnitX();
+  const env::Trajectory move({minSnapSegment(BoundaryState{}, to, 1.0)});
+  double speed = 0.0;
+  double acceleration = 0.0;
+  constexpr int kSamples = 1000;
+  for (int i = 0; i <= kSamples; ++i) {
+    const env::ReferenceSample s = move.sample(static_cast<double>(i) / kSamples);
+    speed = std::max(speed, s.velocity.norm());
+    acceleration = std::max(acceleration, s.acceleration.norm());
+  }
+  return {speed, acceleration};
 }
 
 // The counts of candidates killed by each rule, for the plan's counters and messages.
@@ -87,13 +106,19 @@ void PeacockPlanner::setup(const PlannerContext& context) {
   // from rest), each stopping path v * recovery_brake_duration / 2. This estimate gives the
   // paper's bunch 3e4 points; the bound is 2e6 (1e7 points took 850 MB and 30 s under ASan).
   constexpr double kMaxBunchPoints = 2e6;
+  // With time_scale there are speed_levels + 1 first-step sets and up to speed_levels
+  // second-step sets; a stretched step is no longer than about twice its chord either.
+  const bool time_scale = params_.limit_rule == LimitRule::time_scale;
+  const double first_sets = time_scale ? params_.speed_levels + 1.0 : 2.0;
+  const double second_sets = time_scale ? params_.speed_levels : 1.0;
   const double first = static_cast<double>(params_.yaw_count) * params_.pitch_count;
   const double step_points = 2.0 * params_.speed * params_.period *
                                  std::max(1.0, params_.rest_start_period_factor) / spacing +
                              1.0;
   const double stop_points = 0.5 * params_.speed * params_.recovery_brake_duration / spacing + 1.0;
   const double bunch_points =
-      (2.0 * first + first * params_.branch_count) * step_points + first * stop_points;
+      (first_sets * first + second_sets * first * params_.branch_count) * step_points +
+      first * stop_points;
   if (!(bunch_points <= kMaxBunchPoints)) {
     throw env::InputError(
         "", 0, "sample_spacing",
@@ -102,13 +127,16 @@ void PeacockPlanner::setup(const PlannerContext& context) {
         "stopping paths), got about " +
             std::to_string(bunch_points) + " at sample spacing " + std::to_string(spacing) + " m");
   }
-  bunch_.emplace(params_, spacing);
   if (params_.acceleration_check &&
       !(context.max_acceleration > 0.0 && std::isfinite(context.max_acceleration))) {
     throw env::InputError(
         "", 0, "max_acceleration",
         "expected a finite number > 0 (m/s^2), got " + std::to_string(context.max_acceleration));
   }
+  // time_scale stretches steps to the limits that are checked (none when both checks are off).
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  bunch_.emplace(params_, spacing, params_.speed_check ? context.max_speed : kNone,
+                 params_.acceleration_check ? context.max_acceleration : kNone);
   scorer_.emplace(params_, context.vehicle_radius, context.flight_volume, context.max_acceleration,
                   context.max_speed);
   max_acceleration_ = context.max_acceleration > 0.0 && std::isfinite(context.max_acceleration)
@@ -117,12 +145,14 @@ void PeacockPlanner::setup(const PlannerContext& context) {
   max_speed_ = context.max_speed;
   clearance_ = context.vehicle_radius + params_.safety_margin;
   brake_peak_per_unit_ = unitBrakePeakAcceleration();
+  std::tie(move_peak_speed_per_unit_, move_peak_acceleration_per_unit_) = unitMovePeaks();
   flight_volume_ = params_.flight_volume_check ? context.flight_volume : std::vector<env::Aabb>{};
   last_score_ = ScoreResult{};
-  last_start_ = BunchStart::rest;
+  last_level_ = 0;
   recoveries_ = 0;
   recovery_sense_ = 1;
   braked_ = false;
+  height_tried_ = false;
 }
 
 const PeacockBunch& PeacockPlanner::bunch() const {
@@ -222,26 +252,33 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
     result.message = "PeacockPlanner::plan: non-finite vehicle state";
     return result;
   }
-  // Cruise bunch when the vehicle already flies at about v, anchored at its direction of
-  // travel so the new reference continues the current velocity (the camera's yaw lags it
-  // in turns); from rest, anchored at the body heading.
+  // A moving level when the vehicle already flies (at about v, or at the end speed of a
+  // time-scaled step), anchored at its direction of travel so the new reference continues the
+  // current velocity (the camera's yaw lags it in turns); from rest, at the body heading.
   const double horizontal_speed = state.velocity.head<2>().norm();
-  last_start_ = horizontal_speed >= 0.5 * params_.speed ? BunchStart::cruise : BunchStart::rest;
-  const double anchor_yaw = last_start_ == BunchStart::cruise
-                                ? std::atan2(state.velocity.y(), state.velocity.x())
-                                : state.yaw;
+  const int previous_level = last_level_;  // 0 before the first cycle
+  last_level_ = bunch_->levelFor(horizontal_speed);
+  const double anchor_yaw =
+      last_level_ > 0 ? std::atan2(state.velocity.y(), state.velocity.x()) : state.yaw;
 
-  last_score_ = scorer_->score(*bunch_, last_start_, request.map, state.position, anchor_yaw);
+  last_score_ = scorer_->score(*bunch_, last_level_, request.map, state.position, anchor_yaw);
   result.stats.candidates_evaluated = last_score_.candidates;
   result.stats.map_lookups = last_score_.lookups;
   result.stats.counters = killCounters(last_score_.killed);
+  // Cycles planned from rest (take-off, recoveries, after a brake), and of them those right
+  // after a moving one: the vehicle came to rest, the stop-and-go count.
+  result.stats.counters.emplace_back("from_rest", last_level_ == 0 ? 1.0 : 0.0);
+  result.stats.counters.emplace_back("stops", last_level_ == 0 && previous_level > 0 ? 1.0 : 0.0);
 
   if (last_score_.max_score > 0.0) {
     recoveries_ = 0;
     braked_ = false;
+    height_tried_ = false;
     const int candidate = bunch_->index(last_score_.best_row, last_score_.best_col);
     result.status = PlanStatus::ok;
-    result.trajectory = env::Trajectory({bunch_->firstStep(last_start_, candidate)})
+    result.stats.counters.emplace_back("time_scaled",
+                                       bunch_->timeScaled(last_level_, candidate) ? 1.0 : 0.0);
+    result.trajectory = env::Trajectory({bunch_->firstStep(last_level_, candidate)})
                             .transformed(anchor_yaw, state.position);
     result.replan_after = result.trajectory.duration();
     return result;
@@ -270,8 +307,25 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
     result.message = why + "; braking to re-plan from rest";
     return result;
   }
+  if (params_.recovery_change_height && !height_tried_ && state.velocity.norm() <= kAtRest) {
+    height_tried_ = true;  // once per heading: a yaw step re-arms it
+    int probes = 0;
+    std::optional<env::Trajectory> move = heightMove(state, request.map, probes);
+    result.stats.counters.emplace_back("height_probes", static_cast<double>(probes));
+    if (move) {
+      result.status = PlanStatus::recovery;
+      const double dz = move->sample(move->duration()).position.z() - state.position.z();
+      result.trajectory = std::move(*move);
+      result.replan_after = result.trajectory.duration();
+      result.stats.counters.emplace_back("height_moves", 1.0);
+      result.message = why + "; recovery: " + (dz > 0.0 ? "climbing" : "descending") + " by " +
+                       std::to_string(std::abs(dz)) + " m, where the rest bunch scores > 0";
+      return result;
+    }
+  }
   if (recoveries_ == 0) recovery_sense_ = recoverySense(state, request.map);
   ++recoveries_;
+  height_tried_ = false;
   result.status = PlanStatus::recovery;
   const double yaw_step = recovery_sense_ * params_.recovery_yaw_step_deg;
   result.trajectory = stopTrajectory(state, request.map, yaw_step * kDegToRad, 0.0);
@@ -280,6 +334,49 @@ PlanResult PeacockPlanner::plan(const PlanRequest& request) {
                    std::to_string(params_.max_consecutive_recoveries) + ": yaw in place by " +
                    std::to_string(yaw_step) + " deg";
   return result;
+}
+
+std::optional<env::Trajectory> PeacockPlanner::heightMove(const env::VehicleState& state,
+                                                          const env::OccupancyMap& map,
+                                                          int& probes) {
+  const double step = params_.recovery_height_step;
+  const int max_k = static_cast<int>(std::floor(params_.recovery_probe_range / step + 1e-9));
+  bool open[2] = {true, true};  // up, down: a blocked vertical path ends that direction
+  double best_dz = 0.0;
+  double best_score = 0.0;
+  for (int k = 1; k <= max_k && best_score == 0.0 && (open[0] || open[1]); ++k) {
+    for (int side = 0; side < 2; ++side) {
+      if (!open[side]) continue;
+      const double sign = side == 0 ? 1.0 : -1.0;
+      const Eigen::Vector3d from = state.position + Eigen::Vector3d(0, 0, sign * (k - 1) * step);
+      const Eigen::Vector3d to = state.position + Eigen::Vector3d(0, 0, sign * k * step);
+      if (!scorer_->segmentClear(map, from, to)) {
+        open[side] = false;
+        continue;
+      }
+      ++probes;
+      const ScoreResult r = scorer_->score(*bunch_, 0, map, to, state.yaw);
+      if (r.max_score > best_score) {  // strict: up wins a tie
+        best_score = r.max_score;
+        best_dz = sign * k * step;
+      }
+    }
+  }
+  if (best_score == 0.0) return std::nullopt;
+  // Shortest rest-to-rest duration within both limits (peaks scale as d / T and d / T^2).
+  const double d = std::abs(best_dz);
+  const double duration =
+      std::max({move_peak_speed_per_unit_ * d / max_speed_,
+                std::sqrt(move_peak_acceleration_per_unit_ * d / max_acceleration_), 1e-3});
+  BoundaryState from;
+  from.position = state.position;
+  BoundaryState to;
+  to.position = state.position + Eigen::Vector3d(0.0, 0.0, best_dz);
+  env::PolynomialSegment move = minSnapSegment(from, to, duration);
+  move.explicit_yaw = true;  // hold the heading the probe scored
+  move.yaw_coefficients.setZero();
+  move.yaw_coefficients(0) = state.yaw;
+  return env::Trajectory({move});
 }
 
 PlannerLimits PeacockPlanner::effectiveLimits() const {

@@ -101,8 +101,22 @@ class PeacockScorer {
                 double max_acceleration = std::numeric_limits<double>::infinity(),
                 double max_speed = std::numeric_limits<double>::infinity());
 
-  ScoreResult score(const PeacockBunch& bunch, BunchStart start, const env::OccupancyMap& map,
+  /// Scores the first steps of start level `level` (PeacockBunch::levels()) with their second
+  /// steps (those after each step's own end state).
+  ScoreResult score(const PeacockBunch& bunch, int level, const env::OccupancyMap& map,
                     const Eigen::Vector3d& position, double yaw);
+  ScoreResult score(const PeacockBunch& bunch, BunchStart start, const env::OccupancyMap& map,
+                    const Eigen::Vector3d& position, double yaw) {
+    return score(bunch, bunch.level(start), map, position, yaw);
+  }
+
+  /// Whether every point of the straight segment from a to b (at most a quarter of the map
+  /// resolution apart, b included) passes the first-step tests: inside the flight volume,
+  /// known free, and (safety_check) no occupied or, with unknown_in_safety_ball_blocks,
+  /// unknown cell within the safety ball. The recovery's vertical moves use it. Clears the
+  /// per-cycle cache.
+  bool segmentClear(const env::OccupancyMap& map, const Eigen::Vector3d& a,
+                    const Eigen::Vector3d& b);
 
   double safetyRadius() const { return safety_radius_; }
 

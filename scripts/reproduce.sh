@@ -19,7 +19,8 @@ printf '{}\n' >"$out/defaults.yaml"
 printf 'acceleration_check: false\n' >"$out/no_acceleration_check.yaml"
 printf '%s\n' 'unknown_first_step_blocks: false' 'unknown_in_safety_ball_blocks: false' \
   'stopping_path_check: false' 'acceleration_check: false' 'speed_check: false' \
-  'recovery_stop_first: false' 'recovery_toward_unknown: false' >"$out/literal.yaml"
+  'recovery_stop_first: false' 'recovery_toward_unknown: false' \
+  'recovery_change_height: false' >"$out/literal.yaml"
 printf 'second_step_occupied: branch_only\n' >"$out/branch_only.yaml"
 # The defaults with the map's range measured along the optical axis (map.range_model: depth)
 # instead of from the camera (euclidean, the paper's octomap_server): a scenario variant.

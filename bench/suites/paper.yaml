@@ -9,6 +9,9 @@ planners:
   - name: peacock
     label: peacock
   - name: peacock
+    label: peacock-kill  # Peacock as flown before issue 23: a first step over a limit is killed
+    params: {limit_rule: kill, recovery_change_height: false}
+  - name: peacock
     label: peacock-no-limit-checks  # the paper's unfiltered bunch: neither speed nor acceleration
     params: {acceleration_check: false, speed_check: false}
   - name: peacock
@@ -21,6 +24,7 @@ planners:
       speed_check: false
       recovery_stop_first: false
       recovery_toward_unknown: false
+      recovery_change_height: false
   - name: peacock
     label: peacock-branch-only  # the other reading of an occupied second-step point
     params: {second_step_occupied: branch_only}

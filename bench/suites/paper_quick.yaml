@@ -21,6 +21,7 @@ planners:
       speed_check: false
       recovery_stop_first: false
       recovery_toward_unknown: false
+      recovery_change_height: false
   - name: peacock
     label: peacock-branch-only  # the other reading of an occupied second-step point
     params: {second_step_occupied: branch_only}

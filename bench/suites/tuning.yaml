@@ -13,6 +13,8 @@ scenarios:
   - ../../env/scenarios/open_field.yaml
   - ../../env/scenarios/narrow_corridor.yaml
 planners:
+  - name: peacock  # the paper's open points: its 5 m/s nominal or not, and T (README "Peacock")
+    params: {speed: [5.0, 4.0], period: [1.0, 1.5]}
   - name: rrt      # NBVP's edge length and its discount per edge (README "RRT and RRT*")
     params: {extension_range: [3.0, 2.0], lambda_per_extension: [0.5, 0.25]}
   - name: frontier # FUEL's direction-change weight and its replanning period

@@ -1,6 +1,7 @@
 #include "metrics/tuning_choice.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -68,7 +69,12 @@ std::vector<TuningPoint> tuningPoints(const std::vector<SuiteEpisode>& episodes)
           if (e.record.status == "goal_reached" && e.record.collisions == 0) ++successes;
           // A process that did not finish has no metrics: it maps nothing, as a crash at once.
           cov.push_back(e.has_metrics ? e.record.coverage : 0.0);
-          vol.push_back(e.has_metrics ? e.record.mapped_volume_at_reference_time_m3 : 0.0);
+          // An episode that ended before the reference time has no volume there (NaN when
+          // read back): it counts with the volume it had mapped at its end.
+          const double at_reference = e.record.mapped_volume_at_reference_time_m3;
+          vol.push_back(!e.has_metrics                ? 0.0
+                        : std::isfinite(at_reference) ? at_reference
+                                                      : e.record.table3.mapped_volume_m3);
         }
         TuningPoint::PerScenario s;
         s.scenario = scenario;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "tests/metrics/suite_test_episodes.hpp"
 
 namespace peacock::metrics {
@@ -79,6 +81,16 @@ TEST(TuningChoice, TiesGoToTheFirstPointAndACrashedProcessCountsAsNothingMapped)
   EXPECT_TRUE(with_crash[0].chosen);
   EXPECT_DOUBLE_EQ(with_crash[1].scenarios[0].volume_median, 0.0);
   EXPECT_EQ(tuningMarkdown({point("mbp", "", "hall", 0, "time_limit", 1, 0.1)}), "");
+
+  // An episode that ended before the reference time (its volume there NaN, as read back)
+  // counts with its volume at the end.
+  SuiteEpisode early = point("mbp", "x=2", "hall", 0, "goal_reached", 0, 0.5);
+  early.record.mapped_volume_at_reference_time_m3 = std::nan("");
+  early.record.table3.mapped_volume_m3 = 321.0;
+  const std::vector<TuningPoint> ended =
+      tuningPoints({point("mbp", "x=1", "hall", 0, "time_limit", 10, 0.01), early});
+  EXPECT_DOUBLE_EQ(ended[1].scenarios[0].volume_median, 321.0);
+  EXPECT_TRUE(ended[1].chosen);
 }
 
 }  // namespace

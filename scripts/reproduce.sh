@@ -17,7 +17,7 @@ mkdir -p "$out"
 # the defaults with the other reading of an occupied second-step point.
 printf '{}\n' >"$out/defaults.yaml"
 printf 'acceleration_check: false\n' >"$out/no_acceleration_check.yaml"
-printf '%s\n' 'unknown_first_step_blocks: false' 'unknown_in_safety_ball_blocks: false' \
+printf '%s\n' 'speed: 5.0' 'period: 1.0' 'unknown_first_step_blocks: false' 'unknown_in_safety_ball_blocks: false' \
   'stopping_path_check: false' 'acceleration_check: false' 'speed_check: false' \
   'recovery_stop_first: false' 'recovery_toward_unknown: false' \
   'recovery_change_height: false' >"$out/literal.yaml"

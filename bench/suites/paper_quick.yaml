@@ -10,10 +10,12 @@ planners:
     label: peacock
   - name: peacock
     label: peacock-no-limit-checks  # the paper's unfiltered bunch: neither speed nor acceleration
-    params: {acceleration_check: false, speed_check: false}
+    params: {acceleration_check: false, speed_check: false, speed: 5.0, period: 1.0}
   - name: peacock
     label: peacock-literal  # the paper's literal Algorithm 1 (safety ball, flight volume on)
     params:
+      speed: 5.0
+      period: 1.0
       unknown_first_step_blocks: false
       unknown_in_safety_ball_blocks: false
       stopping_path_check: false
@@ -27,7 +29,7 @@ planners:
     params: {second_step_occupied: branch_only}
   # The baselines, each with the defaults its README section justifies.
   - name: rrt
-  # rrtstar is not flown in the paper suites (README "Fair baselines")
+  - name: rrtstar
   - name: frontier
 modes: [kinematic, dynamic]
 seeds: 3

@@ -79,7 +79,9 @@ struct FrontierParams {
   // --- Replanning (FUEL fsm thresholds) ---
   double check_interval = 0.5;      // s between plan() calls while a trajectory is followed
   double replan_time_to_end = 0.5;  // s: replan when less remains (FUEL thresh_replan1)
-  double replan_period = 1.5;       // s: replan at least this often (FUEL thresh_replan3)
+  // s: replan at least this often. FUEL thresh_replan3 is 1.5 s; 3 s was chosen by the tuning
+  // protocol on the project's own worlds (results/tuning/tuning.md, README "Fair baselines").
+  double replan_period = 3.0;
   // Replan when this share of the target cluster's cells stopped being frontier, once the
   // trajectory has run covered_min_time. FUEL min_view_finish_fraction = 0.2, thresh_replan2.
   double covered_fraction = 0.2;

@@ -63,13 +63,16 @@ struct MbpParams {
   double braking_deceleration = 0.0;  // m/s^2, 0 = max_acceleration (MBP: a_tot_max = ay_max)
   double braking_step = 0.05;         // s between checked braking states
   // --- Execution ---
-  double max_traverse_length = 10.0;  // m of the best branch flown per cycle
+  // m of the best branch flown per cycle. mbplanner_ros: 10; 5 was chosen by the tuning protocol
+  // on the project's own worlds (results/tuning/tuning.md, README "Fair baselines").
+  double max_traverse_length = 5.0;
   // s before the executed segment's end at which the next tree is planned from that end.
   // ADDITION: MBP's control interface replans when the robot nears the end of the segment.
   double replan_lead_time = 0.5;
   // --- Global re-positioning (ADDITION: MBP's is triggered by hand) ---
   // Cycles in a row whose best branch sees no unknown cell before the global planner runs.
-  int global_trigger_cycles = 3;
+  // (3 before 2026-12-21; 6 was chosen by the tuning protocol, results/tuning/tuning.md.)
+  int global_trigger_cycles = 6;
   double global_distance_decay = 0.01;  // 1/m, frontier value = gain * exp(-decay * distance)
   double graph_link_range = 6.0;        // m, graph vertices this close are linked if free
   // --- Stuck at rest ---

@@ -68,6 +68,8 @@ const char* toString(SpeedIs reading) {
 
 PeacockParams literalAlgorithm1Params() {
   PeacockParams p;
+  p.speed = 5.0;   // Table 2's v as the nominal speed
+  p.period = 1.0;  // the T at which Eq. 4-5 as printed agree
   p.unknown_first_step_blocks = false;
   p.unknown_in_safety_ball_blocks = false;
   p.stopping_path_check = false;

@@ -50,8 +50,14 @@ const char* toString(SpeedIs reading);
 ///    and limit_rule below are this harness's additions.
 struct PeacockParams {
   // --- Bunch geometry (Eq. 4-5) ---
-  double speed = 5.0;   // m/s, v: Table 2 "Max Velocity v = 5 m/s (Ours)"; see speed_is
-  double period = 1.0;  // s, T (see above). We use vT in all three axes.
+  // m/s, v, and s, T. Table 2 gives "Max Velocity v = 5 m/s (Ours)" and no T. 5 m/s stays the
+  // scenario's vehicle.max_speed, the peak every step keeps; the nominal 4 m/s and T = 1.5 s
+  // were chosen by the tuning protocol on the project's own worlds over {5, 4} x {1, 1.5}
+  // (results/tuning/tuning.md, README "Fair baselines"). {speed: 5, period: 1} is the reading
+  // with v nominal and the only T that makes Eq. 4-5 agree (the paper suite's peacock-v5-t1).
+  // We use vT in all three axes.
+  double speed = 4.0;
+  double period = 1.5;
   // The paper's v read as the nominal speed (default: Eq. 4 uses v as the step's speed) or as
   // the peak. peak: the bunch is time-scaled as a whole, v' = speed / s and T' = period * s,
   // by the smallest s >= 1 at which no first step (either start) peaks above speed: the

@@ -24,9 +24,14 @@ planners:
   - name: peacock
     label: peacock-branch-only  # the other reading of an occupied second-step point
     params: {second_step_occupied: branch_only}
-  # The baselines, each with the defaults its README section justifies.
+  # The baselines, each with the defaults its README section justifies. rrtstar is not flown
+  # here: OMPL's RRT* rewires on path length and draws yaws at random, so it was a second draw
+  # of rrt, not mav_active_3d_planning's RRT* (value rewiring, per-vertex yaw); README
+  # "Fair baselines".
   - name: rrt
-  - name: rrtstar
+  - name: rrt
+    label: rrt-2026-12-20  # rrt as flown before issue 23 (stop-and-go, 4.5 m gains), once beside
+    params: {execution: stop_and_go, gain_range: 4.5, lambda_per_extension: 1.5}
   - name: frontier
   - name: mbp  # on the same camera and limits as the others (paper_maze_mbp.yaml: as the paper ran it)
 modes: [kinematic, dynamic]

@@ -12,6 +12,15 @@
 namespace peacock::planners {
 namespace {
 
+// Table 2's v = 5 m/s as the nominal speed with T = 1 s: the geometry these tests were written
+// for (the defaults are the tuning protocol's 4 m/s and 1.5 s).
+PeacockParams table2Params() {
+  PeacockParams p;
+  p.speed = 5.0;
+  p.period = 1.0;
+  return p;
+}
+
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 // Arc length by composite Simpson on |velocity| (independent of the bunch's chord table).
@@ -29,7 +38,7 @@ double arcLength(const env::PolynomialSegment& s) {
 
 class PeacockBunchTest : public ::testing::Test {
  protected:
-  PeacockParams params;
+  PeacockParams params = table2Params();
   PeacockBunch bunch{params, 0.5};
 };
 
@@ -265,8 +274,8 @@ void expectEveryStepIsItsDirectSolve(const PeacockParams& p) {
 }
 
 TEST(PeacockBunch, MirroredAndRotatedStepsEqualDirectSolves) {
-  expectEveryStepIsItsDirectSolve(PeacockParams{});
-  PeacockParams asymmetric;
+  expectEveryStepIsItsDirectSolve(table2Params());
+  PeacockParams asymmetric = table2Params();
   asymmetric.yaw_min_deg = -60;
   asymmetric.yaw_max_deg = 30;
   asymmetric.pitch_min_deg = -10;
@@ -275,7 +284,7 @@ TEST(PeacockBunch, MirroredAndRotatedStepsEqualDirectSolves) {
 }
 
 TEST(PeacockBunch, SpacingAndPeriodScaleTheBunch) {
-  PeacockParams p;
+  PeacockParams p = table2Params();
   p.speed = 2.0;
   p.period = 2.0;  // vT = 4 m
   const PeacockBunch b(p, 0.25);
@@ -285,7 +294,7 @@ TEST(PeacockBunch, SpacingAndPeriodScaleTheBunch) {
 }
 
 TEST(PeacockBunch, SingleAngleGridUsesTheMidpoint) {
-  PeacockParams p;
+  PeacockParams p = table2Params();
   p.yaw_count = 1;
   p.yaw_min_deg = -10;
   p.yaw_max_deg = 30;
@@ -295,11 +304,11 @@ TEST(PeacockBunch, SingleAngleGridUsesTheMidpoint) {
 }
 
 TEST(PeacockBunch, RejectsInvalidParamsAndSpacing) {
-  PeacockParams p;
+  PeacockParams p = table2Params();
   p.branch_count = 0;
   EXPECT_THROW(PeacockBunch(p, 0.5), std::invalid_argument);
-  EXPECT_THROW(PeacockBunch(PeacockParams{}, 0.0), std::invalid_argument);
-  EXPECT_THROW(PeacockBunch(PeacockParams{}, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(PeacockBunch(table2Params(), 0.0), std::invalid_argument);
+  EXPECT_THROW(PeacockBunch(table2Params(), std::nan("")), std::invalid_argument);
 }
 
 // --- Limit rule: time scaling (issue 23 item 6) --------------------------------------------------
@@ -324,7 +333,7 @@ DensePeaks densePeaks(const env::PolynomialSegment& s) {
 }
 
 TEST(PeacockBunchTimeScale, CurvedAndClimbingFirstStepsMeetBothLimitsAndKeepTheirEndPoint) {
-  const PeacockParams params;  // limit_rule time_scale
+  const PeacockParams params = table2Params();  // limit_rule time_scale
   ASSERT_EQ(params.limit_rule, LimitRule::time_scale);
   const PeacockBunch scaled(params, 0.5, kMaxSpeed, kMaxAcceleration);
   const PeacockBunch nominal(params, 0.5);  // no limits given: nothing to stretch
@@ -381,7 +390,7 @@ TEST(PeacockBunchTimeScale, CurvedAndClimbingFirstStepsMeetBothLimitsAndKeepThei
 }
 
 TEST(PeacockBunchTimeScale, SecondStepsStartFromTheTimeScaledEndState) {
-  const PeacockBunch b(PeacockParams{}, 0.5, kMaxSpeed, kMaxAcceleration);
+  const PeacockBunch b(table2Params(), 0.5, kMaxSpeed, kMaxAcceleration);
   for (int level = 0; level < b.levels(); ++level) {
     if (!b.levelBuilt(level)) continue;
     for (int c = 0; c < b.candidates(); ++c) {
@@ -468,24 +477,24 @@ void expectTodaysBunch(const PeacockBunch& b) {
 }
 
 TEST(PeacockBunchTimeScale, KillVariantIsTodaysBunch) {
-  PeacockParams kill;
+  PeacockParams kill = table2Params();
   kill.limit_rule = LimitRule::kill;
   // The planner passes the scenario's limits; kill must not act on them.
   expectTodaysBunch(PeacockBunch(kill, 0.5, kMaxSpeed, kMaxAcceleration));
   expectTodaysBunch(PeacockBunch(kill, 0.5));
   // time_scale with nothing above a limit builds no extra level and changes no step.
-  expectTodaysBunch(PeacockBunch(PeacockParams{}, 0.5));
+  expectTodaysBunch(PeacockBunch(table2Params(), 0.5));
   // ... but with the limits it does: the checksums can tell the bunches apart.
-  const BunchSums scaled = sumsOf(PeacockBunch(PeacockParams{}, 0.5, kMaxSpeed, kMaxAcceleration));
+  const BunchSums scaled = sumsOf(PeacockBunch(table2Params(), 0.5, kMaxSpeed, kMaxAcceleration));
   EXPECT_NE(scaled.coefficients, 340.75111614480141);
   EXPECT_GT(scaled.durations, 243.0);
 }
 
 TEST(PeacockBunchTimeScale, SpeedIsPeakSlowsTheWholeBunchUniformly) {
-  PeacockParams p;
+  PeacockParams p = table2Params();
   p.speed_is = SpeedIs::peak;
   const PeacockBunch peak(p, 0.5);
-  const PeacockBunch nominal(PeacockParams{}, 0.5);
+  const PeacockBunch nominal(table2Params(), 0.5);
   // The worst nominal first step (60 deg turn with a 40 deg climb from cruise) peaks at 8.5 m/s.
   EXPECT_NEAR(peak.speedScale(), 8.52 / 5.0, 0.01);
   EXPECT_NEAR(peak.speed() * peak.period(), 5.0, 1e-12);  // the paper's geometry, vT = 5 m
@@ -503,7 +512,7 @@ TEST(PeacockBunchTimeScale, SpeedIsPeakSlowsTheWholeBunchUniformly) {
     }
   }
   EXPECT_NEAR(worst, 5.0, 1e-9);
-  EXPECT_EQ(PeacockBunch(PeacockParams{}, 0.5).speedScale(), 1.0);
+  EXPECT_EQ(PeacockBunch(table2Params(), 0.5).speedScale(), 1.0);
 }
 
 }  // namespace

@@ -26,8 +26,8 @@ PeacockParams fromYaml(const std::string& text) {
 
 TEST(PeacockParams, DefaultsAreTable2AndValid) {
   const PeacockParams p;
-  EXPECT_EQ(p.speed, 5.0);
-  EXPECT_EQ(p.period, 1.0);
+  EXPECT_EQ(p.speed, 4.0);   // the tuning protocol's (Table 2: max velocity 5 m/s)
+  EXPECT_EQ(p.period, 1.5);  // the tuning protocol's (the paper gives no T)
   EXPECT_EQ(p.yaw_count, 9);
   EXPECT_EQ(p.yaw_min_deg, -60.0);
   EXPECT_EQ(p.yaw_max_deg, 60.0);
@@ -69,7 +69,8 @@ TEST(PeacockParams, LiteralAlgorithm1SwitchesOffTheAdditionsOnly) {
   EXPECT_TRUE(literal.safety_check);
   EXPECT_TRUE(literal.flight_volume_check);
   const PeacockParams defaults;
-  EXPECT_EQ(literal.speed, defaults.speed);
+  EXPECT_EQ(literal.speed, 5.0);  // Table 2's v as the nominal speed
+  EXPECT_EQ(literal.period, 1.0);
   EXPECT_EQ(literal.search_depth, defaults.search_depth);
   EXPECT_EQ(literal.second_step_occupied, defaults.second_step_occupied);
   EXPECT_TRUE(validate(literal).empty());

@@ -586,7 +586,9 @@ TEST_F(PeacockScorerTest, TimeScaledCruiseBunchKeepsManyCandidatesWithinTheLimit
   // free (the defaults block on unknown first-step cells); the second steps may see unknown.
   markFreeBox(map, position + Eigen::Vector3d(-1.5, -8, -4.5),
               position + Eigen::Vector3d(8.5, 8, 4.5), 0.5);
-  PeacockParams defaults;  // every addition on, limit_rule time_scale
+  PeacockParams defaults;  // every addition on, limit_rule time_scale, at Table 2's 5 m/s, T 1 s
+  defaults.speed = 5.0;
+  defaults.period = 1.0;
   PeacockParams kill = defaults;
   kill.limit_rule = LimitRule::kill;
   const auto count = [&](const PeacockParams& p) {

@@ -49,7 +49,7 @@ TEST(PlannerRegistry, CreatesPeacockWithItsParameters) {
 TEST(PlannerRegistry, EmptyParametersGiveDefaults) {
   env::YamlFields fields(YAML::Node(), "scenario.yaml", "planner.params");
   const auto planner = createPlanner("peacock", fields);
-  EXPECT_EQ(dynamic_cast<const PeacockPlanner&>(*planner).params().speed, 5.0);
+  EXPECT_EQ(dynamic_cast<const PeacockPlanner&>(*planner).params().speed, 4.0);
 }
 
 // episode.json records the resolved parameters: every key with its value, defaults included.

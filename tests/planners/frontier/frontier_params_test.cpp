@@ -34,7 +34,7 @@ TEST(FrontierParams, DefaultsAreFuelsScaledAndValid) {
   EXPECT_EQ(p.w_dir, 1.5);
   EXPECT_EQ(p.covered_fraction, 0.2);
   EXPECT_EQ(p.replan_time_to_end, 0.5);
-  EXPECT_EQ(p.replan_period, 1.5);
+  EXPECT_EQ(p.replan_period, 3.0);  // the tuning protocol's (FUEL: 1.5)
   EXPECT_EQ(p.target_choice, TargetChoice::fuel_cost);
   EXPECT_TRUE(validate(p).empty());
 }

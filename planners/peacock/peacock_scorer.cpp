@@ -162,19 +162,26 @@ PeacockScorer::Point PeacockScorer::classify(const env::OccupancyMap& map, const
   return state == kUnknown ? Point::unknown : Point::free;
 }
 
-bool PeacockScorer::segmentClear(const env::OccupancyMap& map, const Eigen::Vector3d& a,
-                                 const Eigen::Vector3d& b) {
-  score_grid_.depth = params_.search_depth;
-  safety_grid_.depth = params_.safety_search_depth;
+double PeacockScorer::gridPad(const env::OccupancyMap& map) const {
   const double coarse =
       map.params().resolution *
       std::ldexp(1.0, kTreeDepth - static_cast<int>(std::min(params_.search_depth,
                                                              params_.safety_search_depth)));
-  const double pad = safety_radius_ + coarse;
-  const Eigen::Vector3d lo = a.cwiseMin(b).array() - pad;
-  const Eigen::Vector3d hi = a.cwiseMax(b).array() + pad;
+  return safety_radius_ + coarse;
+}
+
+void PeacockScorer::resetGrids(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                               const env::OccupancyMap& map) {
+  score_grid_.depth = params_.search_depth;
+  safety_grid_.depth = params_.safety_search_depth;
   score_grid_.reset(lo, hi, map.params().resolution);
   if (safety_radius_ > 0.0) safety_grid_.reset(lo, hi, map.params().resolution);
+}
+
+bool PeacockScorer::segmentClear(const env::OccupancyMap& map, const Eigen::Vector3d& a,
+                                 const Eigen::Vector3d& b) {
+  const double pad = gridPad(map);
+  resetGrids(a.cwiseMin(b).array() - pad, a.cwiseMax(b).array() + pad, map);
   ScoreResult r;
   const double length = (b - a).norm();
   const int steps =
@@ -192,21 +199,14 @@ ScoreResult PeacockScorer::score(const PeacockBunch& bunch, int start, const env
   r.matrix = Eigen::MatrixXd::Zero(bunch.rows(), bunch.cols());
 
   // Local cache grids covering every point and its safety ball, plus one cell of slack.
-  score_grid_.depth = params_.search_depth;
-  safety_grid_.depth = params_.safety_search_depth;
-  const double coarse =
-      map.params().resolution *
-      std::ldexp(1.0, kTreeDepth - static_cast<int>(std::min(params_.search_depth,
-                                                             params_.safety_search_depth)));
-  const double pad = safety_radius_ + coarse;
+  const double pad = gridPad(map);
   const Eigen::Vector3d lo =
       position + Eigen::Vector3d(-bunch.horizontalReach() - pad, -bunch.horizontalReach() - pad,
                                  bunch.minZ() - pad);
   const Eigen::Vector3d hi =
       position + Eigen::Vector3d(bunch.horizontalReach() + pad, bunch.horizontalReach() + pad,
                                  bunch.maxZ() + pad);
-  score_grid_.reset(lo, hi, map.params().resolution);
-  if (safety_radius_ > 0.0) safety_grid_.reset(lo, hi, map.params().resolution);
+  resetGrids(lo, hi, map);
 
   // Body to world: rotate by yaw about z, then translate.
   const double cy = std::cos(yaw);

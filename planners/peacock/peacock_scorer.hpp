@@ -121,6 +121,12 @@ class PeacockScorer {
   double safetyRadius() const { return safety_radius_; }
 
  private:
+  // The cache grids' margin around what a score or check reads: the safety ball and one coarse
+  // cell of slack.
+  double gridPad(const env::OccupancyMap& map) const;
+  // Both cache grids cleared over [lo, hi], at the scorer's depths.
+  void resetGrids(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                  const env::OccupancyMap& map);
   // A point is free, unknown (both score), or blocked by one of three causes.
   enum class Point : std::uint8_t { free, unknown, outside, occupied, unknown_blocked };
   static bool blocked(Point p) { return p != Point::free && p != Point::unknown; }

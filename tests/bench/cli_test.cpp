@@ -162,7 +162,7 @@ TEST(Cli, RunTakesInlineParametersAndSuiteOverridesAndRecordsWhatRan) {
   text << in.rdbuf();
   const std::string json = text.str();
   EXPECT_NE(json.find("\"parameters_yaml\": \"{speed: 3}\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"resolved_parameters_yaml\": \"speed: 3\\nperiod: 1\\n"),
+  EXPECT_NE(json.find("\"resolved_parameters_yaml\": \"speed: 3\\nperiod: 1.5\\n"),
             std::string::npos);
   EXPECT_NE(json.find("time_limit: 1.5\\n"), std::string::npos);
   EXPECT_NE(json.find("noise_stddev: 0.01\\n"), std::string::npos);

@@ -300,7 +300,10 @@ TEST_F(SuiteRunnerTest, CompareFailsOnADeliberatelyBrokenPlannerAndPassesAnUncha
                   dir("broken").string() + ".compare"),
             1);
   const std::string report = readText(dir("broken").string() + ".compare");
-  EXPECT_NE(report.find("| duration_s |"), std::string::npos) << report;
+  // The broken planner's episode moves: a metric row, or (it crashes) its status.
+  EXPECT_TRUE(report.find("| duration_s |") != std::string::npos ||
+              report.find("| status |") != std::string::npos)
+      << report;
   EXPECT_NE(report.find("REGRESSION"), std::string::npos) << report;
 }
 

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "metrics/number_format.hpp"
+#include "metrics/paired_tests.hpp"
 #include "metrics/statistics.hpp"
 #include "metrics/table3_report.hpp"
 
@@ -13,6 +14,13 @@ namespace peacock::metrics {
 namespace {
 
 std::string fixed(double value, int digits) { return fixedDigits(value, digits); }
+
+// A p-value in 3 significant digits ("1" for 1).
+std::string shortP(double p) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", p);
+  return text;
+}
 
 std::string shortest(double value) {
   std::string out;
@@ -155,26 +163,60 @@ std::string outcomeTable(const std::vector<Group>& groups) {
   return out;
 }
 
-// Every two planner variants of one scenario x mode, over the seeds both have metrics for.
+// One paired comparison row of the pairwise table, before Holm's adjustment.
+struct PairRow {
+  std::string family;  // scenario | mode | metric: the rows Holm's correction runs over
+  std::string cells;   // scenario .. ties, already formatted
+  double p = 1.0;
+  int direction = 0;  // +1 A better, -1 B better, 0 neither (by the paired wins)
+};
+
+// Every two planner variants of one scenario x mode, over the seeds both have metrics for:
+// each metric's paired differences (median with a 95 % bootstrap interval, Wilcoxon
+// signed-rank p) and the goal-reached rate (McNemar's exact p), with Holm's correction over
+// the pairs of one scenario x mode x metric and a verdict at 5 %.
 std::string pairwiseTable(const std::vector<Group>& groups) {
-  std::string out =
-      "| Scenario | Mode | A | B | Metric | Seeds | Median of A − B | A better | B better | Ties "
-      "|\n"
-      "|---|---|---|---|---|---:|---:|---:|---:|---:|\n";
-  bool any = false;
+  constexpr std::uint64_t kBootstrapSeed = 1;  // fixed: the report is deterministic
+  constexpr double kLevel = 0.05;
+  std::vector<PairRow> rows;
   for (std::size_t i = 0; i < groups.size(); ++i) {
     for (std::size_t j = i + 1; j < groups.size(); ++j) {
       const SuiteEpisode& a0 = *groups[i].first;
       const SuiteEpisode& b0 = *groups[j].first;
       if (a0.meta.scenario != b0.meta.scenario || a0.meta.mode != b0.meta.mode) continue;
+      const std::string head = "| " + a0.meta.scenario + " | " + a0.meta.mode + " | " +
+                               plannerLabel(a0) + " | " + plannerLabel(b0) + " | ";
       std::map<std::uint64_t, const SuiteEpisode*> b_by_seed;
-      for (const SuiteEpisode* e : groups[j].members)
-        if (e->has_metrics) b_by_seed[e->meta.seed] = e;
+      for (const SuiteEpisode* e : groups[j].members) b_by_seed[e->meta.seed] = e;
+      // Goal reached (with no crash), over every common seed, metrics or not.
+      std::size_t common = 0, a_only = 0, b_only = 0;
+      for (const SuiteEpisode* e : groups[i].members) {
+        const auto it = b_by_seed.find(e->meta.seed);
+        if (it == b_by_seed.end()) continue;
+        ++common;
+        const bool a = e->record.status == "goal_reached" && e->record.collisions == 0;
+        const bool b =
+            it->second->record.status == "goal_reached" && it->second->record.collisions == 0;
+        a_only += a && !b ? 1 : 0;
+        b_only += b && !a ? 1 : 0;
+      }
+      if (common > 0) {
+        PairRow row;
+        row.family = a0.meta.scenario + "|" + a0.meta.mode + "|goal";
+        row.p = mcnemarExactP(a_only, b_only);
+        row.direction = a_only > b_only ? 1 : (b_only > a_only ? -1 : 0);
+        row.cells =
+            head + "Goal reached | " + std::to_string(common) + " | " +
+            std::to_string(static_cast<long long>(a_only) - static_cast<long long>(b_only)) +
+            " (McNemar) | " + std::to_string(a_only) + " | " + std::to_string(b_only) + " | " +
+            std::to_string(common - a_only - b_only) + " | ";
+        rows.push_back(row);
+      }
       for (const SuiteMetric& m : suiteMetrics()) {
         std::vector<double> a_values, b_values;
         for (const SuiteEpisode* e : groups[i].members) {
           const auto it = b_by_seed.find(e->meta.seed);
-          if (!e->has_metrics || it == b_by_seed.end()) continue;
+          if (!e->has_metrics || it == b_by_seed.end() || !it->second->has_metrics) continue;
           const double a = m.value(e->record), b = m.value(it->second->record);
           if (std::isnan(a) || std::isnan(b)) continue;  // undefined for one of the pair
           a_values.push_back(a);
@@ -182,15 +224,46 @@ std::string pairwiseTable(const std::vector<Group>& groups) {
         }
         if (a_values.empty()) continue;
         const PairedComparison c = pairedComparison(a_values, b_values, m.higher_is_better);
-        out += "| " + a0.meta.scenario + " | " + a0.meta.mode + " | " + plannerLabel(a0) + " | " +
-               plannerLabel(b0) + " | " + m.title + " | " + std::to_string(c.pairs) + " | " +
-               fixed(c.median_difference, m.digits) + " | " + std::to_string(c.a_better) + " | " +
-               std::to_string(c.b_better) + " | " + std::to_string(c.ties) + " |\n";
-        any = true;
+        std::vector<double> differences(a_values.size());
+        for (std::size_t k = 0; k < a_values.size(); ++k)
+          differences[k] = a_values[k] - b_values[k];
+        const Interval ci = bootstrapMedianInterval(differences, kBootstrapSeed);
+        PairRow row;
+        row.family = a0.meta.scenario + "|" + a0.meta.mode + "|" + m.title;
+        row.p = wilcoxonSignedRankP(differences);
+        row.direction = c.a_better > c.b_better ? 1 : (c.b_better > c.a_better ? -1 : 0);
+        row.cells = head + m.title + " | " + std::to_string(c.pairs) + " | " +
+                    fixed(c.median_difference, m.digits) + " [" + fixed(ci.low, m.digits) + ", " +
+                    fixed(ci.high, m.digits) + "] | " + std::to_string(c.a_better) + " | " +
+                    std::to_string(c.b_better) + " | " + std::to_string(c.ties) + " | ";
+        rows.push_back(row);
       }
     }
   }
-  return any ? out : "No two planner variants share a scenario, mode and seed.\n";
+  if (rows.empty()) return "No two planner variants share a scenario, mode and seed.\n";
+  // Holm's correction within each family.
+  std::map<std::string, std::vector<std::size_t>> families;
+  for (std::size_t r = 0; r < rows.size(); ++r) families[rows[r].family].push_back(r);
+  std::vector<double> adjusted(rows.size(), 1.0);
+  for (const auto& [family, members] : families) {
+    std::vector<double> p;
+    for (const std::size_t r : members) p.push_back(rows[r].p);
+    const std::vector<double> holm = holmAdjusted(p);
+    for (std::size_t k = 0; k < members.size(); ++k) adjusted[members[k]] = holm[k];
+  }
+  std::string out =
+      "| Scenario | Mode | A | B | Metric | Seeds | Median of A − B [95% bootstrap] | A better | "
+      "B better | Ties | p | p (Holm) | Verdict |\n"
+      "|---|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const bool significant = adjusted[r] < kLevel && rows[r].direction != 0;
+    const std::string verdict = !significant            ? "no significant difference"
+                                : rows[r].direction > 0 ? "**A better**"
+                                                        : "**B better**";
+    out +=
+        rows[r].cells + shortP(rows[r].p) + " | " + shortP(adjusted[r]) + " | " + verdict + " |\n";
+  }
+  return out;
 }
 
 }  // namespace
@@ -244,7 +317,12 @@ std::string suiteTableMarkdown(const std::vector<SuiteEpisode>& episodes) {
       "(n=K): the value is defined for K of them only (the volume at the reference time of an "
       "episode that ended earlier is undefined, not zero). "
       "Published rows: the paper's Table 3 figures (one flight each), not measured here.\n\n";
-  out += "## Pairwise: A vs B over the same seeds\n\n" + pairwiseTable(groups);
+  out += "## Pairwise: A vs B over the same seeds\n\n" + pairwiseTable(groups) +
+         "\nEach row pairs the two groups' episodes by seed. p: two-sided Wilcoxon signed-rank "
+         "(exact up to 60 non-zero differences) on the metric, McNemar's exact test on goal "
+         "reached; p (Holm): adjusted over every pair of groups of that scenario, mode and "
+         "metric. Verdict at 5 % after the adjustment; the median's interval is a percentile "
+         "bootstrap (2,000 resamples, fixed seed).\n";
   out +=
       "\n## Episodes\n\n| Scenario | Planner | Variant | Mode | Seed | Status | End time (s) | "
       "Mapped volume (m^3) | Coverage |\n|---|---|---|---|---:|---|---:|---:|---:|\n";

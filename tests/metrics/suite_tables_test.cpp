@@ -81,12 +81,35 @@ TEST(SuiteTables, MarkdownShowsSpreadOutcomesAndPublishedRows) {
 TEST(SuiteTables, PairwiseComparesTheSameSeeds) {
   // Durations A - B: -2, 2, -10 (median -2); lower is better: A wins seeds 0 and 2.
   // Volumes A - B: 50, -50, 100 (median 50); higher is better: A wins seeds 0 and 2.
+  // Wilcoxon on the durations: |d| ranks 1.5, 1.5, 3, W+ = 1.5 of 6: 3 of the 8 sign
+  // assignments are as extreme on one side, p = 0.75; one pair of groups, so Holm's is the same.
   const std::string md = suiteTableMarkdown(twoPlanners());
-  EXPECT_NE(md.find("| wall_test | kinematic | A | B | Duration (s) | 3 | -2.00 | 2 | 1 | 0 |"),
+  EXPECT_NE(md.find("| wall_test | kinematic | A | B | Duration (s) | 3 | -2.00 ["),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| wall_test | kinematic | A | B | Mapped volume (m^3) | 3 | 50 | 2 | 1 | 0 |"),
+  EXPECT_NE(md.find("] | 2 | 1 | 0 | 0.75 | 0.75 | no significant difference |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| wall_test | kinematic | A | B | Mapped volume (m^3) | 3 | 50 ["),
             std::string::npos);
+  EXPECT_NE(md.find("| wall_test | kinematic | A | B | Goal reached | 3 |"), std::string::npos)
+      << md;
+}
+
+TEST(SuiteTables, ASignificantPairedDifferenceGetsAVerdict) {
+  // Ten seeds where A is faster by 1-10 s every time: Wilcoxon p = 2/1024; A better.
+  std::vector<SuiteEpisode> episodes;
+  for (std::uint64_t seed = 0; seed < 10; ++seed)
+    episodes.push_back(episode("A", seed, "goal_reached", 50.0, 100.0));
+  for (std::uint64_t seed = 0; seed < 10; ++seed)
+    episodes.push_back(episode("B", seed, "goal_reached", 51.0 + static_cast<double>(seed), 100.0));
+  const std::string md = suiteTableMarkdown(episodes);
+  EXPECT_NE(md.find("| A | B | Duration (s) | 10 | -5.50 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("| 10 | 0 | 0 | 0.00195 | 0.00195 | **A better** |"), std::string::npos) << md;
+  // The same data reversed in time: B better, never both.
+  for (std::size_t i = 10; i < 20; ++i) episodes[i].record.table3.duration_s = 40.0;
+  const std::string reversed = suiteTableMarkdown(episodes);
+  EXPECT_NE(reversed.find("| 0 | 10 | 0 | 0.00195 | 0.00195 | **B better** |"), std::string::npos)
+      << reversed;
 }
 
 TEST(SuiteTables, AProcessFailureCountsAsAnOutcomeWithoutMetrics) {
@@ -116,8 +139,7 @@ TEST(SuiteTables, AnUndefinedValueIsLeftOutAndTheCellSaysOverHowMany) {
   const std::string md = suiteTableMarkdown(episodes);
   EXPECT_EQ(md.find("nan"), std::string::npos) << md;
   EXPECT_NE(md.find("| 90 ± 14 (n=2) |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| A | B | Volume at reference time (m^3) | 2 | -10 | 0 | 1 | 1 |"),
-            std::string::npos)
+  EXPECT_NE(md.find("| A | B | Volume at reference time (m^3) | 2 | -10 ["), std::string::npos)
       << md;
   // Every value undefined: a dash, not nan.
   for (SuiteEpisode& e : episodes) e.record.mapped_volume_at_reference_time_m3 = std::nan("");

@@ -9,11 +9,19 @@ planners:
   - name: peacock
     label: peacock
   - name: peacock
+    label: peacock-v5-t1  # Table 2's v as the nominal speed, and T = 1 s (README "Peacock")
+    params: {speed: 5.0, period: 1.0}
+  - name: peacock
+    label: peacock-kill  # Peacock as flown before issue 23: a first step over a limit is killed
+    params: {limit_rule: kill, recovery_change_height: false, speed: 5.0, period: 1.0}
+  - name: peacock
     label: peacock-no-limit-checks  # the paper's unfiltered bunch: neither speed nor acceleration
-    params: {acceleration_check: false, speed_check: false}
+    params: {acceleration_check: false, speed_check: false, speed: 5.0, period: 1.0}
   - name: peacock
     label: peacock-literal  # the paper's literal Algorithm 1 (safety ball, flight volume on)
     params:
+      speed: 5.0
+      period: 1.0
       unknown_first_step_blocks: false
       unknown_in_safety_ball_blocks: false
       stopping_path_check: false
@@ -21,14 +29,14 @@ planners:
       speed_check: false
       recovery_stop_first: false
       recovery_toward_unknown: false
+      recovery_change_height: false
   - name: peacock
     label: peacock-branch-only  # the other reading of an occupied second-step point
     params: {second_step_occupied: branch_only}
-  # The baselines, each with the defaults its README section justifies. rrtstar is not flown
-  # here: OMPL's RRT* rewires on path length and draws yaws at random, so it was a second draw
-  # of rrt, not mav_active_3d_planning's RRT* (value rewiring, per-vertex yaw); README
-  # "Fair baselines".
+  # The baselines, each with the defaults its README section justifies (tuned by the protocol
+  # of bench/suites/tuning.yaml where it applies).
   - name: rrt
+  - name: rrtstar  # mav_active_3d_planning's RRT*: value rewiring, the best of 4 yaws
   - name: rrt
     label: rrt-2026-12-20  # rrt as flown before issue 23 (stop-and-go, 4.5 m gains), once beside
     params: {execution: stop_and_go, gain_range: 4.5, lambda_per_extension: 1.5}

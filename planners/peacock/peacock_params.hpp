@@ -39,7 +39,7 @@ const char* toString(SpeedIs reading);
 /// What the paper leaves open (Section 3.1, Table 2) and where each reading lives here:
 ///  - whether v = 5 m/s is the nominal speed of Eq. 4 or the vehicle's peak speed: speed_is;
 ///  - T: never given. Eq. 4-5 as printed mix vT (x, y) and v (z, second step); only T = 1 s makes
-///    both agree, so period = 1 s is the one value consistent with the text;
+///    both agree. The default (1.5 s, with a nominal 4 m/s) is the tuning protocol's; we use vT;
 ///  - the steps' end velocities: Section 3.1 says the linear systems fix "position, velocity,
 ///    acceleration, and jerk constraints at the time T" but gives only positions. We end every
 ///    step at speed v along its horizontal heading with zero acceleration and jerk (so the next

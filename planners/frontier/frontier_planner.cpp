@@ -368,7 +368,9 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
     if (start.boundary.velocity.norm() > kAtRest ||
         start_recoveries_ >= params_.max_start_recoveries) {
       if (start.boundary.velocity.norm() <= kAtRest) {
-        result.status = PlanStatus::failed;
+        // Frontiers remain but no path can leave the start: infeasible, not a planner failure
+        // (it was planner_failed before 2026-12-21).
+        result.status = PlanStatus::no_feasible_move;
         result.message =
             "the vehicle's position stays invalid for path "
             "planning (unknown or "

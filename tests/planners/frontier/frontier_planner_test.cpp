@@ -145,6 +145,29 @@ TEST(FrontierPlanner, OnlyDormantClustersEndNoInformativeMove) {
   EXPECT_EQ(planner.blacklist().size(), 0u);
 }
 
+// A start whose vehicle sphere holds cells the yaw recoveries never map (here an unknown
+// column beside it, in a static map) leaves frontiers but no way out: after
+// max_start_recoveries turns that is no_feasible_move, not a planner failure.
+TEST(FrontierPlanner, AStartThatStaysInvalidAfterItsRecoveriesIsNoFeasibleMove) {
+  TwoRooms rooms;
+  rooms.state.position = {0.6, 3.25, 1.5};  // 0.1 m from the unknown west column
+  FrontierPlanner planner(roomParams());
+  planner.setup(rooms.context);
+  double t = 0.0;
+  PlanResult r;
+  int recoveries = 0;
+  for (int cycle = 0; cycle < 20; ++cycle) {
+    r = planner.plan({rooms.state, rooms.map, t, nullptr});
+    if (r.status != PlanStatus::recovery) break;
+    ++recoveries;
+    rooms.state.yaw = r.trajectory.sample(r.trajectory.duration()).yaw;
+    t += r.replan_after;
+  }
+  EXPECT_EQ(recoveries, roomParams().max_start_recoveries);
+  EXPECT_EQ(r.status, PlanStatus::no_feasible_move) << r.message;
+  EXPECT_NE(r.message.find("stays invalid for path planning"), std::string::npos) << r.message;
+}
+
 TEST(FrontierPlanner, NoPathForSetCyclesFailsWithTheReason) {
   const TwoRooms rooms(false);
   FrontierParams p = roomParams();

@@ -71,10 +71,12 @@ TEST(PlannerRegistry, EveryPlannersResolvedParametersReadBackToThemselves) {
 // named field; it never plans with lower limits of its own.
 TEST(PlannerLimits, EveryPlannerAtItsDefaultsPlansWithTheScenariosLimits) {
   int checked = 0;
+  int scenarios = 0;
   for (const auto& entry :
        std::filesystem::directory_iterator(std::string(PEACOCK_SOURCE_DIR) + "/env/scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
     const env::Scenario scenario = env::loadScenario(entry.path());
+    ++scenarios;
     for (const std::string& name : plannerNames()) {
       env::YamlFields defaults(YAML::Node(), "params.yaml");
       const std::unique_ptr<Planner> planner = createPlanner(name, defaults);
@@ -82,10 +84,10 @@ TEST(PlannerLimits, EveryPlannerAtItsDefaultsPlansWithTheScenariosLimits) {
       try {
         planner->setup(bench::plannerContext(scenario, 0));
       } catch (const env::InputError& e) {
-        // Peacock's nominal 5 m/s (Table 2) above a slower scenario's limit: refused, named.
+        // Peacock's nominal 4 m/s above a slower scenario's limit: refused, named.
         EXPECT_EQ(name, "peacock") << where << ": " << e.what();
         EXPECT_EQ(e.field(), "speed") << where;
-        EXPECT_LT(scenario.max_speed, 5.0) << where;
+        EXPECT_LT(scenario.max_speed, 4.0) << where;
         continue;
       }
       const PlannerLimits limits = planner->effectiveLimits();
@@ -94,7 +96,9 @@ TEST(PlannerLimits, EveryPlannerAtItsDefaultsPlansWithTheScenariosLimits) {
       ++checked;
     }
   }
-  EXPECT_EQ(checked, 5 * 6 - 1);  // every planner on the six scenarios but peacock on one
+  // Every planner on every committed scenario but peacock on the 2.5 m/s one.
+  EXPECT_GE(scenarios, 7);
+  EXPECT_EQ(checked, 5 * scenarios - 1);
 }
 
 // A lower limit is a labelled variant's parameter, reported as such; a higher one is refused.

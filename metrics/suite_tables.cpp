@@ -15,6 +15,9 @@ namespace {
 
 std::string fixed(double value, int digits) { return fixedDigits(value, digits); }
 
+// A count with its sign ("+3", "0", "-2").
+std::string signedCount(long long n) { return (n > 0 ? "+" : "") + std::to_string(n); }
+
 // A p-value in 3 significant digits ("1" for 1).
 std::string shortP(double p) {
   char text[32];
@@ -205,11 +208,10 @@ std::string pairwiseTable(const std::vector<Group>& groups) {
         row.family = a0.meta.scenario + "|" + a0.meta.mode + "|goal";
         row.p = mcnemarExactP(a_only, b_only);
         row.direction = a_only > b_only ? 1 : (b_only > a_only ? -1 : 0);
-        row.cells =
-            head + "Goal reached | " + std::to_string(common) + " | " +
-            std::to_string(static_cast<long long>(a_only) - static_cast<long long>(b_only)) +
-            " (McNemar) | " + std::to_string(a_only) + " | " + std::to_string(b_only) + " | " +
-            std::to_string(common - a_only - b_only) + " | ";
+        row.cells = head + "Goal reached | " + std::to_string(common) + " | " +
+                    signedCount(static_cast<long long>(a_only) - static_cast<long long>(b_only)) +
+                    " goals | " + std::to_string(a_only) + " | " + std::to_string(b_only) + " | " +
+                    std::to_string(common - a_only - b_only) + " | ";
         rows.push_back(row);
       }
       for (const SuiteMetric& m : suiteMetrics()) {

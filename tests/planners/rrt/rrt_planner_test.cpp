@@ -175,6 +175,39 @@ TEST_P(RrtPlannerTest, ChainedContinuousCyclesRestOnlyWhenForced) {
   EXPECT_GT(moving_replans, rests);
 }
 
+// The gain of a vertex uses the sensor's range at the defaults (gain_range 0): each vertex's gain
+// is the visibility gain of a frustum out to the camera's 15 m, not NBVP's 4.5 m of before.
+TEST_P(RrtPlannerTest, AVertexsGainUsesTheSensorsRange) {
+  const RrtRoom room;
+  const auto gainsWith = [&](double gain_range, double frustum_range) {
+    RrtParams params = testParams();
+    params.gain_range = gain_range;
+    params.yaw_samples = 1;
+    RrtPlanner planner(params, GetParam());
+    planner.setup(room.context);
+    // (At 1 m no vertex sees anything: no_informative_move, with the tree still recorded.)
+    planner.plan({at({1.0, 1.0, 1.5}), room.map, 0.0, nullptr});
+    const auto& c = planner.lastCycle();
+    EXPECT_GT(c.vertices.size(), 1u);
+    const common::Frustum frustum = common::Frustum::fromSensor(room.context, frustum_range);
+    int positive = 0;
+    for (std::size_t i = 1; i < c.vertices.size(); ++i) {
+      const double g = common::visibilityGain(room.map, c.vertices[i].position, c.yaws[i], frustum,
+                                              room.context.map_bounds, {1.0, 0.0, 0.0})
+                           .gain;
+      EXPECT_DOUBLE_EQ(c.gains[i], g) << "vertex " << i;
+      positive += g > 0.0 ? 1 : 0;
+    }
+    return positive;
+  };
+  EXPECT_EQ(RrtParams{}.gain_range, 0.0);
+  const int at_sensor_range = gainsWith(0.0, room.context.camera.max_range);
+  const int at_short_range = gainsWith(1.0, 1.0);
+  // The pocket lies more than a metre from every vertex near the start: only the sensor's
+  // range sees it from there.
+  EXPECT_GT(at_sensor_range, at_short_range);
+}
+
 // rrtstar as mav_active_3d_planning's RRT*: each vertex's yaw is the best of 4 evenly spaced
 // ones, and parents are chosen on value (some differ from OMPL's length-based ones); with
 // value_rewiring off and one yaw it is OMPL's RRT* as before 2026-12-21.

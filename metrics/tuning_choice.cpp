@@ -34,8 +34,6 @@ std::vector<double> ranksHigherBetter(const std::vector<double>& values) {
   return ranks;
 }
 
-std::string fixedText(double v, int digits) { return fixedDigits(v, digits); }
-
 }  // namespace
 
 std::vector<TuningPoint> tuningPoints(const std::vector<SuiteEpisode>& episodes) {
@@ -109,7 +107,7 @@ std::string tuningMarkdown(const std::vector<SuiteEpisode>& episodes) {
       "Each planner entry's grid points ranked on every scenario by success rate, median "
       "coverage and median volume at the reference time (at the episode's end when it ended "
       "earlier): 1 is the best, ties share the mean rank. The rank sum over scenarios and the "
-      "three measures decides (lowest; ties go to the first point). Cells: success rate / "
+      "three measures decides (lowest; ties go to the first point listed). Cells: success rate / "
       "coverage / volume (m^3).\n";
   std::string label;
   for (const TuningPoint& p : points) {
@@ -139,10 +137,10 @@ std::string tuningMarkdown(const std::vector<SuiteEpisode>& episodes) {
     }
     md += "| " + (p.variant.empty() ? std::string("-") : p.variant) + " |";
     for (const TuningPoint::PerScenario& s : p.scenarios) {
-      md += " " + fixedText(s.success_rate, 2) + " / " + fixedText(s.coverage_median, 3) + " / " +
-            fixedText(s.volume_median, 0) + " |";
+      md += " " + fixedDigits(s.success_rate, 2) + " / " + fixedDigits(s.coverage_median, 3) +
+            " / " + fixedDigits(s.volume_median, 0) + " |";
     }
-    md += " " + fixedText(p.rank_sum, 1) + " | " + (p.chosen ? "**chosen**" : "") + " |\n";
+    md += " " + fixedDigits(p.rank_sum, 1) + " | " + (p.chosen ? "**chosen**" : "") + " |\n";
   }
   return md;
 }

@@ -18,7 +18,9 @@ struct TuningPoint {
   std::string label;    // the planner entry
   std::string variant;  // its grid point ("key=value,...")
   double rank_sum = 0.0;
-  bool chosen = false;  // the lowest rank sum; ties go to the first point in suite order
+  // The lowest rank sum; ties go to the first point in the episodes' order (the report reads
+  // episode folders sorted by name, so the alphabetically first grid point).
+  bool chosen = false;
   struct PerScenario {
     std::string scenario;
     std::size_t episodes = 0;

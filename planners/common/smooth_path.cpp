@@ -91,6 +91,10 @@ MotionLimits limitsOf(const PlannerContext& context) {
   return {context.max_speed, context.max_acceleration, context.max_yaw_rate};
 }
 
+bool skipsFirstWaypoint(const std::vector<Eigen::Vector3d>& waypoints, const BoundaryState& start) {
+  return waypoints.size() > 1 && (waypoints[0] - start.position).norm() < 1e-6;
+}
+
 env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
                            const BoundaryState& start, double start_yaw,
                            std::optional<double> final_yaw, const MotionLimits& limits) {
@@ -115,7 +119,7 @@ env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
   std::vector<Eigen::Vector3d> points{start.position};
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
     if (!waypoints[i].allFinite()) throw std::invalid_argument("smoothPath: non-finite waypoint");
-    if (i == 0 && (waypoints[0] - start.position).norm() < 1e-6 && waypoints.size() > 1) continue;
+    if (i == 0 && skipsFirstWaypoint(waypoints, start)) continue;
     points.push_back(waypoints[i]);
   }
   const std::size_t legs = points.size() - 1;

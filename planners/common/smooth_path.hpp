@@ -62,6 +62,9 @@ struct SmoothPathOptions {
 env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
                            const BoundaryState& start, double start_yaw,
                            std::optional<double> final_yaw, const MotionLimits& limits);
+/// Whether smoothPath skips waypoints[0]: within 1e-6 m of start.position, with more after it.
+bool skipsFirstWaypoint(const std::vector<Eigen::Vector3d>& waypoints, const BoundaryState& start);
+
 /// The same with a time allocation and a yaw horizon (the overload above uses the defaults).
 env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
                            const BoundaryState& start, double start_yaw,

@@ -6,16 +6,11 @@
 namespace peacock::planners::common {
 namespace {
 
-// smoothPath skips a first waypoint within this distance of the start (when more follow).
-constexpr double kSkippedFirstWaypoint = 1e-6;
-
 // How many legs (segments) smoothPath through `waypoints` from `start` has up to waypoint
 // `index`: one per waypoint, but a first one at the start is skipped.
 std::size_t legsTo(const std::vector<Eigen::Vector3d>& waypoints, const BoundaryState& start,
                    std::size_t index) {
-  const bool skipped =
-      waypoints.size() > 1 && (waypoints[0] - start.position).norm() < kSkippedFirstWaypoint;
-  return index + 1 - (skipped ? 1 : 0);
+  return index + 1 - (skipsFirstWaypoint(waypoints, start) ? 1 : 0);
 }
 
 // Trajectory time at the end of the first `legs` segments.
@@ -88,10 +83,7 @@ std::optional<ExecutionPlan> planExecution(
 
   env::Trajectory t = smoothPath(request.executed, request.start, request.start_yaw,
                                  request.final_yaw, request.limits);
-  if (!acceptable(t)) {
-    ++plan.rejected;
-    return std::nullopt;
-  }
+  if (!acceptable(t)) return std::nullopt;
   plan.rests_at_prefix_end = true;
   plan.replan_after = std::max(0.5 * t.duration(), t.duration() - request.lead_time);
   plan.trajectory = std::move(t);

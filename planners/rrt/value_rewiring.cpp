@@ -21,9 +21,8 @@ bool ValueRewiring::isAncestor(std::size_t ancestor, std::size_t vertex) const {
 }
 
 void ValueRewiring::recompute(const std::vector<double>& gains) {
-  const std::vector<double> prefix(gains.begin(),
-                                   gains.begin() + static_cast<std::ptrdiff_t>(vertices_.size()));
-  const std::vector<BranchValue> values = discountedValues(vertices_, prefix, lambda_);
+  // update() checked one gain per vertex, and vertices_ holds them all by now.
+  const std::vector<BranchValue> values = discountedValues(vertices_, gains, lambda_);
   values_.resize(values.size());
   distances_.resize(values.size());
   for (std::size_t i = 0; i < values.size(); ++i) {

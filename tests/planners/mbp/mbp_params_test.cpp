@@ -26,7 +26,7 @@ TEST(MbpParams, DefaultsAreMbplannerConfigAndValid) {
   EXPECT_EQ(p.gain_free, 1.0);
   EXPECT_EQ(p.gain_occupied, 0.0);
   EXPECT_EQ(p.max_traverse_length, 5.0);  // the tuning protocol's (mbplanner_ros: 10)
-  EXPECT_EQ(p.global_trigger_cycles, 6);   // the tuning protocol's
+  EXPECT_EQ(p.global_trigger_cycles, 6);  // the tuning protocol's
   EXPECT_TRUE(validate(p).empty());
 }
 

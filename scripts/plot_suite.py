@@ -83,7 +83,10 @@ def plot_volume(root, episodes):
     panels = ordered((e["meta"]["scenario"], e["meta"]["mode"]) for e in episodes)
     fig, axes = plt.subplots(1, len(panels), figsize=(7 * len(panels), 5), squeeze=False)
     planners = ordered(planner_name(e["meta"]) for e in episodes)
-    colours = {p: plt.cm.tab10(i % 10) for i, p in enumerate(planners)}
+    # tab10 up to ten planners; beyond, tab20, so no two curves share a colour (the paper suite
+    # has eleven).
+    palette, size = (plt.cm.tab10, 10) if len(planners) <= 10 else (plt.cm.tab20, 20)
+    colours = {p: palette(i % size) for i, p in enumerate(planners)}
     for ax, (scenario, mode) in zip(axes[0], panels):
         for p in planners:
             runs = [e for e in episodes if e["has_metrics"] and planner_name(e["meta"]) == p

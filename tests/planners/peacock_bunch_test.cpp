@@ -145,32 +145,42 @@ TEST_F(PeacockBunchTest, BunchIsMirrorSymmetricInYawAndPitch) {
   }
 }
 
-TEST_F(PeacockBunchTest, SamplesAreEvenlySpacedByArcLength) {
-  // Each sample's arc-length position is found on a dense polyline of the trajectory (walking
-  // forward, since samples are ordered); consecutive positions must differ by L / n.
-  auto check = [&](const env::PolynomialSegment& s, std::span<const Eigen::Vector3d> points) {
-    const double length = arcLength(s);
-    const std::size_t n = static_cast<std::size_t>(std::ceil(length / 0.5 - 1e-9));
-    ASSERT_EQ(points.size(), n);
-    const double step = length / static_cast<double>(n);
-    EXPECT_LE(step, 0.5 + 1e-12);
-    const env::Trajectory t({s});
-    const int dense = 4000;
-    Eigen::Vector3d previous = t.sample(0.0).position;
-    double arc = 0.0;
-    int j = 0;
-    for (std::size_t k = 0; k < points.size(); ++k) {
-      // Advance while the next dense point is closer to the sample.
-      while (j < dense) {
-        const Eigen::Vector3d next = t.sample(s.duration * (j + 1) / dense).position;
-        if ((next - points[k]).norm() > (previous - points[k]).norm()) break;
-        arc += (next - previous).norm();
-        previous = next;
-        ++j;
-      }
-      EXPECT_NEAR(arc, step * static_cast<double>(k + 1), 3e-3) << "sample " << k;
-      EXPECT_LE((points[k] - previous).norm(), 2e-3);  // the sample lies on the trajectory
+// Each sample's arc-length position is found on a dense polyline of the trajectory (walking
+// forward, since samples are ordered); consecutive positions must differ by L / n <= spacing, and
+// every sample lies on the polynomial: the points the scorer checks are the path that is flown.
+void expectEvenArcSamples(const env::PolynomialSegment& s, std::span<const Eigen::Vector3d> points,
+                          double spacing) {
+  // The bunch measures L with a 24-chord table, a hair short of the arc length: a stretched
+  // step of 7.0003 m gets 14 points 0.50002 m apart, not 15. 1e-4 is that table's accuracy.
+  constexpr double kChordTable = 1e-4;
+  const double length = arcLength(s);
+  const std::size_t n = points.size();
+  ASSERT_GE(n, static_cast<std::size_t>(std::ceil(length / spacing * (1.0 - kChordTable))));
+  ASSERT_LE(n, static_cast<std::size_t>(std::ceil(length / spacing * (1.0 + kChordTable))));
+  const double step = length / static_cast<double>(n);
+  EXPECT_LE(step, spacing * (1.0 + kChordTable));
+  const env::Trajectory t({s});
+  const int dense = 4000;
+  Eigen::Vector3d previous = t.sample(0.0).position;
+  double arc = 0.0;
+  int j = 0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    // Advance while the next dense point is closer to the sample.
+    while (j < dense) {
+      const Eigen::Vector3d next = t.sample(s.duration * (j + 1) / dense).position;
+      if ((next - points[k]).norm() > (previous - points[k]).norm()) break;
+      arc += (next - previous).norm();
+      previous = next;
+      ++j;
     }
+    EXPECT_NEAR(arc, step * static_cast<double>(k + 1), 3e-3) << "sample " << k;
+    EXPECT_LE((points[k] - previous).norm(), 2e-3);  // the sample lies on the trajectory
+  }
+}
+
+TEST_F(PeacockBunchTest, SamplesAreEvenlySpacedByArcLength) {
+  const auto check = [](const env::PolynomialSegment& s, std::span<const Eigen::Vector3d> points) {
+    expectEvenArcSamples(s, points, 0.5);
   };
   for (int c = 0; c < 81; ++c) {
     for (const BunchStart start : {BunchStart::cruise, BunchStart::rest}) {
@@ -410,6 +420,33 @@ TEST(PeacockBunchTimeScale, SecondStepsStartFromTheTimeScaledEndState) {
       }
     }
   }
+}
+
+// Issue 23: kinematic seed 26 of results/paper_peacock30 hit the top of wall w102 with every
+// check passed. Its cause was the map (the wall's corner voxel is free: README "Fair
+// baselines"), not the bunch: at the defaults (4 m/s, 1.5 s, time-scaled to the paper maze's
+// limits) every built level's first steps, and the second steps after each end level, are
+// checked at points on the polynomial that is flown, no farther apart than the spacing.
+TEST(PeacockBunchTimeScale, EveryLevelsCheckedPointsLieEvenlyOnTheFlownStep) {
+  const PeacockParams defaults;
+  ASSERT_EQ(defaults.limit_rule, LimitRule::time_scale);
+  const PeacockBunch b(defaults, 0.5, kMaxSpeed, kMaxAcceleration);
+  int levels = 0;
+  int scaled = 0;
+  for (int level = 0; level < b.levels(); ++level) {
+    if (!b.levelBuilt(level)) continue;
+    ++levels;
+    for (int c = 0; c < b.candidates(); ++c) {
+      SCOPED_TRACE(::testing::Message() << "level " << level << " candidate " << c);
+      scaled += b.timeScaled(level, c) ? 1 : 0;
+      expectEvenArcSamples(b.firstStep(level, c), b.firstStepPoints(level, c), 0.5);
+      for (int branch = 0; branch < b.branches(); ++branch)
+        expectEvenArcSamples(b.secondStep(level, c, branch), b.secondStepPoints(level, c, branch),
+                             0.5);
+    }
+  }
+  EXPECT_GT(levels, 2);  // slower end levels exist at the defaults, and were covered
+  EXPECT_GT(scaled, 0);
 }
 
 // Checksums of today's bunch (the kill rule, Table 2 values, 0.5 m spacing) as computed by the

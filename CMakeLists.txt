@@ -24,6 +24,7 @@ find_package(sdformat12 REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(assimp 5 REQUIRED)  # <mesh> collision geometry (env/mesh_file.cpp)
 find_package(nlohmann_json 3 REQUIRED)  # header-only: reading episode.json back
 # SLEEF (libsleef-dev) has no CMake package: its deterministic pure-C kernels stand in for
 # glibc's CPU-dispatched libm (env/pinned_libm.cpp).
@@ -62,7 +63,7 @@ add_library(peacock_third_party INTERFACE)
 target_include_directories(peacock_third_party SYSTEM INTERFACE
   ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS} ${EMBREE_INCLUDE_DIRS})
 target_link_libraries(peacock_third_party INTERFACE
-  Eigen3::Eigen ${OCTOMAP_LIBRARIES} fcl sdformat12::sdformat12 embree yaml-cpp)
+  Eigen3::Eigen ${OCTOMAP_LIBRARIES} fcl sdformat12::sdformat12 embree yaml-cpp assimp::assimp)
 
 # Every executable takes env/pinned_libm.cpp as an object (peacock_executable below): its sin,
 # exp, pow, ... interpose glibc's CPU-dispatched ones for our code and every library loaded.

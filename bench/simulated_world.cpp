@@ -44,7 +44,12 @@ SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario) {
   sim.scene = std::make_unique<env::EmbreeScene>(sim.world);
   sim.collision = std::make_unique<env::CollisionChecker>(sim.world);
 
-  // The vehicle must start (and hover after take-off) clear of every obstacle.
+  const double cell = scenario.map.resolution;
+  // Solid space for the checks and floods below; an open mesh surface counts within half a
+  // cell, so the floods on this grid cannot step through it.
+  const env::ShapeContainment solid(sim.world, 0.5 * cell);
+  // The vehicle must start (and hover after take-off) clear of every obstacle: not touching a
+  // surface (FCL) and not inside a solid (a closed mesh, whose surface alone FCL sees).
   const Eigen::Vector3d hover(scenario.start_position.x(), scenario.start_position.y(),
                               scenario.takeoff_altitude);
   for (const auto& [point, field] : {std::pair{scenario.start_position, "start.position"},
@@ -55,12 +60,15 @@ SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario) {
           << hit->model << "'";
       throw env::InputError(scenario.file, 0, field, why.str());
     }
+    if (solid.contains(point)) {
+      throw env::InputError(scenario.file, 0, field,
+                            "the vehicle would start inside a solid (a closed mesh, or a cave "
+                            "shell's outside)");
+    }
   }
   sim.true_free_volume_m3 =
       env::trueFreeVolume(sim.world, scenario.map_bounds, scenario.map.resolution);
 
-  const double cell = scenario.map.resolution;
-  const env::ShapeContainment solid(sim.world);
   // The goal must be reachable: flood the flight volume (without one, the box around the map
   // bounds and the goal) from the hover point. A goal behind walls would only ever give
   // time_limit, so it is a scenario error, found before any flight. Cell centres carry the

@@ -82,6 +82,22 @@ CollisionChecker::CollisionChecker(const World& world) : impl_(std::make_unique<
       case ShapeType::sphere:
         geometry = std::make_shared<fcl::Sphered>(shape.radius);
         break;
+      case ShapeType::mesh: {  // the surface: a sphere inside a closed mesh touches nothing
+        if (!shape.mesh) throw std::invalid_argument("CollisionChecker: mesh shape without mesh");
+        auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+        std::vector<fcl::Triangle> triangles;
+        triangles.reserve(shape.mesh->triangles.size());
+        for (const Eigen::Vector3i& t : shape.mesh->triangles)
+          triangles.emplace_back(static_cast<std::size_t>(t.x()), static_cast<std::size_t>(t.y()),
+                                 static_cast<std::size_t>(t.z()));
+        model->beginModel(static_cast<int>(triangles.size()),
+                          static_cast<int>(shape.mesh->vertices.size()));
+        model->addSubModel(shape.mesh->vertices, triangles);
+        model->endModel();
+        model->computeLocalAABB();
+        geometry = model;
+        break;
+      }
       case ShapeType::plane: {
         const Eigen::Vector3d normal = (shape.pose.linear() * shape.plane_normal).normalized();
         const double offset = normal.dot(shape.pose.translation());

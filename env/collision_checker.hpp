@@ -16,9 +16,11 @@ struct Collision {
   std::string model;            // scoped model name of that shape, e.g. "easy_maze_3d::w7"
 };
 
-/// Sphere-vs-world collision queries with FCL (double precision): boxes, cylinders and spheres
-/// sit in a DynamicAABBTree broadphase; planes become fcl::Halfspaced (the solid side is
-/// behind the normal) and are tested directly, since their bounding box is unbounded.
+/// Sphere-vs-world collision queries with FCL (double precision): boxes, cylinders, spheres and
+/// meshes (fcl::BVHModel<OBBRSS> of the triangles: the surface, so a sphere wholly inside a
+/// closed mesh touches nothing) sit in a DynamicAABBTree broadphase; planes become fcl::Halfspaced
+/// (the solid side is behind the normal) and are tested directly, since their bounding box is
+/// unbounded.
 ///
 /// Built once from an immutable World (it copies what it needs; the World may go away).
 /// Queries are deterministic. They are const but NOT thread-safe: every query reuses one

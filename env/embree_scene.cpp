@@ -55,8 +55,9 @@ float floatAbove(double x) {
 }
 
 ScenePrimitive primitiveOf(const World& world, const Shape& s) {
-  requireFinitePose(world, s);
   switch (s.type) {
+    case ShapeType::mesh:
+      break;  // appendPrimitives
     case ShapeType::box:
       requirePositive(world, s, s.box_size.x(), "box_size.x");
       requirePositive(world, s, s.box_size.y(), "box_size.y");
@@ -83,6 +84,29 @@ ScenePrimitive primitiveOf(const World& world, const Shape& s) {
     }
   }
   throw std::logic_error("unknown shape type");
+}
+
+// The primitives of one shape (one, or a mesh's triangles) appended to out.
+void appendPrimitives(const World& world, const Shape& s, std::vector<ScenePrimitive>& out) {
+  requireFinitePose(world, s);
+  switch (s.type) {
+    case ShapeType::mesh: {
+      if (!s.mesh || s.mesh->triangles.empty()) {
+        throw InputError(world.source_file, 0, shapeName(s) + ".mesh",
+                         "expected a mesh with at least one triangle");
+      }
+      const std::vector<Eigen::Vector3d>& v = s.mesh->vertices;
+      for (const Eigen::Vector3i& t : s.mesh->triangles) {
+        out.push_back(makeRayTriangle(s.pose * v[static_cast<std::size_t>(t.x())],
+                                      s.pose * v[static_cast<std::size_t>(t.y())],
+                                      s.pose * v[static_cast<std::size_t>(t.z())]));
+      }
+      return;
+    }
+    default:
+      out.push_back(primitiveOf(world, s));
+      return;
+  }
 }
 
 Eigen::Vector3d centreOf(const ScenePrimitive& p) {
@@ -190,8 +214,11 @@ std::string EmbreeScene::deviceConfig() {
 }
 
 EmbreeScene::EmbreeScene(const World& world) {
-  primitives_.reserve(world.shapes.size());
-  for (const Shape& s : world.shapes) primitives_.push_back(primitiveOf(world, s));
+  std::size_t count = 0;
+  for (const Shape& s : world.shapes)
+    count += s.type == ShapeType::mesh && s.mesh ? s.mesh->triangles.size() : 1;
+  primitives_.reserve(count);
+  for (const Shape& s : world.shapes) appendPrimitives(world, s, primitives_);
 
   device_ = rtcNewDevice(deviceConfig().c_str());
   if (device_ == nullptr) throw std::runtime_error("Embree: rtcNewDevice failed");

@@ -17,7 +17,7 @@ struct RTCSceneTy;
 namespace peacock::env {
 
 /// One primitive of the scene, tested exactly (env/ray_primitives.hpp).
-using ScenePrimitive = std::variant<RayBox, RayCylinder, RaySphere, RayRectangle>;
+using ScenePrimitive = std::variant<RayBox, RayCylinder, RaySphere, RayRectangle, RayTriangle>;
 
 /// An immutable ray-casting scene of a World's collision shapes: Embree 3 traverses, and every
 /// hit distance comes from the exact double-precision tests of env/ray_primitives.hpp.
@@ -31,7 +31,8 @@ using ScenePrimitive = std::variant<RayBox, RayCylinder, RaySphere, RayRectangle
 /// is the same on every x86-64 host whatever kernels Embree chose (README "Determinism").
 ///
 /// - Boxes are analytic oriented boxes (slab test); cylinders analytic (side and caps);
-///   spheres analytic.
+///   spheres analytic; a mesh is one primitive per triangle, posed in the world frame
+///   (double-precision Moller-Trumbore, both faces).
 /// - Planes are infinite in SDF; they become a square of side max(plane_size, 1000 m) centred
 ///   on the plane's origin, which covers any 15 m sensor anywhere near a 90 m world.
 ///

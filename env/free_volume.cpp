@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "env/input_error.hpp"
+#include "env/mesh_containment.hpp"
 
 namespace peacock::env {
 namespace {
@@ -29,16 +30,34 @@ bool insideLocal(const Shape& shape, const Eigen::Vector3d& q) {
       return q.squaredNorm() <= shape.radius * shape.radius;
     case ShapeType::plane:
       return shape.plane_normal.dot(q) <= 0.0;
+    case ShapeType::mesh:
+      break;  // insidePrepared: the mesh's prepared containment
   }
   return false;
 }
 
-PreparedShape prepare(const Shape& shape) {
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+PreparedShape prepare(const Shape& shape, double open_surface_band) {
   PreparedShape prepared;
   prepared.shape = &shape;
   prepared.world_to_shape = shape.pose.inverse();
   Eigen::Vector3d half = Eigen::Vector3d::Zero();
+  Eigen::Vector3d local_centre = Eigen::Vector3d::Zero();
   switch (shape.type) {
+    case ShapeType::mesh: {
+      if (!shape.mesh) throw InputError("", 0, shape.model, "mesh shape without triangles");
+      prepared.mesh = std::make_shared<const MeshContainment>(shape.mesh, open_surface_band);
+      if (prepared.mesh->unbounded()) {
+        prepared.bounds.min = Eigen::Vector3d::Constant(-kInfinity);
+        prepared.bounds.max = Eigen::Vector3d::Constant(kInfinity);
+        return prepared;
+      }
+      const double band = shape.mesh->closed ? 0.0 : std::max(0.0, open_surface_band);
+      half = 0.5 * (shape.mesh->max - shape.mesh->min) + Eigen::Vector3d::Constant(band);
+      local_centre = 0.5 * (shape.mesh->max + shape.mesh->min);
+      break;
+    }
     case ShapeType::box:
       half = 0.5 * shape.box_size;
       break;
@@ -49,20 +68,24 @@ PreparedShape prepare(const Shape& shape) {
       half = Eigen::Vector3d::Constant(shape.radius);
       break;
     case ShapeType::plane:
-      prepared.bounds.min = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
-      prepared.bounds.max = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+      prepared.bounds.min = Eigen::Vector3d::Constant(-kInfinity);
+      prepared.bounds.max = Eigen::Vector3d::Constant(kInfinity);
       return prepared;
   }
   // World AABB of the rotated local box |R| * half, padded so boundary points stay inside.
   const Eigen::Vector3d extent = shape.pose.linear().cwiseAbs() * half;
-  const Eigen::Vector3d pad = Eigen::Vector3d::Constant(1e-9) + 1e-12 * extent;
-  prepared.bounds.min = shape.pose.translation() - extent - pad;
-  prepared.bounds.max = shape.pose.translation() + extent + pad;
+  const Eigen::Vector3d centre = shape.pose * local_centre;
+  const Eigen::Vector3d pad =
+      Eigen::Vector3d::Constant(1e-9) + 1e-12 * (extent + centre.cwiseAbs());
+  prepared.bounds.min = centre - extent - pad;
+  prepared.bounds.max = centre + extent + pad;
   return prepared;
 }
 
 bool insidePrepared(const PreparedShape& prepared, const Eigen::Vector3d& p) {
-  return prepared.bounds.contains(p) && insideLocal(*prepared.shape, prepared.world_to_shape * p);
+  if (!prepared.bounds.contains(p)) return false;
+  const Eigen::Vector3d q = prepared.world_to_shape * p;
+  return prepared.mesh ? prepared.mesh->contains(q) : insideLocal(*prepared.shape, q);
 }
 
 // Cell centres along one axis and whether each is the clipped last cell.
@@ -91,14 +114,14 @@ Axis makeAxis(double lo, double hi, double cell) {
 
 }  // namespace
 
-ShapeContainment::ShapeContainment(const World& world) {
+ShapeContainment::ShapeContainment(const World& world, double open_surface_band) {
   shapes_.reserve(world.shapes.size());
-  for (const Shape& shape : world.shapes) shapes_.push_back(prepare(shape));
+  for (const Shape& shape : world.shapes) shapes_.push_back(prepare(shape, open_surface_band));
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector2d hi = -lo;
   std::vector<std::size_t> bounded;
   for (std::size_t i = 0; i < shapes_.size(); ++i) {
-    if (shapes_[i].shape->type == ShapeType::plane) {
+    if (!std::isfinite(shapes_[i].bounds.min.x())) {  // a plane or a cave shell
       unbounded_.push_back(i);
       continue;
     }
@@ -160,7 +183,7 @@ bool ShapeContainment::contains(const Eigen::Vector3d& p) const {
 
 bool pointInsideAnyShape(const World& world, const Eigen::Vector3d& p) {
   for (const Shape& shape : world.shapes)
-    if (insideLocal(shape, shape.pose.inverse() * p)) return true;
+    if (insidePrepared(prepare(shape, 0.0), p)) return true;
   return false;
 }
 
@@ -173,7 +196,7 @@ double trueFreeVolume(const World& world, const Aabb& bounds, double cell) {
 
   std::vector<PreparedShape> shapes;
   shapes.reserve(world.shapes.size());
-  for (const Shape& shape : world.shapes) shapes.push_back(prepare(shape));
+  for (const Shape& shape : world.shapes) shapes.push_back(prepare(shape, 0.5 * cell));
 
   const std::array<Axis, 3> axes = {makeAxis(bounds.min.x(), bounds.max.x(), cell),
                                     makeAxis(bounds.min.y(), bounds.max.y(), cell),

@@ -2,15 +2,18 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
 #include <vector>
 
 #include "env/aabb.hpp"
+#include "env/mesh_containment.hpp"
 #include "env/world.hpp"
 
 namespace peacock::env {
 
 /// True when p lies inside or on the boundary of any collision shape of the world
-/// (analytic closed tests: box, cylinder, sphere; a plane is the halfspace behind its normal).
+/// (analytic closed tests: box, cylinder, sphere; a plane is the halfspace behind its normal;
+/// a mesh by env/mesh_containment.hpp, an open one as a surface of no volume).
 bool pointInsideAnyShape(const World& world, const Eigen::Vector3d& p);
 
 /// The same test for many points: each shape's inverse pose and world bounds are prepared
@@ -20,13 +23,16 @@ bool pointInsideAnyShape(const World& world, const Eigen::Vector3d& p);
 /// world's shapes: the World must outlive it.
 class ShapeContainment {
  public:
-  explicit ShapeContainment(const World& world);
+  /// open_surface_band: how far from an open mesh's surface a point counts as inside it (a
+  /// flood on cells of edge c passes band c / 2 so it cannot step through the surface).
+  explicit ShapeContainment(const World& world, double open_surface_band = 0.0);
   bool contains(const Eigen::Vector3d& p) const;
 
   struct Prepared {
     const Shape* shape = nullptr;
     Eigen::Isometry3d world_to_shape = Eigen::Isometry3d::Identity();
-    Aabb bounds;  // unbounded for planes
+    Aabb bounds;                                  // unbounded for planes and cave shells
+    std::shared_ptr<const MeshContainment> mesh;  // meshes only
   };
 
  private:
@@ -48,7 +54,8 @@ class ShapeContainment {
 /// The true free volume (m^3) inside `bounds`, the reference for the coverage metric: the
 /// bounds are cut into cubes of edge `cell` starting at bounds.min (the last cell on an axis
 /// is clipped to bounds.max when the size is not a whole multiple), and a cell counts as free
-/// when its centre is inside no shape (pointInsideAnyShape). Deterministic: cells are
+/// when its centre is inside no shape (pointInsideAnyShape; an open mesh's surface counts in
+/// cells whose centre lies within cell / 2 of it). Deterministic: cells are
 /// counted as integers per cell-size class and multiplied once.
 /// Throws InputError (field "bounds" or "cell") for invalid bounds or a cell that is not
 /// finite and > 0.

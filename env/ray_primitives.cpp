@@ -1,5 +1,6 @@
 #include "env/ray_primitives.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -125,5 +126,38 @@ Eigen::Vector3d boundingHalfExtent(const RaySphere& s) {
 Eigen::Vector3d boundingHalfExtent(const RayRectangle& r) {
   return r.rotation.leftCols<2>().cwiseAbs() * r.half_size;
 }
+
+RayTriangle makeRayTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                            const Eigen::Vector3d& c) {
+  RayTriangle t;
+  t.a = a;
+  t.edge1 = b - a;
+  t.edge2 = c - a;
+  const Eigen::Vector3d lo = a.cwiseMin(b).cwiseMin(c);
+  const Eigen::Vector3d hi = a.cwiseMax(b).cwiseMax(c);
+  t.centre = 0.5 * (lo + hi);
+  t.half_extent = 0.5 * (hi - lo);
+  return t;
+}
+
+double intersect(const RayTriangle& triangle, const Eigen::Vector3d& origin,
+                 const Eigen::Vector3d& direction, double t_near, double t_far) {
+  // Moller-Trumbore in double precision.
+  constexpr double kEdge = 1e-10;
+  const Eigen::Vector3d p = direction.cross(triangle.edge2);
+  const double det = triangle.edge1.dot(p);
+  if (det == 0.0 || !std::isfinite(det)) return kNaN;  // in the triangle's plane
+  const double inverse = 1.0 / det;
+  const Eigen::Vector3d s = origin - triangle.a;
+  const double u = s.dot(p) * inverse;
+  if (u < -kEdge || u > 1.0 + kEdge) return kNaN;
+  const Eigen::Vector3d q = s.cross(triangle.edge1);
+  const double v = direction.dot(q) * inverse;
+  if (v < -kEdge || u + v > 1.0 + kEdge) return kNaN;
+  const double t = triangle.edge2.dot(q) * inverse;
+  return t >= t_near && t <= t_far ? t : kNaN;
+}
+
+Eigen::Vector3d boundingHalfExtent(const RayTriangle& triangle) { return triangle.half_extent; }
 
 }  // namespace peacock::env

@@ -41,6 +41,18 @@ struct RayRectangle {
   Eigen::Vector2d half_size = Eigen::Vector2d::Zero();
 };
 
+/// One triangle of a mesh, in the world frame: corner a and the edges to the other two.
+/// centre and half_extent are its world bounding box (set by makeRayTriangle).
+struct RayTriangle {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  Eigen::Vector3d edge1 = Eigen::Vector3d::Zero();  // b - a
+  Eigen::Vector3d edge2 = Eigen::Vector3d::Zero();  // c - a
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d half_extent = Eigen::Vector3d::Zero();
+};
+RayTriangle makeRayTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                            const Eigen::Vector3d& c);
+
 double intersect(const RayBox& box, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                  double t_near, double t_far);
 double intersect(const RayCylinder& cylinder, const Eigen::Vector3d& origin,
@@ -49,11 +61,17 @@ double intersect(const RaySphere& sphere, const Eigen::Vector3d& origin,
                  const Eigen::Vector3d& direction, double t_near, double t_far);
 double intersect(const RayRectangle& rectangle, const Eigen::Vector3d& origin,
                  const Eigen::Vector3d& direction, double t_near, double t_far);
+/// Both faces count (a mesh surface has no inside for the camera). Edges and corners belong
+/// to the triangle within a relative 1e-10 of its barycentric range, so a ray through an edge
+/// two triangles share meets at least one of them; a ray in the triangle's plane misses it.
+double intersect(const RayTriangle& triangle, const Eigen::Vector3d& origin,
+                 const Eigen::Vector3d& direction, double t_near, double t_far);
 
 /// Half extents of each primitive's world-axis-aligned bounding box about its centre.
 Eigen::Vector3d boundingHalfExtent(const RayBox& box);
 Eigen::Vector3d boundingHalfExtent(const RayCylinder& cylinder);
 Eigen::Vector3d boundingHalfExtent(const RaySphere& sphere);
 Eigen::Vector3d boundingHalfExtent(const RayRectangle& rectangle);
+Eigen::Vector3d boundingHalfExtent(const RayTriangle& triangle);
 
 }  // namespace peacock::env

@@ -1,13 +1,16 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "env/triangle_mesh.hpp"
 
 namespace peacock::env {
 
 /// Collision primitive kinds we import from SDF.
-enum class ShapeType { box, cylinder, sphere, plane };
+enum class ShapeType { box, cylinder, sphere, plane, mesh };
 
 /// One collision element of the world in the world frame (model -> link -> collision
 /// poses already composed). Only the fields of its type are meaningful.
@@ -22,7 +25,9 @@ struct Shape {
   double length = 0.0;                                      // cylinder: along its local z
   Eigen::Vector3d plane_normal = Eigen::Vector3d::UnitZ();  // plane: normal in shape frame
   Eigen::Vector2d plane_size =
-      Eigen::Vector2d::Zero();  // plane: visual extent (collision is infinite)
+      Eigen::Vector2d::Zero();               // plane: visual extent (collision is infinite)
+  std::shared_ptr<const TriangleMesh> mesh;  // mesh: triangles in the shape frame, scaled
+  std::string mesh_file;                     // mesh: the file it was read from
 };
 
 /// The static truth of a simulated world: every collision shape, immutable after load.

@@ -125,8 +125,10 @@ WorldCache WorldCache::fromEnvironment() {
 }
 
 bool WorldCache::cacheable(std::string_view world_bytes) {
-  // Even an include inside a comment counts: the test has to be obviously conservative.
-  return world_bytes.find("<include") == std::string_view::npos;
+  // Even an include inside a comment counts: the test has to be obviously conservative. A
+  // mesh is another file too (and its triangles would make a large entry).
+  return world_bytes.find("<include") == std::string_view::npos &&
+         world_bytes.find("<mesh") == std::string_view::npos;
 }
 
 std::uint64_t WorldCache::keyOf(std::string_view world_bytes) {
@@ -158,6 +160,8 @@ std::optional<CachedWorld> WorldCache::find(std::uint64_t key) const {
 
 void WorldCache::store(std::uint64_t key, const CachedWorld& world) const {
   if (!enabled()) return;
+  for (const Shape& s : world.shapes)
+    if (s.type == ShapeType::mesh) return;  // not encoded: cacheable() keeps meshes out
   std::error_code ec;
   fs::create_directories(dir_, ec);
   if (ec) return;

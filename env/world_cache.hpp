@@ -23,8 +23,8 @@ struct CachedWorld {
 /// An entry is exact (every double as its bytes) and keyed by a hash of the world file's bytes,
 /// the libsdformat version and the bytes of the running executable: another build, another
 /// libsdformat or one changed byte of the world is another key, so an entry never outlives the
-/// code and input that made it. Only a world without `<include` anywhere in its text is cached:
-/// its shapes then depend on that one file alone, not on model paths or other files.
+/// code and input that made it. Only a world without `<include` or `<mesh` anywhere in its text
+/// is cached: its shapes then depend on that one file alone, not on model paths or other files.
 /// A missing, truncated or corrupted entry (a checksum guards it) is a miss; writes go to a
 /// temporary name and are renamed, so concurrent processes never read half an entry.
 class WorldCache {

@@ -14,6 +14,7 @@
 #include <sdf/sdf.hh>
 
 #include "env/input_error.hpp"
+#include "env/mesh_file.hpp"
 #include "env/sdf_census.hpp"
 #include "env/world_cache.hpp"
 
@@ -213,9 +214,70 @@ void requirePositive(double value, const std::string& what, const Context& conte
     fail(context, "expected " + what + " > 0 and finite, got " + number(value));
 }
 
+// What every <collision> of one load shares: the model folders and the world's triangle count.
+struct LoadState {
+  std::vector<fs::path> dirs;
+  std::size_t mesh_triangles = 0;  // of every <mesh> so far, against kMaxWorldMeshTriangles
+};
+
+// The file a <mesh><uri> names: model://NAME/... in the model folders, file://PATH or a bare
+// path (relative to the folder of the SDF file that holds it). Other schemes are refused.
+fs::path resolveMeshUri(const std::string& uri, const std::string& sdf_file, const LoadState& state,
+                        const Context& where) {
+  if (uri.empty()) fail(where, "expected a mesh <uri>, got none");
+  if (uri.starts_with(kModelScheme)) {
+    const std::string found = resolveModelUri(uri, state.dirs);
+    if (found.empty())
+      fail(where,
+           "mesh uri '" + uri +
+               "' is in no model folder (the scenario's model_paths, then GAZEBO_MODEL_PATH)");
+    return found;
+  }
+  std::string path = uri;
+  constexpr std::string_view kFileScheme = "file://";
+  if (path.starts_with(kFileScheme)) {
+    path.erase(0, kFileScheme.size());
+  } else if (const std::size_t scheme = path.find("://"); scheme != std::string::npos) {
+    fail(where,
+         "mesh uri '" + uri + "': unsupported scheme (supported: model://, file://, a path)");
+  }
+  const fs::path file(path);
+  if (file.is_absolute()) return file;
+  return fs::path(sdf_file).parent_path() / file;
+}
+
+// Reads a <mesh> into shape, with every failure as one InputError naming the SDF file, line and
+// field, and the mesh file.
+void readMesh(const sdf::Geometry& geometry, const sdf::ElementPtr& geometry_element,
+              const Context& context, LoadState& state, Shape& shape) {
+  const sdf::Mesh& mesh = *geometry.MeshShape();
+  const Context where = childContext(geometry_element, "mesh", "uri", context);
+  const std::string holder = mesh.FilePath().empty() ? where.file : mesh.FilePath();
+  const fs::path file = resolveMeshUri(mesh.Uri(), holder, state, where);
+  MeshOptions options;
+  const ignition::math::Vector3d scale = mesh.Scale();
+  options.scale = Eigen::Vector3d(scale.X(), scale.Y(), scale.Z());
+  options.submesh = mesh.Submesh();
+  options.center_submesh = mesh.CenterSubmesh();
+  try {
+    shape.mesh = std::make_shared<const TriangleMesh>(loadMeshFile(file, options));
+  } catch (const MeshFileError& e) {
+    const bool scale_error = std::string_view(e.what()).starts_with("expected every <scale>");
+    fail(scale_error ? childContext(geometry_element, "mesh", "scale", context) : where,
+         "mesh file '" + file.string() + "': " + e.what());
+  }
+  state.mesh_triangles += shape.mesh->triangles.size();
+  if (state.mesh_triangles > kMaxWorldMeshTriangles)
+    fail(where, "mesh file '" + file.string() + "' brings the world to " +
+                    std::to_string(state.mesh_triangles) + " mesh triangles, above the cap of " +
+                    std::to_string(kMaxWorldMeshTriangles) + " per world");
+  shape.mesh_file = file.string();
+}
+
 // Converts one <collision> into a Shape, validating its geometry.
 Shape toShape(const sdf::Collision& collision, const std::string& model, const std::string& link,
-              const Eigen::Isometry3d& link_in_world, const Context& model_context) {
+              const Eigen::Isometry3d& link_in_world, const Context& model_context,
+              LoadState& state) {
   const std::string field =
       model_context.field + "/link[" + link + "]/collision[" + collision.Name() + "]";
   const Context context = locate(collision.Element(), model_context.file, field);
@@ -273,6 +335,11 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
              "expected plane size components >= 0 and finite");
       break;
     }
+    case sdf::GeometryType::MESH: {
+      shape.type = ShapeType::mesh;
+      readMesh(*geometry, geometry_element, context, state, shape);
+      break;
+    }
     default: {
       Context where = locate(geometry_element, context.file, field + "/geometry");
       if (where.line == 0) where.line = context.line;
@@ -284,7 +351,7 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
           what = "<" + geometry_element->GetFirstElement()->GetName() + ">";
       }
       fail(where, "unsupported geometry: " + what + " in model " + model +
-                      " (supported: box, cylinder, sphere, plane)");
+                      " (supported: box, cylinder, sphere, plane, mesh)");
     }
   }
   if (!shape.pose.matrix().allFinite()) fail(context, "pose is not finite");
@@ -295,7 +362,7 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
 // each in document order).
 void collectModel(const sdf::Model& model, const std::string& scoped_name,
                   const Eigen::Isometry3d& model_in_world, const std::string& file,
-                  std::vector<Shape>& shapes) {
+                  LoadState& state, std::vector<Shape>& shapes) {
   const Context context = locate(model.Element(), file, "model[" + scoped_name + "]");
   for (uint64_t l = 0; l < model.LinkCount(); ++l) {
     const sdf::Link& link = *model.LinkByIndex(l);
@@ -303,8 +370,8 @@ void collectModel(const sdf::Model& model, const std::string& scoped_name,
         locate(link.Element(), context.file, context.field + "/link[" + link.Name() + "]");
     const Eigen::Isometry3d link_in_world = model_in_world * poseInParent(link, link_context);
     for (uint64_t c = 0; c < link.CollisionCount(); ++c)
-      shapes.push_back(
-          toShape(*link.CollisionByIndex(c), scoped_name, link.Name(), link_in_world, context));
+      shapes.push_back(toShape(*link.CollisionByIndex(c), scoped_name, link.Name(), link_in_world,
+                               context, state));
   }
   for (uint64_t m = 0; m < model.ModelCount(); ++m) {
     const sdf::Model& nested = *model.ModelByIndex(m);
@@ -312,7 +379,7 @@ void collectModel(const sdf::Model& model, const std::string& scoped_name,
     const Context nested_context =
         locate(nested.Element(), context.file, "model[" + nested_name + "]");
     collectModel(nested, nested_name, model_in_world * poseInParent(nested, nested_context), file,
-                 shapes);
+                 state, shapes);
   }
 }
 
@@ -379,6 +446,7 @@ World loadWorld(const fs::path& file, const std::vector<fs::path>& model_paths) 
 
   World world;
   world.source_file = name;
+  LoadState state{dirs, 0};
   if (root.WorldCount() > 0) {
     if (root.WorldCount() > 1)
       throw InputError(name, 0, "world",
@@ -387,11 +455,11 @@ World loadWorld(const fs::path& file, const std::vector<fs::path>& model_paths) 
     for (uint64_t m = 0; m < sdf_world.ModelCount(); ++m) {
       const sdf::Model& model = *sdf_world.ModelByIndex(m);
       const Context context = locate(model.Element(), name, "model[" + model.Name() + "]");
-      collectModel(model, model.Name(), poseInParent(model, context), name, world.shapes);
+      collectModel(model, model.Name(), poseInParent(model, context), name, state, world.shapes);
     }
   } else if (root.Model() != nullptr) {
     // A bare model file: placed at its own <pose> in the world frame, as Gazebo spawns it.
-    collectModel(*root.Model(), root.Model()->Name(), toEigen(root.Model()->RawPose()), name,
+    collectModel(*root.Model(), root.Model()->Name(), toEigen(root.Model()->RawPose()), name, state,
                  world.shapes);
   } else {
     throw InputError(name, 0, "sdf", "expected a <world> or a <model>");

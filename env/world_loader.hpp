@@ -17,8 +17,10 @@ namespace peacock::env {
 ///   order, posed in the world frame (world -> model -> nested model ... -> link -> collision,
 ///   each level resolved with sdformat's SemanticPose). Model names are scoped with "::"
 ///   ("easy_maze_3d::w1"). Non-static models are accepted; all geometry is a static obstacle.
-/// - Supported geometry: box, cylinder, sphere, plane. Anything else (mesh, capsule, ...) is
-///   an InputError, as are a missing file, malformed XML, an unresolvable URI, parse errors
+/// - Supported geometry: box, cylinder, sphere, plane and mesh (STL, OBJ, COLLADA through
+///   env/mesh_file.hpp; `<uri>` as model://, file:// or a path relative to the SDF file that
+///   holds it; `<scale>`, `<submesh>` with `<center>`). Anything else (capsule, heightmap, ...)
+///   is an InputError, as are a missing file, malformed XML, an unresolvable URI, parse errors
 ///   reported by sdformat and non-positive / non-finite sizes. Errors name the file, the line
 ///   when known, and the field.
 ///

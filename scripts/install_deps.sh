@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev liboctomap-dev libompl-dev libfcl-dev
   libbenchmark-dev libgtest-dev libgmock-dev
   libsdformat-dev libembree-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libassimp-dev  # <mesh> geometry: STL, OBJ, COLLADA (env/mesh_file.cpp)
   # env/pinned_libm.cpp: SLEEF's deterministic kernels in place of glibc's CPU-dispatched libm
   libsleef-dev
   # suite report --plots (scripts/plot_suite.py) and the GNU parallel suite example

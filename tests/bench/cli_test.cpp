@@ -4,6 +4,8 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -324,6 +326,68 @@ TEST(Cli, ExecutableExitsTwoOnBadInput) {
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);
+}
+
+}  // namespace
+}  // namespace peacock::bench
+
+namespace peacock::bench {
+namespace {
+
+// Issue 26: every bad mesh exits 2 with one message naming the SDF file, the line and the mesh
+// file, and writes nothing.
+TEST(CliContract, BadMeshesExitTwoNamingTheWorldAndTheMeshFile) {
+  const std::string data = PEACOCK_SOURCE_DIR "/tests/env/data/";
+  const TempScenario probe;
+  // A truncated binary STL and a mesh without one triangle of area, beside a world naming each.
+  std::string stl(80, ' ');
+  const std::uint32_t faces = 12;
+  stl.append(reinterpret_cast<const char*>(&faces), 4);
+  stl.append(100, '\0');  // 2 of the 12 faces
+  writeFile(probe.dir(), "short.stl", stl);
+  std::ifstream degenerate(data + "meshes/degenerate.stl");
+  std::stringstream degenerate_text;
+  degenerate_text << degenerate.rdbuf();
+  writeFile(probe.dir(), "flat.stl", degenerate_text.str());
+  const auto meshWorld = [&](const std::string& name, const std::string& mesh) {
+    return writeFile(probe.dir(), name,
+                     "<?xml version=\"1.0\"?>\n<sdf version=\"1.6\">\n<world name=\"w\">\n"
+                     "<model name=\"m\"><static>true</static><link name=\"l\">\n"
+                     "<collision name=\"c\"><geometry><mesh>\n<uri>" +
+                         mesh +
+                         "</uri>\n</mesh></geometry></collision></link></model>\n"
+                         "</world>\n</sdf>\n");
+  };
+  struct Case {
+    std::string world, mesh, expected;
+  };
+  const std::vector<Case> cases = {
+      {data + "mesh.world", "statue.dae", "mesh file does not exist"},
+      {data + "bad_mesh_scale.world", "box_binary.stl", "<scale> component"},
+      {data + "bad_mesh_format.world", "box.ply", "unsupported mesh format"},
+      {meshWorld("short.world", "short.stl").string(), "short.stl", "assimp cannot read it"},
+      {meshWorld("flat.world", "flat.stl").string(), "flat.stl", "no triangle with area"},
+      {meshWorld("scheme.world", "https://example.com/a.stl").string(), "https://example.com",
+       "unsupported scheme"},
+  };
+  for (const Case& c : cases) {
+    const auto scenario = writeFile(probe.dir(), "mesh_scenario.yaml",
+                                    "name: mesh_test\nworld: " + c.world +
+                                        "\nmap_bounds: {min: [-5, -10, 0], max: [15, 10, 8]}\n"
+                                        "goal_region: {min: [-5, 8, 0], max: [15, 10, 8]}\n"
+                                        "start: {position: [0, 0, 0.5], yaw_deg: 0}\n");
+    const auto out = probe.dir() / "out";
+    const CliResult r = cli(
+        {"run", "--scenario", scenario.string(), "--planner", "peacock", "--out", out.string()});
+    EXPECT_EQ(r.status, 2) << c.world << ": " << r.err;
+    const std::size_t at = r.err.find(c.world + ":");  // file:line:
+    ASSERT_NE(at, std::string::npos) << r.err;
+    EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(r.err[at + c.world.size() + 1]))) << r.err;
+    EXPECT_NE(r.err.find(c.mesh), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("$$$"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << c.world;
+  }
 }
 
 }  // namespace

@@ -217,20 +217,66 @@ TEST(WorldLoaderError, UnresolvableModelUri) {
   EXPECT_NE(std::string(error.what()).find("model://no_such_model_anywhere"), std::string::npos);
 }
 
-TEST(WorldLoaderError, UnsupportedMeshGeometry) {
-  const InputError error = loadError(kData + "mesh.world");
-  EXPECT_EQ(error.file(), kData + "mesh.world");
+TEST(WorldLoaderError, UnsupportedGeometry) {
+  const InputError error = loadError(kData + "heightmap.world");
+  EXPECT_EQ(error.file(), kData + "heightmap.world");
   EXPECT_EQ(error.line(), 9);
-  EXPECT_EQ(error.field(), "model[statue]/link[l]/collision[c]/geometry");
-  EXPECT_NE(std::string(error.what()).find("unsupported geometry: mesh in model statue"),
+  EXPECT_EQ(error.field(), "model[terrain]/link[l]/collision[c]/geometry");
+  EXPECT_NE(std::string(error.what()).find("unsupported geometry: heightmap in model terrain"),
+            std::string::npos);
+  EXPECT_NE(std::string(error.what()).find("supported: box, cylinder, sphere, plane, mesh"),
             std::string::npos);
 }
 
-TEST(WorldLoaderError, UnsupportedMeshInIncludedModelNamesThatFile) {
+TEST(WorldLoaderError, MissingMeshFileNamesTheWorldLineAndMeshFile) {
+  const InputError error = loadError(kData + "mesh.world");
+  EXPECT_EQ(error.file(), kData + "mesh.world");
+  EXPECT_EQ(error.line(), 11);
+  EXPECT_EQ(error.field(), "model[statue]/link[l]/collision[c]/geometry/mesh/uri");
+  EXPECT_NE(std::string(error.what()).find("statue.dae': mesh file does not exist"),
+            std::string::npos)
+      << error.what();
+}
+
+TEST(WorldLoaderError, MissingMeshInIncludedModelNamesThatFile) {
   const InputError error = loadError(kData + "mesh_in_include.world");
   EXPECT_EQ(fs::path(error.file()), fs::path(kModels) / "statue" / "model.sdf");
-  EXPECT_EQ(error.line(), 8);
-  EXPECT_NE(std::string(error.what()).find("unsupported geometry: mesh"), std::string::npos);
+  EXPECT_EQ(error.line(), 10);
+  // file://statue.dae is relative to the model's own folder.
+  EXPECT_NE(std::string(error.what()).find((fs::path(kModels) / "statue" / "statue.dae").string()),
+            std::string::npos)
+      << error.what();
+}
+
+TEST(WorldLoaderError, BadMeshScaleAndFormatAreNamed) {
+  const InputError scale = loadError(kData + "bad_mesh_scale.world");
+  EXPECT_EQ(scale.line(), 12);
+  EXPECT_EQ(scale.field(), "model[flat]/link[l]/collision[c]/geometry/mesh/scale");
+  EXPECT_NE(std::string(scale.what()).find("1 0 1"), std::string::npos) << scale.what();
+  const InputError format = loadError(kData + "bad_mesh_format.world");
+  EXPECT_EQ(format.line(), 11);
+  EXPECT_NE(std::string(format.what()).find("box.ply': unsupported mesh format 'ply'"),
+            std::string::npos)
+      << format.what();
+}
+
+TEST(WorldLoader, MeshesThroughModelUrisArePosedAndScaled) {
+  const ScopedEnv no_env("GAZEBO_MODEL_PATH", std::nullopt);
+  const World world = loadWorld(kData + "mesh_include.world", {kModels});
+  ASSERT_EQ(world.shapes.size(), 2u);
+  for (const Shape& s : world.shapes) {
+    EXPECT_EQ(s.type, ShapeType::mesh);
+    ASSERT_TRUE(s.mesh);
+    EXPECT_EQ(s.mesh->triangles.size(), 12u);
+    EXPECT_NEAR(s.mesh->max.z(), 0.5, 1e-12);  // 0.25 scaled by 2
+    EXPECT_EQ(fs::path(s.mesh_file), fs::path(kModels) / "mesh_crate" / "meshes" / "crate.stl");
+  }
+  EXPECT_EQ(world.shapes[0].model, "crate_a");
+  EXPECT_NEAR((world.shapes[0].pose.translation() - Eigen::Vector3d(5, 0, 0.5)).norm(), 0, 1e-12);
+  EXPECT_NEAR((world.shapes[1].pose.translation() - Eigen::Vector3d(0, 5, 0.5)).norm(), 0, 1e-12);
+  // crate_b is turned a quarter about z: its long side runs along y.
+  const Eigen::Vector3d long_side = world.shapes[1].pose.linear() * Eigen::Vector3d::UnitX();
+  EXPECT_NEAR(std::abs(long_side.y()), 1.0, 1e-12);
 }
 
 TEST(WorldLoaderError, NegativeBoxSize) {

@@ -1,0 +1,181 @@
+#include "env/mesh_file.hpp"
+
+#include <assimp/MemoryIOWrapper.h>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <assimp/Importer.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace peacock::env {
+namespace {
+
+std::string lower(std::string_view text) {
+  std::string out(text);
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return out;
+}
+
+std::string number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
+  Eigen::Matrix4d out;
+  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
+  return out;
+}
+
+// Every triangle corner of the selected meshes, in node-tree order (depth first, a node's
+// meshes before its children), placed by the accumulated node transforms.
+struct CornerCollector {
+  const aiScene& scene;
+  const std::string& submesh;
+  std::vector<Eigen::Vector3d> corners;
+  bool found = false;
+
+  void visit(const aiNode& node, const Eigen::Matrix4d& parent, int depth) {
+    if (depth > 256) throw MeshFileError("node tree deeper than 256 levels");
+    const Eigen::Matrix4d transform = parent * toEigen(node.mTransformation);
+    for (unsigned int k = 0; k < node.mNumMeshes; ++k) {
+      const unsigned int index = node.mMeshes[k];
+      if (index >= scene.mNumMeshes) throw MeshFileError("a node names a mesh the file lacks");
+      const aiMesh& mesh = *scene.mMeshes[index];
+      if (!submesh.empty() && submesh != mesh.mName.C_Str()) continue;
+      found = true;
+      for (unsigned int f = 0; f < mesh.mNumFaces; ++f) {
+        const aiFace& face = mesh.mFaces[f];
+        if (face.mNumIndices != 3) continue;  // points and lines: no surface
+        for (unsigned int c = 0; c < 3; ++c) {
+          const unsigned int v = face.mIndices[c];
+          if (v >= mesh.mNumVertices) throw MeshFileError("a face names a vertex the mesh lacks");
+          const aiVector3D& p = mesh.mVertices[v];
+          const Eigen::Vector4d q =
+              transform * Eigen::Vector4d(static_cast<double>(p.x), static_cast<double>(p.y),
+                                          static_cast<double>(p.z), 1.0);
+          if (!q.allFinite() || q.w() != 1.0) {
+            if (!q.allFinite())
+              throw MeshFileError("vertex " + std::to_string(v) + " of mesh '" +
+                                  mesh.mName.C_Str() + "' is not finite");
+            throw MeshFileError("a node transform is not affine");
+          }
+          corners.push_back(q.head<3>());
+        }
+      }
+    }
+    for (unsigned int k = 0; k < node.mNumChildren; ++k)
+      visit(*node.mChildren[k], transform, depth + 1);
+  }
+};
+
+void checkOptions(const MeshOptions& options) {
+  for (int i = 0; i < 3; ++i) {
+    if (!std::isfinite(options.scale[i]) || options.scale[i] <= 0.0)
+      throw MeshFileError("expected every <scale> component finite and > 0, got " +
+                          number(options.scale.x()) + " " + number(options.scale.y()) + " " +
+                          number(options.scale.z()));
+  }
+}
+
+}  // namespace
+
+bool supportedMeshExtension(std::string_view extension) {
+  const std::string e = lower(extension);
+  return e == "stl" || e == "obj" || e == "dae";
+}
+
+TriangleMesh parseMeshBytes(std::string_view bytes, std::string_view extension,
+                            const MeshOptions& options) {
+  checkOptions(options);
+  if (!supportedMeshExtension(extension))
+    throw MeshFileError("unsupported mesh format '" + std::string(extension) +
+                        "' (supported: .stl, .obj, .dae)");
+  if (bytes.size() > kMaxMeshFileBytes)
+    throw MeshFileError("mesh file of " + std::to_string(bytes.size()) + " bytes is above the " +
+                        std::to_string(kMaxMeshFileBytes) + "-byte cap");
+  if (bytes.empty()) throw MeshFileError("mesh file is empty");
+  Assimp::Importer importer;
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  // A COLLADA submesh is named by its <geometry name="...">, not by its id.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const std::string hint = lower(extension);
+  const aiScene* scene = importer.ReadFileFromMemory(
+      bytes.data(), bytes.size(),
+      aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure,
+      hint.c_str());
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    std::string why = importer.GetErrorString();
+    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    // assimp names a file read from memory by a placeholder.
+    const std::string placeholder = std::string(AI_MEMORYIO_MAGIC_FILENAME) + "." + hint;
+    for (std::size_t at = why.find(placeholder); at != std::string::npos;
+         at = why.find(placeholder))
+      why.replace(at, placeholder.size(), "the file");
+    throw MeshFileError("assimp cannot read it as ." + hint + (why.empty() ? "" : ": " + why));
+  }
+  // The cap before the corners are copied: assimp has already bounded its own allocation by
+  // the file size.
+  std::size_t triangles = 0;
+  for (unsigned int m = 0; m < scene->mNumMeshes; ++m) triangles += scene->mMeshes[m]->mNumFaces;
+  if (triangles > kMaxMeshTriangles)
+    throw MeshFileError(std::to_string(triangles) + " faces, above the cap of " +
+                        std::to_string(kMaxMeshTriangles) + " per mesh");
+  CornerCollector collect{*scene, options.submesh, {}, false};
+  collect.corners.reserve(3 * triangles);
+  collect.visit(*scene->mRootNode, Eigen::Matrix4d::Identity(), 0);
+  if (!options.submesh.empty() && !collect.found)
+    throw MeshFileError("no submesh named '" + options.submesh + "'");
+  if (options.center_submesh && !collect.corners.empty()) {
+    Eigen::Vector3d lo = collect.corners.front();
+    Eigen::Vector3d hi = lo;
+    for (const Eigen::Vector3d& p : collect.corners) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const Eigen::Vector3d centre = 0.5 * (lo + hi);
+    for (Eigen::Vector3d& p : collect.corners) p -= centre;
+  }
+  for (Eigen::Vector3d& p : collect.corners) {
+    p = p.cwiseProduct(options.scale);
+    if (!p.allFinite()) throw MeshFileError("a scaled vertex is not finite");
+  }
+  TriangleMesh mesh = makeTriangleMesh(collect.corners);
+  if (mesh.triangles.empty())
+    throw MeshFileError("no triangle with area in it" +
+                        (mesh.dropped_degenerate > 0
+                             ? " (" + std::to_string(mesh.dropped_degenerate) + " degenerate)"
+                             : std::string()));
+  return mesh;
+}
+
+TriangleMesh loadMeshFile(const std::filesystem::path& file, const MeshOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) throw MeshFileError("mesh file does not exist");
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) throw MeshFileError("cannot read the mesh file's size: " + ec.message());
+  if (size > kMaxMeshFileBytes)
+    throw MeshFileError("mesh file of " + std::to_string(size) + " bytes is above the " +
+                        std::to_string(kMaxMeshFileBytes) + "-byte cap");
+  std::ifstream in(file, std::ios::binary);
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  if (!in || !in.read(bytes.data(), static_cast<std::streamsize>(size)))
+    throw MeshFileError("cannot read the mesh file");
+  std::string extension = file.extension().string();
+  if (!extension.empty()) extension.erase(0, 1);
+  return parseMeshBytes(bytes, extension, options);
+}
+
+}  // namespace peacock::env

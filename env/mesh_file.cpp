@@ -79,6 +79,39 @@ struct CornerCollector {
   }
 };
 
+// assimp's COLLADA parser sizes its arrays by the count attributes before reading what they
+// count: a 3 kB file that says count="2214592512" asked for 2.2 GB (found by the fuzz target).
+// Each counted item takes at least two bytes of text ("0 "), so a count above half the file's
+// size is a lie; a stride above 64 (a 4 x 4 matrix is 16) too.
+void checkColladaCounts(std::string_view bytes) {
+  const std::uint64_t most = bytes.size() / 2 + 1;
+  for (const std::string_view attribute : {"count=", "stride="}) {
+    for (std::size_t at = bytes.find(attribute); at != std::string_view::npos;
+         at = bytes.find(attribute, at + 1)) {
+      std::size_t i = at + attribute.size();
+      if (i >= bytes.size() || (bytes[i] != '"' && bytes[i] != '\'')) continue;
+      ++i;
+      std::uint64_t value = 0;
+      bool digits = false;
+      while (i < bytes.size() && bytes[i] >= '0' && bytes[i] <= '9' && value < (1ull << 40)) {
+        value = value * 10 + static_cast<std::uint64_t>(bytes[i] - '0');
+        digits = true;
+        ++i;
+      }
+      const std::uint64_t limit = attribute == "stride=" ? 64 : most;
+      if (digits && value > limit) {
+        const auto line =
+            1 + std::count(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(at), '\n');
+        throw MeshFileError("COLLADA " + std::string(attribute) + std::to_string(value) +
+                            (value >= (1ull << 40) ? "..." : "") + " on line " +
+                            std::to_string(line) + " is more than a file of " +
+                            std::to_string(bytes.size()) + " bytes can hold (at most " +
+                            std::to_string(limit) + ")");
+      }
+    }
+  }
+}
+
 void checkOptions(const MeshOptions& options) {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(options.scale[i]) || options.scale[i] <= 0.0)
@@ -105,6 +138,7 @@ TriangleMesh parseMeshBytes(std::string_view bytes, std::string_view extension,
     throw MeshFileError("mesh file of " + std::to_string(bytes.size()) + " bytes is above the " +
                         std::to_string(kMaxMeshFileBytes) + "-byte cap");
   if (bytes.empty()) throw MeshFileError("mesh file is empty");
+  if (lower(extension) == "dae") checkColladaCounts(bytes);
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // A COLLADA submesh is named by its <geometry name="...">, not by its id.

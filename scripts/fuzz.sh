@@ -11,6 +11,8 @@ seconds=${1:-60}
 build_dir=${2:-"$root/build-fuzz"}
 shift $(($# > 2 ? 2 : $#))
 source "$root/scripts/fuzz_targets.sh"
+# Leaks inside third-party libraries on their own error paths (the file says which).
+export LSAN_OPTIONS="suppressions=$root/tests/lsan_suppressions.txt${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 targets=()
 for pair in "${fuzz_targets[@]}"; do
   if (($# == 0)) || [[ " $* " == *" ${pair%%:*} "* ]]; then targets+=("$pair"); fi

@@ -11,6 +11,8 @@ target=${1:?target, e.g. waypoint_csv}
 budget=${2:?CPU seconds, e.g. 1800}
 build_dir=${3:-"$root/build-fuzz"}
 source "$root/scripts/fuzz_targets.sh"
+# Leaks inside third-party libraries on their own error paths (the file says which).
+export LSAN_OPTIONS="suppressions=$root/tests/lsan_suppressions.txt${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 corpus=""
 for pair in "${fuzz_targets[@]}"; do
   [[ ${pair%%:*} == "$target" ]] && corpus=${pair##*:}

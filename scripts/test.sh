@@ -18,6 +18,7 @@ ctest --test-dir "$root/build" --output-on-failure --parallel "$(nproc)"
 
 "$root/scripts/build.sh" "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEACOCK_SANITIZE=ON
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  LSAN_OPTIONS="suppressions=$root/tests/lsan_suppressions.txt" \
   ctest --test-dir "$root/build-sanitize" --output-on-failure --parallel "$(nproc)"
 
 # 40 s per target, one at a time, over the committed corpora: a crash, sanitizer report, hang

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace peacock::env {
@@ -121,6 +123,22 @@ TEST(MeshFile, CapsAreCheckedBeforeTheTrianglesAreCopied) {
     EXPECT_NE(std::string(e.what()).find("above the cap"), std::string::npos) << e.what();
   }
   EXPECT_THROW(parseMeshBytes(std::string(), "stl"), MeshFileError);
+  // A COLLADA count that no file of this size could hold is refused before assimp sizes an
+  // array by it (a 3 kB file asked assimp for 2.2 GB: the fuzz target's finding).
+  std::ifstream in(kMeshes + "box_cm.dae");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string dae = text.str();
+  const std::size_t at = dae.find("count=\"108\"");
+  ASSERT_NE(at, std::string::npos);
+  dae.replace(at, 11, "count=\"2214592512\"");
+  try {
+    parseMeshBytes(dae, "dae");
+    FAIL() << "expected the count check";
+  } catch (const MeshFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("COLLADA count=2214592512 on line "), std::string::npos)
+        << e.what();
+  }
   EXPECT_FALSE(supportedMeshExtension("fbx"));
   EXPECT_TRUE(supportedMeshExtension("STL"));
 }

@@ -1,5 +1,7 @@
 #include "metrics/episode_json.hpp"
 
+#include <cmath>
+
 #include "metrics/json_writer.hpp"
 
 namespace peacock::metrics {
@@ -84,6 +86,14 @@ std::string episodeJson(const EpisodeRecord& r, const BuildInfo& build) {
     json.value(r.mapped_volume_at_reference_time_m3);
   } else {
     json.null();  // the episode ended earlier: there is no volume at that time
+  }
+  for (std::size_t k = 0; k < EpisodeRecord::kCoverageLevels.size(); ++k) {
+    json.key(timeToCoverageKey(k));
+    if (std::isnan(r.time_to_coverage_s[k])) {
+      json.null();  // not reached before the episode ended
+    } else {
+      json.value(r.time_to_coverage_s[k]);
+    }
   }
   json.key("tracking_error_rms_m").value(r.tracking_error_rms_m);
   json.key("tracking_error_max_m").value(r.tracking_error_max_m);

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -72,6 +74,13 @@ struct EpisodeRecord {
   // false when the episode ended before reference_time: the volume above is then the volume
   // at its end, not at the reference time, and episode.json writes null for it.
   bool reference_time_reached = false;
+  // Episode time (s, after take-off) of the first frame whose mapped volume reaches 50, 90 and
+  // 99 % of the observable volume; NaN when the episode ended first (null in episode.json),
+  // as the volume at the reference time is undefined then (issue 24).
+  static constexpr std::array<double, 3> kCoverageLevels = {0.5, 0.9, 0.99};
+  std::array<double, 3> time_to_coverage_s = {std::numeric_limits<double>::quiet_NaN(),
+                                              std::numeric_limits<double>::quiet_NaN(),
+                                              std::numeric_limits<double>::quiet_NaN()};
   double tracking_error_rms_m = 0.0;
   double tracking_error_max_m = 0.0;
   double control_effort_jerk_sq = 0.0;  // integral of |jerk|^2 of the reference, m^2/s^5
@@ -105,6 +114,14 @@ struct EpisodeRecord {
   std::string planner_resolved_params;
   std::string scenario_resolved;
 };
+
+/// "time_to_coverage_50_s", "_90_s", "_99_s": the episode.json key of
+/// EpisodeRecord::time_to_coverage_s[k].
+inline std::string timeToCoverageKey(std::size_t k) {
+  static constexpr const char* kKeys[] = {"time_to_coverage_50_s", "time_to_coverage_90_s",
+                                          "time_to_coverage_99_s"};
+  return kKeys[k];
+}
 
 /// Measured costs of one episode. Kept apart from EpisodeRecord (and written to its own
 /// file) because they vary run to run, while the record is bit-identical for equal inputs.

@@ -2,6 +2,7 @@
 
 #include "metrics/number_format.hpp"
 
+#include <limits>
 #include <string>
 
 namespace peacock::metrics {
@@ -33,6 +34,19 @@ void MappingCollector::finish(EpisodeRecord& record, EpisodeTiming& /*timing*/) 
   for (const FrameSample& sample : series_) {
     if (sample.time_s > reference_time_s_) break;
     record.mapped_volume_at_reference_time_m3 = sample.mapped_volume_m3;
+  }
+  // First frame at each coverage level (the mapped volume can fall back when cells flip, so
+  // the first crossing counts, not the last).
+  for (std::size_t k = 0; k < EpisodeRecord::kCoverageLevels.size(); ++k) {
+    record.time_to_coverage_s[k] = std::numeric_limits<double>::quiet_NaN();
+    if (!(observable_volume_m3_ > 0.0)) continue;
+    const double target = EpisodeRecord::kCoverageLevels[k] * observable_volume_m3_;
+    for (const FrameSample& sample : series_) {
+      if (sample.mapped_volume_m3 >= target) {
+        record.time_to_coverage_s[k] = sample.time_s;
+        break;
+      }
+    }
   }
 }
 

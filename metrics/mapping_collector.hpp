@@ -8,7 +8,8 @@ namespace peacock::metrics {
 
 /// Mapped volume (bounded and unbounded), average rate of mapping, mapping efficiency,
 /// coverage of the observable volume, the volume at a reference time (the paper's duration,
-/// for a time-aligned comparison), and the volume-vs-time series (every frame).
+/// for a time-aligned comparison), the time to 50 / 90 / 99 % of the observable volume, and the
+/// volume-vs-time series (every frame).
 class MappingCollector final : public MetricCollector {
  public:
   /// true_free_volume_m3: free volume inside the map bounds computed from the world geometry;

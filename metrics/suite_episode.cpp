@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -107,6 +108,12 @@ void readRecord(const StrictJson& j, EpisodeRecord& r, bool& has_metrics) {
   r.reference_time_s = j.numberOrNull({"extras", "reference_time_s"});
   r.mapped_volume_at_reference_time_m3 =
       j.numberOrNull({"extras", "mapped_volume_at_reference_time_m3"});
+  // Absent from episodes written before issue 24's time-to-coverage metrics: undefined.
+  for (std::size_t k = 0; k < EpisodeRecord::kCoverageLevels.size(); ++k) {
+    const std::vector<std::string> path = {"extras", timeToCoverageKey(k)};
+    r.time_to_coverage_s[k] =
+        j.has(path) ? j.numberOrNull(path) : std::numeric_limits<double>::quiet_NaN();
+  }
   r.tracking_error_rms_m = j.numberOrNull({"extras", "tracking_error_rms_m"});
   r.tracking_error_max_m = j.numberOrNull({"extras", "tracking_error_max_m"});
   r.control_effort_jerk_sq = j.numberOrNull({"extras", "control_effort_jerk_sq"});

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace peacock::metrics {
 namespace {
 
@@ -34,6 +36,28 @@ TEST(MappingCollector, AnEpisodeEndingBeforeTheReferenceTimeDidNotReachIt) {
   EpisodeTiming timing;
   collector.finish(record, timing);
   EXPECT_FALSE(record.reference_time_reached);
+}
+
+TEST(MappingCollector, TimeToCoverageIsTheFirstFrameAtEachLevel) {
+  MappingCollector collector(1200.0, /*observable_volume_m3=*/1000.0, 100.0);
+  // 25 m^3 per 0.1 s to 950 m^3 (t = 3.8 s), then a dip below 90 % and back: the first
+  // crossing counts. 99 % is never reached.
+  for (int i = 1; i <= 38; ++i) collector.onFrame({0.1 * i, 25.0 * i, 25.0 * i});
+  collector.onFrame({3.9, 880.0, 880.0});
+  collector.onFrame({4.0, 960.0, 960.0});
+  EpisodeRecord record;
+  record.table3.duration_s = 4.0;
+  EpisodeTiming timing;
+  collector.finish(record, timing);
+  EXPECT_DOUBLE_EQ(record.time_to_coverage_s[0], 0.1 * 20);  // 500 m^3
+  EXPECT_DOUBLE_EQ(record.time_to_coverage_s[1], 0.1 * 36);  // 900 m^3
+  EXPECT_TRUE(std::isnan(record.time_to_coverage_s[2]));
+  // No observable volume: no level is defined.
+  MappingCollector empty(0.0, 0.0, 1.0);
+  empty.onFrame({0.1, 5.0, 5.0});
+  EpisodeRecord none;
+  empty.finish(none, timing);
+  for (const double t : none.time_to_coverage_s) EXPECT_TRUE(std::isnan(t));
 }
 
 TEST(MappingCollector, SeriesCsvHasHeaderAndOneLinePerFrame) {

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "env/input_error.hpp"
@@ -61,6 +63,7 @@ TEST_F(SuiteEpisodeFolder, AWholeEpisodeReadsBackEveryFieldTheReportUses) {
   r.acceleration_limit_violations = 4;
   r.planner_resolved_params = "speed: 3\n";
   r.planner_counters = {{"rays", 10, 2, 5}};
+  r.time_to_coverage_s = {4.5, 9.25, std::numeric_limits<double>::quiet_NaN()};
   write(dir() / "episode.json", episodeJson(r, BuildInfo{}));
   write(dir() / "timing.json", timingJson(EpisodeTiming{{1, 2, 3, 4}, 5, 6}));
   write(dir() / "volume.csv", volumeSeriesCsv({{0, 1, 2}, {0.1, 3, 4}}));
@@ -75,6 +78,9 @@ TEST_F(SuiteEpisodeFolder, AWholeEpisodeReadsBackEveryFieldTheReportUses) {
   EXPECT_EQ(e.record.coverage, 0.75);
   EXPECT_EQ(e.record.acceleration_limit_violations, 4u);
   EXPECT_EQ(e.record.planner_resolved_params, "speed: 3\n");
+  EXPECT_EQ(e.record.time_to_coverage_s[0], 4.5);
+  EXPECT_EQ(e.record.time_to_coverage_s[1], 9.25);
+  EXPECT_TRUE(std::isnan(e.record.time_to_coverage_s[2]));  // null: not reached
   ASSERT_EQ(e.record.planner_counters.size(), 1u);
   EXPECT_EQ(e.record.planner_counters[0].max, 5.0);
   EXPECT_EQ(e.timing->planning_cpu_ms.p99, 3.0);
@@ -82,6 +88,25 @@ TEST_F(SuiteEpisodeFolder, AWholeEpisodeReadsBackEveryFieldTheReportUses) {
   EXPECT_EQ(e.volume[1].mapped_volume_m3, 3.0);
   EXPECT_EQ(completedSpecHash(dir()), "0123abcd");
   EXPECT_EQ(e.group(), "wall | A speed=3 | kinematic");
+}
+
+TEST_F(SuiteEpisodeFolder, AnEpisodeWrittenBeforeTimeToCoverageReadsItAsUndefined) {
+  writeWholeEpisode(dir(), meta());
+  std::ifstream in(dir() / "episode.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string json = text.str();
+  for (const char* key :
+       {"time_to_coverage_50_s", "time_to_coverage_90_s", "time_to_coverage_99_s"}) {
+    const std::size_t at = json.find(std::string("\"") + key + "\"");
+    ASSERT_NE(at, std::string::npos) << key;
+    const std::size_t end = json.find(',', at);
+    json.erase(at, end + 1 - at);  // the key, its null and the comma: as an older episode.json
+  }
+  write(dir() / "episode.json", json);
+  const SuiteEpisode e = readSuiteEpisode(dir(), true);
+  EXPECT_TRUE(e.has_metrics);
+  for (const double t : e.record.time_to_coverage_s) EXPECT_TRUE(std::isnan(t));
 }
 
 TEST_F(SuiteEpisodeFolder, AFailedProcessHasAStatusAndNoMetrics) {

@@ -112,6 +112,36 @@ void checkColladaCounts(std::string_view bytes) {
   }
 }
 
+// assimp's COLLADA number lists loop without advancing on a character that is not part of a
+// number: "<p>... 33,34 ...</p>" appended indices until it ran out of memory (the fuzz target's
+// second finding). The lists that hold numbers may hold only digits, signs, '.', 'e', 'E' and
+// white space.
+void checkColladaNumberLists(std::string_view bytes) {
+  static constexpr std::string_view kLists[] = {"<p>", "<p ",          "<vcount>",  "<h>",
+                                                "<v>", "<float_array", "<int_array"};
+  const auto numeric = [](char c) {
+    return (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.' || c == 'e' || c == 'E' ||
+           c == ' ' || c == '\t' || c == '\n' || c == '\r';
+  };
+  for (const std::string_view tag : kLists) {
+    for (std::size_t at = bytes.find(tag); at != std::string_view::npos;
+         at = bytes.find(tag, at + 1)) {
+      const std::size_t open_end = bytes.find('>', at);
+      if (open_end == std::string_view::npos) break;
+      if (bytes[open_end - 1] == '/') continue;  // an empty element
+      for (std::size_t i = open_end + 1; i < bytes.size() && bytes[i] != '<'; ++i) {
+        if (numeric(bytes[i])) continue;
+        const auto line =
+            1 + std::count(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(i), '\n');
+        std::string name(tag.substr(1));
+        while (!name.empty() && (name.back() == '>' || name.back() == ' ')) name.pop_back();
+        throw MeshFileError("COLLADA <" + name + "> on line " + std::to_string(line) +
+                            " holds a character that is not part of a number");
+      }
+    }
+  }
+}
+
 void checkOptions(const MeshOptions& options) {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(options.scale[i]) || options.scale[i] <= 0.0)
@@ -138,7 +168,10 @@ TriangleMesh parseMeshBytes(std::string_view bytes, std::string_view extension,
     throw MeshFileError("mesh file of " + std::to_string(bytes.size()) + " bytes is above the " +
                         std::to_string(kMaxMeshFileBytes) + "-byte cap");
   if (bytes.empty()) throw MeshFileError("mesh file is empty");
-  if (lower(extension) == "dae") checkColladaCounts(bytes);
+  if (lower(extension) == "dae") {
+    checkColladaCounts(bytes);
+    checkColladaNumberLists(bytes);
+  }
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // A COLLADA submesh is named by its <geometry name="...">, not by its id.

@@ -139,6 +139,17 @@ TEST(MeshFile, CapsAreCheckedBeforeTheTrianglesAreCopied) {
     EXPECT_NE(std::string(e.what()).find("COLLADA count=2214592512 on line "), std::string::npos)
         << e.what();
   }
+  // A comma in a number list made assimp append indices until it ran out of memory.
+  dae = text.str();
+  const std::size_t p = dae.find("<p>0 1 2");
+  ASSERT_NE(p, std::string::npos);
+  dae.replace(p + 4, 1, ",");
+  try {
+    parseMeshBytes(dae, "dae");
+    FAIL() << "expected the number-list check";
+  } catch (const MeshFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("COLLADA <p> on line "), std::string::npos) << e.what();
+  }
   EXPECT_FALSE(supportedMeshExtension("fbx"));
   EXPECT_TRUE(supportedMeshExtension("STL"));
 }

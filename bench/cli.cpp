@@ -480,7 +480,8 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   SuiteArgs suite_args;
   CLI::App* suite = app.add_subcommand(
       "suite",
-      "comparison suites: suite run / plan / report (README \"Suites\"); without a subcommand, "
+      "comparison suites: suite run / plan / report (docs/suites.md); without a "
+      "subcommand, "
       "the older in-process form: one planner over seeds and modes (--scenario ... --out)");
   suite->require_subcommand(0, 1);
   suite->add_option("--scenario", suite_args.scenario,

@@ -1,7 +1,7 @@
 // Frontier baseline microbenchmarks on the stored maze cycle
 // (bench/data/maze_t60, the state BM_PeacockScoreCycle replays): frontier
 // detection and clustering alone (a full pass over the map bounds; no
-// incremental variant exists: README "Frontier baseline" says why), and one
+// incremental variant exists: docs/planners/frontier.md says why), and one
 // whole planning cycle from a fresh planner (detection, every cluster's
 // viewpoints, OMPL paths, smoothing), the cost of a replan with nothing cached.
 #include <benchmark/benchmark.h>

@@ -27,7 +27,7 @@ struct EpisodeSpec {
   std::vector<std::string> runArgs() const;
 };
 
-/// A suite file (README "Suites"), expanded: scenarios x planner variants x modes x seeds.
+/// A suite file (docs/suites.md), expanded: scenarios x planner variants x modes x seeds.
 struct SuiteFile {
   std::string file;
   std::string name;

@@ -159,7 +159,8 @@ std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::
   metrics::writeFileAtomically(dir / "table.csv", metrics::suiteTableCsv(episodes));
   metrics::writeFileAtomically(dir / "timing.md", "# Suite " + name + ": measured costs\n\n" +
                                                       metrics::suiteTimingMarkdown(episodes));
-  // A suite with a parameter grid: the tuning protocol's choice (README "Fair baselines").
+  // A suite with a parameter grid: the tuning protocol's choice (docs/fair_baselines.md "Fair
+  // baselines").
   const std::string tuning = metrics::tuningMarkdown(episodes);
   if (!tuning.empty())
     metrics::writeFileAtomically(dir / "tuning.md",

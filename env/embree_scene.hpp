@@ -28,7 +28,8 @@ using ScenePrimitive = std::variant<RayBox, RayCylinder, RaySphere, RayRectangle
 /// are the exact shape's, rounded outward and padded, and whose callback runs the exact test.
 /// Embree only decides which primitives a ray is tested against; that set always holds every
 /// primitive the exact test hits first, so the nearest exact hit, and with it every result,
-/// is the same on every x86-64 host whatever kernels Embree chose (README "Determinism").
+/// is the same on every x86-64 host whatever kernels Embree chose (docs/determinism.md
+/// "Determinism").
 ///
 /// - Boxes are analytic oriented boxes (slab test); cylinders analytic (side and caps);
 ///   spheres analytic; a mesh is one primitive per triangle, posed in the world frame

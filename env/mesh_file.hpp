@@ -26,7 +26,7 @@ struct MeshOptions {
   bool center_submesh = false;  // move that submesh's bounds centre to the origin (Gazebo's)
 };
 
-/// Caps that bound what a mesh may cost before it is allocated (README "Bad input").
+/// Caps that bound what a mesh may cost before it is allocated (docs/bad_input.md "Bad input").
 inline constexpr std::uintmax_t kMaxMeshFileBytes = 256u << 20;   // 256 MiB per file
 inline constexpr std::size_t kMaxMeshTriangles = 2'000'000;       // per <mesh>, as read
 inline constexpr std::size_t kMaxWorldMeshTriangles = 4'000'000;  // per world, every <mesh>
@@ -39,9 +39,9 @@ bool supportedMeshExtension(std::string_view extension);
 /// file's node tree, placed by the nodes' transforms (which carry COLLADA's `<unit meter>`),
 /// polygons triangulated, points and lines ignored, then scaled and cleaned by
 /// makeTriangleMesh. COLLADA's `<up_axis>` is not applied: coordinates are used as written,
-/// with z up, as Gazebo's Z_UP files are (README "Worlds"). Throws MeshFileError for a missing
-/// or unreadable file, a file above kMaxMeshFileBytes, an unsupported extension, what assimp
-/// cannot parse, more than kMaxMeshTriangles triangles, a non-finite vertex, an unknown
+/// with z up, as Gazebo's Z_UP files are (docs/scenarios.md "Worlds"). Throws MeshFileError for a
+/// missing or unreadable file, a file above kMaxMeshFileBytes, an unsupported extension, what
+/// assimp cannot parse, more than kMaxMeshTriangles triangles, a non-finite vertex, an unknown
 /// submesh, a bad scale, or no triangle left.
 TriangleMesh loadMeshFile(const std::filesystem::path& file, const MeshOptions& options = {});
 

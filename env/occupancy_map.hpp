@@ -49,7 +49,8 @@ struct MapParams {
   // m each hit is moved along its ray, into the surface, before it is discretised. 0 (the
   // default, OctoMap's own insertion): a hit exactly on a cell face goes to the cell on that
   // face's positive side, so a wall whose face lies on the grid and faces -x, -y or -z grows one
-  // cell into free space (README "A narrow corridor"). An addition, at most resolution / 2.
+  // cell into free space (docs/scenarios.md "A narrow corridor"). An addition, at most resolution
+  // / 2.
   double surface_offset = 0.0;
 
   /// Throws InputError (field "map.<name>") for resolution <= 0, hit <= miss, ...

@@ -4,9 +4,9 @@
 // log, pow, expm1, log2 and their float forms when the program starts (ifuncs), and its sinh,
 // cosh, tanh, asinh, acosh, erf, erfc and exp10 call those variants inside. The variants differ
 // in the last bit of a small share of results, which a greedy planner amplifies into another
-// route (README "Determinism"). This file defines each of them, and the few other common
-// transcendental functions, as SLEEF's deterministic pure-C kernels ("cinz", no FMA, no table
-// of the CPU's), so the same inputs give the same bits on every x86-64 host.
+// route (docs/determinism.md). This file defines each of them, and the few other
+// common transcendental functions, as SLEEF's deterministic pure-C kernels ("cinz", no FMA, no
+// table of the CPU's), so the same inputs give the same bits on every x86-64 host.
 //
 // It is linked as an object into every executable (CMakeLists.txt), not through a static
 // library, so the linker always takes it. An executable's definition comes first in the

@@ -4,7 +4,7 @@
 
 // Upper (and a few lower) bounds on every input size that drives memory or time. Inputs past
 // them are refused as env::InputError (exit 2) before anything is allocated, naming the field,
-// the value and the limit. README "Bad input and resource limits" lists them with their
+// the value and the limit. docs/bad_input.md lists them with their
 // reasons; each is far above what the shipped scenarios use.
 namespace peacock::env::limits {
 

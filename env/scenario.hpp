@@ -41,8 +41,8 @@ struct Scenario {
   double vehicle_radius = 0.35;    // m, collision sphere
   double max_speed = 5.0;          // m/s, the same limit for every planner (Table 2)
   // m/s^2, peak reference acceleration every planner must respect (not in the paper; see
-  // README "Choices"): 10 = 1 g, which an Iris-class vehicle with thrust-to-weight 2 tracks with
-  // thrust to spare for feedback (tilt <= 45 deg level, thrust never below zero).
+  // docs/paper_fidelity.md "Choices"): 10 = 1 g, which an Iris-class vehicle with thrust-to-weight
+  // 2 tracks with thrust to spare for feedback (tilt <= 45 deg level, thrust never below zero).
   double max_acceleration = 10.0;
   // Simulated time a planning cycle costs (key planning_latency; none by default: the clock
   // stops while plan() runs).

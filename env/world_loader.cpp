@@ -414,7 +414,7 @@ World loadWorld(const fs::path& file, const std::vector<fs::path>& model_paths) 
   checkSdfCensus(file, find);  // bounded before sdformat allocates anything
 
   // sdformat's parse is most of a short episode's start-up: a world loaded before comes from
-  // the cache, the same shapes to the bit (README "Start-up").
+  // the cache, the same shapes to the bit (docs/performance.md "Start-up").
   const WorldCache cache = WorldCache::fromEnvironment();
   std::uint64_t cache_key = 0;
   bool use_cache = false;

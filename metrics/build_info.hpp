@@ -12,7 +12,8 @@ struct BuildInfo {
   std::string compiler;
   std::string build_type;
   std::string libraries;
-  HostInfo host;  // the machine of this run: recorded, never an input (README "Determinism")
+  HostInfo host;  // the machine of this run: recorded, never an input (docs/determinism.md
+                  // "Determinism")
 };
 
 BuildInfo currentBuildInfo();

@@ -31,8 +31,8 @@ std::string episodeJson(const EpisodeRecord& r, const BuildInfo& build) {
   json.key("name").value(r.planner);
   json.key("parameters_yaml").value(r.planner_params);
   json.key("resolved_parameters_yaml").value(r.planner_resolved_params);
-  // What setup() resolved the vehicle limits to (README "Fair baselines"); null: not kept
-  // (a variant with its check off) or never set up.
+  // What setup() resolved the vehicle limits to (docs/fair_baselines.md); null:
+  // not kept (a variant with its check off) or never set up.
   json.key("effective_limits").beginObject();
   json.key("max_speed_mps").value(r.planner_max_speed_mps);
   json.key("max_acceleration_mps2").value(r.planner_max_acceleration_mps2);

@@ -4,8 +4,9 @@
 
 namespace peacock::metrics {
 
-/// The machine a run used. Results do not depend on it (README "Determinism"); it is recorded
-/// so that a reader, and `suite compare`, can tell when two results came from different hosts.
+/// The machine a run used. Results do not depend on it (docs/determinism.md); it is
+/// recorded so that a reader, and `suite compare`, can tell when two results came from different
+/// hosts.
 struct HostInfo {
   std::string cpu_model;       // /proc/cpuinfo's "model name", or "unknown"
   std::string isa_level;       // the highest x86-64 micro-architecture level the CPU has

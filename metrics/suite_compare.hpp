@@ -21,7 +21,7 @@ struct BaselineMetric {
 
 /// Table 3's columns, the reference-time volume (undefined for an episode that ended before
 /// the reference time) and coverage. Episodes are deterministic on one toolchain, so the
-/// tolerances are for another compiler or libm, where rounding differs (README "CI").
+/// tolerances are for another compiler or libm, where rounding differs (docs/ci.md "CI").
 const std::vector<BaselineMetric>& baselineMetrics();
 
 /// The baseline document of a suite's episodes: per episode (by folder id) its status, the

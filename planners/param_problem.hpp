@@ -22,7 +22,7 @@ void requireNonNegative(std::vector<ParamProblem>& out, const char* field, doubl
 void requireAtLeast(std::vector<ParamProblem>& out, const char* field, int value, int least);
 
 /// Adds a problem when `value` is above `most`: the upper bounds that keep one planning cycle
-/// finite in memory and time (README "Bad input and resource limits").
+/// finite in memory and time (docs/bad_input.md).
 void requireAtMost(std::vector<ParamProblem>& out, const char* field, double value, double most);
 
 /// "field: message; field: message", for exceptions outside a YAML file.

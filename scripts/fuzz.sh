@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of tests/fuzz (clang 14, ASan + UBSan, -DPEACOCK_FUZZ=ON) in
 # BUILD_DIR, only they and the libraries they link, and runs each for SECONDS, one at a time,
-# over its committed seed corpus and dictionary (README "Bad input and resource limits"). New
+# over its committed seed corpus and dictionary (docs/bad_input.md). New
 # inputs go to BUILD_DIR/corpus_<target>, findings to BUILD_DIR/<target>_crash-* (or leak-,
 # timeout-, oom-); the first finding stops the script with libFuzzer's non-zero status.
 # Usage: scripts/fuzz.sh [SECONDS] [BUILD_DIR] [TARGET...]   (default: every target)

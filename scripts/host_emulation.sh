@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The host emulation test (README "Determinism"): on one machine, stands in for hosts with other
+# The host emulation test (docs/determinism.md): on one machine, stands in for hosts with other
 # CPUs. It runs bench/suites/host_emulation.yaml as this host runs it, then again with Embree's
 # kernels forced to each ISA this CPU has (PEACOCK_EMBREE_ISA), with glibc's libm variants
 # masked (GLIBC_TUNABLES), and with both at once (an x86-64-v1 host), and requires every result

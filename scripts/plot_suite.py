@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Plots of a suite's results folder (README "Suites"), as PNG and SVG in DIR/plots/:
+"""Plots of a suite's results folder (docs/suites.md), as PNG and SVG in DIR/plots/:
 
   volume_vs_time      mapped volume vs time per planner, mean and min-max band over seeds
                       (the paper's Fig. 4, last graph), one panel per scenario x mode

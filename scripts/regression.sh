@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The CI regression check (README "CI regression check"): runs bench/suites/regression.yaml with
+# The CI regression check (docs/ci.md): runs bench/suites/regression.yaml with
 # the given build and compares it with the committed results/baseline.json. Exits non-zero on a
 # regression (1) or bad input (2). Usage: scripts/regression.sh [BUILD_DIR]
 set -euo pipefail

@@ -11,7 +11,7 @@ bench="$root/build/peacock-bench"
 scenario="$root/env/scenarios/paper_maze.yaml"
 mkdir -p "$out"
 
-# Planner variants (README "Reproduction"): our defaults; the defaults without the acceleration
+# Planner variants (docs/reproduction.md "Reproduction"): our defaults; the defaults without the acceleration
 # check (the paper's unfiltered bunch); the paper's literal Algorithm 1 (every addition that
 # blocks candidates or changes the recovery off; the safety ball and flight volume stay); and
 # the defaults with the other reading of an occupied second-step point.
@@ -88,7 +88,7 @@ mv "$table.tmp" "$table"
 cat "$table"
 
 # --- The paper suite (bench/suites/paper.yaml): every registered exploration planner on the
-# maze, both modes, 10 perturbed starts, as separate processes (README "Suites"). Resumable:
+# maze, both modes, 10 perturbed starts, as separate processes (docs/suites.md). Resumable:
 # a rerun skips the episodes already complete. Writes table.md, table.csv, the OMPL logs and
 # the plots to "$out/paper" (the lead commits a copy as results/paper/).
 paper_start=$(date +%s)

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Installs dependencies, builds, and runs every test twice: a plain Release build and an
 # ASan + UBSan build. Between the two, the regression suite is compared with
-# results/baseline.json (README "CI regression check") and the host emulation test runs
-# (README "Determinism"). Last, a short fuzz pass: every
-# libFuzzer target (clang 14) for 40 s (README "Bad input and resource limits"); a finding
+# results/baseline.json (docs/ci.md) and the host emulation test runs
+# (docs/determinism.md). Last, a short fuzz pass: every
+# libFuzzer target (clang 14) for 40 s (docs/bad_input.md); a finding
 # fails. Usage: scripts/test.sh  (from anywhere)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -11,9 +11,9 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 
 "$root/scripts/build.sh" "$root/build"
 ctest --test-dir "$root/build" --output-on-failure --parallel "$(nproc)"
-# Planner results against the committed baseline (README "CI regression check").
+# Planner results against the committed baseline (docs/ci.md).
 "$root/scripts/regression.sh" "$root/build"
-# The same results under other hosts' Embree kernels and libm variants (README "Determinism").
+# The same results under other hosts' Embree kernels and libm variants (docs/determinism.md).
 "$root/scripts/host_emulation.sh" "$root/build"
 
 "$root/scripts/build.sh" "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPEACOCK_SANITIZE=ON

@@ -83,8 +83,8 @@ std::vector<ParamProblem> validate(const FrontierParams& p) {
                                       std::to_string(p.recovery_yaw_step_deg)});
   }
   requireAtLeast(out, "max_start_recoveries", p.max_start_recoveries, 0);
-  // Bounds on one cycle's cost (README "Bad input and resource limits"): viewpoints per cluster
-  // are radii x angles, each scored at yaw_count yaws; every attempt runs OMPL's budget.
+  // Bounds on one cycle's cost (docs/bad_input.md): viewpoints per
+  // cluster are radii x angles, each scored at yaw_count yaws; every attempt runs OMPL's budget.
   requireAtMost(out, "viewpoint_radius_count", p.viewpoint_radius_count, 1000);
   requireAtMost(out, "viewpoint_angle_count", p.viewpoint_angle_count, 1000);
   requireAtMost(out, "viewpoint_yaw_count", p.viewpoint_yaw_count, 1000);

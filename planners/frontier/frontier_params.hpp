@@ -20,7 +20,8 @@ const char* toString(TargetChoice choice);
 /// Parameters of the frontier baseline. Defaults are FUEL's published configuration
 /// (fuel_planner/exploration_manager/launch/algorithm.xml: 0.1 m map, 4.5 m sensing range),
 /// scaled to this benchmark's 0.5 m map and 15 m camera where a length or a cell count depends
-/// on them; README "Frontier baseline" gives each source. YAML keys are exactly the field names.
+/// on them; docs/planners/frontier.md gives each source. YAML keys are exactly
+/// the field names.
 struct FrontierParams {
   // --- Clusters ---
   // Smallest cluster kept, in cells. FUEL cluster_min = 100 cells of a 0.1 m map: a frontier is
@@ -38,7 +39,8 @@ struct FrontierParams {
   int viewpoint_radius_count = 4;  // FUEL candidate_rnum = 3 steps: 4 radii, ends included
   // m, rings tried for a cluster that gets no viewpoint on the rings above: FUEL's own
   // candidate_rmin/rmax, unscaled. An addition: in a corridor 3 m wide the scaled rings lie in
-  // the walls (README "A narrow corridor"). viewpoint_fallback_radius_max 0 = no fallback.
+  // the walls (docs/scenarios.md "A narrow corridor"). viewpoint_fallback_radius_max 0 = no
+  // fallback.
   double viewpoint_fallback_radius_min = 1.5;
   double viewpoint_fallback_radius_max = 2.5;
   int viewpoint_angle_count = 24;  // FUEL candidate_dphi = 15 deg
@@ -64,7 +66,7 @@ struct FrontierParams {
   double viewpoint_clearance = 0.35;
   // Whether a ray to a cluster cell is blocked by unknown cells on the way (FUEL's
   // FrontierFinder::countVisibleCells: an unknown cell breaks visibility), or only by occupied
-  // ones (NBVP's gain). README "Frontier baseline" compares the two on the maze.
+  // ones (NBVP's gain). docs/planners/frontier.md compares the two on the maze.
   bool viewpoint_unknown_blocks = true;
 
   // --- Target choice and path ---
@@ -80,7 +82,8 @@ struct FrontierParams {
   double check_interval = 0.5;      // s between plan() calls while a trajectory is followed
   double replan_time_to_end = 0.5;  // s: replan when less remains (FUEL thresh_replan1)
   // s: replan at least this often. FUEL thresh_replan3 is 1.5 s; 3 s was chosen by the tuning
-  // protocol on the project's own worlds (results/tuning/tuning.md, README "Fair baselines").
+  // protocol on the project's own worlds (results/tuning/tuning.md, docs/fair_baselines.md "Fair
+  // baselines").
   double replan_period = 3.0;
   // Replan when this share of the target cluster's cells stopped being frontier, once the
   // trajectory has run covered_min_time. FUEL min_view_finish_fraction = 0.2, thresh_replan2.

@@ -9,7 +9,7 @@ namespace peacock::planners {
 namespace {
 
 // Bounds on the size of one planning cycle, so that a typo cannot ask for a tree or a gain
-// that exhausts memory or never returns (README "Bad input and resource limits").
+// that exhausts memory or never returns (docs/bad_input.md).
 constexpr int kMaxLevels = 20;
 constexpr int kMaxSamples = 1000;         // first_level_samples, later_level_samples
 constexpr double kMaxTreeVertices = 1e5;  // the tree's vertex count, as its parameters bound it

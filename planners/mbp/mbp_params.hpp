@@ -10,7 +10,8 @@ namespace peacock::planners {
 /// Parameters of the MBP baseline: the motion-primitives-based exploration planner of
 /// Dharmadhikari et al. (ICRA 2020), defaults from ntnu-arl/mbplanner_ros
 /// mbplanner/config/mbplanner_config.yaml (MBParams, RobotParams, SensorParams) unless marked
-/// ADDITION. YAML keys are exactly the field names (README "MBP baseline and the LiDAR").
+/// ADDITION. YAML keys are exactly the field names (docs/planners/mbp.md "MBP baseline and the
+/// LiDAR").
 struct MbpParams {
   // --- Tree of constant-acceleration motion primitives ---
   int levels = 7;                // MBParams iterations
@@ -22,8 +23,8 @@ struct MbpParams {
   // 2..5); deeper levels get one child per node.
   int branch_limit = 4;
   // m/s^2, horizontal magnitude in [0, this] (ay_max). 0 = the scenario's max_acceleration,
-  // as every planner plans with (README "Fair baselines"): MBParams' 2.0 went with the
-  // authors' robot and its v_max 1.75 m/s. A value > 0 may only lower the scenario's.
+  // as every planner plans with (docs/fair_baselines.md): MBParams' 2.0 went with
+  // the authors' robot and its v_max 1.75 m/s. A value > 0 may only lower the scenario's.
   double max_acceleration = 0.0;
   double max_vertical_acceleration = 0.3;  // m/s^2, |az| bound (az_min/az_max)
   double acceleration_cone = 1.7;          // rad, children's heading around the parent's (a_cone)
@@ -64,7 +65,8 @@ struct MbpParams {
   double braking_step = 0.05;         // s between checked braking states
   // --- Execution ---
   // m of the best branch flown per cycle. mbplanner_ros: 10; 5 was chosen by the tuning protocol
-  // on the project's own worlds (results/tuning/tuning.md, README "Fair baselines").
+  // on the project's own worlds (results/tuning/tuning.md, docs/fair_baselines.md "Fair
+  // baselines").
   double max_traverse_length = 5.0;
   // s before the executed segment's end at which the next tree is planned from that end.
   // ADDITION: MBP's control interface replans when the robot nears the end of the segment.

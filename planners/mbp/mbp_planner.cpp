@@ -41,7 +41,7 @@ MbpPlanner::MbpPlanner(const MbpParams& params) : params_(params) {
 
 void MbpPlanner::setup(const PlannerContext& context) {
   context_ = context;
-  // The scenario's limits unless a parameter lowers one (README "Fair baselines").
+  // The scenario's limits unless a parameter lowers one (docs/fair_baselines.md).
   const auto limit = [](double configured, double scenario, const char* field) {
     if (configured > scenario) {
       throw env::InputError("", 0, field,

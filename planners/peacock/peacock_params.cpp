@@ -81,8 +81,8 @@ PeacockParams literalAlgorithm1Params() {
   return p;
 }
 
-// Bounds on what sizes a planning cycle (README "Bad input and resource limits"): far above
-// the paper's values (T = 1 s, 9 x 9 x 7 = 567 branches, 0.5 m spacing).
+// Bounds on what sizes a planning cycle (docs/bad_input.md): far
+// above the paper's values (T = 1 s, 9 x 9 x 7 = 567 branches, 0.5 m spacing).
 constexpr double kMaxPeriod = 10.0;           // s
 constexpr int kMaxGridCount = 1000;           // yaw_count, pitch_count, branch_count each
 constexpr double kMaxBranches = 1e5;          // yaw_count x pitch_count x branch_count

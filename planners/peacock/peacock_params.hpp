@@ -53,9 +53,9 @@ struct PeacockParams {
   // m/s, v, and s, T. Table 2 gives "Max Velocity v = 5 m/s (Ours)" and no T. 5 m/s stays the
   // scenario's vehicle.max_speed, the peak every step keeps; the nominal 4 m/s and T = 1.5 s
   // were chosen by the tuning protocol on the project's own worlds over {5, 4} x {1, 1.5}
-  // (results/tuning/tuning.md, README "Fair baselines"). {speed: 5, period: 1} is the reading
-  // with v nominal and the only T that makes Eq. 4-5 agree (the paper suite's peacock-v5-t1).
-  // We use vT in all three axes.
+  // (results/tuning/tuning.md, docs/fair_baselines.md). {speed: 5, period: 1} is
+  // the reading with v nominal and the only T that makes Eq. 4-5 agree (the paper suite's
+  // peacock-v5-t1). We use vT in all three axes.
   double speed = 4.0;
   double period = 1.5;
   // The paper's v read as the nominal speed (default: Eq. 4 uses v as the step's speed) or as
@@ -104,7 +104,7 @@ struct PeacockParams {
   unsigned safety_search_depth = 16;
   // true: an unknown first-step point blocks its candidate like an occupied one. An ADDITION to
   // the paper, on by default because the literal reading (false) crashes into an unseen wall
-  // within 2 s on the maze (README "Reproduction"; design.md saw the same).
+  // within 2 s on the maze (docs/reproduction.md "Reproduction"; design.md saw the same).
   bool unknown_first_step_blocks = true;
   // true: an unknown cell inside a first-step point's safety ball blocks it too. An ADDITION:
   // a 0.8 m wall seen from one side leaves its far half unknown, and a vehicle later flying

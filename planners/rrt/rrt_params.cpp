@@ -49,8 +49,8 @@ std::vector<ParamProblem> validate(const RrtParams& p) {
   requireAtMost(out, "yaw_samples", p.yaw_samples, 36);
   requireAtLeast(out, "rewire_neighbours", p.rewire_neighbours, 1);
   requireAtMost(out, "rewire_neighbours", p.rewire_neighbours, 1000);
-  // Bounds on one cycle's cost (README "Bad input and resource limits"): the tree's linear
-  // nearest-neighbour search and its gains grow with the node count, a gain with range^3.
+  // Bounds on one cycle's cost (docs/bad_input.md): the tree's
+  // linear nearest-neighbour search and its gains grow with the node count, a gain with range^3.
   requireAtMost(out, "cutoff_nodes", p.cutoff_nodes, 10000);
   requireAtMost(out, "initial_nodes", p.initial_nodes, 10000);
   requireAtMost(out, "max_samples", p.max_samples, 1e6);

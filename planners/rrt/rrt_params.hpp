@@ -13,8 +13,8 @@ namespace peacock::planners {
 /// "Receding Horizon Next-Best-View Planner for 3D Exploration", ICRA 2016, and its released
 /// nbvplanner; RRT* as in ETH's mav_active_3d_planning). NBVP's interface_nbvp_rotors
 /// exploration.yaml was set for 0.2 m/s and a 5 m sensor; the lengths below are scaled to the
-/// scenario's 5 m/s and 15 m camera (README "RRT and RRT* baselines" gives the sweep behind them).
-/// YAML keys are exactly the field names.
+/// scenario's 5 m/s and 15 m camera (docs/planners/rrt.md gives the sweep
+/// behind them). YAML keys are exactly the field names.
 struct RrtParams {
   // --- Tree ---
   // m, longest edge. NBVP tree/extension_range 1.0, mav_active_3d_planning max_extension_range
@@ -39,7 +39,7 @@ struct RrtParams {
   // m, radius of the gain volume inside the sensor's view; 0 = the scenario sensor's max_range
   // (the camera's 15 m), as frontier and mbp score views. NBVP's gain/range 1.5 is a value for
   // its 5 m sensor and 0.2 m/s; 4.5 m (that, x3) before 2026-12-21 left rrt a third of the
-  // camera's reach (README "Fair baselines").
+  // camera's reach (docs/fair_baselines.md).
   double gain_range = 0.0;
   double gain_unknown = 1.0;   // NBVP gain/unmapped
   double gain_free = 0.0;      // NBVP gain/free
@@ -55,7 +55,7 @@ struct RrtParams {
   // continuous: fly through the executed prefix's end at speed and plan the next cycle from the
   // moving reference there (NBVP's constant-speed execution); stop_and_go: to rest at its end,
   // the next cycle replan_lead_time before (the executor before 2026-12-21, a labelled variant).
-  // planners/common/waypoint_execution.hpp; README "Fair baselines".
+  // planners/common/waypoint_execution.hpp; docs/fair_baselines.md.
   common::ExecutionPattern execution = common::ExecutionPattern::continuous;
   // m of the best branch flown per cycle; 0 = its first edge, as NBVP executes.
   double execute_length = 0.0;

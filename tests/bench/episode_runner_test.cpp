@@ -160,9 +160,9 @@ TEST(EpisodeRunner, TreeFieldAtVoxelDepthWholeCandidateIsStuckWhereBranchOnlyFli
   EXPECT_EQ(counterTotal(flew.record, "killed_second_step"), 0.0);
 }
 
-// README "A narrow corridor": in the 3 m corridor the straight candidate's second-step branches
-// reach the walls, so the literal rule leaves Peacock at the start; branch_only flies down the
-// first leg.
+// docs/scenarios.md "A narrow corridor": in the 3 m corridor the straight candidate's second-step
+// branches reach the walls, so the literal rule leaves Peacock at the start; branch_only flies down
+// the first leg.
 TEST(EpisodeRunner, NarrowCorridorPeacockDefaultsAreStuckWhereBranchOnlyFlies) {
   env::Scenario scenario = env::loadScenario(std::filesystem::path(PEACOCK_SOURCE_DIR) /
                                              "env/scenarios/narrow_corridor.yaml");
@@ -181,9 +181,9 @@ TEST(EpisodeRunner, NarrowCorridorPeacockDefaultsAreStuckWhereBranchOnlyFlies) {
   EXPECT_NE(flew.record.status, "crashed") << flew.record.status_detail;
 }
 
-// README "An open field": from a start at 45 deg the tree grew no edge (the start's free cells
-// and the diagonal view cone leave unknown cells between them) and, holding at rest, rrt ended
-// no_feasible_move after 2 s with 0 m flown. It turns in place now, and flies.
+// docs/scenarios.md "An open field": from a start at 45 deg the tree grew no edge (the start's free
+// cells and the diagonal view cone leave unknown cells between them) and, holding at rest, rrt
+// ended no_feasible_move after 2 s with 0 m flown. It turns in place now, and flies.
 TEST(EpisodeRunner, OpenFieldRrtFromA45DegreeStartTurnsThenFlies) {
   env::Scenario scenario = env::loadScenario(std::filesystem::path(PEACOCK_SOURCE_DIR) /
                                              "env/scenarios/open_field.yaml");

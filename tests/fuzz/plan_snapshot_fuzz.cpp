@@ -2,7 +2,7 @@
 // OctoMap .ot it names). An input is snapshot.yaml up to the first line "--- snapshot.ot ---",
 // and the bytes after that line are written as snapshot.ot (no such line: no .ot file), both
 // in a temporary folder per process, so a mutation can corrupt the YAML, the map or both.
-// Built with -DPEACOCK_FUZZ=ON (clang); see README "Bad input and resource limits". Any
+// Built with -DPEACOCK_FUZZ=ON (clang); see docs/bad_input.md. Any
 // outcome but a loaded snapshot or an env::InputError is a finding.
 #include <unistd.h>
 

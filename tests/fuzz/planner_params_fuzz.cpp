@@ -3,8 +3,8 @@
 // planner (modulo the registry's size), the rest is the YAML text. An accepted parameter set is
 // set up on a small hand-built context and asked for one plan, so a count, period or spacing
 // that passes validation but blows up memory or time is a finding too (-rss_limit_mb,
-// -timeout). Built with -DPEACOCK_FUZZ=ON (clang); see README "Bad input and resource limits".
-// Any outcome but a plan or an env::InputError is a finding.
+// -timeout). Built with -DPEACOCK_FUZZ=ON (clang); see docs/bad_input.md "Bad input and resource
+// limits". Any outcome but a plan or an env::InputError is a finding.
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>

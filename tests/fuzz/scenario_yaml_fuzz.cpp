@@ -1,5 +1,5 @@
 // libFuzzer target: scenario YAML (env::loadScenario). Built with -DPEACOCK_FUZZ=ON (clang);
-// see README "Bad input and resource limits". Any outcome but a loaded scenario or an
+// see docs/bad_input.md. Any outcome but a loaded scenario or an
 // env::InputError (another exception, a crash, a sanitizer report, a hang) is a finding.
 #include <unistd.h>
 

@@ -2,8 +2,8 @@
 // scenarios it names), through a temporary file per input at TMP/peacock_fuzz_suite_PID/
 // bench/suites/, beside links to the source tree's env/ and tests/, so the shipped suites'
 // relative scenario paths (../../env/scenarios/...) resolve as in bench/suites/. Built with
-// -DPEACOCK_FUZZ=ON (clang); see README "Bad input and resource limits". Any outcome but a
-// loaded suite or an env::InputError is a finding.
+// -DPEACOCK_FUZZ=ON (clang); see docs/bad_input.md. Any outcome but
+// a loaded suite or an env::InputError is a finding.
 #include <unistd.h>
 
 #include <cstddef>

@@ -363,7 +363,7 @@ TEST_F(PeacockScorerTest, AccelerationCheckBlocksCandidatesAboveTheLimit) {
   PeacockParams p = params;
   p.acceleration_check = true;
   // Cruise: straight ahead needs no acceleration; 15 deg level about 6.6 m/s^2; 60 deg turns
-  // and 40 deg climbs over 20 (README "Choices").
+  // and 40 deg climbs over 20 (docs/paper_fidelity.md "Choices").
   const int straight = bunch.index(4, 4);
   EXPECT_LT(bunch.peakAcceleration(BunchStart::cruise, straight), 1e-6);
   EXPECT_GT(bunch.peakAcceleration(BunchStart::cruise, bunch.index(0, 4)), 20.0);

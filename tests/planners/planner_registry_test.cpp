@@ -66,9 +66,9 @@ TEST(PlannerRegistry, EveryPlannersResolvedParametersReadBackToThemselves) {
   }
 }
 
-// The harness's rule (README "Fair baselines"): at its defaults every registered planner plans
-// with the scenario's speed and acceleration limits, or refuses the scenario at setup with a
-// named field; it never plans with lower limits of its own.
+// The harness's rule (docs/fair_baselines.md): at its defaults every registered
+// planner plans with the scenario's speed and acceleration limits, or refuses the scenario at setup
+// with a named field; it never plans with lower limits of its own.
 TEST(PlannerLimits, EveryPlannerAtItsDefaultsPlansWithTheScenariosLimits) {
   int checked = 0;
   int scenarios = 0;

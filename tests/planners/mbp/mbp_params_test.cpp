@@ -20,7 +20,7 @@ TEST(MbpParams, DefaultsAreMbplannerConfigAndValid) {
   EXPECT_EQ(p.first_level_samples, 15);
   EXPECT_EQ(p.later_level_samples, 2);
   EXPECT_EQ(p.branch_limit, 4);
-  EXPECT_EQ(p.max_acceleration, 0.0);  // the scenario's (README "Fair baselines")
+  EXPECT_EQ(p.max_acceleration, 0.0);  // the scenario's (docs/fair_baselines.md)
   EXPECT_EQ(p.acceleration_cone, 1.7);
   EXPECT_EQ(p.gain_unknown, 50.0);
   EXPECT_EQ(p.gain_free, 1.0);

@@ -60,7 +60,8 @@ TEST(MbpPlanner, FliesTheFirstTenMetresOfTheBestBranchWithinTheLimitsAndBrakesSa
   EXPECT_EQ(r.trajectory.sample(0.0).velocity, Eigen::Vector3d::Zero());
   const common::TrajectoryPeaks peaks = common::samplePeaks(r.trajectory, 0.01);
   EXPECT_LE(peaks.speed, 2.5 + 1e-9);
-  // The scenario's acceleration limit (README "Fair baselines"), the vertical range on top.
+  // The scenario's acceleration limit (docs/fair_baselines.md), the vertical range
+  // on top.
   EXPECT_LE(peaks.acceleration, std::hypot(hall.context.max_acceleration, 0.3) + 1e-9);
   // At most max_traverse_length (the state that crosses it included).
   double length = 0.0;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/camera_frame_loop.hpp"
 #include "env/collision_checker.hpp"
 #include "env/depth_camera.hpp"
 #include "env/embree_scene.hpp"
@@ -76,53 +77,17 @@ const EmbreeScene& tubeScene() {
 }
 
 // The camera benchmark's corridor poses, in the tube.
-void corridorPose(int i, Eigen::Vector3d& position, Eigen::Matrix3d& rotation) {
-  position = Eigen::Vector3d(-37.5 + 0.8 * i, 1.5 * std::sin(0.5 * i), 2.0);
-  rotation =
-      Eigen::AngleAxisd(0.6 * std::sin(0.35 * i), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-}
+const Eigen::Vector2d kCorridorStart(-37.5, 0.0);
 
 void BM_CameraCastMeshTunnel(benchmark::State& state) {
-  const DepthCameraParams params;
-  DepthCamera camera(params, tubeScene());
-  DepthFrame frame;
-  Eigen::Vector3d position;
-  Eigen::Matrix3d rotation;
-  int i = 0;
-  for (auto _ : state) {
-    corridorPose(i++ % 40, position, rotation);
-    camera.capture(position, rotation, frame);
-    benchmark::DoNotOptimize(frame.depth.data());
-  }
-  const double rays =
-      static_cast<double>(state.iterations()) * params.imageWidth() * params.imageHeight();
-  state.counters["rays_per_s"] = benchmark::Counter(rays, benchmark::Counter::kIsRate);
+  cameraCastLoop(state, tubeScene(), DepthCameraParams{}.pixel_stride, kCorridorStart);
   state.counters["triangles"] = static_cast<double>(tube().shapes.front().mesh->triangles.size());
 }
 BENCHMARK(BM_CameraCastMeshTunnel)->Unit(benchmark::kMillisecond);
 
 // BM_FramePipelineDefault's loop in the tube.
 void BM_FramePipelineMeshTunnel(benchmark::State& state) {
-  DepthCamera camera(DepthCameraParams{}, tubeScene());
-  DepthFrame frame;
-  const Aabb bounds{{-45, -5, -3}, {45, 5, 7}};
-  auto map = std::make_unique<OccupancyMap>(MapParams{});
-  map->trackKnownVolume(bounds);
-  Eigen::Vector3d position;
-  Eigen::Matrix3d rotation;
-  int i = 0;
-  for (auto _ : state) {
-    if (i % 40 == 0 && i > 0) {
-      state.PauseTiming();
-      map = std::make_unique<OccupancyMap>(MapParams{});
-      map->trackKnownVolume(bounds);
-      state.ResumeTiming();
-    }
-    corridorPose(i++ % 40, position, rotation);
-    camera.capture(position, rotation, frame);
-    map->insert(frame.scan);
-    benchmark::DoNotOptimize(map->trackedKnownVolume());
-  }
+  framePipelineLoop(state, tubeScene(), Aabb{{-45, -5, -3}, {45, 5, 7}}, kCorridorStart, false);
 }
 BENCHMARK(BM_FramePipelineMeshTunnel)->Unit(benchmark::kMillisecond);
 

@@ -19,6 +19,7 @@
 namespace peacock::bench {
 namespace {
 
+using testing::constantVelocity;
 using testing::TempScenario;
 
 // A planner whose every cycle is a given function of the request.
@@ -37,16 +38,6 @@ class FunctionPlanner final : public planners::Planner {
  private:
   std::function<planners::PlanResult(const planners::PlanRequest&)> f_;
 };
-
-// Straight line from `from` at constant velocity for `duration` seconds.
-env::Trajectory constantVelocity(const Eigen::Vector3d& from, const Eigen::Vector3d& velocity,
-                                 double duration) {
-  env::PolynomialSegment segment;
-  segment.duration = duration;
-  segment.coefficients.col(0) = from;
-  segment.coefficients.col(1) = velocity;
-  return env::Trajectory({segment});
-}
 
 EpisodeOutput runScripted(const SimulatedWorld& world, const env::Trajectory& path,
                           env::VehicleMode mode) {

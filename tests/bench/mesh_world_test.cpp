@@ -18,35 +18,9 @@
 namespace peacock::bench {
 namespace {
 
-using testing::testDataDir;
-
-// The TempScenario fixture's scenario, over the given world.
-class WallScenario {
- public:
-  explicit WallScenario(const std::string& world) {
-    dir_ = peacock::testing::uniqueTempPath("peacock_mesh_world_test");
-    std::filesystem::create_directories(dir_);
-    path_ = dir_ / "scenario.yaml";
-    std::ofstream(path_) << "name: wall_test\n"
-                         << "world: " << (testDataDir() / world).string() << "\n"
-                         << "map_bounds: {min: [-5, -10, 0], max: [15, 10, 8]}\n"
-                         << "goal_region: {min: [-5, 8, 0], max: [15, 10, 8]}\n"
-                         << "start: {position: [0, 0, 0.5], yaw_deg: 0}\n";
-  }
-  ~WallScenario() { std::filesystem::remove_all(dir_); }
-  SimulatedWorld load() const { return loadSimulatedWorld(env::loadScenario(path_)); }
-
- private:
-  std::filesystem::path dir_, path_;
-};
-
-env::Trajectory line(const Eigen::Vector3d& from, const Eigen::Vector3d& velocity,
-                     double duration) {
-  env::PolynomialSegment segment;
-  segment.duration = duration;
-  segment.coefficients.col(0) = from;
-  segment.coefficients.col(1) = velocity;
-  return env::Trajectory({segment});
+SimulatedWorld load(const std::string& world) {
+  const testing::TempScenario file("", "mesh_world", world);
+  return loadSimulatedWorld(env::loadScenario(file.path()));
 }
 
 EpisodeOutput fly(const SimulatedWorld& world, const env::Trajectory& path, env::VehicleMode mode) {
@@ -59,8 +33,8 @@ EpisodeOutput fly(const SimulatedWorld& world, const env::Trajectory& path, env:
 class MeshWorld : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    primitives_ = new SimulatedWorld(WallScenario("wall.world").load());
-    meshes_ = new SimulatedWorld(WallScenario("wall_mesh.world").load());
+    primitives_ = new SimulatedWorld(load("wall.world"));
+    meshes_ = new SimulatedWorld(load("wall_mesh.world"));
   }
   static void TearDownTestSuite() {
     delete primitives_;
@@ -133,7 +107,7 @@ TEST_F(MeshWorld, VolumesAgreeExactly) {
 
 TEST_F(MeshWorld, AFlightMapsTheSameInBothModes) {
   for (const auto mode : {env::VehicleMode::kinematic, env::VehicleMode::dynamic}) {
-    const env::Trajectory path = line({0, 0, 2}, {1.2, 0.6, 0.1}, 6.0);
+    const env::Trajectory path = testing::constantVelocity({0, 0, 2}, {1.2, 0.6, 0.1}, 6.0);
     const EpisodeOutput a = fly(*primitives_, path, mode);
     const EpisodeOutput b = fly(*meshes_, path, mode);
     EXPECT_EQ(a.record.status, b.record.status);
@@ -144,9 +118,10 @@ TEST_F(MeshWorld, AFlightMapsTheSameInBothModes) {
 
 TEST_F(MeshWorld, FlyingIntoAMeshWallCrashesAndNamesIt) {
   const EpisodeOutput primitive =
-      fly(*primitives_, line({0, 0, 2}, {2, 0, 0}, 10.0), env::VehicleMode::kinematic);
-  const EpisodeOutput mesh =
-      fly(*meshes_, line({0, 0, 2}, {2, 0, 0}, 10.0), env::VehicleMode::kinematic);
+      fly(*primitives_, testing::constantVelocity({0, 0, 2}, {2, 0, 0}, 10.0),
+          env::VehicleMode::kinematic);
+  const EpisodeOutput mesh = fly(*meshes_, testing::constantVelocity({0, 0, 2}, {2, 0, 0}, 10.0),
+                                 env::VehicleMode::kinematic);
   EXPECT_EQ(mesh.record.status, "crashed");
   EXPECT_NE(mesh.record.status_detail.find("'wall'"), std::string::npos)
       << mesh.record.status_detail;

@@ -10,7 +10,9 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -142,6 +144,69 @@ void checkColladaNumberLists(std::string_view bytes) {
   }
 }
 
+// assimp's COLLADA parser reads a <float_array> or <int_array> whose count attribute is missing
+// as an empty array and then dereferences its null buffer (the fuzz target's fourth finding, a
+// SEGV), and sizes the array by count, not by what it holds. Every such array must say how
+// many numbers it holds, and hold that many.
+void checkColladaArrayCounts(std::string_view bytes) {
+  for (const std::string_view tag : {std::string_view("<float_array"), std::string_view("<int_array")}) {
+    for (std::size_t at = bytes.find(tag); at != std::string_view::npos;
+         at = bytes.find(tag, at + 1)) {
+      const std::size_t after_name = at + tag.size();
+      if (after_name < bytes.size() && bytes[after_name] != ' ' && bytes[after_name] != '\t' &&
+          bytes[after_name] != '\n' && bytes[after_name] != '\r' && bytes[after_name] != '>' &&
+          bytes[after_name] != '/')
+        continue;  // another element whose name begins alike
+      const std::size_t open_end = bytes.find('>', at);
+      const auto line = [&] {
+        return std::to_string(
+            1 + std::count(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+      };
+      const std::string name(tag.substr(1));
+      if (open_end == std::string_view::npos)
+        throw MeshFileError("COLLADA <" + name + "> on line " + line() + " is not closed");
+      const std::string_view open = bytes.substr(at, open_end - at);
+      std::optional<std::uint64_t> count;
+      for (std::size_t c = open.find("count="); c != std::string_view::npos;
+           c = open.find("count=", c + 1)) {
+        const char before = open[c - 1];
+        if (before != ' ' && before != '\t' && before != '\n' && before != '\r') continue;
+        std::size_t i = c + 6;
+        if (i >= open.size() || (open[i] != '"' && open[i] != '\'')) break;
+        const char quote = open[i++];
+        std::uint64_t value = 0;
+        bool digits = false;
+        while (i < open.size() && open[i] >= '0' && open[i] <= '9' && value < (1ull << 40)) {
+          value = value * 10 + static_cast<std::uint64_t>(open[i] - '0');
+          digits = true;
+          ++i;
+        }
+        if (!digits || i >= open.size() || open[i] != quote)
+          throw MeshFileError("COLLADA <" + name + "> on line " + line() +
+                              " has a count that is not a whole number");
+        count = value;
+        break;
+      }
+      if (!count)
+        throw MeshFileError("COLLADA <" + name + "> on line " + line() +
+                            " has no count attribute (expected count=\"N\" with N the numbers it "
+                            "holds)");
+      std::uint64_t held = 0;
+      if (open.back() != '/') {
+        bool in_number = false;
+        for (std::size_t i = open_end + 1; i < bytes.size() && bytes[i] != '<'; ++i) {
+          const bool space = bytes[i] == ' ' || bytes[i] == '\t' || bytes[i] == '\n' || bytes[i] == '\r';
+          if (!space && !in_number) ++held;
+          in_number = !space;
+        }
+      }
+      if (held != *count)
+        throw MeshFileError("COLLADA <" + name + "> on line " + line() + " says count=\"" +
+                            std::to_string(*count) + "\" but holds " + std::to_string(held));
+    }
+  }
+}
+
 void checkOptions(const MeshOptions& options) {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(options.scale[i]) || options.scale[i] <= 0.0)
@@ -171,6 +236,7 @@ TriangleMesh parseMeshBytes(std::string_view bytes, std::string_view extension,
   if (lower(extension) == "dae") {
     checkColladaCounts(bytes);
     checkColladaNumberLists(bytes);
+    checkColladaArrayCounts(bytes);
   }
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);

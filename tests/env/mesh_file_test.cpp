@@ -97,7 +97,7 @@ TEST(MeshFile, BadFilesAreRefusedWithAReason) {
   };
   EXPECT_TRUE(contains(errorOf(kMeshes + "no_such.stl"), "does not exist"));
   EXPECT_TRUE(contains(errorOf(kMeshes + "box.ply"), "unsupported mesh format 'ply'"));
-  EXPECT_TRUE(contains(errorOf(kMeshes + "not_collada.dae"), "assimp cannot read it as .dae"));
+  EXPECT_TRUE(contains(errorOf(kMeshes + "not_collada.dae"), "says count=\"3\" but holds 2"));
   EXPECT_TRUE(contains(errorOf(kMeshes + "degenerate.stl"), "no triangle with area"));
   const std::string nan = errorOf(kMeshes + "nan_vertex.obj");
   EXPECT_TRUE(contains(nan, "not finite") || contains(nan, "assimp cannot read")) << nan;
@@ -150,6 +150,31 @@ TEST(MeshFile, CapsAreCheckedBeforeTheTrianglesAreCopied) {
   } catch (const MeshFileError& e) {
     EXPECT_NE(std::string(e.what()).find("COLLADA <p> on line "), std::string::npos) << e.what();
   }
+  // A <float_array> without its count made assimp dereference a null buffer (a SEGV: the
+  // fuzz target's fourth finding); one whose count is not what it holds is refused too, and the
+  // unchanged file still loads.
+  const auto contains = [](const std::string& message, const std::string& part) {
+    return message.find(part) != std::string::npos;
+  };
+  const auto arrayError = [&](const std::string& from, const std::string& to) {
+    std::string edited = text.str();
+    const std::size_t c = edited.find(from);
+    EXPECT_NE(c, std::string::npos) << from;
+    if (c == std::string::npos) return std::string();
+    edited.replace(c, from.size(), to);
+    try {
+      parseMeshBytes(edited, "dae");
+    } catch (const MeshFileError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_TRUE(contains(arrayError(" count=\"108\"", ""), "<float_array> on line "));
+  EXPECT_TRUE(contains(arrayError(" count=\"108\"", ""), "has no count attribute"));
+  EXPECT_TRUE(contains(arrayError("count=\"108\"", "count=\"107\""),
+                       "says count=\"107\" but holds 108"));
+  EXPECT_TRUE(contains(arrayError("count=\"108\"", "count=\"1x8\""), "not a whole number"));
+  EXPECT_NO_THROW(parseMeshBytes(text.str(), "dae"));
   EXPECT_FALSE(supportedMeshExtension("fbx"));
   EXPECT_TRUE(supportedMeshExtension("STL"));
 }

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <numbers>
 #include <ostream>
 #include <sstream>
@@ -31,12 +32,15 @@
 #include "env/yaml_fields.hpp"
 #include "metrics/atomic_file.hpp"
 #include "metrics/build_info.hpp"
+#include "metrics/claims.hpp"
+#include "metrics/episode_table.hpp"
 #include "metrics/host_info.hpp"
 #include "metrics/scenario_yaml.hpp"
 #include "metrics/suite_compare.hpp"
 #include "metrics/suite_episode.hpp"
 #include "metrics/suite_report.hpp"
 #include "metrics/table3_report.hpp"
+#include "metrics/world_ranking.hpp"
 #include "planners/planner_registry.hpp"
 #include "planners/scripted_planner.hpp"
 
@@ -553,6 +557,21 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   suite_compare->add_flag("--exact", compare_exact,
                           "every difference is a regression: any metric, any map hash");
 
+  std::string claims_file, claims_out;
+  CLI::App* claims = app.add_subcommand(
+      "claims", "re-test every claim of a claims file on committed results (results/claims.md)");
+  claims->add_option("file", claims_file, "claims file (results/claims.yaml)")->required();
+  claims->add_option("--out", claims_out, "Markdown file to write")->required();
+
+  std::vector<std::string> rank_dirs;
+  std::string rank_labels, rank_out;
+  CLI::App* rank = app.add_subcommand(
+      "rank", "rank planners per world and across worlds from results folders' episodes.csv");
+  rank->add_option("dirs", rank_dirs, "results folders (each with episodes.csv)")->required();
+  rank->add_option("--labels", rank_labels,
+                   "planner labels to rank, comma-separated (default: all)");
+  rank->add_option("--out", rank_out, "Markdown file to write")->required();
+
   bool host_probe = false;
   CLI::App* host = app.add_subcommand(
       "host", "print this host's record (CPU, x86-64 level, Embree ISA, libm) as results keep it");
@@ -579,9 +598,10 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
 
   // CLI11 reads an unknown first word as an extra argument ("A subcommand is required").
   if (!args.empty() && !args.front().starts_with("-") && args.front() != "fly" &&
-      args.front() != "run" && args.front() != "suite" && args.front() != "host") {
+      args.front() != "run" && args.front() != "suite" && args.front() != "host" &&
+      args.front() != "claims" && args.front() != "rank") {
     err << "peacock-bench: unknown command '" << args.front()
-        << "' (expected fly, run, suite or host; see --help)\n";
+        << "' (expected fly, run, suite, claims, rank or host; see --help)\n";
     return env::kBadInputExitStatus;
   }
   std::vector<std::string> reversed(args.rbegin(), args.rend());
@@ -609,6 +629,40 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (*suite_baseline) return suiteBaselineCommand(baseline_dir, baseline_file, out);
     if (*suite_compare) return suiteCompareCommand(compare_dir, compare_file, compare_exact, out);
     if (*host) return hostCommand(host_probe, out);
+    if (*rank) {
+      std::vector<metrics::EpisodeRow> rows;
+      for (const std::string& dir : rank_dirs) {
+        const std::vector<metrics::EpisodeRow> more =
+            metrics::readEpisodeTableCsv(std::filesystem::path(dir) / "episodes.csv");
+        rows.insert(rows.end(), more.begin(), more.end());
+      }
+      std::vector<std::string> labels;
+      std::stringstream items(rank_labels);
+      for (std::string item; std::getline(items, item, ',');)
+        if (!item.empty()) labels.push_back(item);
+      const metrics::WorldRanking ranking = metrics::rankWorlds(rows, labels);
+      if (ranking.cells.empty())
+        throw env::InputError(rank_dirs.front(), 0, "--labels",
+                              "expected a world where two of the labels flew, found none");
+      std::string command = "peacock-bench rank";
+      for (const std::string& d : rank_dirs) command += " " + d;
+      if (!rank_labels.empty()) command += " --labels " + rank_labels;
+      command += " --out " + rank_out;
+      metrics::writeFileAtomically(
+          rank_out, "# Planners ranked per world and across worlds\n\nMade by `" + command +
+                        "`.\n\n" + metrics::worldRankingMarkdown(ranking, rank_dirs));
+      out << "rank: " << ranking.planners.size() << " planners over " << ranking.cells.size()
+          << " cells -> " << rank_out << "\n";
+      return 0;
+    }
+    if (*claims) {
+      const std::vector<metrics::Claim> spec = metrics::readClaimsFile(claims_file);
+      const std::vector<metrics::ClaimRow> rows = metrics::evaluateClaims(spec);
+      metrics::writeFileAtomically(claims_out, metrics::claimsMarkdown(spec, rows, claims_file));
+      out << "claims: " << spec.size() << " claims, " << rows.size() << " rows -> " << claims_out
+          << "\n";
+      return 0;
+    }
     if (*suite_episode) {
       episode_job.out = episode_out;
       return suiteEpisodeCommand(episode_job, err);

@@ -15,6 +15,7 @@
 #include "env/octree_file_check.hpp"
 #include "metrics/atomic_file.hpp"
 #include "metrics/build_info.hpp"
+#include "metrics/episode_table.hpp"
 #include "metrics/number_format.hpp"
 #include "metrics/ompl_benchmark_log.hpp"
 #include "metrics/suite_episode.hpp"
@@ -157,6 +158,7 @@ std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::
                       metrics::suiteTableMarkdown(episodes);
   metrics::writeFileAtomically(dir / "table.md", table);
   metrics::writeFileAtomically(dir / "table.csv", metrics::suiteTableCsv(episodes));
+  metrics::writeFileAtomically(dir / "episodes.csv", metrics::episodeTableCsv(episodes));
   metrics::writeFileAtomically(dir / "timing.md", "# Suite " + name + ": measured costs\n\n" +
                                                       metrics::suiteTimingMarkdown(episodes));
   // A suite with a parameter grid: the tuning protocol's choice (docs/fair_baselines.md "Fair

@@ -149,7 +149,8 @@ void checkColladaNumberLists(std::string_view bytes) {
 // SEGV), and sizes the array by count, not by what it holds. Every such array must say how
 // many numbers it holds, and hold that many.
 void checkColladaArrayCounts(std::string_view bytes) {
-  for (const std::string_view tag : {std::string_view("<float_array"), std::string_view("<int_array")}) {
+  for (const std::string_view tag :
+       {std::string_view("<float_array"), std::string_view("<int_array")}) {
     for (std::size_t at = bytes.find(tag); at != std::string_view::npos;
          at = bytes.find(tag, at + 1)) {
       const std::size_t after_name = at + tag.size();
@@ -195,7 +196,8 @@ void checkColladaArrayCounts(std::string_view bytes) {
       if (open.back() != '/') {
         bool in_number = false;
         for (std::size_t i = open_end + 1; i < bytes.size() && bytes[i] != '<'; ++i) {
-          const bool space = bytes[i] == ' ' || bytes[i] == '\t' || bytes[i] == '\n' || bytes[i] == '\r';
+          const bool space =
+              bytes[i] == ' ' || bytes[i] == '\t' || bytes[i] == '\n' || bytes[i] == '\r';
           if (!space && !in_number) ++held;
           in_number = !space;
         }

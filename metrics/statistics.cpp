@@ -68,4 +68,18 @@ PairedComparison pairedComparison(const std::vector<double>& a, const std::vecto
   return c;
 }
 
+std::vector<double> ranksHigherBetter(const std::vector<double>& values) {
+  std::vector<double> ranks(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    std::size_t better = 0;
+    std::size_t equal = 0;
+    for (const double v : values) {
+      if (v > values[i]) ++better;
+      if (v == values[i]) ++equal;
+    }
+    ranks[i] = static_cast<double>(better) + 0.5 * static_cast<double>(equal + 1);
+  }
+  return ranks;
+}
+
 }  // namespace peacock::metrics

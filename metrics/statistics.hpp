@@ -22,6 +22,10 @@ struct Distribution {
 
 Distribution distributionOf(std::vector<double> values);
 
+/// Ranks of values, higher better: 1 for the best, ties share the mean of their ranks (so n
+/// values' ranks always sum to n(n + 1)/2). +inf ranks first and -inf last, like any value.
+std::vector<double> ranksHigherBetter(const std::vector<double>& values);
+
 /// The q-quantile (q in [0, 1]) of sorted values by linear interpolation; 0 when empty.
 double quantileOfSorted(const std::vector<double>& sorted, double q);
 

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "metrics/number_format.hpp"
+#include "metrics/statistics.hpp"
 #include "metrics/suite_report.hpp"
 
 namespace peacock::metrics {
@@ -17,21 +18,6 @@ std::size_t indexOf(std::vector<T>& order, const T& value) {
   if (it != order.end()) return static_cast<std::size_t>(it - order.begin());
   order.push_back(value);
   return order.size() - 1;
-}
-
-// Ranks of values, higher better: 1 for the best, ties share the mean of their ranks.
-std::vector<double> ranksHigherBetter(const std::vector<double>& values) {
-  std::vector<double> ranks(values.size());
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    std::size_t better = 0;
-    std::size_t equal = 0;
-    for (const double v : values) {
-      if (v > values[i]) ++better;
-      if (v == values[i]) ++equal;
-    }
-    ranks[i] = static_cast<double>(better) + 0.5 * static_cast<double>(equal + 1);
-  }
-  return ranks;
 }
 
 }  // namespace

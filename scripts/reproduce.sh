@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
 # Reproduces the paper's Table 3 "Ours" row on the embedded maze: installs, builds, runs
 # Peacock in kinematic and dynamic mode (and the literal-paper variants), and writes
-# results/paper_reproduction.md beside the paper's numbers. Usage: scripts/reproduce.sh [OUT_DIR]
+# results/paper_reproduction.md beside the paper's numbers; then the paper suite (30 starts),
+# the Table 1 microbenchmarks and results/claims.md (docs/reproduction.md).
+# Usage: scripts/reproduce.sh [--all] [OUT_DIR]   (--all also reruns paper_rrt and paper_mbp)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
+all=0
+if [ "${1:-}" = --all ]; then
+  all=1
+  shift
+fi
 out=${1:-"$root/out/reproduction"}
 "$root/scripts/install_deps.sh"
 "$root/scripts/build.sh" "$root/build"
@@ -72,27 +79,45 @@ PY
   echo "printed 27,712.125. The MBP row is consistent (35.61 x 326.90 = 11,640.9)."
 } >"$table.tmp"
 
-# The same defaults from 10 perturbed starts per mode (x, y within 1 m, yaw within 10 deg of
-# the pad's pose; each seed draws its own), so one lucky or unlucky episode is not the result.
-"$bench" suite --scenario "$scenario" --planner peacock --seeds 10 --start-jitter 1.0 \
-  --yaw-jitter 10 --out "$out/suite" >"$out/suite.log"
-{
-  echo
-  echo "## Peacock defaults from 10 perturbed starts per mode"
-  echo
-  echo "\`peacock-bench suite --seeds 10 --start-jitter 1.0 --yaw-jitter 10\` (seeds 0-9)."
-  echo
-  cat "$out/suite/suite.md"
-} >>"$table.tmp"
 mv "$table.tmp" "$table"
 cat "$table"
 
-# --- The paper suite (bench/suites/paper.yaml): every registered exploration planner on the
-# maze, both modes, 10 perturbed starts, as separate processes (docs/suites.md). Resumable:
-# a rerun skips the episodes already complete. Writes table.md, table.csv, the OMPL logs and
-# the plots to "$out/paper" (the lead commits a copy as results/paper/).
-paper_start=$(date +%s)
-"$bench" suite run "$root/bench/suites/paper.yaml" --out "$out/paper" -j 2 --plots >"$out/paper.log"
-echo "paper suite: $(($(date +%s) - paper_start)) s with -j 2; $out/paper/table.md" | tee -a "$out/paper.log"
-printf '%s\n' "$bench suite run $root/bench/suites/paper.yaml --out $out/paper -j 2 --plots" \
-  >"$out/paper/command.txt"
+# --- The paper suite (bench/suites/paper.yaml): Peacock's readings, frontier and mbp on the
+# maze, both modes, 30 perturbed starts, as separate processes (docs/suites.md). Resumable: a
+# rerun skips the episodes already complete. Writes table.md, table.csv, episodes.csv, the OMPL
+# logs and the plots to "$out/paper" (committed as results/paper/).
+run_suite() {  # run_suite NAME: bench/suites/NAME.yaml into $out/NAME, timed
+  local start
+  start=$(date +%s)
+  "$bench" suite run "$root/bench/suites/$1.yaml" --out "$out/$1" -j 2 --plots >"$out/$1.log"
+  echo "$1 suite: $(($(date +%s) - start)) s with -j 2; $out/$1/table.md" | tee -a "$out/$1.log"
+  printf '%s\n' "build/peacock-bench suite run bench/suites/$1.yaml --out results/$1 -j 2 --plots" \
+    >"$out/$1/command.txt"
+}
+run_suite paper
+
+# --- rrt and rrtstar (paper_rrt, 10 starts: about 25 more minutes) and MBP as the paper ran it
+# (paper_mbp, LiDAR at 2.5 m/s: about 12 more) run with --all; otherwise results/claims.md's
+# rows about them are recomputed from the committed results/paper_rrt and results/paper_mbp.
+for suite in paper_rrt paper_mbp; do
+  if [ "$all" = 1 ]; then
+    run_suite "$suite"
+  else
+    mkdir -p "$out/$suite"
+    cp "$root/results/$suite/episodes.csv" "$root/results/$suite/command.txt" \
+      "$root/results/$suite/build.txt" "$out/$suite/"
+    echo "$suite: the committed results/$suite (rerun with --all)"
+  fi
+done
+
+# --- The microbenchmarks the paper's Table 1 claims rest on: precomputation and scoring
+# against the map size (docs/performance.md), 5 repetitions, as Google Benchmark JSON.
+mkdir -p "$out/microbench"
+"$root/build/peacock_microbench" --benchmark_filter='^BM_PeacockPrecompute$|^BM_PeacockScoreVsMapSize/' \
+  --benchmark_repetitions=5 --benchmark_format=json --benchmark_out_format=json \
+  --benchmark_out="$out/microbench/peacock.json" >/dev/null
+
+# --- Every claim re-tested (results/claims.yaml) on what this run made.
+cp "$root/results/claims.yaml" "$out/claims.yaml"
+"$bench" claims "$out/claims.yaml" --out "$out/claims.md"
+echo "claims: $out/claims.md"

@@ -250,6 +250,13 @@ std::vector<BadInputCase> badInputCases() {
       {"SuiteSeedsHuge",
        {"suite", "--scenario", "{S}", "--seeds", "2147483647", "--out", "{O}"},
        "field '--seeds'"},
+      {"ClaimsFileMissing",
+       {"claims", "{D}/no_claims.yaml", "--out", "{D}/claims.md"},
+       "no_claims.yaml"},
+      {"ClaimsOverAFolderWithoutEpisodes",
+       {"claims", "{D}/claims.yaml", "--out", "{D}/claims.md"},
+       "episodes.csv"},
+      {"RankAFolderWithoutEpisodes", {"rank", "{D}", "--out", "{D}/ranking.md"}, "episodes.csv"},
       {"SuiteModeFolderIsAFile",
        {"suite", "--scenario", "{S}", "--modes", "kinematic,dynamic", "--seeds", "1", "--out",
         "{D}/suite_out"},
@@ -284,6 +291,9 @@ TEST(CliContract, EveryBadInputExitsTwoNamingTheFieldAndWritesNothing) {
     writeFile(scenario.dir(), "line.csv", "0,0,2\n0,-5,2\n");
     writeFile(scenario.dir(), "far.csv", "0,0,2\n1e300,0,2\n");
     writeFile(scenario.dir(), "fast.yaml", "speed: 10\n");  // above vehicle.max_speed 5
+    writeFile(scenario.dir(), "claims.yaml",
+              "claims:\n  - id: c\n    source: paper\n    claim: x\n    tests:\n      - {kind: "
+              "never, metric: crashed, a: {results: suite_out, label: peacock}}\n");
     std::filesystem::create_directories(scenario.dir() / "taken" / "trace.csv");
     std::filesystem::create_directories(scenario.dir() / "suite_out");
     writeFile(scenario.dir() / "suite_out", "dynamic", "a file where a folder goes\n");

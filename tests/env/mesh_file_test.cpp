@@ -171,8 +171,8 @@ TEST(MeshFile, CapsAreCheckedBeforeTheTrianglesAreCopied) {
   };
   EXPECT_TRUE(contains(arrayError(" count=\"108\"", ""), "<float_array> on line "));
   EXPECT_TRUE(contains(arrayError(" count=\"108\"", ""), "has no count attribute"));
-  EXPECT_TRUE(contains(arrayError("count=\"108\"", "count=\"107\""),
-                       "says count=\"107\" but holds 108"));
+  EXPECT_TRUE(
+      contains(arrayError("count=\"108\"", "count=\"107\""), "says count=\"107\" but holds 108"));
   EXPECT_TRUE(contains(arrayError("count=\"108\"", "count=\"1x8\""), "not a whole number"));
   EXPECT_NO_THROW(parseMeshBytes(text.str(), "dae"));
   EXPECT_FALSE(supportedMeshExtension("fbx"));

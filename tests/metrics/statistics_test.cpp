@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace peacock::metrics {
 namespace {
@@ -65,6 +66,14 @@ TEST(Statistics, PairedComparisonCountsWinsByDirection) {
   EXPECT_EQ(lower.a_better, 1u);
   EXPECT_EQ(lower.b_better, 2u);
   EXPECT_THROW(pairedComparison({1}, {1, 2}, true), std::invalid_argument);
+}
+
+TEST(Statistics, RanksPutTheBestFirstAndTiesShareTheirMeanRank) {
+  const std::vector<double> ranks = ranksHigherBetter({3.0, 7.0, 3.0, -1.0, 9.0});
+  EXPECT_EQ(ranks, (std::vector<double>{3.5, 2.0, 3.5, 5.0, 1.0}));
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(ranksHigherBetter({-inf, 0.0, inf}), (std::vector<double>{3.0, 2.0, 1.0}));
+  EXPECT_TRUE(ranksHigherBetter({}).empty());
 }
 
 }  // namespace

@@ -2,11 +2,13 @@
 """Plots of a suite's results folder (docs/suites.md), as PNG and SVG in DIR/plots/:
 
   volume_vs_time      mapped volume vs time per planner, mean and min-max band over seeds
-                      (the paper's Fig. 4, last graph), one panel per scenario x mode
+                      (the paper's Fig. 4, last graph), one row per scenario, a column per mode
+  coverage_vs_time    the same as a fraction of each world's observable volume
   map_<scen>_<mode>   top-down view of the final occupied map, coloured by height, with the
                       flight path, one panel per planner (the median-duration seed, named)
-  planning_cpu        planning CPU time per cycle (each episode's median), box plots, log axis
-  outcomes            outcome counts per planner
+  planning_cpu        planning CPU time per cycle (each episode's median), box plots, log axis,
+                      one panel per scenario
+  outcomes            outcome counts per planner and mode, one panel per scenario
 
 Usage: plot_suite.py DIR. `peacock-bench suite report DIR --plots` calls it after writing
 DIR/plots/data/ (each group's median-duration episode and its occupied cells)."""
@@ -79,44 +81,67 @@ def ordered(values):
     return sorted(seen, key=mode_rank) if any(isinstance(v, tuple) for v in seen) else seen
 
 
-def plot_volume(root, episodes):
-    panels = ordered((e["meta"]["scenario"], e["meta"]["mode"]) for e in episodes)
-    fig, axes = plt.subplots(1, len(panels), figsize=(7 * len(panels), 5), squeeze=False)
+def observable(e):
+    return e["record"]["extras"].get("observable_volume_m3") or 0.0
+
+
+def plot_over_time(root, episodes, coverage):
+    """Mapped volume (or coverage) against time: a row per scenario, a column per mode."""
+    scenarios = ordered(e["meta"]["scenario"] for e in episodes)
+    modes = ordered(e["meta"]["mode"] for e in episodes)
+    modes = sorted(modes, key=lambda m: MODE_ORDER.get(m, 2))
+    fig, axes = plt.subplots(len(scenarios), len(modes), figsize=(7 * len(modes),
+                             4.6 * len(scenarios)), squeeze=False)
     planners = ordered(planner_name(e["meta"]) for e in episodes)
-    # tab10 up to ten planners; beyond, tab20, so no two curves share a colour (the paper suite
-    # has eleven).
+    # tab10 up to ten planners; beyond, tab20, so no two curves share a colour.
     palette, size = (plt.cm.tab10, 10) if len(planners) <= 10 else (plt.cm.tab20, 20)
     colours = {p: palette(i % size) for i, p in enumerate(planners)}
-    for ax, (scenario, mode) in zip(axes[0], panels):
-        for p in planners:
-            runs = [e for e in episodes if e["has_metrics"] and planner_name(e["meta"]) == p
-                    and e["meta"]["scenario"] == scenario and e["meta"]["mode"] == mode]
-            runs = [e for e in runs if len(e["volume"])]
-            if not runs:
+    for row, scenario in enumerate(scenarios):
+        for col, mode in enumerate(modes):
+            ax = axes[row][col]
+            drawn = False
+            for p in planners:
+                runs = [e for e in episodes if e["has_metrics"] and planner_name(e["meta"]) == p
+                        and e["meta"]["scenario"] == scenario and e["meta"]["mode"] == mode]
+                runs = [e for e in runs if len(e["volume"]) and (not coverage or observable(e) > 0)]
+                if not runs:
+                    continue
+                end = max(e["volume"][-1, 0] for e in runs)
+                grid = np.linspace(0.0, end, 400)
+                # An episode that ended keeps its final value (np.interp holds the last one).
+                curves = np.array([np.interp(grid, e["volume"][:, 0], e["volume"][:, 1]) /
+                                   (observable(e) if coverage else 1.0) for e in runs])
+                ax.plot(grid, curves.mean(axis=0), color=colours[p], label=f"{p} (n={len(runs)})")
+                ax.fill_between(grid, curves.min(axis=0), curves.max(axis=0), color=colours[p],
+                                alpha=0.15, linewidth=0)
+                drawn = True
+            if not drawn:
+                ax.axis("off")
                 continue
-            end = max(e["volume"][-1, 0] for e in runs)
-            grid = np.linspace(0.0, end, 400)
-            # An episode that ended keeps its final volume (np.interp holds the last value).
-            curves = np.array([np.interp(grid, e["volume"][:, 0], e["volume"][:, 1]) for e in runs])
-            ax.plot(grid, curves.mean(axis=0), color=colours[p], label=f"{p} (n={len(runs)})")
-            ax.fill_between(grid, curves.min(axis=0), curves.max(axis=0), color=colours[p],
-                            alpha=0.15, linewidth=0)
-        if scenario.startswith("paper_maze") or scenario == "maze":
-            ax.plot(*PAPER_OURS, marker="*", markersize=14, color="black", linestyle="none",
-                    label="Ours, paper Table 3 (published)")
-        ax.set_title(f"{scenario}, {mode} mode")
-        ax.set_xlabel("episode time (s)")
-        ax.set_ylabel("mapped volume in map bounds (m³)")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8, loc="lower right")
-    fig.suptitle("Mapped volume vs time: mean over seeds, band = min to max "
-                 "(an ended episode keeps its final volume)", fontsize=10)
-    save(fig, root, "volume_vs_time")
+            if not coverage and (scenario.startswith("paper_maze") or scenario == "maze"):
+                ax.plot(*PAPER_OURS, marker="*", markersize=14, color="black", linestyle="none",
+                        label="Ours, paper Table 3 (published)")
+            if coverage:
+                for level in (0.5, 0.9):
+                    ax.axhline(level, color="grey", linewidth=0.6, linestyle=":")
+                ax.set_ylim(0.0, 1.02)
+            ax.set_title(f"{scenario}, {mode} mode")
+            ax.set_xlabel("episode time (s)")
+            ax.set_ylabel("coverage of the observable volume" if coverage
+                          else "mapped volume in map bounds (m³)")
+            ax.grid(True, alpha=0.3)
+            ax.legend(fontsize=8, loc="lower right")
+    what = "Coverage" if coverage else "Mapped volume"
+    fig.suptitle(f"{what} vs time: mean over seeds, band = min to max "
+                 "(an ended episode keeps its final value)", fontsize=10)
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.25 / (4.6 * len(scenarios))))
+    save(fig, root, "coverage_vs_time" if coverage else "volume_vs_time")
 
 
-def height_map(cells):
+def height_map(cells, ceiling=np.inf):
     """Top-down raster of occupied leaves (x, y, z, size): per column the top of the highest
-    occupied cell; columns whose only occupied cells are the ground layer are left blank."""
+    occupied cell below the ceiling; columns whose only occupied cells are the ground layer (or
+    the ceiling: a mapped roof would hide every room) are left blank."""
     res = cells[:, 3].min()
     lo = cells[:, :2].min(axis=0) - cells[:, 3].max() / 2
     hi = cells[:, :2].max(axis=0) + cells[:, 3].max() / 2
@@ -124,7 +149,7 @@ def height_map(cells):
     top = np.full((shape[1], shape[0]), np.nan)
     ground = cells[:, 2].min() + res
     for x, y, z, size in cells:
-        if z + size / 2 <= ground:
+        if z + size / 2 <= ground or z - size / 2 >= ceiling:
             continue
         i0, j0 = np.floor(([x, y] - size / 2 - lo) / res + 1e-6).astype(int)
         n = max(1, int(round(size / res)))
@@ -145,6 +170,17 @@ def map_bounds_xy(record):
     return lo[0], hi[0], lo[1], hi[1]
 
 
+def flight_ceiling(record):
+    """The highest z of the scenario's flight volume (the vehicle never flies above it, so a
+    cell that starts there is a roof or ceiling), or +inf when not recorded."""
+    text = record.get("scenario", {}).get("resolved_yaml", "")
+    found = re.search(r"^flight_volume: (.*)$", text, re.M)
+    if not found:
+        return np.inf
+    tops = [float(group.split(",")[2]) for group in re.findall(r"max: \[([^\]]*)\]", found.group(1))]
+    return max(tops) if tops else np.inf
+
+
 def plot_maps(root, episodes):
     index_file = root / "plots" / "data" / "median_episodes.csv"
     if not index_file.exists():
@@ -154,90 +190,122 @@ def plot_maps(root, episodes):
         chosen = [r for r in rows if r["scenario"] == scenario and r["mode"] == mode]
         cols = min(2, len(chosen))
         nrows = (len(chosen) + cols - 1) // cols
-        fig, axes = plt.subplots(nrows, cols, figsize=(6.5 * cols, 6 * nrows), squeeze=False)
         cells = [np.loadtxt(root / "plots" / "data" / r["map_file"], delimiter=",",
                             skiprows=1, ndmin=2) for r in chosen]
-        zmax = max((c[:, 2].max() + c[:, 3].max() / 2 for c in cells if len(c)), default=1.0)
+        records = {str(e["dir"].name): e["record"] for e in episodes}
+        ceiling = min((flight_ceiling(records.get(r["episode"], {})) for r in chosen),
+                      default=np.inf)
+        # One extent for every panel, so the panels compare: the scenario's map bounds (the
+        # same for both modes), else the union of the maps.
+        spans = [map_bounds_xy(records.get(r["episode"], {})) for r in chosen]
+        if not spans or None in spans:
+            spans = [height_map(c, ceiling)[1] for c in cells if len(c)]
+        box = ((min(e[0] for e in spans), max(e[1] for e in spans),
+                min(e[2] for e in spans), max(e[3] for e in spans)) if spans else None)
+        # Panels shaped like the world (a 90 x 23 m tunnel is not a square page).
+        aspect = (box[3] - box[2]) / max(box[1] - box[0], 1e-9) if box else 1.0
+        panel_w = 6.5 if aspect <= 1.5 else 6.5 / aspect * 1.5
+        panel_h = 0.8 * min(max(panel_w * aspect, 2.2), 9.0) + 1.0  # the colour bar takes width
+        fig, axes = plt.subplots(nrows, cols, figsize=(panel_w * cols + 1.5, panel_h * nrows + 0.8),
+                                 squeeze=False)
+        below = [c[c[:, 2] - c[:, 3] / 2 < ceiling] for c in cells if len(c)]
+        zmax = max(((b[:, 2] + b[:, 3] / 2).max() for b in below if len(b)), default=1.0)
+        handles = None
+        image = None
         for ax, r, c in zip(axes.flat, chosen, cells):
             if len(c):
-                top, extent = height_map(c)
+                top, extent = height_map(c, ceiling)
                 image = ax.imshow(top, origin="lower", extent=extent, cmap="viridis", vmin=0.0,
                                   vmax=zmax, interpolation="nearest")
             trace = np.loadtxt(root / "episodes" / r["episode"] / "trace.csv", delimiter=",",
                                skiprows=1, ndmin=2)
             if len(trace):
                 ax.plot(trace[:, 1], trace[:, 2], color="red", linewidth=1.2, label="flight path")
-                ax.plot(trace[0, 1], trace[0, 2], "o", color="red", markersize=5, label="start")
+                ax.plot(trace[0, 1], trace[0, 2], "o", color="red", markersize=5,
+                        markeredgecolor="white", label="start")
+                handles = ax.get_legend_handles_labels()
             ax.set_aspect("equal")
             ax.set_title(f"{r['planner']} {r['variant']}\nseed {r['seed']} "
                          f"(median duration, {float(r['duration_s']):.1f} s)", fontsize=10)
             ax.set_xlabel("x (m)")
             ax.set_ylabel("y (m)")
-            ax.legend(fontsize=8, loc="upper right")
-        # One extent for every panel, so the panels compare: the scenario's map bounds (the
-        # same for both modes), else the union of the maps (a map that covers a corner only
-        # gave squashed panels and a clipped colour-bar label).
-        records = {str(e["dir"].name): e["record"] for e in episodes}
-        spans = [map_bounds_xy(records.get(r["episode"], {})) for r in chosen]
-        if not spans or None in spans:
-            spans = [height_map(c)[1] for c in cells if len(c)]
-        if spans:
-            for ax in list(axes.flat)[:len(chosen)]:
-                ax.set_xlim(min(e[0] for e in spans), max(e[1] for e in spans))
-                ax.set_ylim(min(e[2] for e in spans), max(e[3] for e in spans))
+            if box:
+                ax.set_xlim(box[0], box[1])
+                ax.set_ylim(box[2], box[3])
+        # One legend for the figure, below the panels, so it covers no start marker.
+        if handles:
+            fig.legend(*handles, loc="lower center", ncol=2, fontsize=8, frameon=False)
         for ax in list(axes.flat)[len(chosen):]:
             ax.axis("off")
-        if any(len(c) for c in cells):
+        if image is not None:
             bar = fig.colorbar(image, ax=axes, shrink=0.6)
             bar.set_label("top of the highest occupied cell in the column, z (m)")
+        roof = ("" if not np.isfinite(ceiling) else
+                f"; cells from the flight volume's top, z = {ceiling:g} m, up are left out")
         fig.suptitle(f"Final occupied map, top-down, {scenario}, {mode} mode\n"
-                     "(white: no occupied cell above the ground layer)", fontsize=11)
+                     f"(white: no occupied cell above the ground layer{roof})", fontsize=11)
         save(fig, root, f"map_{scenario}_{mode}")
 
 
 def plot_cpu(root, episodes):
-    groups = ordered((planner_name(e["meta"]), e["meta"]["mode"]) for e in episodes)
-    data, labels = [], []
-    for p, mode in groups:
-        values = [e["timing"]["planning_cpu_ms"]["p50"] for e in episodes if e["has_metrics"]
-                  and planner_name(e["meta"]) == p and e["meta"]["mode"] == mode]
-        values = [v for v in values if v and v > 0]
-        if values:
-            data.append(values)
-            labels.append(f"{p}\n{mode}")
-    if not data:
+    scenarios = ordered(e["meta"]["scenario"] for e in episodes)
+    panels = []
+    for scenario in scenarios:
+        here = [e for e in episodes if e["meta"]["scenario"] == scenario and e["has_metrics"]]
+        data, labels = [], []
+        for p, mode in ordered((planner_name(e["meta"]), e["meta"]["mode"]) for e in here):
+            values = [e["timing"]["planning_cpu_ms"]["p50"] for e in here
+                      if planner_name(e["meta"]) == p and e["meta"]["mode"] == mode]
+            values = [v for v in values if v and v > 0]
+            if values:
+                data.append(values)
+                labels.append(f"{p}\n{mode}")
+        if data:
+            panels.append((scenario, data, labels))
+    if not panels:
         return
-    fig, ax = plt.subplots(figsize=(max(6, 1.3 * len(data)), 5))
-    ax.boxplot(data, labels=labels)
-    ax.set_yscale("log")
-    # Plain numbers (0.5, 2, 10) rather than 5x10^-1 on the log axis.
-    ax.yaxis.set_major_locator(matplotlib.ticker.LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
-    ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
-    ax.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
-    ax.set_ylabel("planning CPU per cycle, episode median (ms, log scale)")
-    ax.set_title("Planning CPU time per cycle (one value per episode: its median cycle)")
-    ax.grid(True, axis="y", alpha=0.3, which="both")
-    plt.setp(ax.get_xticklabels(), rotation=30, ha="right", fontsize=8)
+    width = max(6, 1.3 * max(len(d) for _, d, _ in panels))
+    fig, axes = plt.subplots(len(panels), 1, figsize=(width, 5 * len(panels)), squeeze=False)
+    for ax, (scenario, data, labels) in zip(axes[:, 0], panels):
+        ax.boxplot(data, labels=labels)
+        ax.set_yscale("log")
+        # Plain numbers (0.5, 2, 10) rather than 5x10^-1 on the log axis.
+        ax.yaxis.set_major_locator(matplotlib.ticker.LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+        ax.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
+        ax.yaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
+        ax.set_ylabel("planning CPU per cycle,\nepisode median (ms, log scale)")
+        ax.set_title(f"{scenario}: planning CPU time per cycle (one value per episode: its "
+                     "median cycle)", fontsize=10)
+        ax.grid(True, axis="y", alpha=0.3, which="both")
+        plt.setp(ax.get_xticklabels(), rotation=30, ha="right", fontsize=8)
+    fig.tight_layout()
     save(fig, root, "planning_cpu")
 
 
 def plot_outcomes(root, episodes):
-    groups = ordered((planner_name(e["meta"]), e["meta"]["mode"]) for e in episodes)
+    scenarios = ordered(e["meta"]["scenario"] for e in episodes)
     statuses = [s for s in OUTCOME_COLOURS if any(e["record"]["status"] == s for e in episodes)]
-    fig, ax = plt.subplots(figsize=(8, 0.5 * len(groups) + 1.5))
-    left = np.zeros(len(groups))
-    for s in statuses:
-        counts = np.array([sum(1 for e in episodes if planner_name(e["meta"]) == p
-                               and e["meta"]["mode"] == m and e["record"]["status"] == s)
-                           for p, m in groups])
-        ax.barh(range(len(groups)), counts, left=left, color=OUTCOME_COLOURS[s], label=s)
-        left += counts
-    ax.set_yticks(range(len(groups)), [f"{p}, {m}" for p, m in groups], fontsize=8)
-    ax.invert_yaxis()
-    ax.set_xlabel("episodes")
-    ax.set_title("Outcomes per planner and mode")
-    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    ax.xaxis.get_major_locator().set_params(integer=True)
+    groups = {sc: ordered((planner_name(e["meta"]), e["meta"]["mode"]) for e in episodes
+                          if e["meta"]["scenario"] == sc) for sc in scenarios}
+    heights = [0.45 * len(groups[sc]) + 1.0 for sc in scenarios]
+    fig, axes = plt.subplots(len(scenarios), 1, figsize=(8.5, sum(heights) + 0.5), squeeze=False,
+                             gridspec_kw={"height_ratios": heights})
+    for ax, scenario in zip(axes[:, 0], scenarios):
+        rows = groups[scenario]
+        left = np.zeros(len(rows))
+        for s in statuses:
+            counts = np.array([sum(1 for e in episodes if e["meta"]["scenario"] == scenario
+                                   and planner_name(e["meta"]) == p and e["meta"]["mode"] == m
+                                   and e["record"]["status"] == s) for p, m in rows])
+            ax.barh(range(len(rows)), counts, left=left, color=OUTCOME_COLOURS[s], label=s)
+            left += counts
+        ax.set_yticks(range(len(rows)), [f"{p}, {m}" for p, m in rows], fontsize=8)
+        ax.invert_yaxis()
+        ax.set_title(f"{scenario}: outcomes per planner and mode", fontsize=10)
+        ax.xaxis.get_major_locator().set_params(integer=True)
+    axes[-1, 0].set_xlabel("episodes")
+    axes[0, 0].legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    fig.tight_layout()
     save(fig, root, "outcomes")
 
 
@@ -248,7 +316,8 @@ def main():
     episodes = read_episodes(root)
     if not episodes:
         sys.exit(f"plot_suite.py: no episodes under {root / 'episodes'}")
-    plot_volume(root, episodes)
+    plot_over_time(root, episodes, coverage=False)
+    plot_over_time(root, episodes, coverage=True)
     plot_maps(root, episodes)
     plot_cpu(root, episodes)
     plot_outcomes(root, episodes)

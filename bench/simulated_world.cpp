@@ -66,8 +66,7 @@ SimulatedWorld loadSimulatedWorld(const env::Scenario& scenario) {
                             "shell's outside)");
     }
   }
-  sim.true_free_volume_m3 =
-      env::trueFreeVolume(sim.world, scenario.map_bounds, scenario.map.resolution);
+  sim.true_free_volume_m3 = env::trueFreeVolume(solid, scenario.map_bounds, cell);
 
   // The goal must be reachable: flood the flight volume (without one, the box around the map
   // bounds and the goal) from the hover point. A goal behind walls would only ever give

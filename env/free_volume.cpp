@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -53,8 +54,8 @@ PreparedShape prepare(const Shape& shape, double open_surface_band) {
         prepared.bounds.max = Eigen::Vector3d::Constant(kInfinity);
         return prepared;
       }
-      const double band = shape.mesh->closed ? 0.0 : std::max(0.0, open_surface_band);
-      half = 0.5 * (shape.mesh->max - shape.mesh->min) + Eigen::Vector3d::Constant(band);
+      half = 0.5 * (shape.mesh->max - shape.mesh->min) +
+             Eigen::Vector3d::Constant(prepared.mesh->band());
       local_centre = 0.5 * (shape.mesh->max + shape.mesh->min);
       break;
     }
@@ -114,7 +115,8 @@ Axis makeAxis(double lo, double hi, double cell) {
 
 }  // namespace
 
-ShapeContainment::ShapeContainment(const World& world, double open_surface_band) {
+ShapeContainment::ShapeContainment(const World& world, double open_surface_band)
+    : open_surface_band_(open_surface_band) {
   shapes_.reserve(world.shapes.size());
   for (const Shape& shape : world.shapes) shapes_.push_back(prepare(shape, open_surface_band));
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
@@ -130,74 +132,58 @@ ShapeContainment::ShapeContainment(const World& world, double open_surface_band)
     hi = hi.cwiseMax(shapes_[i].bounds.max.head<2>());
   }
   if (bounded.empty()) return;
-  constexpr double kMaxBins = 64.0;
-  bin_origin_ = lo;
-  bin_size_ = std::max((hi - lo).maxCoeff() / kMaxBins, 1e-6);
-  const auto count = [&](double extent) {
-    return static_cast<std::size_t>(std::clamp(std::ceil(extent / bin_size_), 1.0, kMaxBins));
-  };
-  bins_x_ = count(hi.x() - lo.x());
-  bins_y_ = count(hi.y() - lo.y());
-  // Two passes (count, then fill) give each bin its shapes in index order.
-  std::vector<std::size_t> per_bin(bins_x_ * bins_y_ + 1, 0);
-  const auto forEachBin = [&](const Prepared& s, auto&& f) {
-    const std::size_t x0 = binOf(s.bounds.min.x(), bin_origin_.x(), bins_x_);
-    const std::size_t x1 = binOf(s.bounds.max.x(), bin_origin_.x(), bins_x_);
-    const std::size_t y0 = binOf(s.bounds.min.y(), bin_origin_.y(), bins_y_);
-    const std::size_t y1 = binOf(s.bounds.max.y(), bin_origin_.y(), bins_y_);
-    for (std::size_t y = y0; y <= y1; ++y)
-      for (std::size_t x = x0; x <= x1; ++x) f(y * bins_x_ + x);
-  };
+  std::vector<XyBins::Item> items;
+  items.reserve(bounded.size());
   for (const std::size_t i : bounded)
-    forEachBin(shapes_[i], [&](std::size_t b) { ++per_bin[b + 1]; });
-  for (std::size_t b = 1; b < per_bin.size(); ++b) per_bin[b] += per_bin[b - 1];
-  bin_start_ = per_bin;
-  bin_shapes_.resize(per_bin.back());
-  for (const std::size_t i : bounded) {
-    forEachBin(shapes_[i], [&](std::size_t b) { bin_shapes_[per_bin[b]++] = i; });
-  }
-}
-
-std::size_t ShapeContainment::binOf(double v, double origin, std::size_t count) const {
-  const double f = std::floor((v - origin) / bin_size_);
-  if (!(f > 0.0)) return 0;
-  return std::min(static_cast<std::size_t>(std::min(f, 1e9)), count - 1);
+    items.push_back({shapes_[i].bounds.min.head<2>(), shapes_[i].bounds.max.head<2>(), i});
+  bins_ = XyBins(lo, hi - lo, 64.0, items);
 }
 
 bool ShapeContainment::contains(const Eigen::Vector3d& p) const {
   for (const std::size_t i : unbounded_) {
     if (insidePrepared(shapes_[i], p)) return true;
   }
-  if (bins_x_ == 0) return false;
+  if (bins_.empty()) return false;
   // Outside the bounded shapes' common x-y bounds no bounded shape holds p; inside, p's bin
-  // lists every shape whose bounds hold p (binOf is monotonic, so p's bin lies in the range
-  // of bins its bounds span).
-  if (!(p.x() >= bin_origin_.x() && p.y() >= bin_origin_.y())) return false;
-  const std::size_t b =
-      binOf(p.y(), bin_origin_.y(), bins_y_) * bins_x_ + binOf(p.x(), bin_origin_.x(), bins_x_);
-  for (std::size_t k = bin_start_[b]; k < bin_start_[b + 1]; ++k) {
-    if (insidePrepared(shapes_[bin_shapes_[k]], p)) return true;
-  }
+  // lists every shape whose bounds hold p.
+  if (!(p.x() >= bins_.origin().x() && p.y() >= bins_.origin().y())) return false;
+  for (const std::size_t i : bins_.at(p.head<2>()))
+    if (insidePrepared(shapes_[i], p)) return true;
   return false;
 }
 
+// Every shape tested, no bins: the reference ShapeContainment's bins are tested against.
 bool pointInsideAnyShape(const World& world, const Eigen::Vector3d& p) {
   for (const Shape& shape : world.shapes)
     if (insidePrepared(prepare(shape, 0.0), p)) return true;
   return false;
 }
 
-double trueFreeVolume(const World& world, const Aabb& bounds, double cell) {
+namespace {
+
+void checkFreeVolumeArguments(const Aabb& bounds, double cell) {
   if (!std::isfinite(cell) || cell <= 0.0)
     throw InputError("", 0, "cell",
                      "expected a free-volume cell size > 0, got " + std::to_string(cell));
   if (!bounds.min.allFinite() || !bounds.max.allFinite() || !bounds.valid())
     throw InputError("", 0, "bounds", "expected finite bounds with max > min on every axis");
+}
 
-  std::vector<PreparedShape> shapes;
-  shapes.reserve(world.shapes.size());
-  for (const Shape& shape : world.shapes) shapes.push_back(prepare(shape, 0.5 * cell));
+}  // namespace
 
+double trueFreeVolume(const World& world, const Aabb& bounds, double cell) {
+  checkFreeVolumeArguments(bounds, cell);
+  return trueFreeVolume(ShapeContainment(world, 0.5 * cell), bounds, cell);
+}
+
+double trueFreeVolume(const ShapeContainment& solid, const Aabb& bounds, double cell) {
+  checkFreeVolumeArguments(bounds, cell);
+  // An open surface counts in the cells whose centre lies within half a cell of it, so the
+  // containment must have been built with that band (as the world overload builds it).
+  if (solid.openSurfaceBand() != 0.5 * cell)
+    throw std::invalid_argument(
+        "trueFreeVolume: the containment's open-surface band is not cell / 2");
+  const std::vector<PreparedShape>& shapes = solid.shapes();
   const std::array<Axis, 3> axes = {makeAxis(bounds.min.x(), bounds.max.x(), cell),
                                     makeAxis(bounds.min.y(), bounds.max.y(), cell),
                                     makeAxis(bounds.min.z(), bounds.max.z(), cell)};

@@ -8,12 +8,15 @@
 #include "env/aabb.hpp"
 #include "env/mesh_containment.hpp"
 #include "env/world.hpp"
+#include "env/xy_bins.hpp"
 
 namespace peacock::env {
 
 /// True when p lies inside or on the boundary of any collision shape of the world
 /// (analytic closed tests: box, cylinder, sphere; a plane is the halfspace behind its normal;
 /// a mesh by env/mesh_containment.hpp, an open one as a surface of no volume).
+/// Tests every shape (no bins; a mesh's triangle grid is built on every call): the reference
+/// for ShapeContainment, and for one-off checks.
 bool pointInsideAnyShape(const World& world, const Eigen::Vector3d& p);
 
 /// The same test for many points: each shape's inverse pose and world bounds are prepared
@@ -27,6 +30,7 @@ class ShapeContainment {
   /// flood on cells of edge c passes band c / 2 so it cannot step through the surface).
   explicit ShapeContainment(const World& world, double open_surface_band = 0.0);
   bool contains(const Eigen::Vector3d& p) const;
+  double openSurfaceBand() const { return open_surface_band_; }
 
   struct Prepared {
     const Shape* shape = nullptr;
@@ -35,20 +39,15 @@ class ShapeContainment {
     std::shared_ptr<const MeshContainment> mesh;  // meshes only
   };
 
+  /// Every shape, prepared, in the world's order.
+  const std::vector<Prepared>& shapes() const { return shapes_; }
+
  private:
+  double open_surface_band_ = 0.0;
   std::vector<Prepared> shapes_;
   std::vector<std::size_t> unbounded_;  // planes: tested for every point
-  // The bins over the bounded shapes' common x-y bounds, row-major (x fastest); bin b lists
-  // bin_shapes_[bin_start_[b] .. bin_start_[b + 1]).
-  Eigen::Vector2d bin_origin_ = Eigen::Vector2d::Zero();
-  double bin_size_ = 1.0;
-  std::size_t bins_x_ = 0;
-  std::size_t bins_y_ = 0;
-  std::vector<std::size_t> bin_start_;
-  std::vector<std::size_t> bin_shapes_;
-
-  // The bin of coordinate v along one axis, clamped to [0, count - 1]; monotonic in v.
-  std::size_t binOf(double v, double origin, std::size_t count) const;
+  // The bounded shapes by their x-y bounds (over the bounds they span together).
+  XyBins bins_;
 };
 
 /// The true free volume (m^3) inside `bounds`, the reference for the coverage metric: the
@@ -60,5 +59,9 @@ class ShapeContainment {
 /// Throws InputError (field "bounds" or "cell") for invalid bounds or a cell that is not
 /// finite and > 0.
 double trueFreeVolume(const World& world, const Aabb& bounds, double cell);
+/// The same over a containment already built from the world with open_surface_band = cell / 2
+/// (what an episode builds for its start and flood checks), so its meshes' grids are not built
+/// twice; std::invalid_argument for a containment of another band.
+double trueFreeVolume(const ShapeContainment& solid, const Aabb& bounds, double cell);
 
 }  // namespace peacock::env

@@ -73,49 +73,23 @@ bool onVerticalTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 MeshContainment::MeshContainment(std::shared_ptr<const TriangleMesh> mesh, double open_surface_band)
     : mesh_(std::move(mesh)), band_(mesh_->closed ? 0.0 : std::max(0.0, open_surface_band)) {
   const TriangleMesh& m = *mesh_;
-  constexpr double kMaxBins = 128.0;
-  origin_ = m.min.head<2>() - Eigen::Vector2d::Constant(band_);
-  const Eigen::Vector2d extent = (m.max.head<2>() - m.min.head<2>()).array() + 2.0 * band_;
-  bin_size_ = std::max(extent.maxCoeff() / kMaxBins, 1e-6);
-  const auto count = [&](double e) {
-    return static_cast<std::size_t>(std::clamp(std::ceil(e / bin_size_), 1.0, kMaxBins));
-  };
-  bins_x_ = count(extent.x());
-  bins_y_ = count(extent.y());
-  const auto forEachBin = [&](const Eigen::Vector3i& t, auto&& f) {
+  std::vector<XyBins::Item> items;
+  items.reserve(m.triangles.size());
+  for (std::size_t i = 0; i < m.triangles.size(); ++i) {
+    const Eigen::Vector3i& t = m.triangles[i];
     const Eigen::Vector3d& a = m.vertices[static_cast<std::size_t>(t.x())];
     const Eigen::Vector3d& b = m.vertices[static_cast<std::size_t>(t.y())];
     const Eigen::Vector3d& c = m.vertices[static_cast<std::size_t>(t.z())];
-    const Eigen::Vector3d lo = a.cwiseMin(b).cwiseMin(c).array() - band_;
-    const Eigen::Vector3d hi = a.cwiseMax(b).cwiseMax(c).array() + band_;
-    const std::size_t x0 = binOf(lo.x(), origin_.x(), bins_x_);
-    const std::size_t x1 = binOf(hi.x(), origin_.x(), bins_x_);
-    const std::size_t y0 = binOf(lo.y(), origin_.y(), bins_y_);
-    const std::size_t y1 = binOf(hi.y(), origin_.y(), bins_y_);
-    for (std::size_t y = y0; y <= y1; ++y)
-      for (std::size_t x = x0; x <= x1; ++x) f(y * bins_x_ + x);
-  };
-  std::vector<std::size_t> per_bin(bins_x_ * bins_y_ + 1, 0);
-  for (const Eigen::Vector3i& t : m.triangles)
-    forEachBin(t, [&](std::size_t b) { ++per_bin[b + 1]; });
-  for (std::size_t b = 1; b < per_bin.size(); ++b) per_bin[b] += per_bin[b - 1];
-  bin_start_ = per_bin;
-  bin_triangles_.resize(per_bin.back());
-  for (std::size_t i = 0; i < m.triangles.size(); ++i)
-    forEachBin(m.triangles[i], [&](std::size_t b) { bin_triangles_[per_bin[b]++] = i; });
-}
-
-std::size_t MeshContainment::binOf(double v, double origin, std::size_t count) const {
-  const double f = std::floor((v - origin) / bin_size_);
-  if (!(f > 0.0)) return 0;
-  return std::min(static_cast<std::size_t>(std::min(f, 1e9)), count - 1);
+    items.push_back({a.cwiseMin(b).cwiseMin(c).head<2>().array() - band_,
+                     a.cwiseMax(b).cwiseMax(c).head<2>().array() + band_, i});
+  }
+  bins_ = XyBins(m.min.head<2>() - Eigen::Vector2d::Constant(band_),
+                 (m.max.head<2>() - m.min.head<2>()).array() + 2.0 * band_, 128.0, items);
 }
 
 template <typename F>
 void MeshContainment::forEachInBin(const Eigen::Vector3d& local, F&& f) const {
-  const std::size_t b =
-      binOf(local.y(), origin_.y(), bins_y_) * bins_x_ + binOf(local.x(), origin_.x(), bins_x_);
-  for (std::size_t k = bin_start_[b]; k < bin_start_[b + 1]; ++k) f(bin_triangles_[k]);
+  for (const std::size_t i : bins_.at(local.head<2>())) f(i);
 }
 
 MeshContainment::Side MeshContainment::sideOf(const Eigen::Vector3d& p) const {

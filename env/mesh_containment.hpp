@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "env/triangle_mesh.hpp"
+#include "env/xy_bins.hpp"
 
 namespace peacock::env {
 
@@ -22,11 +23,13 @@ namespace peacock::env {
 /// of the bits of the vertices and the point. A point exactly on a triangle (in its plane to the
 /// last bit, as cell centres on an axis-aligned face are) is on the surface: solid, as the
 /// primitives' closed tests count their boundary. Triangles are found through a
-/// grid of at most 128 x 128 bins over the mesh's x-y bounds.
+/// grid of at most 128 x 128 bins over the mesh's x-y bounds (XyBins).
 class MeshContainment {
  public:
   MeshContainment(std::shared_ptr<const TriangleMesh> mesh, double open_surface_band);
   bool contains(const Eigen::Vector3d& local) const;
+  /// The band an open surface is thickened by (0 for a closed mesh).
+  double band() const { return band_; }
   /// Whether every point outside the mesh's bounds is solid (a cave shell).
   bool unbounded() const { return mesh_->solidOutside(); }
   /// Distance from a point to the nearest triangle within `limit` (limit + 1 when none is).
@@ -35,17 +38,12 @@ class MeshContainment {
  private:
   enum class Side { outside, inside, on_surface };
   Side sideOf(const Eigen::Vector3d& local) const;  // by the parity of the +z ray's crossings
-  std::size_t binOf(double v, double origin, std::size_t count) const;
   template <typename F>
   void forEachInBin(const Eigen::Vector3d& local, F&& f) const;
 
   std::shared_ptr<const TriangleMesh> mesh_;
   double band_ = 0.0;
-  Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
-  double bin_size_ = 1.0;
-  std::size_t bins_x_ = 1, bins_y_ = 1;
-  std::vector<std::size_t> bin_start_;
-  std::vector<std::size_t> bin_triangles_;
+  XyBins bins_;  // the triangles by their x-y boxes widened by the band
 };
 
 }  // namespace peacock::env

@@ -209,7 +209,9 @@ void checkColladaArrayCounts(std::string_view bytes) {
   }
 }
 
-void checkOptions(const MeshOptions& options) {
+}  // namespace
+
+void checkMeshOptions(const MeshOptions& options) {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(options.scale[i]) || options.scale[i] <= 0.0)
       throw MeshFileError("expected every <scale> component finite and > 0, got " +
@@ -218,8 +220,6 @@ void checkOptions(const MeshOptions& options) {
   }
 }
 
-}  // namespace
-
 bool supportedMeshExtension(std::string_view extension) {
   const std::string e = lower(extension);
   return e == "stl" || e == "obj" || e == "dae";
@@ -227,7 +227,7 @@ bool supportedMeshExtension(std::string_view extension) {
 
 TriangleMesh parseMeshBytes(std::string_view bytes, std::string_view extension,
                             const MeshOptions& options) {
-  checkOptions(options);
+  checkMeshOptions(options);
   if (!supportedMeshExtension(extension))
     throw MeshFileError("unsupported mesh format '" + std::string(extension) +
                         "' (supported: .stl, .obj, .dae)");

@@ -45,6 +45,10 @@ bool supportedMeshExtension(std::string_view extension);
 /// submesh, a bad scale, or no triangle left.
 TriangleMesh loadMeshFile(const std::filesystem::path& file, const MeshOptions& options = {});
 
+/// MeshFileError unless every <scale> component is finite and > 0 (what loadMeshFile checks
+/// first; a loader calls it itself to point the error at <scale>).
+void checkMeshOptions(const MeshOptions& options);
+
 /// The same from bytes already in memory; extension ("stl", "obj", "dae") names the format.
 TriangleMesh parseMeshBytes(std::string_view bytes, std::string_view extension,
                             const MeshOptions& options = {});

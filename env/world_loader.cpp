@@ -260,11 +260,15 @@ void readMesh(const sdf::Geometry& geometry, const sdf::ElementPtr& geometry_ele
   options.submesh = mesh.Submesh();
   options.center_submesh = mesh.CenterSubmesh();
   try {
+    checkMeshOptions(options);
+  } catch (const MeshFileError& e) {
+    fail(childContext(geometry_element, "mesh", "scale", context),
+         "mesh file '" + file.string() + "': " + e.what());
+  }
+  try {
     shape.mesh = std::make_shared<const TriangleMesh>(loadMeshFile(file, options));
   } catch (const MeshFileError& e) {
-    const bool scale_error = std::string_view(e.what()).starts_with("expected every <scale>");
-    fail(scale_error ? childContext(geometry_element, "mesh", "scale", context) : where,
-         "mesh file '" + file.string() + "': " + e.what());
+    fail(where, "mesh file '" + file.string() + "': " + e.what());
   }
   state.mesh_triangles += shape.mesh->triangles.size();
   if (state.mesh_triangles > kMaxWorldMeshTriangles)

@@ -166,5 +166,15 @@ TEST(ShapeContainment, AgreesWithTestingEveryShape) {
   }
 }
 
+// An episode computes the free volume from the containment it already built for its checks;
+// that gives the world overload's volume exactly, and a containment of another band is refused.
+TEST(FreeVolume, FromAPreparedContainmentEqualsFromTheWorld) {
+  const World maze = loadWorld(PEACOCK_SOURCE_DIR "/env/worlds/peacock_maze.world", {});
+  const Aabb map = Aabb{{-45, -45, 0}, {45, 45, 8}};
+  EXPECT_EQ(trueFreeVolume(ShapeContainment(maze, 0.25), map, 0.5), kMazeFreeVolume);
+  EXPECT_THROW(trueFreeVolume(ShapeContainment(maze, 0.0), map, 0.5), std::invalid_argument);
+  EXPECT_THROW(trueFreeVolume(ShapeContainment(maze, 0.25), map, 0.0), InputError);
+}
+
 }  // namespace
 }  // namespace peacock::env

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The host emulation test (docs/determinism.md): on one machine, stands in for hosts with other
-# CPUs. It runs bench/suites/host_emulation.yaml as this host runs it, then again with Embree's
+# CPUs. It runs bench/suites/host_emulation.yaml (the maze, every planner) and
+# host_emulation_mesh.yaml (a COLLADA mesh world) as this host runs them, then again with Embree's
 # kernels forced to each ISA this CPU has (PEACOCK_EMBREE_ISA), with glibc's libm variants
 # masked (GLIBC_TUNABLES), and with both at once (an x86-64-v1 host), and requires every result
 # to be identical: status, every metric and the map hash (suite compare --exact).
@@ -72,26 +73,31 @@ else
   echo "host_emulation: no FMA on this CPU: glibc already runs its SSE2 variants"
 fi
 
-# 2. The same results under every forcing.
-suite="$root/bench/suites/host_emulation.yaml"
-"$bench" suite run "$suite" --out "$out/reference" -j "$(nproc)" >"$out/reference.log"
-"$bench" suite baseline "$out/reference" --out "$out/reference.json" >/dev/null
+# 2. The same results under every forcing, on the maze (every planner) and on a mesh world.
 forcings=()
 for isa in "${isas[@]}"; do forcings+=("PEACOCK_EMBREE_ISA=$isa"); done
 forcings+=("GLIBC_TUNABLES=$glibc_mask" "PEACOCK_EMBREE_ISA=sse2 GLIBC_TUNABLES=$glibc_mask")
 status=0
-for forcing in "${forcings[@]}"; do
-  name=$(tr ' =,.' '____' <<<"$forcing")
-  read -r -a assignments <<<"$forcing"
-  env "${assignments[@]}" "$bench" suite run "$suite" --out "$out/$name" -j "$(nproc)" >"$out/$name.log"
-  if env "${assignments[@]}" "$bench" suite compare "$out/$name" "$out/reference.json" --exact \
-    >"$out/$name.compare"; then
-    echo "host_emulation: $forcing: $(tail -n 1 "$out/$name.compare")"
-  else
-    echo "host_emulation: $forcing: DIFFERENT results:" >&2
-    cat "$out/$name.compare" >&2
-    status=1
-  fi
+for suite_name in host_emulation host_emulation_mesh; do
+  suite="$root/bench/suites/$suite_name.yaml"
+  "$bench" suite run "$suite" --out "$out/$suite_name/reference" -j "$(nproc)" \
+    >"$out/$suite_name.reference.log"
+  "$bench" suite baseline "$out/$suite_name/reference" --out "$out/$suite_name/reference.json" \
+    >/dev/null
+  for forcing in "${forcings[@]}"; do
+    name=$(tr ' =,.' '____' <<<"$forcing")
+    read -r -a assignments <<<"$forcing"
+    env "${assignments[@]}" "$bench" suite run "$suite" --out "$out/$suite_name/$name" \
+      -j "$(nproc)" >"$out/$suite_name.$name.log"
+    if env "${assignments[@]}" "$bench" suite compare "$out/$suite_name/$name" \
+      "$out/$suite_name/reference.json" --exact >"$out/$suite_name.$name.compare"; then
+      echo "host_emulation: $suite_name, $forcing: $(tail -n 1 "$out/$suite_name.$name.compare")"
+    else
+      echo "host_emulation: $suite_name, $forcing: DIFFERENT results:" >&2
+      cat "$out/$suite_name.$name.compare" >&2
+      status=1
+    fi
+  done
 done
 ((status == 0)) || fail "results depend on the host"
 echo "host_emulation: identical results under ${#forcings[@]} forced hosts"

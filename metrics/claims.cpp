@@ -24,8 +24,11 @@ constexpr std::uint64_t kBootstrapSeed = 1;  // fixed, as the suite report's: de
 const std::string kGoalReached = "goal_reached";
 const std::string kTimeToGoal = "time_to_goal_s";
 
-// Whether higher values of a metric are better, and its title; false when it is not a metric.
-bool metricDirection(const std::string& metric, bool& higher_is_better, std::string& title) {
+// Whether higher values of a metric are better, its title and how many decimals it is shown
+// with; false when it is not a metric.
+bool metricDirection(const std::string& metric, bool& higher_is_better, std::string& title,
+                     int& digits) {
+  digits = 2;
   if (metric == kGoalReached) {
     higher_is_better = true;
     title = "Goal reached";
@@ -40,6 +43,7 @@ bool metricDirection(const std::string& metric, bool& higher_is_better, std::str
     if (metric == m.csv_name) {
       higher_is_better = m.higher_is_better;
       title = m.title;
+      digits = m.digits;
       return true;
     }
   }
@@ -52,6 +56,7 @@ bool metricDirection(const std::string& metric, bool& higher_is_better, std::str
     higher_is_better = false;
     title = metric == "planning_cpu_median_ms" ? "Planning CPU per cycle, median (ms), measured"
                                                : "Planning CPU per cycle, p99 (ms), measured";
+    digits = 3;
     return true;
   }
   return false;
@@ -172,7 +177,8 @@ ClaimRow pairedRow(const Claim& claim, const EpisodeClaimTest& t, const std::str
                    EpisodeTables& tables) {
   bool higher_is_better = true;
   std::string title;
-  metricDirection(t.metric, higher_is_better, title);
+  int digits = 2;
+  metricDirection(t.metric, higher_is_better, title, digits);
   const std::vector<const EpisodeRow*> a = select(tables, t.a, mode, claim.id);
   const std::vector<const EpisodeRow*> b = select(tables, t.b, mode, claim.id);
   ClaimRow row;
@@ -242,7 +248,6 @@ ClaimRow pairedRow(const Claim& claim, const EpisodeClaimTest& t, const std::str
   row.tested = true;
   row.p = wilcoxonSignedRankP(differences);
   row.direction = c.a_better > c.b_better ? 1 : (c.b_better > c.a_better ? -1 : 0);
-  const int digits = t.metric.find("cpu") != std::string::npos ? 3 : 2;
   row.numbers = "pairs " + std::to_string(c.pairs) + "; median A " +
                 number(medianOf(a_values), digits) + ", B " + number(medianOf(b_values), digits) +
                 "; median A − B " + number(c.median_difference, digits) + " [" +
@@ -434,7 +439,8 @@ std::vector<Claim> readClaimsFile(const std::filesystem::path& path) {
         t.require("metric", test.metric);
         bool higher = true;
         std::string title;
-        if (kind == "paired" && !metricDirection(test.metric, higher, title))
+        int digits = 2;
+        if (kind == "paired" && !metricDirection(test.metric, higher, title, digits))
           t.fail("metric", "expected goal_reached, time_to_goal_s or an episodes.csv value column");
         if (kind == "never" && std::find(suiteOutcomes().begin(), suiteOutcomes().end(),
                                          test.metric) == suiteOutcomes().end())
@@ -493,20 +499,24 @@ std::vector<ClaimRow> evaluateClaims(const std::vector<Claim>& claims) {
     for (const BenchmarkClaimTest& t : claim.benchmark_tests)
       rows.push_back(benchmarkRow(claim, t, benchmarks));
   }
-  // Holm's correction over every paired row of the file: one family, so a file of many claims
-  // does not make a chance difference look real.
-  std::vector<double> p;
-  for (const ClaimRow& r : rows)
-    if (r.tested) p.push_back(r.p);
-  const std::vector<double> holm = holmAdjusted(p);
-  std::size_t k = 0;
-  for (ClaimRow& r : rows) {
-    if (!r.tested) continue;
-    r.p_holm = holm[k++];
-    const bool significant = r.p_holm < kLevel && r.direction != 0;
-    r.verdict = !significant      ? "not significant at these seeds"
-                : r.direction > 0 ? "holds"
-                                  : "does not hold";
+  // Holm's correction within each claim: its rows (readings x modes x groups) are one family,
+  // so a claim tested many ways does not hold by the chance of one row; separate claims are
+  // separate questions, as the suite report's families are separate tables.
+  std::map<std::string, std::vector<std::size_t>> families;
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    if (rows[r].tested) families[rows[r].claim_id].push_back(r);
+  for (const auto& [claim_id, members] : families) {
+    std::vector<double> p;
+    for (const std::size_t r : members) p.push_back(rows[r].p);
+    const std::vector<double> holm = holmAdjusted(p);
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      ClaimRow& r = rows[members[k]];
+      r.p_holm = holm[k];
+      const bool significant = r.p_holm < kLevel && r.direction != 0;
+      r.verdict = !significant      ? "not significant at these seeds"
+                  : r.direction > 0 ? "holds"
+                                    : "does not hold";
+    }
   }
   return rows;
 }
@@ -543,7 +553,7 @@ std::string claimsMarkdown(const std::vector<Claim>& claims, const std::vector<C
       "perturbed starts), with the two-sided Wilcoxon signed-rank test on the paired "
       "differences (McNemar's exact test for goal reached), the median difference with a 95 % "
       "percentile bootstrap interval (2,000 resamples, fixed seed), and Holm's correction over "
-      "every paired row of this file. It **holds** when the adjusted p is below 0.05 in the "
+      "the paired rows of each claim. It **holds** when the adjusted p is below 0.05 in the "
       "claim's direction, **does not hold** when it is below 0.05 the other way, and is **not "
       "significant at these seeds** otherwise. Time to goal is censored: an episode that did "
       "not reach the goal counts as arriving at the latest end time of the two groups. A "

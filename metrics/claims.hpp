@@ -79,8 +79,8 @@ struct ClaimRow {
 };
 
 /// Evaluates every claim's tests (episodes.csv and JSON files read once each; a missing or
-/// malformed one is an InputError naming it). Holm's correction runs over every paired row of
-/// the file; a row holds when its adjusted p < 0.05 in the claim's direction, does not hold when
+/// malformed one is an InputError naming it). Holm's correction runs over the paired rows of
+/// each claim; a row holds when its adjusted p < 0.05 in the claim's direction, does not hold when
 /// it is significant the other way, and is "not significant at these seeds" otherwise.
 std::vector<ClaimRow> evaluateClaims(const std::vector<Claim>& claims);
 

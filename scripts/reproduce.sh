@@ -3,7 +3,8 @@
 # Peacock in kinematic and dynamic mode (and the literal-paper variants), and writes
 # results/paper_reproduction.md beside the paper's numbers; then the paper suite (30 starts),
 # the Table 1 microbenchmarks and results/claims.md (docs/reproduction.md).
-# Usage: scripts/reproduce.sh [--all] [OUT_DIR]   (--all also reruns paper_rrt and paper_mbp)
+# Usage: scripts/reproduce.sh [--all] [OUT_DIR]   (--all also reruns paper_rrt, paper_mbp and
+# across_worlds, about an hour more)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 all=0
@@ -96,7 +97,7 @@ run_suite() {  # run_suite NAME: bench/suites/NAME.yaml into $out/NAME, timed
 }
 run_suite paper
 
-# --- rrt and rrtstar (paper_rrt, 10 starts: about 25 more minutes) and MBP as the paper ran it
+# --- rrt and rrtstar (paper_rrt, 10 starts: about 14 more minutes) and MBP as the paper ran it
 # (paper_mbp, LiDAR at 2.5 m/s: about 12 more) run with --all; otherwise results/claims.md's
 # rows about them are recomputed from the committed results/paper_rrt and results/paper_mbp.
 for suite in paper_rrt paper_mbp; do
@@ -109,6 +110,14 @@ for suite in paper_rrt paper_mbp; do
     echo "$suite: the committed results/$suite (rerun with --all)"
   fi
 done
+
+# --- With --all, the across-worlds suite (every planner on every world of our own, 5 starts:
+# about 35 minutes with -j 2) and its ranking beside the maze's rows.
+if [ "$all" = 1 ]; then
+  run_suite across_worlds
+  "$bench" rank "$out/across_worlds" "$out/paper" "$out/paper_rrt" \
+    --labels peacock,rrt,rrtstar,frontier,mbp --out "$out/across_worlds/ranking.md"
+fi
 
 # --- The microbenchmarks the paper's Table 1 claims rest on: precomputation and scoring
 # against the map size (docs/performance.md), 5 repetitions, as Google Benchmark JSON.

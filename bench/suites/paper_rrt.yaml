@@ -1,7 +1,8 @@
 # rrt (NBVP) and rrtstar (mav_active_3d_planning's RRT*) on the paper's maze from the first 10
 # of paper.yaml's perturbed starts (the same scenario, jitter and seeds, so their episodes pair
-# with paper.yaml's by seed). Fewer seeds because they cost 78 and 223 ms of CPU per planning
-# cycle: 30 seeds would add about 75 minutes with -j 2 on a 2-core machine (docs/reproduction.md).
+# with paper.yaml's by seed). Fewer seeds because they cost 55 and 205 ms of CPU per planning
+# cycle: their 10 starts take about 14 min with -j 2 on a 2-core machine, 30 would take 41 and
+# with the paper suite exceed scripts/reproduce.sh's 30 minutes (docs/reproduction.md).
 # Run: peacock-bench suite run bench/suites/paper_rrt.yaml --out results/paper_rrt -j 2 --plots
 name: paper_rrt
 scenarios: [../../env/scenarios/paper_maze.yaml]

@@ -1,6 +1,7 @@
-# The paper's maze (Table 3, Fig. 4) through the suite: every exploration planner, both vehicle
-# modes, the same perturbed starts. Run: peacock-bench suite run bench/suites/paper.yaml
-#   --out results/paper -j 2 --plots. Adding a planner is one entry under planners.
+# The paper's maze (Table 3, Fig. 4) through the suite: Peacock's readings, frontier and mbp,
+# both vehicle modes, the same 30 perturbed starts (rrt and rrtstar: paper_rrt.yaml). Run:
+#   peacock-bench suite run bench/suites/paper.yaml --out results/paper -j 2 --plots
+# Adding a planner is one entry under planners.
 name: paper
 scenarios: [../../env/scenarios/paper_maze.yaml]
 planners:
@@ -11,9 +12,6 @@ planners:
   - name: peacock
     label: peacock-v5-t1  # Table 2's v as the nominal speed, and T = 1 s (README "Peacock")
     params: {speed: 5.0, period: 1.0}
-  - name: peacock
-    label: peacock-kill  # Peacock as flown before issue 23: a first step over a limit is killed
-    params: {limit_rule: kill, recovery_change_height: false, speed: 5.0, period: 1.0}
   - name: peacock
     label: peacock-no-limit-checks  # the paper's unfiltered bunch: neither speed nor acceleration
     params: {acceleration_check: false, speed_check: false, speed: 5.0, period: 1.0}
@@ -33,17 +31,13 @@ planners:
   - name: peacock
     label: peacock-branch-only  # the other reading of an occupied second-step point
     params: {second_step_occupied: branch_only}
-  # The baselines, each with the defaults its README section justifies (tuned by the protocol
-  # of bench/suites/tuning.yaml where it applies).
-  - name: rrt
-  - name: rrtstar  # mav_active_3d_planning's RRT*: value rewiring, the best of 4 yaws
-  - name: rrt
-    label: rrt-2026-12-20  # rrt as flown before issue 23 (stop-and-go, 4.5 m gains), once beside
-    params: {execution: stop_and_go, gain_range: 4.5, lambda_per_extension: 1.5}
+  # The baselines, each with the defaults its docs/planners/ note justifies (tuned by the
+  # protocol of bench/suites/tuning.yaml where it applies). rrt and rrtstar fly the same starts
+  # in paper_rrt.yaml, at fewer seeds (docs/reproduction.md says why).
   - name: frontier
   - name: mbp  # on the same camera and limits as the others (paper_maze_mbp.yaml: as the paper ran it)
 modes: [kinematic, dynamic]
-seeds: 10
+seeds: 30  # issue 24: enough for the paired tests of results/claims.md
 # Each seed starts within 1 m and 10 deg of the pad's pose, so one lucky or unlucky route is
 # not the result (README "Reproduction").
 start_jitter: {position: 1.0, yaw_deg: 10}

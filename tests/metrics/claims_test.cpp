@@ -96,6 +96,34 @@ TEST(Claims, APairedVerdictFollowsTheDataAndFlipsWhenTheDataContradictIt) {
   EXPECT_EQ(verdictOf(tree, kPairedClaim, "sooner"), "not significant at these seeds");
 }
 
+// Holm's family is one claim's rows: ten seeds that all agree support a claim however many
+// other claims the file tests (over the whole file, 31 rows would leave 2/1024 no chance),
+// while one claim tested many ways pays for every way.
+TEST(Claims, EachClaimIsItsOwnFamilyForHolm) {
+  ClaimsTree tree;
+  std::vector<SuiteEpisode> episodes;
+  for (std::uint64_t s = 0; s < 10; ++s) {
+    episodes.push_back(flown("a", s, 100.0 + static_cast<double>(s), true));
+    episodes.push_back(flown("b", s, 150.0 + 2.0 * static_cast<double>(s), true));
+  }
+  tree.folder("paper", episodes);
+  std::string yaml = kPairedClaim;
+  yaml += "  - id: many\n    source: README\n    claim: b is sooner, thirty times\n    tests:\n";
+  for (int k = 0; k < 30; ++k)
+    yaml +=
+        "      - {kind: paired, metric: duration_s, a: {results: paper, label: b}, b: "
+        "{results: paper, label: a}, modes: [kinematic]}\n";
+  const std::vector<ClaimRow> rows = evaluateClaims(readClaimsFile(tree.claims(yaml)));
+  ASSERT_EQ(rows.size(), 31u);
+  EXPECT_NEAR(rows[0].p, 2.0 / 1024.0, 1e-12);  // exact: every one of 10 signs agrees
+  EXPECT_EQ(rows[0].p_holm, rows[0].p);         // alone in its claim
+  EXPECT_EQ(claimVerdict(rows, "sooner"), "holds");
+  // Within a claim Holm does bite: the same ten seeds tested thirty times, each p 2/1024, are
+  // 30 x 2/1024 = 0.059 after the correction.
+  EXPECT_NEAR(rows[1].p_holm, 30.0 * 2.0 / 1024.0, 1e-12);
+  EXPECT_EQ(claimVerdict(rows, "many"), "not significant at these seeds");
+}
+
 TEST(Claims, GoalsAreComparedByMcNemarAndANonArrivalNeverBeatsAnArrival) {
   ClaimsTree tree;
   std::vector<SuiteEpisode> episodes;

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <sstream>
 
 namespace peacock::metrics {
 namespace {
@@ -76,6 +78,33 @@ TEST(WorldRanking, LabelsFilterTheRowsAndAnEarlyEndKeepsItsFinalVolume) {
   EXPECT_EQ(ranking.cells[0].label, "a");
   EXPECT_EQ(ranking.cells[0].volume_median, 999999.0);  // ended at the goal before the reference
   EXPECT_TRUE(rankWorlds(rows, {"a"}).cells.empty());
+}
+
+// The README shows the across-worlds ranking; it must be the committed ranking's table, not a
+// hand copy that went stale (rerun `peacock-bench rank` and paste its "Across worlds" table).
+TEST(WorldRanking, TheReadmeShowsTheCommittedAcrossWorldsTable) {
+  const auto tableLines = [](const std::string& file, const std::string& from,
+                             const std::string& to) {
+    std::ifstream in(std::string(PEACOCK_SOURCE_DIR) + "/" + file);
+    EXPECT_TRUE(in) << file;
+    std::string line, out;
+    bool inside = false;
+    while (std::getline(in, line)) {
+      if (line.rfind(from, 0) == 0)
+        inside = true;
+      else if (inside && line.rfind(to, 0) == 0)
+        break;
+      else if (inside && line.rfind("|", 0) == 0)
+        out += line + "\n";
+    }
+    return out;
+  };
+  const std::string readme = tableLines("README.md", "<!-- across-worlds ranking: begin",
+                                        "<!-- across-worlds ranking: end");
+  const std::string ranking =
+      tableLines("results/across_worlds/ranking.md", "## Across worlds", "## Per world");
+  EXPECT_FALSE(ranking.empty());
+  EXPECT_EQ(readme, ranking);
 }
 
 }  // namespace

@@ -59,6 +59,7 @@ std::string hostLine(const std::optional<HostInfo>& baseline_host, const HostInf
 struct Baseline {
   std::map<std::string, Entry> entries;
   std::optional<HostInfo> host;
+  std::string suite;  // "" in baselines written before the suite was recorded
 };
 
 Baseline readBaseline(const std::filesystem::path& file) {
@@ -86,6 +87,7 @@ Baseline readBaseline(const std::filesystem::path& file) {
       entries[e.at("id").get<std::string>()] = entry;
     }
     baseline.host = readHost(doc);
+    if (doc.contains("suite")) baseline.suite = doc.at("suite").get<std::string>();
   } catch (const json::exception& e) {
     throw env::InputError(file.string(), 0, "baseline", std::string("not a baseline: ") + e.what());
   }
@@ -128,6 +130,8 @@ std::string baselineJson(const std::vector<SuiteEpisode>& episodes, const BuildI
   w.key("libraries").value(build.libraries);
   w.endObject();
   writeHostJson(w, build.host);
+  // The suite the episodes belong to: a comparison with another suite's episodes says so first.
+  w.key("suite").value(episodes.empty() ? std::string() : episodes.front().meta.suite);
   w.key("episodes").beginArray();
   for (const SuiteEpisode& e : episodes) {
     w.beginObject();
@@ -201,7 +205,18 @@ BaselineComparison compareToBaseline(const std::vector<SuiteEpisode>& episodes,
               (change > m.absolute_tolerance && change > m.relative_tolerance * std::abs(before)));
     }
   }
-  c.report = hostLine(read.host, currentHostInfo());
+  // Another suite's episodes: every row below may be that, so it comes first and counts.
+  std::string other_suite;
+  for (const SuiteEpisode& e : episodes)
+    if (!read.suite.empty() && e.meta.suite != read.suite) other_suite = e.meta.suite;
+  c.report.clear();
+  if (!other_suite.empty()) {
+    c.report = "**Different suites**: the baseline was written from suite '" + read.suite +
+               "', these episodes are of suite '" + other_suite +
+               "'; the rows below compare different suites.\n\n";
+    ++c.regressions;
+  }
+  c.report += hostLine(read.host, currentHostInfo());
   c.report += rows.empty() ? "Nothing moved.\n"
                            : "| Episode | Metric | Baseline | Now | Change | Verdict |\n"
                              "|---|---|---:|---:|---:|---|\n" +

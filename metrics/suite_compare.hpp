@@ -24,8 +24,9 @@ struct BaselineMetric {
 /// tolerances are for another compiler or libm, where rounding differs (docs/ci.md "CI").
 const std::vector<BaselineMetric>& baselineMetrics();
 
-/// The baseline document of a suite's episodes: per episode (by folder id) its status, the
-/// baseline metrics and its map hash, plus the build that made them. Deterministic.
+/// The baseline document of a suite's episodes: the suite's name, per episode (by folder id)
+/// its status, the baseline metrics and its map hash, plus the build that made them.
+/// Deterministic.
 std::string baselineJson(const std::vector<SuiteEpisode>& episodes, const BuildInfo& build);
 
 /// What compareToBaseline found.
@@ -37,8 +38,9 @@ struct BaselineComparison {
 };
 
 /// Compares episodes with the baseline file. Throws env::InputError naming the file when it is
-/// missing, not JSON or lacks a field. The report's first line names the baseline's host and
-/// this one, and says when they differ. With `exact`, every difference is a regression: any
+/// missing, not JSON or lacks a field. When the episodes are of another suite than the
+/// baseline's, the report says so first and that counts as a regression; then a line names
+/// the baseline's host and this one, and says when they differ. With `exact`, every difference is a regression: any
 /// metric that moved at all, and a map hash that differs (the host emulation test's rule).
 BaselineComparison compareToBaseline(const std::vector<SuiteEpisode>& episodes,
                                      const std::filesystem::path& baseline_file,

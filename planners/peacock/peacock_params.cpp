@@ -90,6 +90,15 @@ constexpr double kMinSampleSpacing = 0.01;    // m, when not 0 (= the map resolu
 constexpr double kMaxRestStartFactor = 10.0;  // rest_start_period_factor
 constexpr int kMaxSpeedLevels = 20;           // speed_levels: each adds a first-step set
 constexpr double kMaxTimeScale = 10.0;        // time_scale_max
+// The safety cache holds the cells of a ball of radius vehicle_radius + safety_margin around
+// every checked point, so its memory grows with the cube of the margin: 500 m took 9.3 GB for
+// a 5 s episode (issue 27). 2 m is four 0.5 m cells beyond Table 2's 0.1 m.
+constexpr double kMaxSafetyMargin = 2.0;  // m
+// The recovery probes step along rays this long; 1e6 m ran past 60 s for a 5 s episode with
+// flight_volume_check off. 1 km is beyond any map this harness flies.
+constexpr double kMaxProbeRange = 1000.0;  // m
+// A yaw recovery is one trajectory segment this long: 1e300 s gave non-finite coefficients.
+constexpr double kMaxRecoveryYawDuration = 60.0;  // s
 
 std::vector<ParamProblem> validate(const PeacockParams& p) {
   std::vector<ParamProblem> out;
@@ -138,6 +147,7 @@ std::vector<ParamProblem> validate(const PeacockParams& p) {
                                         ") (Algorithm 1: b > a), got " + str(p.score_unknown)});
   }
   requireNonNegative(out, "safety_margin", p.safety_margin);
+  requireAtMost(out, "safety_margin", p.safety_margin, kMaxSafetyMargin);
   if (!std::isfinite(p.recovery_yaw_step_deg) || p.recovery_yaw_step_deg == 0.0 ||
       std::abs(p.recovery_yaw_step_deg) > 180.0) {
     out.push_back(
@@ -145,8 +155,10 @@ std::vector<ParamProblem> validate(const PeacockParams& p) {
          "expected a non-zero angle in [-180, 180] degrees, got " + str(p.recovery_yaw_step_deg)});
   }
   requirePositive(out, "recovery_yaw_duration", p.recovery_yaw_duration);
+  requireAtMost(out, "recovery_yaw_duration", p.recovery_yaw_duration, kMaxRecoveryYawDuration);
   requirePositive(out, "recovery_brake_duration", p.recovery_brake_duration);
   requirePositive(out, "recovery_probe_range", p.recovery_probe_range);
+  requireAtMost(out, "recovery_probe_range", p.recovery_probe_range, kMaxProbeRange);
   if (!std::isfinite(p.rest_start_period_factor) || p.rest_start_period_factor < 1.0) {
     out.push_back({"rest_start_period_factor",
                    "expected a number >= 1, got " + std::to_string(p.rest_start_period_factor)});

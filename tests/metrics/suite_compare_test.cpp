@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "env/input_error.hpp"
 #include "tests/metrics/suite_test_episodes.hpp"
@@ -60,6 +61,30 @@ TEST_F(SuiteCompareTest, TheFirstLineNamesTheHostsAndSaysWhenTheyDiffer) {
       << different.report;
   EXPECT_NE(different.report.find("Other CPU, x86-64-v3"), std::string::npos);
   EXPECT_EQ(different.regressions, 0u);
+}
+
+// Issue 27: another suite's episodes against this baseline printed rows of REGRESSION with no
+// hint why; the report now says so first (and a baseline without a suite name, as written
+// before, compares as it did).
+TEST_F(SuiteCompareTest, AnotherSuitesEpisodesAreNamedFirst) {
+  std::vector<SuiteEpisode> other = base_;
+  for (SuiteEpisode& e : other) e.meta.suite = "paper";
+  const BaselineComparison c = compareToBaseline(other, file_);
+  EXPECT_EQ(c.report.rfind("**Different suites**: the baseline was written from suite 'test', "
+                           "these episodes are of suite 'paper'",
+                           0),
+            0u)
+      << c.report;
+  EXPECT_EQ(c.regressions, 1u);
+  std::ifstream in(file_);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  const std::size_t at = text.find("\"suite\": \"test\",");
+  ASSERT_NE(at, std::string::npos) << text;
+  text.erase(at, std::string("\"suite\": \"test\",").size());
+  std::ofstream(file_) << text;
+  EXPECT_EQ(compareToBaseline(other, file_).regressions, 0u);
 }
 
 TEST_F(SuiteCompareTest, AChangedStatusOrAMetricBeyondToleranceFails) {

@@ -275,6 +275,30 @@ TEST(PeacockParams, LimitRuleKeysAreValidated) {
   EXPECT_TRUE(problemsWith([](PeacockParams& p) { p.time_scale_max = 1.0; }).empty());
 }
 
+// Issue 27: values inside the old checks that cost gigabytes or minutes (the safety cache grows
+// with the cube of the margin; the probes step along their range) or failed later with an
+// internal error (a yaw segment of 1e300 s) are refused, naming the field and the bound.
+TEST(PeacockParams, ValuesThatWouldCostGigabytesOrMinutesAreRefused) {
+  const auto problemsWith = [](auto change) {
+    PeacockParams p;
+    change(p);
+    return validate(p);
+  };
+  const std::vector<ParamProblem> margin =
+      problemsWith([](PeacockParams& p) { p.safety_margin = 500.0; });
+  ASSERT_TRUE(hasProblem(margin, "safety_margin"));
+  EXPECT_NE(describe(margin).find("at most 2"), std::string::npos) << describe(margin);
+  EXPECT_TRUE(hasProblem(problemsWith([](PeacockParams& p) { p.recovery_probe_range = 1e6; }),
+                         "recovery_probe_range"));
+  EXPECT_TRUE(hasProblem(problemsWith([](PeacockParams& p) { p.recovery_yaw_duration = 1e300; }),
+                         "recovery_yaw_duration"));
+  EXPECT_TRUE(problemsWith([](PeacockParams& p) {
+                p.safety_margin = 2.0;
+                p.recovery_probe_range = 1000.0;
+                p.recovery_yaw_duration = 60.0;
+              }).empty());
+}
+
 TEST(PeacockParams, ModeNames) {
   EXPECT_STREQ(toString(LimitRule::time_scale), "time_scale");
   EXPECT_STREQ(toString(LimitRule::kill), "kill");

@@ -10,7 +10,9 @@
 
 #include "env/input_error.hpp"
 #include "metrics/json_writer.hpp"
+#include "metrics/number_format.hpp"
 #include "metrics/strict_json.hpp"
+#include "metrics/suite_tables.hpp"
 
 namespace peacock::metrics {
 namespace {
@@ -66,6 +68,25 @@ bool isProcessOutcome(const std::string& status) {
   return status == kProcessCrashed || status == kWallLimit || status == kProcessFailed;
 }
 
+// Physical ranges of what an episode can measure: a value beyond them was not measured (a
+// hand edit or a corrupt file: 1e308 s showed as "5...e307 +- inf" in a table). Generous, so no
+// real episode comes near: a year of flight, a million kilometres, a cubic kilometre of map.
+constexpr double kMaxSeconds = 3.2e7;
+constexpr double kMaxMetres = 1e9;
+constexpr double kMaxCubicMetres = 1e9;
+constexpr double kMaxSpeed = 1e4;  // m/s, for average and peak reference speed
+
+double withinRange(const StrictJson& j, double value, const std::vector<std::string>& path,
+                   double most) {
+  if (value > most || value < -most) {
+    std::string bound;
+    appendShortest(bound, most);
+    j.fail(path, "expected at most " + bound +
+                     " in magnitude (more than an episode can measure), got " + j.at(path).dump());
+  }
+  return value;
+}
+
 // Every value a report or comparison uses is checked: a number the writer always writes
 // finite must be finite (a null there is a hand edit), a value it may write as null (a ratio
 // over nothing, a volume at a time not reached) reads as NaN.
@@ -76,6 +97,11 @@ void readRecord(const StrictJson& j, EpisodeRecord& r, bool& has_metrics) {
   r.mode = j.text({"mode"});
   r.seed = j.count({"seed"});
   r.status = j.text({"status"});
+  const std::vector<std::string>& known = suiteOutcomes();
+  if (std::find(known.begin(), known.end(), r.status) == known.end())
+    j.fail({"status"},
+           "expected an episode status (goal_reached, crashed, time_limit, ...), got '" + r.status +
+               "'");
   r.status_detail = j.text({"status_detail"});
   has_metrics = j.has({"table3"});
   if (!has_metrics) {
@@ -91,13 +117,17 @@ void readRecord(const StrictJson& j, EpisodeRecord& r, bool& has_metrics) {
     r.scenario_resolved = j.text({"scenario", "resolved_yaml"});
   r.start_position = finiteVector3(j, {"start_position_m"});
   r.start_yaw = j.finite({"start_yaw_rad"});
-  r.end_time_s = j.nonNegative({"end_time_s"});
+  r.end_time_s = withinRange(j, j.nonNegative({"end_time_s"}), {"end_time_s"}, kMaxSeconds);
   r.end_position = finiteVector3(j, {"end_position_m"});
   r.takeoff_duration_s = j.nonNegative({"takeoff_duration_s"});
-  r.table3.duration_s = j.nonNegative({"table3", "duration_s"});
-  r.table3.flight_length_m = j.nonNegative({"table3", "flight_length_m"});
-  r.table3.average_velocity_mps = j.numberOrNull({"table3", "average_velocity_mps"});
-  r.table3.mapped_volume_m3 = j.nonNegative({"table3", "mapped_volume_m3"});
+  r.table3.duration_s = withinRange(j, j.nonNegative({"table3", "duration_s"}),
+                                    {"table3", "duration_s"}, kMaxSeconds);
+  r.table3.flight_length_m = withinRange(j, j.nonNegative({"table3", "flight_length_m"}),
+                                         {"table3", "flight_length_m"}, kMaxMetres);
+  r.table3.average_velocity_mps = withinRange(j, j.numberOrNull({"table3", "average_velocity_mps"}),
+                                              {"table3", "average_velocity_mps"}, kMaxSpeed);
+  r.table3.mapped_volume_m3 = withinRange(j, j.nonNegative({"table3", "mapped_volume_m3"}),
+                                          {"table3", "mapped_volume_m3"}, kMaxCubicMetres);
   r.table3.average_rate_of_mapping_m3ps =
       j.numberOrNull({"table3", "average_rate_of_mapping_m3ps"});
   r.table3.mapping_efficiency_m3pm = j.numberOrNull({"table3", "mapping_efficiency_m3pm"});

@@ -222,6 +222,11 @@ INSTANTIATE_TEST_SUITE_P(
                    "extras.cycles"},
         Corruption{"episode_table3_cut", "episode.json", "\"table3\"", "\"table3_\"", "table3"},
         Corruption{"episode_other_seed", "episode.json", "\"seed\": 3", "\"seed\": 4", "seed"},
+        // Issue 27: a status no column counts, and a value no episode can measure.
+        Corruption{"episode_unknown_status", "episode.json", "\"status\": \"goal_reached\"",
+                   "\"status\": \"flying_pigs\"", "status"},
+        Corruption{"episode_duration_beyond_physics", "episode.json", "\"duration_s\": 12.5",
+                   "\"duration_s\": 1e308", "table3.duration_s"},
         Corruption{"counter_wrong_type", "episode.json", "\"total\": 10", "\"total\": [10]",
                    "extras.planner_counters.rays.total"},
         Corruption{"timing_truncated", "timing.json", "", "", ""},

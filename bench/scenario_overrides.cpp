@@ -19,13 +19,13 @@ std::string shortest(double v) {
 
 void ScenarioOverrides::validate(const std::string& file) const {
   if (time_limit_s && !(std::isfinite(*time_limit_s) && *time_limit_s > 0.0))
-    throw env::InputError(file, 0, "time_limit", "expected a finite number > 0 (s)");
+    throw env::InputError(file, 0, "--time-limit", "expected a finite number > 0 (s)");
   if (start_jitter_m && !(std::isfinite(*start_jitter_m) && *start_jitter_m >= 0.0))
-    throw env::InputError(file, 0, "start_jitter.position", "expected a finite distance >= 0 m");
+    throw env::InputError(file, 0, "--start-jitter", "expected a finite distance >= 0 m");
   if (yaw_jitter_deg && !(*yaw_jitter_deg >= 0.0 && *yaw_jitter_deg <= 180.0))
-    throw env::InputError(file, 0, "start_jitter.yaw_deg", "expected an angle in [0, 180] degrees");
+    throw env::InputError(file, 0, "--yaw-jitter", "expected an angle in [0, 180] degrees");
   if (camera_noise_m && !(std::isfinite(*camera_noise_m) && *camera_noise_m >= 0.0))
-    throw env::InputError(file, 0, "camera_noise", "expected a finite standard deviation >= 0 m");
+    throw env::InputError(file, 0, "--camera-noise", "expected a finite standard deviation >= 0 m");
 }
 
 void ScenarioOverrides::applyTo(env::Scenario& s) const {

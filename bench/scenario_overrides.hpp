@@ -16,7 +16,8 @@ struct ScenarioOverrides {
   std::optional<double> yaw_jitter_deg;  // [0, 180]: start yaw uniform in +-this
   std::optional<double> camera_noise_m;  // >= 0: depth noise standard deviation
 
-  /// Throws InputError (file, field) for a value out of range.
+  /// Throws InputError naming the command-line option (--time-limit, --start-jitter,
+  /// --yaw-jitter, --camera-noise) of a value out of range; file is "" for the command line.
   void validate(const std::string& file) const;
   void applyTo(env::Scenario& scenario) const;
   /// The `peacock-bench run` options that set these (--time-limit, --start-jitter,

@@ -225,6 +225,9 @@ std::vector<BadInputCase> badInputCases() {
       {"SeedEmpty", with(run, {"--seed", ""}), "--seed"},
       {"YawJitterNan", with(run, {"--yaw-jitter", "nan"}), "--yaw-jitter"},
       {"TimeLimitInf", with(run, {"--time-limit", "inf"}), "--time-limit"},
+      // Issue 27: a negative limit was blamed on a scenario field of "<input>".
+      {"TimeLimitNegative", with(run, {"--time-limit", "-1"}), "field '--time-limit'"},
+      {"CameraNoiseNegative", with(run, {"--camera-noise", "-0.5"}), "field '--camera-noise'"},
       {"SpeedInf", with(fly, with(line, {"--speed", "inf"})), "--speed"},
       {"SpeedHuge", with(fly, with(line, {"--speed", "1e300"})), "--speed"},
       {"SpeedTiny", with(fly, with(line, {"--speed", "1e-300"})), "--speed"},

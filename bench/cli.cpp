@@ -596,6 +596,13 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   suite_episode->add_option("run_args", episode_job.run_args, "peacock-bench run arguments")
       ->required();
 
+  // --version: the build an episode.json would record (commit, compiler, libraries).
+  if (args.size() == 1 && args.front() == "--version") {
+    const metrics::BuildInfo build = metrics::currentBuildInfo();
+    out << "peacock-bench " << build.git_commit << " (" << build.compiler << ", "
+        << build.build_type << "; " << build.libraries << ")\n";
+    return 0;
+  }
   // CLI11 reads an unknown first word as an extra argument ("A subcommand is required").
   if (!args.empty() && !args.front().starts_with("-") && args.front() != "fly" &&
       args.front() != "run" && args.front() != "suite" && args.front() != "host" &&
@@ -623,7 +630,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (*suite_run) return suiteRunCommand(suite_run_args, out, err);
     if (*suite_plan) return suitePlanCommand(suite_plan_args, out);
     if (*suite_report) {
-      if (writeSuiteReport(report_dir, report_plots, out, err) == 0) return 1;
+      writeSuiteReport(report_dir, report_plots, out, err);
       return 0;
     }
     if (*suite_baseline) return suiteBaselineCommand(baseline_dir, baseline_file, out);

@@ -148,10 +148,10 @@ std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::
   if (plots)
     for (const metrics::SuiteEpisode* e : chosen)
       env::checkOctreeFile(dir / "episodes" / e->id / "map.bt", env::OctreeFormat::binary);
-  if (episodes.empty()) {
-    err << "suite report: no episode folders under " << (dir / "episodes").string() << "\n";
-    return 0;
-  }
+  if (episodes.empty())
+    throw env::InputError((dir / "episodes").string(), 0, "episodes",
+                          "expected a results folder with episode folders under episodes/, "
+                          "found none: nothing written");
   std::string name = episodes.front().meta.suite;
   std::string table = "# Suite " + name + "\n\n" + std::to_string(episodes.size()) +
                       " episodes, made by `peacock-bench suite report`.\n\n" +

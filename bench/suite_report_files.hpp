@@ -13,7 +13,8 @@ namespace peacock::bench {
 /// group's median-duration episode's occupied map to DIR/plots/data/. A folder that fails to
 /// read (a truncated or hand-edited episode.json, timing.json, suite_episode.json or
 /// volume.csv; with plots, a corrupt map.bt) is named on err and the report refused: InputError,
-/// nothing written. Returns the number of episodes read (0: no folders, nothing written).
+/// nothing written; so is a folder with no episode folders (or none at all). Returns the number
+/// of episodes read.
 std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::ostream& out,
                              std::ostream& err);
 

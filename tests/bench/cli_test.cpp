@@ -55,6 +55,14 @@ TEST(Cli, FlyWritesResultsAndPrintsTheRow) {
   }
 }
 
+// Issue 27: --version prints the build an episode.json records.
+TEST(Cli, VersionPrintsTheBuild) {
+  const CliResult r = cli({"--version"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("peacock-bench ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("gcc"), std::string::npos) << r.out;
+}
+
 TEST(Cli, MissingScenarioExitsTwoAndWritesNothing) {
   const TempScenario scenario;
   const auto out_dir = scenario.dir() / "out";
@@ -197,8 +205,8 @@ TEST(Cli, BadSuiteFilesExitTwoAndRunNothing) {
     }
   }
   const CliResult r = cli({"suite", "report", (scenario.dir() / "none").string()});
-  EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("no episode folders"), std::string::npos) << r.err;
+  EXPECT_EQ(r.status, 2);  // bad input, as baseline and compare (issue 27)
+  EXPECT_NE(r.err.find("found none: nothing written"), std::string::npos) << r.err;
 }
 
 // Issue 14, the contract as a table: every bad input below exits 2 with one message naming the
@@ -260,6 +268,8 @@ std::vector<BadInputCase> badInputCases() {
        {"claims", "{D}/claims.yaml", "--out", "{D}/claims.md"},
        "episodes.csv"},
       {"RankAFolderWithoutEpisodes", {"rank", "{D}", "--out", "{D}/ranking.md"}, "episodes.csv"},
+      // Issue 27: a report of a missing folder exited 1 where baseline and compare exit 2.
+      {"ReportOfAMissingFolder", {"suite", "report", "{D}/no_results"}, "field 'episodes'"},
       {"SuiteModeFolderIsAFile",
        {"suite", "--scenario", "{S}", "--modes", "kinematic,dynamic", "--seeds", "1", "--out",
         "{D}/suite_out"},

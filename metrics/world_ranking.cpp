@@ -42,7 +42,6 @@ WorldRanking rankWorlds(const std::vector<EpisodeRow>& rows,
       worlds.push_back(r.scenario);
   WorldRanking ranking;
   std::map<std::string, PlannerAggregate> aggregates;
-  std::map<std::string, std::size_t> aggregate_successes;
   for (const std::string& world : worlds) {
     for (const std::string mode : {"kinematic", "dynamic"}) {
       std::vector<WorldPlannerCell> cells;
@@ -74,7 +73,6 @@ WorldRanking rankWorlds(const std::vector<EpisodeRow>& rows,
         c.success_rate = static_cast<double>(successes) / static_cast<double>(c.episodes);
         c.volume_median = medianOf(volumes);
         c.time_to_90_median = medianOf(times);
-        aggregate_successes[label] += successes;
         aggregates[label].episodes += c.episodes;
         cells.push_back(c);
       }
@@ -103,6 +101,7 @@ WorldRanking rankWorlds(const std::vector<EpisodeRow>& rows,
         a.best_rank = a.cells == 0 ? c.world_rank : std::min(a.best_rank, c.world_rank);
         a.worst_rank = a.cells == 0 ? c.world_rank : std::max(a.worst_rank, c.world_rank);
         a.mean_rank += c.world_rank;
+        a.success_rate += c.success_rate;
         ++a.cells;
         ranking.cells.push_back(c);
       }
@@ -111,8 +110,7 @@ WorldRanking rankWorlds(const std::vector<EpisodeRow>& rows,
   for (auto& [label, a] : aggregates) {
     if (a.cells == 0) continue;
     a.mean_rank /= static_cast<double>(a.cells);
-    a.success_rate =
-        static_cast<double>(aggregate_successes[label]) / static_cast<double>(a.episodes);
+    a.success_rate /= static_cast<double>(a.cells);
     ranking.planners.push_back(a);
   }
   std::stable_sort(ranking.planners.begin(), ranking.planners.end(),
@@ -133,9 +131,10 @@ std::string worldRankingMarkdown(const WorldRanking& ranking,
       "volume (never reached counts as never); 1 is the best, ties share the mean rank. The "
       "world rank is the rank of the mean of the three. Ranks describe these episodes; whether "
       "two planners' difference on a world is significant is in each folder's table.md "
-      "(\"Pairwise\").\n\n## Across worlds\n\n"
-      "| Rank | Planner | Mean world rank | Best – worst | Worlds x modes | Episodes | Success "
-      "rate |\n|---:|---|---:|---:|---:|---:|---:|\n";
+      "(\"Pairwise\"). The mean success rate weighs every world x mode alike, however many "
+      "starts it has.\n\n## Across worlds\n\n"
+      "| Rank | Planner | Mean world rank | Best – worst | Worlds x modes | Episodes | Mean "
+      "success rate |\n|---:|---|---:|---:|---:|---:|---:|\n";
   std::vector<double> negated;
   for (const PlannerAggregate& a : ranking.planners) negated.push_back(-a.mean_rank);
   const std::vector<double> overall = ranksHigherBetter(negated);

@@ -36,7 +36,7 @@ struct PlannerAggregate {
   double best_rank = 0.0;
   double worst_rank = 0.0;
   std::size_t episodes = 0;
-  double success_rate = 0.0;  // over all its episodes
+  double success_rate = 0.0;  // the mean of its cells' success rates (each cell weighs alike)
 };
 
 struct WorldRanking {

@@ -134,7 +134,7 @@ def plot_over_time(root, episodes, coverage):
     what = "Coverage" if coverage else "Mapped volume"
     fig.suptitle(f"{what} vs time: mean over seeds, band = min to max "
                  "(an ended episode keeps its final value)", fontsize=10)
-    fig.tight_layout(rect=(0, 0, 1, 1 - 0.25 / (4.6 * len(scenarios))))
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.45 / fig.get_figheight()))  # room for the title
     save(fig, root, "coverage_vs_time" if coverage else "volume_vs_time")
 
 

@@ -63,7 +63,8 @@ TEST(WorldRanking, EachWorldRanksOnThreeMeasuresAndTheAggregateAveragesWorldRank
   EXPECT_EQ(ranking.planners[2].label, "b");
   EXPECT_EQ(ranking.planners[0].episodes, 5u);  // the unranked dynamic episode is not counted
   const std::string md = worldRankingMarkdown(ranking, {"results/x"});
-  EXPECT_NE(md.find("| 1 | a | 1.75 | 1 – 2.5 | 2 | 5 | 60% |"), std::string::npos) << md;
+  // a: 3 of 3 on the corridor, 0 of 2 on the field: the mean of 100 % and 0 %, not 3 of 5.
+  EXPECT_NE(md.find("| 1 | a | 1.75 | 1 – 2.5 | 2 | 5 | 50% |"), std::string::npos) << md;
   EXPECT_NE(md.find("| corridor | kinematic | 3 | c | 3 | 0% | 50 | not reached |"),
             std::string::npos)
       << md;

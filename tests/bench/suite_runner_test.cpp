@@ -118,7 +118,9 @@ TEST_F(SuiteRunnerTest, RunWritesEveryEpisodeAndTheReport) {
   const auto record =
       dir("a") / "episodes" / "wall_test__peacock__kinematic__seed0" / "episode.json";
   std::string text = readText(record);
-  text.replace(text.find("\"status\": \""), 11, "\"status\": \"x");
+  // Another valid status (an unknown one is a corrupt file: exit 2, issue 27).
+  const std::size_t value = text.find("\"status\": \"") + 11;
+  text.replace(value, text.find('"', value) - value, "diverged");
   std::ofstream(record) << text;
   EXPECT_EQ(shell(kExe + " suite compare " + dir("a").string() + " " + baseline + " >/dev/null"),
             1);

@@ -209,6 +209,64 @@ void checkColladaArrayCounts(std::string_view bytes) {
   }
 }
 
+// assimp's COLLADA index lists (<p>, <vcount>, <h>, <v>) are non-negative integers; assimp read
+// "0.5 -4" in a <p> into an index it sized a 2.4 GB buffer by (the fuzz target's fifth
+// finding). They may hold only digits and white space, and an index may not exceed the largest
+// <float_array> count (an index names an element of a source, which no array this file holds
+// would reach).
+void checkColladaIndexLists(std::string_view bytes) {
+  std::uint64_t largest_array = 0;
+  bool any_array = false;
+  for (std::size_t at = bytes.find("<float_array"); at != std::string_view::npos;
+       at = bytes.find("<float_array", at + 1)) {
+    const std::size_t c = bytes.find("count=", at);
+    const std::size_t end = bytes.find('>', at);
+    if (c == std::string_view::npos || end == std::string_view::npos || c > end) continue;
+    std::uint64_t value = 0;
+    for (std::size_t i = c + 7; i < end && bytes[i] >= '0' && bytes[i] <= '9'; ++i)
+      value = std::min<std::uint64_t>(value * 10 + static_cast<std::uint64_t>(bytes[i] - '0'),
+                                      1ull << 40);
+    largest_array = std::max(largest_array, value);
+    any_array = true;
+  }
+  static constexpr std::string_view kLists[] = {"<p>", "<p ", "<vcount>", "<h>", "<v>"};
+  for (const std::string_view tag : kLists) {
+    for (std::size_t at = bytes.find(tag); at != std::string_view::npos;
+         at = bytes.find(tag, at + 1)) {
+      const std::size_t open_end = bytes.find('>', at);
+      if (open_end == std::string_view::npos) break;
+      if (bytes[open_end - 1] == '/') continue;  // an empty element
+      std::string name(tag.substr(1));
+      while (!name.empty() && (name.back() == '>' || name.back() == ' ')) name.pop_back();
+      const auto fail = [&](std::size_t i, const std::string& what) {
+        const auto line =
+            1 + std::count(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(i), '\n');
+        throw MeshFileError("COLLADA <" + name + "> on line " + std::to_string(line) + " " + what);
+      };
+      std::uint64_t value = 0;
+      bool in_number = false;
+      for (std::size_t i = open_end + 1; i <= bytes.size(); ++i) {
+        const char ch = i < bytes.size() ? bytes[i] : '<';
+        if (ch >= '0' && ch <= '9') {
+          value = std::min<std::uint64_t>(value * 10 + static_cast<std::uint64_t>(ch - '0'),
+                                          1ull << 40);
+          in_number = true;
+          continue;
+        }
+        if (in_number && any_array && tag != "<vcount>" && value > largest_array)
+          fail(i, "holds the index " + std::to_string(value) +
+                      ", beyond every array of the file (the largest holds " +
+                      std::to_string(largest_array) + " numbers)");
+        in_number = false;
+        value = 0;
+        if (ch == '<') break;
+        if (ch != ' ' && ch != '\t' && ch != '\n' && ch != '\r')
+          fail(i, "holds a character that is not part of a whole number >= 0 (an index list)");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void checkMeshOptions(const MeshOptions& options) {
@@ -239,6 +297,7 @@ TriangleMesh parseMeshBytes(std::string_view bytes, std::string_view extension,
     checkColladaCounts(bytes);
     checkColladaNumberLists(bytes);
     checkColladaArrayCounts(bytes);
+    checkColladaIndexLists(bytes);
   }
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);

@@ -174,6 +174,13 @@ TEST(MeshFile, CapsAreCheckedBeforeTheTrianglesAreCopied) {
   EXPECT_TRUE(
       contains(arrayError("count=\"108\"", "count=\"107\""), "says count=\"107\" but holds 108"));
   EXPECT_TRUE(contains(arrayError("count=\"108\"", "count=\"1x8\""), "not a whole number"));
+  // Index lists hold whole numbers within the arrays: "0.5 -4" in a <p> made assimp allocate
+  // 2.4 GB (the fuzz target's fifth finding).
+  EXPECT_TRUE(contains(arrayError("<p>0 1 2", "<p>0.5 1 2"), "not part of a whole number"));
+  EXPECT_TRUE(contains(arrayError("<p>0 1 2", "<p>0 1 -2"), "COLLADA <p> on line "));
+  EXPECT_TRUE(contains(arrayError("<p>0 1 2", "<p>0 1 109"),
+                       "holds the index 109, beyond every array of the file (the largest holds "
+                       "108 numbers)"));
   EXPECT_NO_THROW(parseMeshBytes(text.str(), "dae"));
   EXPECT_FALSE(supportedMeshExtension("fbx"));
   EXPECT_TRUE(supportedMeshExtension("STL"));

@@ -81,6 +81,19 @@ struct CornerCollector {
   }
 };
 
+// Numbers the COLLADA prechecks read are capped here: every bound they test is far below.
+constexpr std::uint64_t kNumberCap = 1ull << 40;
+
+// The whole number whose digits begin at text[i], with i moved past them, saturating at
+// kNumberCap; nothing (and i unmoved) when text[i] is not a digit.
+std::optional<std::uint64_t> wholeNumberAt(std::string_view text, std::size_t& i) {
+  if (i >= text.size() || text[i] < '0' || text[i] > '9') return std::nullopt;
+  std::uint64_t value = 0;
+  for (; i < text.size() && text[i] >= '0' && text[i] <= '9'; ++i)
+    value = std::min(value * 10 + static_cast<std::uint64_t>(text[i] - '0'), kNumberCap);
+  return value;
+}
+
 // assimp's COLLADA parser sizes its arrays by the count attributes before reading what they
 // count: a 3 kB file that says count="2214592512" asked for 2.2 GB (found by the fuzz target).
 // Each counted item takes at least two bytes of text ("0 "), so a count above half the file's
@@ -93,19 +106,14 @@ void checkColladaCounts(std::string_view bytes) {
       std::size_t i = at + attribute.size();
       if (i >= bytes.size() || (bytes[i] != '"' && bytes[i] != '\'')) continue;
       ++i;
-      std::uint64_t value = 0;
-      bool digits = false;
-      while (i < bytes.size() && bytes[i] >= '0' && bytes[i] <= '9' && value < (1ull << 40)) {
-        value = value * 10 + static_cast<std::uint64_t>(bytes[i] - '0');
-        digits = true;
-        ++i;
-      }
+      const std::optional<std::uint64_t> number = wholeNumberAt(bytes, i);
+      const std::uint64_t value = number.value_or(0);
       const std::uint64_t limit = attribute == "stride=" ? 64 : most;
-      if (digits && value > limit) {
+      if (number && value > limit) {
         const auto line =
             1 + std::count(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(at), '\n');
         throw MeshFileError("COLLADA " + std::string(attribute) + std::to_string(value) +
-                            (value >= (1ull << 40) ? "..." : "") + " on line " +
+                            (value >= kNumberCap ? "..." : "") + " on line " +
                             std::to_string(line) + " is more than a file of " +
                             std::to_string(bytes.size()) + " bytes can hold (at most " +
                             std::to_string(limit) + ")");
@@ -147,8 +155,10 @@ void checkColladaNumberLists(std::string_view bytes) {
 // assimp's COLLADA parser reads a <float_array> or <int_array> whose count attribute is missing
 // as an empty array and then dereferences its null buffer (the fuzz target's fourth finding, a
 // SEGV), and sizes the array by count, not by what it holds. Every such array must say how
-// many numbers it holds, and hold that many.
-void checkColladaArrayCounts(std::string_view bytes) {
+// many numbers it holds, and hold that many. Returns the largest <float_array> count (nothing
+// when the file has none), the bound of checkColladaIndexLists.
+std::optional<std::uint64_t> checkColladaArrayCounts(std::string_view bytes) {
+  std::optional<std::uint64_t> largest_float_array;
   for (const std::string_view tag :
        {std::string_view("<float_array"), std::string_view("<int_array")}) {
     for (std::size_t at = bytes.find(tag); at != std::string_view::npos;
@@ -175,17 +185,10 @@ void checkColladaArrayCounts(std::string_view bytes) {
         std::size_t i = c + 6;
         if (i >= open.size() || (open[i] != '"' && open[i] != '\'')) break;
         const char quote = open[i++];
-        std::uint64_t value = 0;
-        bool digits = false;
-        while (i < open.size() && open[i] >= '0' && open[i] <= '9' && value < (1ull << 40)) {
-          value = value * 10 + static_cast<std::uint64_t>(open[i] - '0');
-          digits = true;
-          ++i;
-        }
-        if (!digits || i >= open.size() || open[i] != quote)
+        count = wholeNumberAt(open, i);
+        if (!count || i >= open.size() || open[i] != quote)
           throw MeshFileError("COLLADA <" + name + "> on line " + line() +
                               " has a count that is not a whole number");
-        count = value;
         break;
       }
       if (!count)
@@ -205,8 +208,11 @@ void checkColladaArrayCounts(std::string_view bytes) {
       if (held != *count)
         throw MeshFileError("COLLADA <" + name + "> on line " + line() + " says count=\"" +
                             std::to_string(*count) + "\" but holds " + std::to_string(held));
+      if (tag == "<float_array")
+        largest_float_array = std::max(largest_float_array.value_or(0), *count);
     }
   }
+  return largest_float_array;
 }
 
 // assimp's COLLADA index lists (<p>, <vcount>, <h>, <v>) are non-negative integers; assimp read
@@ -214,21 +220,8 @@ void checkColladaArrayCounts(std::string_view bytes) {
 // finding). They may hold only digits and white space, and an index may not exceed the largest
 // <float_array> count (an index names an element of a source, which no array this file holds
 // would reach).
-void checkColladaIndexLists(std::string_view bytes) {
-  std::uint64_t largest_array = 0;
-  bool any_array = false;
-  for (std::size_t at = bytes.find("<float_array"); at != std::string_view::npos;
-       at = bytes.find("<float_array", at + 1)) {
-    const std::size_t c = bytes.find("count=", at);
-    const std::size_t end = bytes.find('>', at);
-    if (c == std::string_view::npos || end == std::string_view::npos || c > end) continue;
-    std::uint64_t value = 0;
-    for (std::size_t i = c + 7; i < end && bytes[i] >= '0' && bytes[i] <= '9'; ++i)
-      value = std::min<std::uint64_t>(value * 10 + static_cast<std::uint64_t>(bytes[i] - '0'),
-                                      1ull << 40);
-    largest_array = std::max(largest_array, value);
-    any_array = true;
-  }
+void checkColladaIndexLists(std::string_view bytes,
+                            std::optional<std::uint64_t> largest_float_array) {
   static constexpr std::string_view kLists[] = {"<p>", "<p ", "<vcount>", "<h>", "<v>"};
   for (const std::string_view tag : kLists) {
     for (std::size_t at = bytes.find(tag); at != std::string_view::npos;
@@ -243,25 +236,17 @@ void checkColladaIndexLists(std::string_view bytes) {
             1 + std::count(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(i), '\n');
         throw MeshFileError("COLLADA <" + name + "> on line " + std::to_string(line) + " " + what);
       };
-      std::uint64_t value = 0;
-      bool in_number = false;
-      for (std::size_t i = open_end + 1; i <= bytes.size(); ++i) {
-        const char ch = i < bytes.size() ? bytes[i] : '<';
-        if (ch >= '0' && ch <= '9') {
-          value = std::min<std::uint64_t>(value * 10 + static_cast<std::uint64_t>(ch - '0'),
-                                          1ull << 40);
-          in_number = true;
+      for (std::size_t i = open_end + 1; i < bytes.size() && bytes[i] != '<';) {
+        if (const std::optional<std::uint64_t> index = wholeNumberAt(bytes, i)) {
+          if (largest_float_array && tag != "<vcount>" && *index > *largest_float_array)
+            fail(i, "holds the index " + std::to_string(*index) +
+                        ", beyond every array of the file (the largest holds " +
+                        std::to_string(*largest_float_array) + " numbers)");
           continue;
         }
-        if (in_number && any_array && tag != "<vcount>" && value > largest_array)
-          fail(i, "holds the index " + std::to_string(value) +
-                      ", beyond every array of the file (the largest holds " +
-                      std::to_string(largest_array) + " numbers)");
-        in_number = false;
-        value = 0;
-        if (ch == '<') break;
-        if (ch != ' ' && ch != '\t' && ch != '\n' && ch != '\r')
+        if (bytes[i] != ' ' && bytes[i] != '\t' && bytes[i] != '\n' && bytes[i] != '\r')
           fail(i, "holds a character that is not part of a whole number >= 0 (an index list)");
+        ++i;
       }
     }
   }
@@ -296,8 +281,7 @@ TriangleMesh parseMeshBytes(std::string_view bytes, std::string_view extension,
   if (lower(extension) == "dae") {
     checkColladaCounts(bytes);
     checkColladaNumberLists(bytes);
-    checkColladaArrayCounts(bytes);
-    checkColladaIndexLists(bytes);
+    checkColladaIndexLists(bytes, checkColladaArrayCounts(bytes));
   }
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);

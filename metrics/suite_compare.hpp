@@ -40,8 +40,9 @@ struct BaselineComparison {
 /// Compares episodes with the baseline file. Throws env::InputError naming the file when it is
 /// missing, not JSON or lacks a field. When the episodes are of another suite than the
 /// baseline's, the report says so first and that counts as a regression; then a line names
-/// the baseline's host and this one, and says when they differ. With `exact`, every difference is a regression: any
-/// metric that moved at all, and a map hash that differs (the host emulation test's rule).
+/// the baseline's host and this one, and says when they differ. With `exact`, every difference is a
+/// regression: any metric that moved at all, and a map hash that differs (the host emulation test's
+/// rule).
 BaselineComparison compareToBaseline(const std::vector<SuiteEpisode>& episodes,
                                      const std::filesystem::path& baseline_file,
                                      bool exact = false);

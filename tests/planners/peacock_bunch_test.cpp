@@ -422,9 +422,9 @@ TEST(PeacockBunchTimeScale, SecondStepsStartFromTheTimeScaledEndState) {
   }
 }
 
-// Issue 23: kinematic seed 26 of results/paper (formerly results/paper_peacock30) hit the top of wall w102 with every
-// check passed. Its cause was the map (the wall's corner voxel is free: README "Fair
-// baselines"), not the bunch: at the defaults (4 m/s, 1.5 s, time-scaled to the paper maze's
+// Issue 23: kinematic seed 26 of results/paper (formerly results/paper_peacock30) hit the top of
+// wall w102 with every check passed. Its cause was the map (the wall's corner voxel is free: README
+// "Fair baselines"), not the bunch: at the defaults (4 m/s, 1.5 s, time-scaled to the paper maze's
 // limits) every built level's first steps, and the second steps after each end level, are
 // checked at points on the polynomial that is flown, no farther apart than the spacing.
 TEST(PeacockBunchTimeScale, EveryLevelsCheckedPointsLieEvenlyOnTheFlownStep) {

@@ -37,7 +37,8 @@ void DepthCameraParams::validate() const {
   if (!std::isfinite(min_range) || min_range < 0.0) fail("min_range", "a range >= 0 m", min_range);
   if (!std::isfinite(max_range) || max_range <= 0.0) fail("max_range", "a range > 0 m", max_range);
   if (min_range >= max_range) fail("min_range", "less than max_range", min_range);
-  if (!std::isfinite(rate_hz) || rate_hz <= 0.0) fail("rate_hz", "a rate > 0 Hz", rate_hz);
+  if (!std::isfinite(rate_hz) || rate_hz < limits::kMinSensorRate)
+    fail("rate_hz", "a rate >= 0.1 Hz", rate_hz);
   if (rate_hz > limits::kMaxCameraRate) fail("rate_hz", "at most 1000 Hz", rate_hz);
   if (pixel_stride < 1 || pixel_stride > std::min(width, height)) {
     fail("pixel_stride", "a stride in 1..min(width, height)", pixel_stride);

@@ -40,7 +40,8 @@ void LidarParams::validate() const {
   if (!std::isfinite(min_range) || min_range < 0.0) fail("min_range", "a range >= 0 m", min_range);
   if (!std::isfinite(max_range) || max_range <= 0.0) fail("max_range", "a range > 0 m", max_range);
   if (min_range >= max_range) fail("min_range", "less than max_range", min_range);
-  if (!std::isfinite(rate_hz) || rate_hz <= 0.0) fail("rate_hz", "a rate > 0 Hz", rate_hz);
+  if (!std::isfinite(rate_hz) || rate_hz < limits::kMinSensorRate)
+    fail("rate_hz", "a rate >= 0.1 Hz", rate_hz);
   if (!std::isfinite(free_ray_margin) || free_ray_margin <= 0.0)
     fail("free_ray_margin", "a margin > 0 m", free_ray_margin);
   if (!mount_translation.allFinite())

@@ -16,6 +16,8 @@
 #include <sstream>
 #include <vector>
 
+#include "env/resource_limits.hpp"
+
 namespace peacock::env {
 namespace {
 
@@ -329,6 +331,8 @@ TriangleMesh parseMeshBytes(std::string_view bytes, std::string_view extension,
   for (Eigen::Vector3d& p : collect.corners) {
     p = p.cwiseProduct(options.scale);
     if (!p.allFinite()) throw MeshFileError("a scaled vertex is not finite");
+    if (p.cwiseAbs().maxCoeff() > limits::kMaxWorldCoordinate)
+      throw MeshFileError("a scaled vertex lies beyond 1e5 m of the mesh's origin on an axis");
   }
   TriangleMesh mesh = makeTriangleMesh(collect.corners);
   if (mesh.triangles.empty())

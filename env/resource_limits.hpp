@@ -11,6 +11,7 @@ namespace peacock::env::limits {
 // Camera. One Embree ray per decimated pixel per frame.
 inline constexpr int kMaxCameraSide = 16384;      // pixels, camera.width and camera.height
 inline constexpr double kMaxCameraRate = 1000.0;  // Hz, camera.rate_hz
+inline constexpr double kMinSensorRate = 0.1;     // Hz, camera and LiDAR rate_hz: a frame per 10 s
 inline constexpr double kMaxRaysPerSecond = 2e7;  // decimated rays x rate (paper: 1.92e5)
 inline constexpr double kMaxMountOffset = 10.0;   // m, |camera.mount_translation|
 
@@ -33,6 +34,10 @@ inline constexpr int kMaxWorldModels = 500;
 inline constexpr int kMaxWorldCollisions = 5000;
 inline constexpr int kMaxIncludeDepth = 16;
 inline constexpr std::uintmax_t kMaxWorldFileBytes = 64ull << 20;
+// m: every collision's position in the world and every size (box side, radius, length, plane
+// side, a mesh vertex from its origin). Embree casts in single precision, which resolves 8 mm
+// at 1e5 m; FCL and the floods meet infinities beyond (a pose of 1e200 m crashed an episode).
+inline constexpr double kMaxWorldCoordinate = 1e5;
 
 // Command line and small input files.
 inline constexpr std::uintmax_t kMaxWaypointFileBytes = 16ull << 20;

@@ -15,6 +15,7 @@
 
 #include "env/input_error.hpp"
 #include "env/mesh_file.hpp"
+#include "env/resource_limits.hpp"
 #include "env/sdf_census.hpp"
 #include "env/world_cache.hpp"
 
@@ -209,9 +210,12 @@ Context childContext(const sdf::ElementPtr& geometry, const std::string& shape,
   return context;
 }
 
-void requirePositive(double value, const std::string& what, const Context& context) {
+// A size: > 0, finite and within the world's extent (limits::kMaxWorldCoordinate).
+void requireSize(double value, const std::string& what, const Context& context) {
   if (!finite(value) || value <= 0.0)
     fail(context, "expected " + what + " > 0 and finite, got " + number(value));
+  if (value > limits::kMaxWorldCoordinate)
+    fail(context, "expected " + what + " at most 1e5 m, got " + number(value));
 }
 
 // What every <collision> of one load shares: the model folders and the world's triangle count.
@@ -302,25 +306,26 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
       shape.box_size = Eigen::Vector3d(size.X(), size.Y(), size.Z());
       const Context where = childContext(geometry_element, "box", "size", context);
       for (int i = 0; i < 3; ++i)
-        if (!finite(shape.box_size[i]) || shape.box_size[i] <= 0.0)
-          fail(where, "expected box size components > 0 and finite, got " + number(size.X()) + " " +
-                          number(size.Y()) + " " + number(size.Z()));
+        if (!finite(shape.box_size[i]) || shape.box_size[i] <= 0.0 ||
+            shape.box_size[i] > limits::kMaxWorldCoordinate)
+          fail(where, "expected box size components > 0 and at most 1e5 m, got " +
+                          number(size.X()) + " " + number(size.Y()) + " " + number(size.Z()));
       break;
     }
     case sdf::GeometryType::CYLINDER: {
       shape.type = ShapeType::cylinder;
       shape.radius = geometry->CylinderShape()->Radius();
       shape.length = geometry->CylinderShape()->Length();
-      requirePositive(shape.radius, "cylinder radius",
+      requireSize(shape.radius, "cylinder radius",
                       childContext(geometry_element, "cylinder", "radius", context));
-      requirePositive(shape.length, "cylinder length",
+      requireSize(shape.length, "cylinder length",
                       childContext(geometry_element, "cylinder", "length", context));
       break;
     }
     case sdf::GeometryType::SPHERE: {
       shape.type = ShapeType::sphere;
       shape.radius = geometry->SphereShape()->Radius();
-      requirePositive(shape.radius, "sphere radius",
+      requireSize(shape.radius, "sphere radius",
                       childContext(geometry_element, "sphere", "radius", context));
       break;
     }
@@ -334,9 +339,11 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
              "expected a finite non-zero plane normal");
       shape.plane_normal = n.normalized();
       shape.plane_size = Eigen::Vector2d(size.X(), size.Y());
-      if (!shape.plane_size.allFinite() || (shape.plane_size.array() < 0.0).any())
+      if (!shape.plane_size.allFinite() || (shape.plane_size.array() < 0.0).any() ||
+          (shape.plane_size.array() > limits::kMaxWorldCoordinate).any())
         fail(childContext(geometry_element, "plane", "size", context),
-             "expected plane size components >= 0 and finite");
+             "expected plane size components >= 0 and at most 1e5 m, got " +
+                 number(size.X()) + " " + number(size.Y()));
       break;
     }
     case sdf::GeometryType::MESH: {
@@ -359,6 +366,11 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
     }
   }
   if (!shape.pose.matrix().allFinite()) fail(context, "pose is not finite");
+  const Eigen::Vector3d& at = shape.pose.translation();
+  if (at.cwiseAbs().maxCoeff() > limits::kMaxWorldCoordinate)
+    fail(context, "expected every collision within 1e5 m of the world's origin on each axis, got (" +
+                      number(at.x()) + ", " + number(at.y()) + ", " + number(at.z()) +
+                      ") for model " + model + " (its <pose> and its model's)");
   return shape;
 }
 

@@ -254,6 +254,9 @@ TEST(DepthCameraParams, RejectsEachBadField) {
   EXPECT_EQ(with([](auto& p) { p.min_range = -0.1; }), "camera.min_range");
   EXPECT_EQ(with([](auto& p) { p.max_range = 0.0; }), "camera.max_range");
   EXPECT_EQ(with([](auto& p) { p.rate_hz = 0.0; }), "camera.rate_hz");
+  EXPECT_EQ(with([](auto& p) { p.rate_hz = 1e-300; }), "camera.rate_hz");  // issue 27 item 17
+  EXPECT_EQ(with([](auto& p) { p.rate_hz = 0.09; }), "camera.rate_hz");
+  EXPECT_EQ(with([](auto& p) { p.rate_hz = 0.1; }), "<no error>");
   EXPECT_EQ(with([](auto& p) { p.pixel_stride = 0; }), "camera.pixel_stride");
   EXPECT_EQ(with([](auto& p) { p.pixel_stride = 481; }), "camera.pixel_stride");
   EXPECT_EQ(with([](auto& p) { p.noise_stddev = -0.01; }), "camera.noise_stddev");

@@ -207,6 +207,7 @@ TEST(LidarParams, RejectsEachBadField) {
   EXPECT_EQ(fieldOf([](LidarParams& p) { p.max_range = -1; }), "lidar.max_range");
   EXPECT_EQ(fieldOf([](LidarParams& p) { p.min_range = 30; }), "lidar.min_range");
   EXPECT_EQ(fieldOf([](LidarParams& p) { p.rate_hz = 0; }), "lidar.rate_hz");
+  EXPECT_EQ(fieldOf([](LidarParams& p) { p.rate_hz = 1e-300; }), "lidar.rate_hz");
   EXPECT_EQ(fieldOf([](LidarParams& p) { p.free_ray_margin = 0; }), "lidar.free_ray_margin");
   EXPECT_EQ(fieldOf([](LidarParams&) {}), "");
 }

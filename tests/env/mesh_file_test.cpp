@@ -107,6 +107,10 @@ TEST(MeshFile, BadFilesAreRefusedWithAReason) {
     EXPECT_TRUE(contains(errorOf(kMeshes + "box_binary.stl", options), "<scale>")) << bad;
   }
   EXPECT_TRUE(contains(errorOf(kMeshes), "does not exist"));  // a folder
+  // Issue 27 item 17: finite but far beyond what single-precision Embree resolves.
+  MeshOptions huge;
+  huge.scale = Eigen::Vector3d(1.0, 1e200, 1.0);
+  EXPECT_TRUE(contains(errorOf(kMeshes + "box_binary.stl", huge), "beyond 1e5 m")) << huge.scale;
 }
 
 TEST(MeshFile, CapsAreCheckedBeforeTheTrianglesAreCopied) {

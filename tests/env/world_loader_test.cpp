@@ -328,6 +328,52 @@ TEST(WorldLoaderError, UnknownGeometryElementIsNamed) {
       << error.what();
 }
 
+// Issue 27 item 17: a 1 m box posed at 1e200 m beside a normal ground made `run` crash (exit
+// 139). Every position and size that reaches FCL, Embree and the floods is bounded at input.
+TEST(WorldLoaderError, FarPosesAndHugeSizesAreRefusedWithTheLimit) {
+  const fs::path file = fs::temp_directory_path() /
+                        ("peacock_far_world_" + std::to_string(::getpid()) + ".world");
+  const auto worldWith = [&](const std::string& pose, const std::string& geometry) {
+    std::ofstream(file) << "<?xml version=\"1.0\"?>\n<sdf version=\"1.6\"><world name=\"w\">\n"
+                           "<model name=\"far\"><static>true</static><pose>"
+                        << pose
+                        << "</pose>\n<link name=\"l\"><collision name=\"c\"><geometry>"
+                        << geometry << "</geometry>\n</collision></link></model></world></sdf>\n";
+    return loadError(file.string());
+  };
+  const std::string box = "<box><size>1 1 1</size></box>";
+  for (const std::string pose : {"1e200 0 0 0 0 0", "0 -1e200 0 0 0 0", "0 0 100001 0 0 0"}) {
+    const InputError error = worldWith(pose, box);
+    EXPECT_EQ(error.file(), file.string());
+    EXPECT_EQ(error.line(), 4) << pose;
+    EXPECT_EQ(error.field(), "model[far]/link[l]/collision[c]") << pose;
+    EXPECT_NE(error.message().find("within 1e5 m of the world's origin"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_NE(worldWith("0 0 0 0 0 0", "<box><size>1 1e200 1</size></box>")
+                .message()
+                .find("at most 1e5 m, got 1 1e+200 1"),
+            std::string::npos);
+  EXPECT_EQ(worldWith("0 0 0 0 0 0", "<sphere><radius>2e5</radius></sphere>").field(),
+            "model[far]/link[l]/collision[c]/geometry/sphere/radius");
+  EXPECT_EQ(worldWith("0 0 0 0 0 0", "<cylinder><radius>1</radius><length>1e300</length></cylinder>")
+                .field(),
+            "model[far]/link[l]/collision[c]/geometry/cylinder/length");
+  EXPECT_EQ(worldWith("0 0 0 0 0 0", "<plane><normal>0 0 1</normal><size>1e6 1</size></plane>")
+                .field(),
+            "model[far]/link[l]/collision[c]/geometry/plane/size");
+  // At the limit it loads.
+  {
+    std::ofstream(file) << "<?xml version=\"1.0\"?>\n<sdf version=\"1.6\"><world name=\"w\">"
+                           "<model name=\"m\"><static>true</static><pose>1e5 0 0 0 0 0</pose>"
+                           "<link name=\"l\"><collision name=\"c\"><geometry><box><size>1e5 1 1"
+                           "</size></box></geometry></collision></link></model></world></sdf>\n";
+    const ScopedEnv no_env("GAZEBO_MODEL_PATH", std::nullopt);
+    EXPECT_EQ(loadWorld(file, {}).shapes.size(), 1u);
+  }
+  fs::remove(file);
+}
+
 // --- the paper maze ---
 
 // A box as its 8 world-frame corners, sorted: independent of names and of which of the

@@ -30,6 +30,9 @@ find_package(nlohmann_json 3 REQUIRED)  # header-only: reading episode.json back
 # glibc's CPU-dispatched libm (env/pinned_libm.cpp).
 find_path(SLEEF_INCLUDE_DIR sleef.h REQUIRED)
 find_library(SLEEF_LIBRARY sleef REQUIRED)
+# tinyxml2 (libtinyxml2-dev), sdformat's XML parser: env/sdf_census.cpp reads the same tree.
+find_path(TINYXML2_INCLUDE_DIR tinyxml2.h REQUIRED)
+find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
 
 set(PEACOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
     -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2
@@ -61,9 +64,10 @@ endif()
 # Third-party headers are system headers so their warnings do not drown ours.
 add_library(peacock_third_party INTERFACE)
 target_include_directories(peacock_third_party SYSTEM INTERFACE
-  ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS} ${EMBREE_INCLUDE_DIRS})
+  ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS} ${EMBREE_INCLUDE_DIRS} ${TINYXML2_INCLUDE_DIR})
 target_link_libraries(peacock_third_party INTERFACE
-  Eigen3::Eigen ${OCTOMAP_LIBRARIES} fcl sdformat12::sdformat12 embree yaml-cpp assimp::assimp)
+  Eigen3::Eigen ${OCTOMAP_LIBRARIES} fcl sdformat12::sdformat12 embree yaml-cpp assimp::assimp
+  ${TINYXML2_LIBRARY})
 
 # Every executable takes env/pinned_libm.cpp as an object (peacock_executable below): its sin,
 # exp, pow, ... interpose glibc's CPU-dispatched ones for our code and every library loaded.

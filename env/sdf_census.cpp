@@ -1,6 +1,7 @@
 #include "env/sdf_census.hpp"
 
 #include <sdf/sdf.hh>
+#include <tinyxml2.h>
 
 #include <algorithm>
 #include <cctype>
@@ -19,8 +20,8 @@ namespace peacock::env {
 namespace fs = std::filesystem;
 namespace {
 
-// The file's text with XML comments blanked out (newlines kept, so offsets keep their lines).
-std::string readWithoutComments(const fs::path& file) {
+// The file's bytes, refused above limits::kMaxWorldFileBytes before they are read.
+std::string readCapped(const fs::path& file) {
   std::error_code ec;
   const std::uintmax_t bytes = fs::file_size(file, ec);
   if (!ec && bytes > limits::kMaxWorldFileBytes) {
@@ -31,35 +32,7 @@ std::string readWithoutComments(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  std::string text = buffer.str();
-  for (std::size_t start = text.find("<!--"); start != std::string::npos;
-       start = text.find("<!--", start)) {
-    std::size_t end = text.find("-->", start + 4);
-    end = end == std::string::npos ? text.size() : end + 3;
-    for (std::size_t i = start; i < end; ++i)
-      if (text[i] != '\n') text[i] = ' ';
-    start = end;
-  }
-  return text;
-}
-
-int lineAt(const std::string& text, std::size_t offset) {
-  return 1 +
-         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
-}
-
-// Offsets of every start tag <name ...>, <name>, <name/> (not <name_other>).
-std::vector<std::size_t> startTags(const std::string& text, std::string_view name) {
-  std::vector<std::size_t> found;
-  const std::string open = "<" + std::string(name);
-  for (std::size_t at = text.find(open); at != std::string::npos;
-       at = text.find(open, at + open.size())) {
-    const std::size_t next = at + open.size();
-    if (next >= text.size()) break;
-    const char c = text[next];
-    if (std::isspace(static_cast<unsigned char>(c)) || c == '>' || c == '/') found.push_back(at);
-  }
-  return found;
+  return buffer.str();
 }
 
 // "1.9" -> {1, 9}; {-1, -1} when it is not major.minor.
@@ -70,51 +43,101 @@ std::pair<int, int> versionOf(const std::string& text) {
   return {std::stoi(match[1].str()), std::stoi(match[2].str())};
 }
 
-// The SDF file a resolved include names: a file as is, a model folder's model.config <sdf>
-// entry (the first), else its model.sdf. "" when there is none.
-fs::path modelFileOf(const fs::path& target) {
-  std::error_code ec;
-  if (fs::is_regular_file(target, ec)) return target;
-  if (!fs::is_directory(target, ec)) return {};
-  const fs::path config = target / "model.config";
-  if (fs::is_regular_file(config, ec)) {
-    const std::string text = readWithoutComments(config);
-    static const std::regex entry(R"(<sdf[^>]*>\s*([^<]*?)\s*</sdf>)");
-    std::smatch match;
-    if (std::regex_search(text, match, entry)) {
-      const fs::path file = target / match[1].str();
-      if (fs::is_regular_file(file, ec)) return file;
-    }
-  }
-  const fs::path fallback = target / "model.sdf";
-  return fs::is_regular_file(fallback, ec) ? fallback : fs::path();
+std::string trimmed(const char* text) {
+  std::string value = text ? text : "";
+  const auto space = [](unsigned char c) { return std::isspace(c) != 0; };
+  while (!value.empty() && space(static_cast<unsigned char>(value.back()))) value.pop_back();
+  std::size_t first = 0;
+  while (first < value.size() && space(static_cast<unsigned char>(value[first]))) ++first;
+  return value.substr(first);
 }
 
+// The model file sdformat takes from a model folder: of model.config's <sdf> entries the one
+// with the highest version this libsdformat reads (the first when none says), as sdformat's
+// getBestSupportedModelVersion picks; model.sdf when there is no model.config. "" if none.
+fs::path modelFileOfFolder(const fs::path& folder) {
+  std::error_code ec;
+  const fs::path config = folder / "model.config";
+  if (!fs::is_regular_file(config, ec)) {
+    const fs::path fallback = folder / "model.sdf";
+    return fs::is_regular_file(fallback, ec) ? fallback : fs::path();
+  }
+  tinyxml2::XMLDocument document;
+  const std::string text = readCapped(config);
+  if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) return {};
+  const tinyxml2::XMLElement* model = document.FirstChildElement("model");
+  if (model == nullptr) return {};
+  const std::pair<int, int> supported = versionOf(sdf::SDF::Version());
+  const tinyxml2::XMLElement* best = model->FirstChildElement("sdf");
+  std::pair<int, int> best_version{0, 0};
+  for (const tinyxml2::XMLElement* entry = best; entry != nullptr;
+       entry = entry->NextSiblingElement("sdf")) {
+    const char* attribute = entry->Attribute("version");
+    if (attribute == nullptr) continue;
+    const std::pair<int, int> version = versionOf(attribute);
+    if (version > best_version && version <= supported) {
+      best = entry;
+      best_version = version;
+    }
+  }
+  if (best == nullptr) return {};
+  const fs::path file = folder / trimmed(best->GetText());
+  return fs::is_regular_file(file, ec) ? file : fs::path();
+}
+
+// Every element of the document, depth first in document order, without recursion (tinyxml2
+// itself refuses documents nested deeper than 100 elements).
+template <typename Visit>
+void forEachElement(const tinyxml2::XMLElement* root, Visit&& visit) {
+  std::vector<const tinyxml2::XMLElement*> pending{root};
+  while (!pending.empty()) {
+    const tinyxml2::XMLElement* element = pending.back();
+    pending.pop_back();
+    visit(*element);
+    std::vector<const tinyxml2::XMLElement*> children;
+    for (const tinyxml2::XMLElement* child = element->FirstChildElement(); child != nullptr;
+         child = child->NextSiblingElement())
+      children.push_back(child);
+    pending.insert(pending.end(), children.rbegin(), children.rend());
+  }
+}
+
+// Counts the document the way sdformat will build it: parsed by tinyxml2, sdformat's own XML
+// parser (so comments, CDATA and character references such as `model&#58;//a` read as they
+// do for sdformat), each <include><uri> resolved by sdf::findFile with the loader's find
+// callback, the call sdformat itself makes, so no URI form it accepts escapes the count.
 class Census {
  public:
-  explicit Census(const UriResolver& resolve) : resolve_(resolve) {}
+  explicit Census(const UriResolver& resolve) { config_.SetFindCallback(resolve); }
 
   SdfCensus of(const fs::path& file) {
     std::error_code ec;
     const fs::path key = fs::weakly_canonical(file, ec);
     if (const auto done = finished_.find(key); done != finished_.end()) return done->second;
-    const std::string text = readWithoutComments(file);
-    checkVersion(text, file);
+    const std::string text = readCapped(file);
+    tinyxml2::XMLDocument document;
+    // Malformed XML is sdformat's to report (with its line); nothing is counted.
+    if (document.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) return {};
+    const tinyxml2::XMLElement* root = document.RootElement();
+    if (root == nullptr) return {};
+    checkVersion(*root, file);
 
     SdfCensus census;
-    census.models = static_cast<std::int64_t>(startTags(text, "model").size());
-    census.collisions = static_cast<std::int64_t>(startTags(text, "collision").size());
+    std::vector<const tinyxml2::XMLElement*> includes;
+    forEachElement(root, [&](const tinyxml2::XMLElement& element) {
+      const std::string_view name = element.Name();
+      if (name == "model") ++census.models;
+      if (name == "collision") ++census.collisions;
+      if (name == "include") includes.push_back(&element);
+    });
     checkTotals(census, file, 0);
     chain_.push_back(key);
-    for (const std::size_t at : startTags(text, "include")) {
-      const std::size_t end = text.find("</include>", at);
-      const std::string body = text.substr(at, end == std::string::npos ? end : end - at);
-      static const std::regex uri_pattern(R"(<uri>\s*([^<]*?)\s*</uri>)");
-      std::smatch match;
-      if (!std::regex_search(body, match, uri_pattern)) continue;
-      const std::string uri = match[1].str();
-      const int line = lineAt(text, at + static_cast<std::size_t>(match.position(0)));
-      const fs::path included = includedFile(uri, file);
+    for (const tinyxml2::XMLElement* include : includes) {
+      const tinyxml2::XMLElement* uri_element = include->FirstChildElement("uri");
+      if (uri_element == nullptr) continue;  // sdformat reports it
+      const std::string uri = trimmed(uri_element->GetText());
+      const int line = uri_element->GetLineNum();
+      const fs::path included = includedFile(uri);
       if (included.empty()) continue;  // sdformat reports the URI
       const fs::path included_key = fs::weakly_canonical(included, ec);
       uris_.push_back(uri);
@@ -139,14 +162,13 @@ class Census {
   }
 
  private:
-  fs::path includedFile(const std::string& uri, const fs::path& from) const {
-    if (uri.starts_with("model://")) {
-      const std::string target = resolve_(uri);
-      return target.empty() ? fs::path() : modelFileOf(target);
-    }
-    if (uri.find("://") != std::string::npos) return {};
-    const fs::path path(uri);
-    return modelFileOf(path.is_absolute() ? path : from.parent_path() / path);
+  fs::path includedFile(const std::string& uri) const {
+    if (uri.empty()) return {};
+    const std::string found = sdf::findFile(uri, true, true, config_);
+    if (found.empty()) return {};
+    std::error_code ec;
+    if (fs::is_directory(found, ec)) return modelFileOfFolder(found);
+    return fs::is_regular_file(found, ec) ? fs::path(found) : fs::path();
   }
 
   std::string chainText() const {
@@ -155,21 +177,23 @@ class Census {
     return out;
   }
 
-  static void checkVersion(const std::string& text, const fs::path& file) {
-    static const std::regex pattern(R"(<sdf\b[^>]*\bversion\s*=\s*["']([^"']*)["'])");
-    std::smatch match;
-    if (!std::regex_search(text, match, pattern)) return;  // sdformat reports a missing one
-    const auto [major, minor] = versionOf(match[1].str());
+  static void checkVersion(const tinyxml2::XMLElement& root, const fs::path& file) {
+    if (std::string_view(root.Name()) != "sdf") return;
+    const char* attribute = root.Attribute("version");
+    if (attribute == nullptr) {
+      throw InputError(file.string(), root.GetLineNum(), "sdf/version",
+                       "expected <sdf version=\"major.minor\">, got no version");
+    }
+    const auto [major, minor] = versionOf(attribute);
     const auto [max_major, max_minor] = versionOf(sdf::SDF::Version());
-    const int line = lineAt(text, static_cast<std::size_t>(match.position(0)));
     if (major < 0) {
-      throw InputError(file.string(), line, "sdf/version",
-                       "expected a version major.minor, got '" + match[1].str() + "'");
+      throw InputError(file.string(), root.GetLineNum(), "sdf/version",
+                       std::string("expected a version major.minor, got '") + attribute + "'");
     }
     if (std::pair(major, minor) > std::pair(max_major, max_minor)) {
-      throw InputError(file.string(), line, "sdf/version",
-                       "SDFormat " + match[1].str() + " is newer than this libsdformat reads (" +
-                           sdf::SDF::Version() + ")");
+      throw InputError(file.string(), root.GetLineNum(), "sdf/version",
+                       std::string("SDFormat ") + attribute +
+                           " is newer than this libsdformat reads (" + sdf::SDF::Version() + ")");
     }
   }
 
@@ -187,7 +211,7 @@ class Census {
     }
   }
 
-  const UriResolver& resolve_;
+  sdf::ParserConfig config_;
   std::vector<fs::path> chain_;    // files being scanned, outermost first
   std::vector<std::string> uris_;  // the include URIs that led to them
   std::map<fs::path, SdfCensus> finished_;

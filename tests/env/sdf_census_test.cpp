@@ -155,6 +155,59 @@ TEST(SdfCensus, VersionNewerThanLibsdformatIsRefused) {
   EXPECT_EQ(censusError(tree.world(box(0), "one"), tree.resolver()).field(), "sdf/version");
 }
 
+// Issue 27 item 1: the census matched raw text, so a cycle through file:// URIs or behind an
+// XML character reference reached sdformat, which recursed to std::bad_alloc at 3.9 GB.
+TEST(SdfCensus, ACycleThroughFileUrisIsReported) {
+  const ModelTree tree;
+  const fs::path a = tree.models() / "fa.sdf";
+  const fs::path b = tree.models() / "fb.sdf";
+  const auto includer = [](const fs::path& target) {
+    return "<?xml version=\"1.0\"?>\n<sdf version=\"1.6\">\n<model name=\"m\">\n<include><uri>"
+           "file://" + target.string() + "</uri></include>\n</model>\n</sdf>\n";
+  };
+  std::ofstream(a) << includer(b);
+  std::ofstream(b) << includer(a);
+  const InputError error = censusError(a, tree.resolver());
+  EXPECT_EQ(error.field(), "include/uri");
+  EXPECT_EQ(error.line(), 4);
+  EXPECT_NE(error.message().find("include cycle: file://" + b.string() + " -> file://" + a.string()),
+            std::string::npos)
+      << error.what();
+  // The same through absolute paths without a scheme.
+  std::ofstream(b) << includer(a).replace(includer(a).find("file://"), 7, "");
+  EXPECT_NE(censusError(a, tree.resolver()).message().find("include cycle"), std::string::npos);
+}
+
+TEST(SdfCensus, ACycleBehindCharacterReferencesIsReported) {
+  const ModelTree tree;
+  tree.model("ea", "<include><uri>model&#58;//eb</uri></include>\n");
+  tree.model("eb", "<include><uri>model&#x3a;//ea</uri></include>\n");
+  const InputError error =
+      censusError(tree.world("<include><uri><![CDATA[model://ea]]></uri></include>\n"),
+                  tree.resolver());
+  EXPECT_NE(error.message().find("model://ea -> model://eb -> model://ea"), std::string::npos)
+      << error.what();
+}
+
+TEST(SdfCensus, IncludesBehindCharacterReferencesCountTowardsTheModelLimit) {
+  const ModelTree tree;
+  tree.model("crate", box(0));
+  std::string body;
+  for (int i = 0; i <= limits::kMaxWorldModels; ++i)
+    body += "<include><uri>model&#58;//crate</uri><name>c" + std::to_string(i) +
+            "</name></include>\n";
+  EXPECT_EQ(censusError(tree.world(body), tree.resolver()).field(), "model");
+}
+
+TEST(SdfCensus, AnSdfWithoutAVersionIsNamed) {
+  const ModelTree tree;
+  const fs::path file = tree.models() / "no_version.sdf";
+  std::ofstream(file) << "<?xml version=\"1.0\"?>\n<sdf>\n<world name=\"w\"/>\n</sdf>\n";
+  const InputError error = censusError(file, tree.resolver());
+  EXPECT_EQ(error.field(), "sdf/version");
+  EXPECT_EQ(error.line(), 2);
+}
+
 TEST(SdfCensus, ProjectWorldsPass) {
   const UriResolver none = [](const std::string&) { return std::string(); };
   for (const char* world : {"env/worlds/peacock_maze.world", "env/worlds/tree_field.world",
@@ -168,11 +221,15 @@ TEST(SdfCensus, ProjectWorldsPass) {
 TEST(SdfCensus, WorldLoaderRefusesACycleWithTheChain) {
   const ModelTree tree;
   tree.model("loop", box(0) + include("loop"));
-  try {
-    loadWorld(tree.world(include("loop")), {tree.models()});
-    ADD_FAILURE() << "loaded a cyclic world";
-  } catch (const InputError& e) {
-    EXPECT_NE(e.message().find("include cycle"), std::string::npos) << e.what();
+  tree.model("ea", "<include><uri>model&#58;//eb</uri></include>\n");
+  tree.model("eb", "<include><uri>model&#58;//ea</uri></include>\n");
+  for (const std::string& world : {include("loop"), include("ea")}) {
+    try {
+      loadWorld(tree.world(world), {tree.models()});
+      ADD_FAILURE() << "loaded a cyclic world";
+    } catch (const InputError& e) {
+      EXPECT_NE(e.message().find("include cycle"), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -520,7 +520,8 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   suite_run->add_option("--out", suite_run_args.out_dir, "results folder")->required();
   suite_run->add_option("-j,--jobs", suite_run_args.jobs, "episode processes at once (default 1)");
   suite_run->add_flag("--overwrite", suite_run_args.overwrite,
-                      "clear an --out folder that holds another suite's results");
+                      "remove a suite's own files (marker, episodes, report) from an --out folder of "
+                      "another suite; other files stay");
   suite_run->add_flag("--plots", suite_run_args.plots, "also draw the plots (python3-matplotlib)");
   suite_run->add_option(
       "--episode-exe", suite_run_args.episode_exe,
@@ -532,7 +533,8 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   suite_plan->add_option("file", suite_plan_args.file, "suite YAML")->required();
   suite_plan->add_option("--out", suite_plan_args.out_dir, "results folder")->required();
   suite_plan->add_flag("--overwrite", suite_plan_args.overwrite,
-                       "clear an --out folder that holds another suite's results");
+                       "remove a suite's own files (marker, episodes, report) from an --out "
+                       "folder of another suite; other files stay");
   suite_plan->add_option("--episode-exe", suite_plan_args.episode_exe,
                          "run each episode as '<this> run ...' instead of peacock-bench");
 

@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <ctime>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "bench/child_process.hpp"
+#include "bench/suite_folder.hpp"
 #include "bench/silenced_stderr.hpp"
 #include "env/input_error.hpp"
 #include "env/octree_file_check.hpp"
@@ -133,8 +135,30 @@ std::string plottingPython() {
 std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::ostream& out,
                              std::ostream& err) {
   std::vector<std::string> problems;
-  const std::vector<metrics::SuiteEpisode> episodes =
+  std::vector<metrics::SuiteEpisode> episodes =
       metrics::readSuiteEpisodes(dir / "episodes", true, problems);
+  // The report covers the suite as it is now (episode_ids.txt, written by `suite run` and
+  // `suite plan`): folders of episodes an edit removed are named and left out.
+  const std::set<std::string> current = readEpisodeIds(dir);
+  if (!current.empty()) {
+    std::vector<std::string> ignored;
+    std::erase_if(episodes, [&](const metrics::SuiteEpisode& e) {
+      if (current.contains(e.id)) return false;
+      ignored.push_back(e.id);
+      return true;
+    });
+    std::erase_if(problems, [&](const std::string& p) {
+      for (const std::string& id : ignored)
+        if (p.find("/" + id + "/") != std::string::npos) return true;
+      return false;
+    });
+    if (!ignored.empty()) {
+      err << "report: left out " << ignored.size()
+          << " episode folder(s) the suite no longer has (episode_ids.txt):";
+      for (std::size_t i = 0; i < ignored.size() && i < 5; ++i) err << " " << ignored[i];
+      err << (ignored.size() > 5 ? " ..." : "") << "\n";
+    }
+  }
   // A corrupt folder is refused, never left out silently: the report would average the rest.
   for (const std::string& p : problems) err << "corrupt: " << p << "\n";
   if (!problems.empty()) {
@@ -170,8 +194,20 @@ std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::
   const metrics::BuildInfo build = metrics::currentBuildInfo();
   const metrics::OmplLogHeader header{"peacock-bench version " + build.git_commit, hostname(),
                                       nowUtc()};
-  for (const metrics::OmplExperimentLog& log : metrics::omplBenchmarkLogs(episodes, header))
-    metrics::writeFileAtomically(dir / ("ompl_benchmark." + safeName(log.name) + ".log"), log.text);
+  std::set<std::string> logs;
+  for (const metrics::OmplExperimentLog& log : metrics::omplBenchmarkLogs(episodes, header)) {
+    const std::string file = "ompl_benchmark." + safeName(log.name) + ".log";
+    logs.insert(file);
+    metrics::writeFileAtomically(dir / file, log.text);
+  }
+  // Report files of an earlier report that this one does not write (a scenario or mode the
+  // suite no longer has, a tuning grid it dropped) would describe episodes it left out.
+  for (const std::filesystem::directory_entry& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string file = entry.path().filename().string();
+    const bool stale_log = file.starts_with("ompl_benchmark.") && file.ends_with(".log") &&
+                           !logs.contains(file);
+    if (stale_log || (file == "tuning.md" && tuning.empty())) std::filesystem::remove(entry.path());
+  }
   metrics::writeFileAtomically(dir / "build.txt",
                                "git_commit: " + build.git_commit + "\ncompiler: " + build.compiler +
                                    "\nbuild_type: " + build.build_type +
@@ -183,6 +219,7 @@ std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::
       err << "suite report: --plots needs python3 with matplotlib and numpy "
              "(scripts/install_deps.sh installs python3-matplotlib): no plots written\n";
     } else {
+      std::filesystem::remove_all(dir / "plots");  // every plot is drawn again
       exportMaps(dir, chosen);
       const std::string script = std::string(PEACOCK_SOURCE_DIR) + "/scripts/plot_suite.py";
       const ChildExit exit = waitChild(startChild({python, script, dir.string()}, ""));

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "bench/child_process.hpp"
+#include "bench/suite_folder.hpp"
 #include "env/input_error.hpp"
 #include "metrics/atomic_file.hpp"
 
@@ -90,28 +91,51 @@ class Progress {
 }  // namespace
 
 void prepareSuiteDir(const SuiteFile& suite, const SuiteRunOptions& options) {
-  const std::filesystem::path marker = options.out / "suite_name.txt";
-  if (std::filesystem::exists(marker)) {
+  namespace fs = std::filesystem;
+  const fs::path marker = options.out / "suite_name.txt";
+  std::error_code ec;
+  if (fs::exists(options.out, ec) && !fs::is_directory(options.out, ec))
+    throw env::InputError(suite.file, 0, "--out",
+                          "--out " + options.out.string() + " exists and is not a folder");
+  // Read before anything is removed: the suite file may lie inside --out.
+  const std::string suite_text = readText(suite.file);
+  const std::vector<std::string> foreign = foreignEntries(options.out);
+  std::string foreign_list;
+  for (std::size_t i = 0; i < foreign.size() && i < 3; ++i)
+    foreign_list += (i > 0 ? ", " : "") + foreign[i];
+  if (foreign.size() > 3) foreign_list += ", ... (" + std::to_string(foreign.size()) + " in all)";
+  if (fs::exists(marker)) {
     std::string name = readText(marker);
     while (!name.empty() && (name.back() == '\n' || name.back() == '\r')) name.pop_back();
     if (name != suite.name) {
       if (!options.overwrite)
-        throw env::InputError(suite.file, 0, "name",
+        throw env::InputError(suite.file, 0, "--out",
                               "--out " + options.out.string() + " holds results of suite '" + name +
                                   "', not '" + suite.name +
                                   "' (choose another folder or pass --overwrite)");
-      std::filesystem::remove_all(options.out);
+      // Only what a suite wrote goes; the user's other files, and the suite file, stay.
+      removeSuiteOwnedEntries(options.out, suite.file);
     }
-  } else if (std::filesystem::exists(options.out) && !std::filesystem::is_empty(options.out)) {
+  } else if (fs::exists(options.out) && !fs::is_empty(options.out)) {
+    if (!foreign.empty())
+      throw env::InputError(suite.file, 0, "--out",
+                            "--out " + options.out.string() + " holds files no suite wrote (" +
+                                foreign_list +
+                                "); --overwrite removes only a suite's own files, so choose an "
+                                "empty or new folder");
     if (!options.overwrite)
-      throw env::InputError(suite.file, 0, "name",
+      throw env::InputError(suite.file, 0, "--out",
                             "--out " + options.out.string() +
-                                " is not empty and holds no suite (pass --overwrite to clear it)");
-    std::filesystem::remove_all(options.out);
+                                " holds a suite's files but no suite_name.txt (pass --overwrite "
+                                "to clear them)");
+    removeSuiteOwnedEntries(options.out, suite.file);
   }
-  std::filesystem::create_directories(options.out / "episodes");
+  fs::create_directories(options.out / "episodes");
   metrics::writeFileAtomically(marker, suite.name + "\n");
-  metrics::writeFileAtomically(options.out / "suite.yaml", readText(suite.file));
+  metrics::writeFileAtomically(options.out / "suite.yaml", suite_text);
+  std::vector<std::string> ids;
+  for (const EpisodeSpec& e : suite.episodes) ids.push_back(e.id);
+  writeEpisodeIds(options.out, ids);
 }
 
 std::vector<EpisodeJob> suiteJobs(const SuiteFile& suite, const SuiteRunOptions& options) {

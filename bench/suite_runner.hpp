@@ -14,14 +14,16 @@ namespace peacock::bench {
 struct SuiteRunOptions {
   std::filesystem::path out;
   int jobs = 1;                    // episode processes at once
-  bool overwrite = false;          // clear a DIR that holds another suite's results
+  bool overwrite = false;          // clear a suite's own files from a DIR of another suite
   std::string bench_executable;    // runs `suite episode`; "" = this program
   std::string episode_executable;  // `suite episode --episode-exe`; "" = peacock-bench itself
 };
 
-/// Makes out the suite's folder: refuses (InputError) a folder that holds another suite's
-/// results (out/suite_name.txt names another suite) unless overwrite, which empties it first;
-/// writes suite_name.txt and a copy of the suite file (suite.yaml).
+/// Makes out the suite's folder: refuses (InputError, field --out) a file, a folder that holds
+/// another suite's results (out/suite_name.txt names another suite) unless overwrite, and a
+/// folder without a marker that holds files no suite wrote, even with overwrite. Overwrite
+/// removes only what a suite writes (bench/suite_folder.hpp), never the suite file itself.
+/// Writes suite_name.txt, a copy of the suite file (suite.yaml) and episode_ids.txt.
 void prepareSuiteDir(const SuiteFile& suite, const SuiteRunOptions& options);
 
 /// The job of each episode (its folder is out/episodes/<id>).

@@ -271,6 +271,70 @@ TEST_F(SuiteRunnerTest, AFolderOfAnotherSuiteIsRefusedUnlessOverwrite) {
   EXPECT_EQ(readText(dir("d") / "suite_name.txt"), "two\n");
 }
 
+// Issue 27 item 4: `--overwrite` deleted everything in --out, the suite file inside it and a
+// user's notes too (the recorded suite.yaml was then 0 bytes). Only a suite's own files go.
+TEST_F(SuiteRunnerTest, OverwriteRemovesOnlyWhatASuiteWroteAndNeverTheSuiteFile) {
+  ASSERT_EQ(shell(run(suiteFile("one"), dir("o"))), 0);
+  std::ofstream(dir("o") / "notes.txt") << "mine\n";
+  const auto inside = dir("o") / "my_suite.yaml";
+  std::ofstream(inside) << "name: two\nscenarios: [" << (scenario_.dir() / "scenario.yaml").string()
+                        << "]\nplanners: [{name: peacock}]\nmodes: [kinematic]\nseeds: 1\n";
+  const std::string suite_text = readText(inside);
+  ASSERT_EQ(shell(kExe + " suite plan " + inside.string() + " --out " + dir("o").string() +
+                  " --overwrite >" + dir("o").string() + ".plan 2>&1"),
+            0)
+      << readText(dir("o").string() + ".plan");
+  EXPECT_EQ(readText(dir("o") / "notes.txt"), "mine\n");
+  EXPECT_EQ(readText(inside), suite_text);
+  EXPECT_EQ(readText(dir("o") / "suite.yaml"), suite_text);
+  EXPECT_EQ(readText(dir("o") / "suite_name.txt"), "two\n");
+  EXPECT_FALSE(std::filesystem::exists(dir("o") / "table.md"));  // suite one's report went
+  EXPECT_TRUE(std::filesystem::is_empty(dir("o") / "episodes"));
+
+  // A folder without a suite's marker that holds other files is refused even with
+  // --overwrite, and nothing in it is touched.
+  std::filesystem::create_directories(dir("mine"));
+  std::ofstream(dir("mine") / "thesis.tex") << "x\n";
+  EXPECT_EQ(shell(run(suiteFile("one"), dir("mine"), "--overwrite")), 2);
+  EXPECT_NE(readText(dir("mine").string() + ".err").find("holds files no suite wrote (thesis.tex)"),
+            std::string::npos)
+      << readText(dir("mine").string() + ".err");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir("mine")),
+                          std::filesystem::directory_iterator()),
+            1);
+  // A file where the folder goes.
+  std::ofstream(dir("file")) << "x\n";
+  EXPECT_EQ(shell(run(suiteFile("one"), dir("file"))), 2);
+  EXPECT_NE(readText(dir("file").string() + ".err").find("exists and is not a folder"),
+            std::string::npos);
+}
+
+// Issue 27 item 8: after a suite was edited down (same name), the report still listed the
+// earlier episodes and kept their OMPL logs.
+TEST_F(SuiteRunnerTest, TheReportCoversOnlyTheSuitesCurrentEpisodes) {
+  const auto two_modes = scenario_.dir() / "edit.yaml";
+  std::ofstream(two_modes) << "name: edit\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
+                           << "modes: [kinematic, dynamic]\nseeds: 2\ntime_limit: 1.5\n";
+  ASSERT_EQ(shell(run(two_modes, dir("e"))), 0);
+  EXPECT_TRUE(std::filesystem::exists(dir("e") / "ompl_benchmark.wall_test.dynamic.log"));
+  std::ofstream(two_modes) << "name: edit\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
+                           << "modes: [kinematic]\nseeds: [0]\ntime_limit: 1.5\n";
+  ASSERT_EQ(shell(run(two_modes, dir("e"))), 0);
+  const std::string table = readText(dir("e") / "table.md");
+  EXPECT_NE(table.find("1 episodes"), std::string::npos) << table;
+  EXPECT_EQ(table.find("dynamic"), std::string::npos) << table;
+  EXPECT_FALSE(std::filesystem::exists(dir("e") / "ompl_benchmark.wall_test.dynamic.log"));
+  EXPECT_NE(readText(dir("e").string() + ".err")
+                .find("left out 3 episode folder(s) the suite no longer has"),
+            std::string::npos)
+      << readText(dir("e").string() + ".err");
+  // `suite report` on its own reads the same list.
+  ASSERT_EQ(shell(kExe + " suite report " + dir("e").string() + " >/dev/null 2>" +
+                  dir("e").string() + ".report"),
+            0);
+  EXPECT_EQ(readText(dir("e") / "table.md"), table);
+}
+
 // Issue 11's check end to end on real episodes: a baseline of Peacock in the held-short
 // corridor, an unchanged rerun passes, and a deliberately broken Peacock (its safety checks
 // off) under the same label fails the compare.

@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 
@@ -38,9 +39,18 @@ pid_t startChild(const std::vector<std::string>& argv, const std::filesystem::pa
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   const pid_t parent = getpid();
+  // The child writes exec's errno here; a successful exec closes it (O_CLOEXEC) unwritten.
+  int exec_pipe[2];
+  if (pipe2(exec_pipe, O_CLOEXEC) != 0)
+    throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
   const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  if (pid < 0) {
+    close(exec_pipe[0]);
+    close(exec_pipe[1]);
+    throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  }
   if (pid == 0) {
+    close(exec_pipe[0]);
     // Only async-signal-safe calls from here to exec.
     setpgid(0, 0);
     prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -54,10 +64,44 @@ pid_t startChild(const std::vector<std::string>& argv, const std::filesystem::pa
     }
     signal(SIGINT, SIG_DFL);
     execvp(args[0], args.data());
+    const int error = errno;
+    [[maybe_unused]] const ssize_t written = write(exec_pipe[1], &error, sizeof(error));
     _exit(127);
   }
   setpgid(pid, pid);  // also here, so killGroup works even before the child ran
+  close(exec_pipe[1]);
+  int error = 0;
+  ssize_t got = 0;
+  do {
+    got = read(exec_pipe[0], &error, sizeof(error));
+  } while (got < 0 && errno == EINTR);
+  close(exec_pipe[0]);
+  if (got == static_cast<ssize_t>(sizeof(error))) {
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    throw ChildStartError("cannot run '" + argv[0] + "': " + std::strerror(error));
+  }
   return pid;
+}
+
+std::string findExecutable(const std::string& name) {
+  const auto runnable = [](const std::filesystem::path& file) {
+    std::error_code ec;
+    return std::filesystem::is_regular_file(file, ec) && access(file.c_str(), X_OK) == 0;
+  };
+  if (name.empty()) return "";
+  if (name.find('/') != std::string::npos) return runnable(name) ? name : "";
+  const char* path = std::getenv("PATH");
+  std::string rest = path ? path : "/usr/bin:/bin";
+  while (true) {
+    const std::size_t colon = rest.find(':');
+    const std::string dir = rest.substr(0, colon);
+    const std::filesystem::path candidate = std::filesystem::path(dir.empty() ? "." : dir) / name;
+    if (runnable(candidate)) return candidate.string();
+    if (colon == std::string::npos) return "";
+    rest.erase(0, colon + 1);
+  }
 }
 
 std::optional<ChildExit> pollChild(pid_t pid) {

@@ -13,6 +13,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "bench/child_process.hpp"
 #include "bench/episode_files.hpp"
 #include "bench/episode_runner.hpp"
 #include "bench/planner_context.hpp"
@@ -326,6 +327,15 @@ int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
+// A mistyped --episode-exe made every episode a recorded process_failed that a rerun then
+// skipped as complete: it is refused before anything runs.
+void requireEpisodeExecutable(const std::string& exe) {
+  if (exe.empty() || !findExecutable(exe).empty()) return;
+  throw env::InputError("", 0, "--episode-exe",
+                        "expected an executable file (a path, or a program on PATH), got '" + exe +
+                            "'");
+}
+
 // Options of the suite's subcommands.
 struct SuiteFileArgs {
   std::string file;
@@ -343,6 +353,7 @@ SuiteRunOptions suiteRunOptions(const SuiteFileArgs& args) {
   options.jobs = args.jobs;
   options.overwrite = args.overwrite;
   options.episode_executable = args.episode_exe;
+  requireEpisodeExecutable(args.episode_exe);
   return options;
 }
 
@@ -379,6 +390,7 @@ std::string argumentAfter(const std::vector<std::string>& args, const std::strin
 }
 
 int suiteEpisodeCommand(EpisodeJob job, std::ostream& err) {
+  requireEpisodeExecutable(job.executable);
   job.meta.planner = argumentAfter(job.run_args, "--planner");
   job.meta.mode = argumentAfter(job.run_args, "--mode");
   const std::string seed = argumentAfter(job.run_args, "--seed");

@@ -54,7 +54,14 @@ std::string runEpisodeJob(const EpisodeJob& job) {
   argv.insert(argv.end(), {"--out", partial.string()});
 
   const auto start = std::chrono::steady_clock::now();
-  const pid_t child = startChild(argv, partial / "run.log");
+  pid_t child = 0;
+  try {
+    child = startChild(argv, partial / "run.log");
+  } catch (const ChildStartError&) {
+    // The harness could not start the episode: not a result of it, so no folder is left.
+    std::filesystem::remove_all(partial);
+    throw;
+  }
   std::optional<ChildExit> exit;
   bool wall_limited = false;
   // Poll rather than block so the wall-clock guard can act (measurement only, never a result).

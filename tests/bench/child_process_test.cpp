@@ -24,8 +24,27 @@ TEST(ChildProcess, ReportsExitCodesAndSignals) {
   EXPECT_TRUE(segv.signaled);
   EXPECT_EQ(segv.signal, SIGSEGV);
   EXPECT_EQ(segv.describe().rfind("signal 11 (", 0), 0u) << segv.describe();
-  const ChildExit missing = waitChild(startChild({"/nonexistent/program"}, ""));
-  EXPECT_EQ(missing.exit_code, 127);
+  // Issue 27 item 11: a program that cannot be executed is an error of the caller, not an
+  // exit code 127 that reads like the program's own failure.
+  EXPECT_THROW(startChild({"/nonexistent/program"}, ""), ChildStartError);
+  EXPECT_THROW(startChild({"no-such-program-on-path-xyz"}, ""), ChildStartError);
+  const auto plain = peacock::testing::uniqueTempPath("peacock_not_executable", ".txt");
+  std::ofstream(plain) << "echo hello\n";
+  std::filesystem::permissions(plain, std::filesystem::perms::owner_read |
+                                          std::filesystem::perms::owner_write);
+  EXPECT_THROW(startChild({plain.string()}, ""), ChildStartError);  // not executable
+  EXPECT_EQ(findExecutable(plain.string()), "");
+  std::filesystem::remove(plain);
+  EXPECT_EQ(waitChild(startChild({"/bin/sh", "-c", "exit 127"}, "")).exit_code, 127);
+}
+
+TEST(ChildProcess, FindsExecutablesAsExecDoes) {
+  EXPECT_EQ(findExecutable("/bin/sh"), "/bin/sh");
+  EXPECT_FALSE(findExecutable("sh").empty());
+  EXPECT_EQ(findExecutable("/nonexistent/program"), "");
+  EXPECT_EQ(findExecutable("no-such-program-on-path-xyz"), "");
+  EXPECT_EQ(findExecutable("/tmp"), "");  // a folder
+  EXPECT_EQ(findExecutable(""), "");
 }
 
 TEST(ChildProcess, WritesOutputToTheLogAndKillGroupEndsGrandchildren) {

@@ -270,6 +270,28 @@ std::vector<BadInputCase> badInputCases() {
       {"RankAFolderWithoutEpisodes", {"rank", "{D}", "--out", "{D}/ranking.md"}, "episodes.csv"},
       // Issue 27: a report of a missing folder exited 1 where baseline and compare exit 2.
       {"ReportOfAMissingFolder", {"suite", "report", "{D}/no_results"}, "field 'episodes'"},
+      // Issue 27 item 11: a mistyped --episode-exe recorded every episode as process_failed.
+      {"EpisodeExeMissing",
+       {"suite", "run", "{D}/small_suite.yaml", "--out", "{D}/s_out", "--episode-exe",
+        "{D}/no_such_exe"},
+       "field '--episode-exe'"},
+      {"EpisodeExeNotExecutable",
+       {"suite", "run", "{D}/small_suite.yaml", "--out", "{D}/s_out", "--episode-exe",
+        "{D}/line.csv"},
+       "field '--episode-exe'"},
+      {"SuiteEpisodeExeMissing",
+       {"suite", "episode", "--out", "{D}/s_out/e", "--suite", "s", "--spec-hash", "0",
+        "--scenario-name", "x", "--label", "peacock", "--variant", "-", "--episode-exe",
+        "no-such-program-xyz", "--", "--planner", "peacock", "--mode", "kinematic", "--seed",
+        "0"},
+       "field '--episode-exe'"},
+      {"SuiteOutIsAFile",
+       {"suite", "run", "{D}/small_suite.yaml", "--out", "{D}/line.csv"},
+       "exists and is not a folder"},
+      // Issue 27 item 4: --overwrite emptied any folder.
+      {"SuiteOverwriteOfAFolderNoSuiteWrote",
+       {"suite", "run", "{D}/small_suite.yaml", "--out", "{D}/taken", "--overwrite"},
+       "holds files no suite wrote (trace.csv)"},
       {"SuiteModeFolderIsAFile",
        {"suite", "--scenario", "{S}", "--modes", "kinematic,dynamic", "--seeds", "1", "--out",
         "{D}/suite_out"},
@@ -308,6 +330,9 @@ TEST(CliContract, EveryBadInputExitsTwoNamingTheFieldAndWritesNothing) {
               "claims:\n  - id: c\n    source: paper\n    claim: x\n    tests:\n      - {kind: "
               "never, metric: crashed, a: {results: suite_out, label: peacock}}\n");
     std::filesystem::create_directories(scenario.dir() / "taken" / "trace.csv");
+    writeFile(scenario.dir(), "small_suite.yaml",
+              "name: s\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
+              "modes: [kinematic]\nseeds: 1\n");
     std::filesystem::create_directories(scenario.dir() / "suite_out");
     writeFile(scenario.dir() / "suite_out", "dynamic", "a file where a folder goes\n");
     const auto out = scenario.dir() / "out";

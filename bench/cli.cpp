@@ -22,6 +22,7 @@
 #include "bench/suite.hpp"
 #include "bench/suite_episode.hpp"
 #include "bench/suite_file.hpp"
+#include "bench/suite_folder_lock.hpp"
 #include "bench/suite_report_files.hpp"
 #include "bench/suite_runner.hpp"
 #include "bench/waypoint_path.hpp"
@@ -361,6 +362,7 @@ int suiteRunCommand(const SuiteFileArgs& args, std::ostream& out, std::ostream& 
   const SuiteRunOptions options = suiteRunOptions(args);
   const SuiteFile suite = loadSuiteFile(args.file);
   checkSuite(suite);
+  const SuiteFolderLock lock(options.out, "suite run " + args.file, true);
   prepareSuiteDir(suite, options);
   const SuiteRunSummary summary = runSuiteProcesses(suite, options, err);
   if (summary.interrupted) {
@@ -377,6 +379,7 @@ int suitePlanCommand(const SuiteFileArgs& args, std::ostream& out) {
   const SuiteRunOptions options = suiteRunOptions(args);
   const SuiteFile suite = loadSuiteFile(args.file);
   checkSuite(suite);
+  const SuiteFolderLock lock(options.out, "suite plan " + args.file, true);
   prepareSuiteDir(suite, options);
   for (const std::string& line : planLines(suite, options)) out << line << "\n";
   return 0;
@@ -644,6 +647,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (*suite_run) return suiteRunCommand(suite_run_args, out, err);
     if (*suite_plan) return suitePlanCommand(suite_plan_args, out);
     if (*suite_report) {
+      const SuiteFolderLock lock(report_dir, "suite report", false);
       writeSuiteReport(report_dir, report_plots, out, err);
       return 0;
     }

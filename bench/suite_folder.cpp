@@ -15,10 +15,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::array<std::string_view, 12> kOwnedNames = {
-    "suite_name.txt", "suite.yaml",  "episode_ids.txt", "episodes",
-    "plots",          "table.md",    "table.csv",       "episodes.csv",
-    "timing.md",      "tuning.md",   "build.txt",       ".writing"};
+constexpr std::array<std::string_view, 13> kOwnedNames = {
+    "suite_name.txt", "suite.yaml", "episode_ids.txt", "episodes",  "plots",
+    "table.md",       "table.csv",  "episodes.csv",    "timing.md", "tuning.md",
+    "build.txt",      ".writing",   "suite.lock"};
 
 }  // namespace
 
@@ -43,7 +43,9 @@ std::size_t removeSuiteOwnedEntries(const fs::path& dir, const fs::path& keep) {
   std::error_code ec;
   std::vector<fs::path> owned;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec))
-    if (isSuiteOwnedName(entry.path().filename().string())) owned.push_back(entry.path());
+    if (isSuiteOwnedName(entry.path().filename().string()) &&
+        entry.path().filename() != "suite.lock")  // the running suite's (SuiteFolderLock)
+      owned.push_back(entry.path());
   std::size_t removed = 0;
   for (const fs::path& path : owned) {
     std::error_code same_ec;

@@ -13,7 +13,8 @@ namespace peacock::bench {
 /// Owned names: suite_name.txt (the marker), suite.yaml (the recorded suite file),
 /// episode_ids.txt (the episodes of the suite as last run or planned), episodes/, plots/, the
 /// report's table.md, table.csv, episodes.csv, timing.md, tuning.md, build.txt and
-/// ompl_benchmark.*.log, and the .writing/ folders of an interrupted atomic write.
+/// ompl_benchmark.*.log, the .writing/ folders of an interrupted atomic write, and suite.lock
+/// (bench/suite_folder_lock.hpp; never removed).
 bool isSuiteOwnedName(const std::string& name);
 
 /// The entries of `dir` a suite did not write, sorted (empty when `dir` does not exist).

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -116,7 +117,11 @@ void prepareSuiteDir(const SuiteFile& suite, const SuiteRunOptions& options) {
       // Only what a suite wrote goes; the user's other files, and the suite file, stay.
       removeSuiteOwnedEntries(options.out, suite.file);
     }
-  } else if (fs::exists(options.out) && !fs::is_empty(options.out)) {
+  } else if (fs::exists(options.out) &&
+             std::any_of(fs::directory_iterator(options.out), fs::directory_iterator(),
+                         [](const fs::directory_entry& entry) {
+                           return entry.path().filename() != "suite.lock";  // ours, just taken
+                         })) {
     if (!foreign.empty())
       throw env::InputError(suite.file, 0, "--out",
                             "--out " + options.out.string() + " holds files no suite wrote (" +

@@ -233,6 +233,26 @@ TEST_F(SuiteRunnerTest, ACrashingOrHangingEpisodeIsRecordedAndTheSuiteFinishes) 
             std::string::npos);
 }
 
+// Issue 27 item 9: two or three `suite run`s on one folder deleted each other's episodes in
+// progress and ran every episode 2-3 times. The second is refused, naming the first.
+TEST_F(SuiteRunnerTest, ASecondRunOnTheSameFolderIsRefusedWhileTheFirstRuns) {
+  const auto wrapper = scenario_.dir() / "hang_lock.sh";
+  std::ofstream(wrapper) << "#!/bin/sh\nexec sleep 61.567\n";
+  std::filesystem::permissions(wrapper, std::filesystem::perms::owner_all);
+  const pid_t first = startChild({kExe, "suite", "run", suiteFile().string(), "--out",
+                                  dir("l").string(), "--episode-exe", wrapper.string()},
+                                 dir("l").string() + ".log");
+  for (int i = 0; i < 300 && !std::filesystem::exists(dir("l") / "suite_name.txt"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(shell(run(suiteFile(), dir("l"))), 2);
+  const std::string err = readText(dir("l").string() + ".err");
+  EXPECT_NE(err.find("is in use by pid " + std::to_string(first)), std::string::npos) << err;
+  EXPECT_EQ(shell(kExe + " suite report " + dir("l").string() + " >/dev/null 2>&1"), 2);
+  kill(first, SIGINT);
+  EXPECT_EQ(waitChild(first).exit_code, 130);
+  EXPECT_FALSE(std::filesystem::exists(dir("l") / "suite.lock"));
+}
+
 TEST_F(SuiteRunnerTest, SigintKillsTheEpisodesAndTheSameCommandResumes) {
   // Episodes that hang until killed: SIGINT must end them, not wait for them.
   const auto wrapper = scenario_.dir() / "hang.sh";

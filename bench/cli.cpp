@@ -229,6 +229,7 @@ int runCommand(const EpisodeArgs& args, const std::string& planner_name,
       throw env::InputError("", 0, "--planner-params-yaml",
                             std::string("expected a YAML mapping: ") + e.what());
     }
+    env::requireUtf8Scalars(params_node, "--planner-params-yaml");
   }
   const std::string params_label = params_file.empty() ? "--planner-params" : params_file;
   env::YamlFields params(params_node, params_label);

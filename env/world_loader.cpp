@@ -16,6 +16,7 @@
 #include "env/input_error.hpp"
 #include "env/mesh_file.hpp"
 #include "env/resource_limits.hpp"
+#include "env/utf8.hpp"
 #include "env/sdf_census.hpp"
 #include "env/world_cache.hpp"
 
@@ -289,6 +290,12 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
   const std::string field =
       model_context.field + "/link[" + link + "]/collision[" + collision.Name() + "]";
   const Context context = locate(collision.Element(), model_context.file, field);
+  // Names reach the JSON records (the obstacle a crash hit): they must be text.
+  const std::string collision_name = collision.Name();
+  for (const std::string_view name : {std::string_view(model), std::string_view(link),
+                                      std::string_view(collision_name)})
+    if (firstInvalidUtf8(name) != std::string::npos)
+      fail(context, "expected model, link and collision names in UTF-8, got bytes that are not");
 
   Shape shape;
   shape.model = model;

@@ -2,10 +2,14 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "env/input_error.hpp"
+#include "env/utf8.hpp"
 
 namespace peacock::env {
 namespace {
@@ -276,11 +280,46 @@ YAML::Node loadYamlFile(const std::string& file) {
   if (!std::filesystem::is_regular_file(file, ec)) {
     throw InputError(file, 0, "", "file not found or not a regular file");
   }
+  YAML::Node root;
   try {
-    return YAML::LoadFile(file);
+    root = YAML::LoadFile(file);
   } catch (const YAML::Exception& e) {
     throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
                      "YAML syntax error: " + e.msg);
+  }
+  requireUtf8Scalars(root, file);
+  return root;
+}
+
+void requireUtf8Scalars(const YAML::Node& node, const std::string& file) {
+  // Iterative: a deeply nested document must not exhaust the stack here.
+  std::vector<std::pair<YAML::Node, std::string>> pending{{node, ""}};
+  const auto check = [&](const YAML::Node& scalar, const std::string& field) {
+    const std::string& text = scalar.Scalar();
+    const std::size_t bad = firstInvalidUtf8(text);
+    if (bad == std::string::npos) return;
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[bad]));
+    throw InputError(file, scalar.Mark().line >= 0 ? scalar.Mark().line + 1 : 0, field,
+                     std::string("expected UTF-8 text, got the byte ") + byte + " at offset " +
+                         std::to_string(bad) + " of the string");
+  };
+  while (!pending.empty()) {
+    const auto [current, field] = pending.back();
+    pending.pop_back();
+    if (current.IsScalar()) {
+      check(current, field);
+    } else if (current.IsSequence()) {
+      for (std::size_t i = 0; i < current.size(); ++i)
+        pending.emplace_back(current[i], field + "[" + std::to_string(i) + "]");
+    } else if (current.IsMap()) {
+      for (const auto& entry : current) {
+        const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
+        const std::string child = field.empty() ? key : field + "." + key;
+        if (entry.first.IsScalar()) check(entry.first, child);
+        pending.emplace_back(entry.second, child);
+      }
+    }
   }
 }
 

@@ -79,4 +79,10 @@ class YamlFields {
 /// Loads a YAML file as a mapping; missing file or syntax errors become InputError.
 YAML::Node loadYamlFile(const std::string& file);
 
+/// Throws InputError (file, line, the dotted field) for the first key or scalar of `node` that
+/// is not valid UTF-8 once YAML's escapes are decoded ("\xe9" in a double-quoted string is a
+/// byte, not a character): such a string would make every JSON record it reaches unreadable.
+/// loadYamlFile checks every file it loads; inline YAML is checked by its reader.
+void requireUtf8Scalars(const YAML::Node& node, const std::string& file);
+
 }  // namespace peacock::env

@@ -2,13 +2,18 @@
 
 #include "metrics/number_format.hpp"
 
+#include "env/utf8.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 
 namespace peacock::metrics {
 
-std::string jsonQuoted(std::string_view text) {
+std::string jsonQuoted(std::string_view raw) {
+  // Inputs are checked for UTF-8 where they are read; a path or host name is not, and a JSON
+  // file must be valid UTF-8 whatever it holds.
+  const std::string text = env::validUtf8(raw);
   std::string out = "\"";
   for (const char c : text) {
     switch (c) {

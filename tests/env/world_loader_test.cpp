@@ -374,6 +374,21 @@ TEST(WorldLoaderError, FarPosesAndHugeSizesAreRefusedWithTheLimit) {
   fs::remove(file);
 }
 
+// Issue 27 item 6: a model named with the bytes \xe9\xff loaded, and a crash into it wrote
+// them raw into episode.json.
+TEST(WorldLoaderError, NamesThatAreNotUtf8AreRefused) {
+  const fs::path file = fs::temp_directory_path() /
+                        ("peacock_utf8_world_" + std::to_string(::getpid()) + ".world");
+  std::ofstream(file) << "<?xml version=\"1.0\"?>\n<sdf version=\"1.6\"><world name=\"w\">\n"
+                         "<model name=\"wall\xE9\xFF\"><static>true</static><link name=\"l\">\n"
+                         "<collision name=\"c\"><geometry><box><size>1 1 1</size></box>"
+                         "</geometry></collision></link></model></world></sdf>\n";
+  const InputError error = loadError(file.string());
+  fs::remove(file);
+  EXPECT_NE(error.message().find("UTF-8"), std::string::npos) << error.what();
+  EXPECT_EQ(error.line(), 4);
+}
+
 // --- the paper maze ---
 
 // A box as its 8 world-frame corners, sorted: independent of names and of which of the

@@ -88,6 +88,28 @@ TEST(YamlFields, ResolvedYamlListsEveryReadKeyWithItsValueDefaultsIncluded) {
   EXPECT_EQ(names2, names);
 }
 
+// Issue 27 item 6: a scenario name with the bytes \xe9\xff reached episode.json raw (not JSON),
+// and every report then refused its own output. (YAML's escapes always give UTF-8: yaml-cpp
+// encodes "\xe9" as U+00E9 and refuses a lone surrogate as a syntax error.)
+TEST(YamlFields, StringsThatAreNotUtf8AreRefusedWithLineAndField) {
+  const std::filesystem::path file = testing::uniqueTempPath("peacock_utf8", ".yaml");
+  const auto errorIn = [&](const std::string& text) {
+    std::ofstream(file) << text;
+    return errorOf([&] { loadYamlFile(file.string()); });
+  };
+  EXPECT_EQ(errorIn("name: caf\xC3\xA9\nlabels: [\"\\u00e9\", \"\\xe9\"]\n"), "");
+  const std::string raw = errorIn("speed: 3\nname: ok\xE9\xFF\n");
+  EXPECT_NE(raw.find(":2: field 'name': expected UTF-8 text, got the byte 0xE9 at offset 2"),
+            std::string::npos)
+      << raw;
+  EXPECT_NE(errorIn("a:\n  b: [1, \"x\xC3\"]\n").find(":2: field 'a.b[1]'"), std::string::npos);
+  EXPECT_NE(errorIn("k\xFF: 1\n").find("expected UTF-8 text"), std::string::npos);  // a key
+  std::filesystem::remove(file);
+  EXPECT_NE(errorOf([] { requireUtf8Scalars(YAML::Load("{speed: \"\xC0\xAF\"}"), "--inline"); })
+                .find("--inline:1: field 'speed'"),
+            std::string::npos);
+}
+
 TEST(YamlFields, UnknownKeyNamesLineAndField) {
   YamlFields root = fieldsOf("map:\n  resolution: 0.5\n  resolutoin: 0.4\n");
   YamlFields map = root.child("map");

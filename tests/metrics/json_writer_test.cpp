@@ -33,5 +33,12 @@ TEST(JsonQuoted, EscapesControlCharactersAndQuotes) {
   EXPECT_EQ(jsonQuoted("a\"b\\c\nd\x01"), "\"a\\\"b\\\\c\\nd\\u0001\"");
 }
 
+// Issue 27 item 6: raw non-UTF-8 bytes made episode.json invalid JSON. Text no input check
+// covers (a path, a host name) is written with U+FFFD in place of each bad byte.
+TEST(JsonQuoted, NeverWritesInvalidUtf8) {
+  EXPECT_EQ(jsonQuoted("caf\xC3\xA9"), "\"caf\xC3\xA9\"");
+  EXPECT_EQ(jsonQuoted("/tmp/\xE9\xFF/x"), "\"/tmp/\xEF\xBF\xBD\xEF\xBF\xBD/x\"");
+}
+
 }  // namespace
 }  // namespace peacock::metrics

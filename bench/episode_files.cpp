@@ -4,6 +4,7 @@
 #include <system_error>
 
 #include "bench/silenced_stderr.hpp"
+#include "bench/writable_folder.hpp"
 #include "env/input_error.hpp"
 #include "metrics/atomic_file.hpp"
 #include "metrics/build_info.hpp"
@@ -69,21 +70,17 @@ void checkEpisodeFolder(const std::filesystem::path& dir, const std::string& fie
           fail("'" + file.string() + "' exists and is not a file");
       }
     }
-    return;
   }
-  for (fs::path up = fs::absolute(dir, ec).parent_path(); !up.empty(); up = up.parent_path()) {
-    if (fs::exists(up, ec)) {
-      if (!fs::is_directory(up, ec)) fail("'" + up.string() + "' exists and is not a folder");
-      return;
-    }
-    if (up == up.root_path()) return;
-  }
+  // The longest path written below: .writing/<file>.tmp.<pid> (metrics::writeFileAtomically).
+  requireWritableFolder(dir, field, 64);
 }
 
-void writeEpisodeFiles(const std::filesystem::path& dir, const EpisodeOutput& output) {
+namespace {
+
+// Writes every result file into staging, then renames them into dir.
+void writeStagedFiles(const std::filesystem::path& staging, const std::filesystem::path& dir,
+                      const EpisodeOutput& output) {
   namespace fs = std::filesystem;
-  const fs::path staging = dir / kStagingFolder;
-  fs::remove_all(staging);
   fs::create_directories(staging);
   std::vector<std::string> written = {"episode.json", "timing.json", "volume.csv", "trace.csv",
                                       "map.bt"};
@@ -112,6 +109,21 @@ void writeEpisodeFiles(const std::filesystem::path& dir, const EpisodeOutput& ou
   }
   for (const std::string& name : written) fs::rename(staging / name, dir / name);
   fs::remove_all(staging);
+}
+}  // namespace
+
+void writeEpisodeFiles(const std::filesystem::path& dir, const EpisodeOutput& output) {
+  namespace fs = std::filesystem;
+  const fs::path staging = dir / kStagingFolder;
+  fs::remove_all(staging);
+  try {
+    writeStagedFiles(staging, dir, output);
+  } catch (...) {
+    // A full disk or a failed write leaves nothing half-written behind (issue 27).
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    throw;
+  }
 }
 
 }  // namespace peacock::bench

@@ -35,6 +35,9 @@ std::string readText(const std::filesystem::path& file) {
   return text.str();
 }
 
+// Bytes of an episode folder name: 255 (NAME_MAX) less ".partial." or ".stale." and a pid.
+constexpr std::size_t kMaxEpisodeIdBytes = 200;
+
 std::string safeName(const std::string& text) {
   std::string out;
   for (const char c : text) {
@@ -160,6 +163,15 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
                                  "' is a mapping; expected a value or a list");
           if (kv.second.IsSequence() && kv.second.size() == 0)
             p.fail("params", "parameter '" + kv.first.Scalar() + "' has an empty list");
+          // A repeated value would give two episodes one folder (issue 27: "speed: [3, 3]" was
+          // blamed on two scenarios with the same name).
+          if (kv.second.IsSequence()) {
+            std::set<std::string> values;
+            for (const YAML::Node& value : kv.second)
+              if (value.IsScalar() && !values.insert(value.Scalar()).second)
+                p.fail("params", "parameter '" + kv.first.Scalar() + "' lists " +
+                                     value.Scalar() + " twice");
+          }
         }
       }
     }
@@ -285,6 +297,15 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
             e.id = safeName(scenario.name + "__" + entry.label +
                             (variant.empty() ? "" : "__" + variant) + "__" + mode + "__seed" +
                             std::to_string(seed));
+            // The folder name, and while it is written with ".partial.<pid>" after it, must fit
+            // the file system's 255 bytes (issue 27: a 300-byte label failed after the flight).
+            if (e.id.size() > kMaxEpisodeIdBytes)
+              root.fail("planners", "episode folder name '" + e.id.substr(0, 60) + "...' is " +
+                                        std::to_string(e.id.size()) + " bytes, at most " +
+                                        std::to_string(kMaxEpisodeIdBytes) +
+                                        " (scenario name, label, parameter values, mode and "
+                                        "seed): shorten the label '" +
+                                        entry.label.substr(0, 40) + "' or the values");
             std::string identity = scenario_text + "\n" + e.label + "\n" + e.variant + "\n";
             for (const std::string& a : e.runArgs())
               if (a != e.scenario_file) identity += a + "\n";
@@ -299,7 +320,7 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
   for (const EpisodeSpec& e : suite.episodes)
     if (!ids.insert(e.id).second)
       root.fail("scenarios", "two episodes share the folder name '" + e.id +
-                                 "' (two scenarios with the same name?)");
+                                 "': two scenarios with the same name");
   return suite;
 }
 

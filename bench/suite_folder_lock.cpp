@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench/writable_folder.hpp"
 #include "env/input_error.hpp"
 
 namespace peacock::bench {
@@ -34,10 +35,10 @@ SuiteFolderLock::SuiteFolderLock(const fs::path& dir, const std::string& command
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw env::InputError("", 0, "--out", "--out " + dir.string() + " exists and is not a folder");
-  if (!fs::exists(dir, ec)) {
-    if (!create) return;
-    fs::create_directories(dir, ec);
-  }
+  if (!fs::exists(dir, ec) && !create) return;
+  // episodes/<id of <= 200 bytes>.partial.<pid>/.writing/<file>.tmp.<pid> below it.
+  requireWritableFolder(dir, "--out", 320);
+  if (!fs::exists(dir, ec)) fs::create_directories(dir, ec);
   if (ec)
     throw env::InputError("", 0, "--out",
                           "cannot create the folder " + dir.string() + ": " + ec.message());

@@ -292,6 +292,25 @@ std::vector<BadInputCase> badInputCases() {
       {"SuiteOverwriteOfAFolderNoSuiteWrote",
        {"suite", "run", "{D}/small_suite.yaml", "--out", "{D}/taken", "--overwrite"},
        "holds files no suite wrote (trace.csv)"},
+      // Issue 27 item 10: these failed only after the episode had flown.
+      {"OutUnderProc", {"run", "--scenario", "{S}", "--out", "/proc/peacock_out"},
+       "cannot write in '/proc'"},
+      {"OutOverPathMax",
+       {"run", "--scenario", "{S}", "--out",
+        "{D}/" + [] {
+          std::string deep;
+          for (int i = 0; i < 25; ++i) deep += std::string(200, 'd') + "/";
+          return deep;
+        }()},
+       "PATH_MAX"},
+      {"SuiteOutUnderProc", {"suite", "run", "{D}/small_suite.yaml", "--out", "/proc/peacock_s"},
+       "cannot write in '/proc'"},
+      {"SuiteLabelTooLongForAFolderName",
+       {"suite", "run", "{D}/long_label.yaml", "--out", "{D}/s_out"},
+       "is 3"},
+      {"SuiteRepeatedParameterValue",
+       {"suite", "run", "{D}/repeated.yaml", "--out", "{D}/s_out"},
+       "parameter 'speed' lists 3 twice"},
       {"SuiteModeFolderIsAFile",
        {"suite", "--scenario", "{S}", "--modes", "kinematic,dynamic", "--seeds", "1", "--out",
         "{D}/suite_out"},
@@ -330,6 +349,12 @@ TEST(CliContract, EveryBadInputExitsTwoNamingTheFieldAndWritesNothing) {
               "claims:\n  - id: c\n    source: paper\n    claim: x\n    tests:\n      - {kind: "
               "never, metric: crashed, a: {results: suite_out, label: peacock}}\n");
     std::filesystem::create_directories(scenario.dir() / "taken" / "trace.csv");
+    writeFile(scenario.dir(), "long_label.yaml",
+              "name: s\nscenarios: [scenario.yaml]\nplanners: [{name: peacock, label: " +
+                  std::string(300, 'l') + "}]\nmodes: [kinematic]\nseeds: 1\n");
+    writeFile(scenario.dir(), "repeated.yaml",
+              "name: s\nscenarios: [scenario.yaml]\nplanners: [{name: peacock, params: {speed: "
+              "[3, 3]}}]\nmodes: [kinematic]\nseeds: 1\n");
     writeFile(scenario.dir(), "small_suite.yaml",
               "name: s\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
               "modes: [kinematic]\nseeds: 1\n");
@@ -365,6 +390,22 @@ TEST(CliContract, ValidSeedsAreReadExactly) {
   json << in.rdbuf();
   EXPECT_NE(json.str().find("18446744073709551615"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(out / ".writing"));
+}
+
+// Issue 27 item 10: a full disk left DIR/.writing/ with partial files. A file-size limit makes
+// every write past 1 KiB fail as a full disk does (EFBIG, with SIGXFSZ ignored).
+TEST(Cli, AFailedWriteLeavesNothingHalfWritten) {
+  const TempScenario scenario("time_limit: 1\n");
+  const auto out = scenario.dir() / "full";
+  const std::string command = "bash -c 'trap \"\" XFSZ; ulimit -f 1; exec " +
+                              std::string(PEACOCK_BENCH_EXE) + " run --scenario " +
+                              scenario.path().string() + " --out " + out.string() +
+                              "' >/dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_NE(WEXITSTATUS(status), 0);
+  EXPECT_FALSE(std::filesystem::exists(out / ".writing"));
+  EXPECT_FALSE(std::filesystem::exists(out / "episode.json"));
 }
 
 TEST(Cli, ExecutableExitsTwoOnBadInput) {

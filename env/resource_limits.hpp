@@ -30,7 +30,7 @@ inline constexpr double kMinTakeoffAllowance = 30.0;
 
 // SDF worlds, counted over the document and every include before sdformat loads it (sdformat
 // needs about 2.4 MB per model and 170 kB per collision while loading).
-inline constexpr int kMaxWorldModels = 500;
+inline constexpr int kMaxWorldModels = 400;  // 960 MB by the estimate below
 inline constexpr int kMaxWorldCollisions = 5000;
 inline constexpr int kMaxIncludeDepth = 16;
 inline constexpr std::uintmax_t kMaxWorldFileBytes = 64ull << 20;
@@ -38,6 +38,16 @@ inline constexpr std::uintmax_t kMaxWorldFileBytes = 64ull << 20;
 // side, a mesh vertex from its origin). Embree casts in single precision, which resolves 8 mm
 // at 1e5 m; FCL and the floods meet infinities beyond (a pose of 1e200 m crashed an episode).
 inline constexpr double kMaxWorldCoordinate = 1e5;
+
+// YAML files (scenario, planner parameters, suite, claims, plan snapshot): yaml-cpp holds
+// about 100-150 bytes per input byte as nodes (a 12 MB scenario took 1.7 GB).
+inline constexpr std::uintmax_t kMaxYamlFileBytes = 1ull << 20;
+inline constexpr int kMaxFlightVolumeBoxes = 1000;  // scenario flight_volume entries
+// sdformat's estimated peak while loading a world, from the census (2.4 MB per model and
+// 170 kB per collision): 499 models of 10 collisions each, inside both counts, took 2.0 GB.
+inline constexpr double kSdformatBytesPerModel = 2.4e6;
+inline constexpr double kSdformatBytesPerCollision = 1.7e5;
+inline constexpr double kMaxWorldLoadBytes = 1e9;
 
 // Command line and small input files.
 inline constexpr std::uintmax_t kMaxWaypointFileBytes = 16ull << 20;

@@ -253,6 +253,10 @@ Scenario loadScenario(const std::filesystem::path& file) {
   if (!root.has("map_bounds")) root.fail("map_bounds", "required key is missing");
   s.map_bounds = readBox(root.child("map_bounds"));
   for (YamlFields box : root.children("flight_volume")) s.flight_volume.push_back(readBox(box));
+  if (s.flight_volume.size() > static_cast<std::size_t>(limits::kMaxFlightVolumeBoxes))
+    root.fail("flight_volume", "expected at most 1000 boxes, got " +
+                                   std::to_string(s.flight_volume.size()) +
+                                   " (every position check visits each box)");
   if (s.flight_volume.empty()) s.flight_volume.push_back(s.map_bounds);
   if (!root.has("goal_region")) root.fail("goal_region", "required key is missing");
   s.goal_region = readBox(root.child("goal_region"));

@@ -209,6 +209,17 @@ class Census {
                            " collisions (with includes): sdformat needs about 170 kB per "
                            "collision");
     }
+    const double estimate =
+        limits::kSdformatBytesPerModel * static_cast<double>(census.models) +
+        limits::kSdformatBytesPerCollision * static_cast<double>(census.collisions);
+    if (estimate > limits::kMaxWorldLoadBytes) {
+      throw InputError(file.string(), line, "model",
+                       std::to_string(census.models) + " models and " +
+                           std::to_string(census.collisions) +
+                           " collisions (with includes) would take sdformat about " +
+                           std::to_string(static_cast<long long>(estimate / 1e6)) +
+                           " MB to load (2.4 MB per model, 0.17 MB per collision); at most 1000 MB");
+    }
   }
 
   sdf::ParserConfig config_;

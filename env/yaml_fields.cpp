@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "env/input_error.hpp"
+#include "env/resource_limits.hpp"
 #include "env/utf8.hpp"
 
 namespace peacock::env {
@@ -280,6 +281,11 @@ YAML::Node loadYamlFile(const std::string& file) {
   if (!std::filesystem::is_regular_file(file, ec)) {
     throw InputError(file, 0, "", "file not found or not a regular file");
   }
+  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
+  if (!ec && bytes > limits::kMaxYamlFileBytes)
+    throw InputError(file, 0, "file",
+                     "expected a YAML file of at most 1 MiB, got " + std::to_string(bytes) +
+                         " bytes (yaml-cpp needs about 150 bytes of memory per byte read)");
   YAML::Node root;
   try {
     root = YAML::LoadFile(file);

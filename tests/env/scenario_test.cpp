@@ -48,6 +48,17 @@ std::string errorOf(const std::string& extra) {
   return "";
 }
 
+// Issue 27 item 3: a 12 MB scenario of 300,000 flight_volume boxes took 1.7 GB and 22 s.
+TEST(Scenario, FlightVolumeBoxesAndTheFileSizeAreBounded) {
+  std::string boxes = "flight_volume:\n";
+  for (int i = 0; i < 1001; ++i) boxes += "  - {min: [-45, -45, 1], max: [45, 45, 7]}\n";
+  EXPECT_NE(errorOf(boxes).find("field 'flight_volume': expected at most 1000 boxes, got 1001"),
+            std::string::npos)
+      << errorOf(boxes);
+  const std::string padding = "# " + std::string(1 << 20, 'x') + "\n";
+  EXPECT_NE(errorOf(padding).find("expected a YAML file of at most 1 MiB"), std::string::npos);
+}
+
 TEST(Scenario, PaperMazeHasTable2Defaults) {
   const Scenario s = loadScenario(kPaperMaze);
   EXPECT_EQ(s.name, "paper_maze");

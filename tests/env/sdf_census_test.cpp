@@ -126,12 +126,33 @@ TEST(SdfCensus, IncludesNestedTooDeepAreRefused) {
 
 TEST(SdfCensus, TooManyModelsAreRefusedBeforeSdformatLoadsThem) {
   const ModelTree tree;
-  tree.model("crate", box(0));
+  tree.model("empty", "<link name=\"l\"/>\n");  // no collision: only the count binds
   std::string body;
-  for (int i = 0; i <= limits::kMaxWorldModels; ++i) body += include("crate");
+  for (int i = 0; i <= limits::kMaxWorldModels; ++i) body += include("empty");
   const InputError error = censusError(tree.world(body), tree.resolver());
   EXPECT_EQ(error.field(), "model");
-  EXPECT_NE(error.message().find("more than 500 models"), std::string::npos) << error.what();
+  EXPECT_NE(error.message().find("more than 400 models"), std::string::npos) << error.what();
+}
+
+// Issue 27 item 3: 499 models of 10 box collisions each, inside both counts, took 2.0 GB.
+TEST(SdfCensus, TheEstimatedLoadingMemoryIsBounded) {
+  const ModelTree tree;
+  std::string ten;
+  for (int i = 0; i < 10; ++i) ten += box(i);
+  tree.model("rack", ten);
+  std::string body;
+  for (int i = 0; i < 300; ++i)
+    body += "<include><uri>model://rack</uri><name>r" + std::to_string(i) + "</name></include>\n";
+  const InputError error = censusError(tree.world(body), tree.resolver());
+  EXPECT_EQ(error.field(), "model");
+  EXPECT_NE(error.message().find("models and 2440 collisions (with includes) would take sdformat"),
+            std::string::npos)
+      << error.what();
+  EXPECT_NE(error.message().find("at most 1000 MB"), std::string::npos);
+  body.clear();
+  for (int i = 0; i < 100; ++i)
+    body += "<include><uri>model://rack</uri><name>r" + std::to_string(i) + "</name></include>\n";
+  EXPECT_EQ(checkSdfCensus(tree.world(body), tree.resolver()).collisions, 1000);
 }
 
 TEST(SdfCensus, TooManyCollisionsInOneLinkAreRefused) {

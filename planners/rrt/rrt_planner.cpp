@@ -1,5 +1,7 @@
 #include "planners/rrt/rrt_planner.hpp"
 
+#include "env/input_error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -63,6 +65,14 @@ void RrtPlanner::setup(const PlannerContext& context) {
     setup_error_ = "parameter " + problems.front().field + ": " + problems.front().message;
     return;
   }
+  // A motion checked at steps longer than a map cell would pass through cells unchecked, and
+  // OMPL refuses a step as long as the space (issue 27: motion_step 100 was accepted, then
+  // every cycle failed inside OMPL).
+  if (params_.motion_step > context.map_resolution)
+    throw env::InputError("", 0, "motion_step",
+                          "expected 0 (half the map resolution) or at most the map resolution (" +
+                              std::to_string(context.map_resolution) + " m), got " +
+                              std::to_string(params_.motion_step));
   try {
     common::ValidityParams validity;
     validity.clearance = params_.clearance;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "bench/episode_runner.hpp"
+#include "env/input_error.hpp"
 #include "env/scenario.hpp"
 #include "env/yaw_policy.hpp"
 #include "metrics/build_info.hpp"
@@ -57,6 +58,24 @@ bool sameTrajectory(const env::Trajectory& a, const env::Trajectory& b) {
 }
 
 class RrtPlannerTest : public ::testing::TestWithParam<TreeKind> {};
+
+// Issue 27 item 13: motion_step 100 passed validation, then every cycle failed inside OMPL
+// ("The fraction of the extent must be larger than 0 and less than 1").
+TEST_P(RrtPlannerTest, AMotionStepLongerThanAMapCellIsRefusedAtSetup) {
+  const RrtRoom room;
+  RrtParams params = testParams();
+  params.motion_step = 100.0;
+  RrtPlanner planner(params, GetParam());
+  try {
+    planner.setup(room.context);
+    ADD_FAILURE() << "accepted motion_step 100";
+  } catch (const env::InputError& e) {
+    EXPECT_EQ(e.field(), "motion_step");
+  }
+  params.motion_step = room.context.map_resolution;
+  RrtPlanner at_the_cell(params, GetParam());
+  EXPECT_NO_THROW(at_the_cell.setup(room.context));
+}
 
 TEST_P(RrtPlannerTest, FliesTheBestBranchTowardTheUnknownPocketWithinTheLimits) {
   const RrtRoom room;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 #include "bench/planner_context.hpp"
 #include "bench/simulated_world.hpp"
 #include "env/input_error.hpp"
+#include "metrics/number_format.hpp"
 #include "env/resource_limits.hpp"
 #include "env/yaml_fields.hpp"
 #include "planners/planner_registry.hpp"
@@ -247,6 +249,11 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
     root.read("time_limit", limit);
     if (!(std::isfinite(limit) && limit > 0.0))
       root.fail("time_limit", "expected a number > 0 (s)");
+    if (limit > env::limits::kMaxTimeLimit) {
+      std::string text;
+      metrics::appendShortest(text, limit);
+      root.fail("time_limit", "expected at most 86400 s, got " + text + " s");
+    }
     overrides.time_limit_s = limit;
   }
   if (root.has("episode_wall_limit_s")) {
@@ -332,11 +339,26 @@ void checkSuite(const SuiteFile& suite) {
     checked_scenarios[e.scenario_file] = true;
     env::Scenario scenario = env::loadScenario(e.scenario_file);
     e.overrides.applyTo(scenario);
-    const SimulatedWorld world = loadSimulatedWorld(scenario);
-    std::set<std::uint64_t> seeds;
-    for (const EpisodeSpec& other : suite.episodes)
-      if (other.scenario_file == e.scenario_file) seeds.insert(other.seed);
-    for (const std::uint64_t seed : seeds) episodeStart(world, seed);
+    std::optional<SimulatedWorld> loaded;
+    try {
+      loaded.emplace(loadSimulatedWorld(scenario));
+      std::set<std::uint64_t> seeds;
+      for (const EpisodeSpec& other : suite.episodes)
+        if (other.scenario_file == e.scenario_file) seeds.insert(other.seed);
+      for (const std::uint64_t seed : seeds) episodeStart(*loaded, seed);
+    } catch (const env::InputError& error) {
+      // A value the suite set is the suite's to fix (issue 27: a suite's time_limit: 1e9 or a
+      // large start_jitter was blamed on the scenario file).
+      const std::string field = error.field();
+      const bool time = e.overrides.time_limit_s && field == "time_limit";
+      const bool start = e.overrides.start_jitter_m &&
+                         (field.starts_with("start") || field == "takeoff_altitude");
+      if (!time && !start) throw;
+      throw env::InputError(suite.file, 0, time ? "time_limit" : "start_jitter",
+                            error.message() + " (with this suite's " +
+                                (time ? "time_limit" : "start_jitter") + " on scenario " +
+                                e.scenario_file + ")");
+    }
     for (const EpisodeSpec& other : suite.episodes) {
       if (other.scenario_file != e.scenario_file) continue;
       const std::string key = other.label + "|" + other.variant;

@@ -311,6 +311,13 @@ std::vector<BadInputCase> badInputCases() {
       {"SuiteRepeatedParameterValue",
        {"suite", "run", "{D}/repeated.yaml", "--out", "{D}/s_out"},
        "parameter 'speed' lists 3 twice"},
+      // Issue 27 item 12: a suite's own values were blamed on the scenario file.
+      {"SuiteTimeLimitHuge",
+       {"suite", "run", "{D}/huge_time.yaml", "--out", "{D}/s_out"},
+       "huge_time.yaml:6: field 'time_limit': expected at most 86400 s, got 1e+09 s"},
+      {"SuiteStartJitterLeavesTheFlightVolume",
+       {"suite", "run", "{D}/far_jitter.yaml", "--out", "{D}/s_out"},
+       "far_jitter.yaml: field 'start_jitter'"},
       {"SuiteModeFolderIsAFile",
        {"suite", "--scenario", "{S}", "--modes", "kinematic,dynamic", "--seeds", "1", "--out",
         "{D}/suite_out"},
@@ -355,6 +362,11 @@ TEST(CliContract, EveryBadInputExitsTwoNamingTheFieldAndWritesNothing) {
     writeFile(scenario.dir(), "repeated.yaml",
               "name: s\nscenarios: [scenario.yaml]\nplanners: [{name: peacock, params: {speed: "
               "[3, 3]}}]\nmodes: [kinematic]\nseeds: 1\n");
+    const std::string small = "name: s\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
+                              "modes: [kinematic]\nseeds: 1\n";
+    writeFile(scenario.dir(), "huge_time.yaml", small + "time_limit: 1e9\n");
+    writeFile(scenario.dir(), "far_jitter.yaml",
+              small + "start_jitter: {position: 1000, yaw_deg: 0}\n");
     writeFile(scenario.dir(), "small_suite.yaml",
               "name: s\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
               "modes: [kinematic]\nseeds: 1\n");

@@ -345,6 +345,7 @@ struct SuiteFileArgs {
   int jobs = 1;
   bool overwrite = false;
   bool plots = false;
+  bool large = false;  // --large: more than kLargeSuiteEpisodes episodes
   std::string episode_exe;
 };
 
@@ -362,7 +363,8 @@ SuiteRunOptions suiteRunOptions(const SuiteFileArgs& args) {
 int suiteRunCommand(const SuiteFileArgs& args, std::ostream& out, std::ostream& err) {
   const SuiteRunOptions options = suiteRunOptions(args);
   const SuiteFile suite = loadSuiteFile(args.file);
-  checkSuite(suite);
+  requireSizeAllowed(suite, args.large);
+  checkSuite(suite, &err);
   const SuiteFolderLock lock(options.out, "suite run " + args.file, true);
   prepareSuiteDir(suite, options);
   const SuiteRunSummary summary = runSuiteProcesses(suite, options, err);
@@ -376,10 +378,11 @@ int suiteRunCommand(const SuiteFileArgs& args, std::ostream& out, std::ostream& 
   return 0;
 }
 
-int suitePlanCommand(const SuiteFileArgs& args, std::ostream& out) {
+int suitePlanCommand(const SuiteFileArgs& args, std::ostream& out, std::ostream& err) {
   const SuiteRunOptions options = suiteRunOptions(args);
   const SuiteFile suite = loadSuiteFile(args.file);
-  checkSuite(suite);
+  requireSizeAllowed(suite, args.large);
+  checkSuite(suite, &err);
   const SuiteFolderLock lock(options.out, "suite plan " + args.file, true);
   prepareSuiteDir(suite, options);
   for (const std::string& line : planLines(suite, options)) out << line << "\n";
@@ -539,6 +542,8 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
                       "remove a suite's own files (marker, episodes, report) from an --out folder of "
                       "another suite; other files stay");
   suite_run->add_flag("--plots", suite_run_args.plots, "also draw the plots (python3-matplotlib)");
+  suite_run->add_flag("--large", suite_run_args.large,
+                      "allow a suite of more than 10000 episodes");
   suite_run->add_option(
       "--episode-exe", suite_run_args.episode_exe,
       "run each episode as '<this> run ...' instead of peacock-bench (a wrapper)");
@@ -551,6 +556,8 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   suite_plan->add_flag("--overwrite", suite_plan_args.overwrite,
                        "remove a suite's own files (marker, episodes, report) from an --out "
                        "folder of another suite; other files stay");
+  suite_plan->add_flag("--large", suite_plan_args.large,
+                       "allow a suite of more than 10000 episodes");
   suite_plan->add_option("--episode-exe", suite_plan_args.episode_exe,
                          "run each episode as '<this> run ...' instead of peacock-bench");
 
@@ -646,7 +653,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   try {
     if (*fly) return flyCommand(fly_args, waypoints, speed, out);
     if (*suite_run) return suiteRunCommand(suite_run_args, out, err);
-    if (*suite_plan) return suitePlanCommand(suite_plan_args, out);
+    if (*suite_plan) return suitePlanCommand(suite_plan_args, out, err);
     if (*suite_report) {
       const SuiteFolderLock lock(report_dir, "suite report", false);
       writeSuiteReport(report_dir, report_plots, out, err);

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -331,9 +332,37 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
   return suite;
 }
 
-void checkSuite(const SuiteFile& suite) {
+void requireSizeAllowed(const SuiteFile& suite, bool large) {
+  if (large || suite.episodes.size() <= kLargeSuiteEpisodes) return;
+  throw env::InputError(suite.file, 0, "seeds",
+                        "the suite expands to " + std::to_string(suite.episodes.size()) +
+                            " episodes, more than " + std::to_string(kLargeSuiteEpisodes) +
+                            " (at the paper suite's 5-10 s of CPU each, about " +
+                            std::to_string(suite.episodes.size() * 5 / 3600) + "-" +
+                            std::to_string(suite.episodes.size() * 10 / 3600) +
+                            " CPU-hours): pass --large to run or plan it");
+}
+
+void checkSuite(const SuiteFile& suite, std::ostream* progress) {
   std::map<std::string, bool> checked_scenarios;
   std::set<std::string> checked_planners;
+  std::size_t settings = 0;
+  {
+    std::set<std::string> distinct;
+    for (const EpisodeSpec& e : suite.episodes)
+      distinct.insert(e.scenario_file + "|" + e.label + "|" + e.variant);
+    settings = distinct.size();
+  }
+  auto last_line = std::chrono::steady_clock::now();
+  const auto report = [&](bool last) {
+    if (progress == nullptr || settings < 100) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!last && now - last_line < std::chrono::seconds(5)) return;
+    last_line = now;
+    *progress << "suite: checked " << checked_planners.size() << "/" << settings
+              << " planner settings\n"
+              << std::flush;
+  };
   for (const EpisodeSpec& e : suite.episodes) {
     if (checked_scenarios.contains(e.scenario_file)) continue;
     checked_scenarios[e.scenario_file] = true;
@@ -369,6 +398,7 @@ void checkSuite(const SuiteFile& suite) {
                                  (other.variant.empty() ? "" : " (" + other.variant + ")"));
       const auto planner = planners::createPlanner(other.planner, fields);
       planner->setup(plannerContext(scenario, 0));
+      report(false);
       if (scenario.planning_latency.mode == env::LatencyMode::fixed &&
           !scenario.planning_latency.fixedFor(planner->name())) {
         throw env::InputError(e.scenario_file, 0, "planning_latency.fixed_s",
@@ -377,6 +407,7 @@ void checkSuite(const SuiteFile& suite) {
       }
     }
   }
+  report(true);
 }
 
 }  // namespace peacock::bench

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,16 @@ SuiteFile loadSuiteFile(const std::filesystem::path& file);
 
 /// The expensive checks, before any episode runs: every scenario's world loads, every seed's
 /// (jittered) start is valid, every planner variant's parameters are accepted and its setup
-/// accepts each scenario. Throws InputError on the first problem.
-void checkSuite(const SuiteFile& suite);
+/// accepts each scenario. Throws InputError on the first problem. With `progress`, a line
+/// every few seconds says how far the checks are (a large grid sets up thousands of variants).
+void checkSuite(const SuiteFile& suite, std::ostream* progress = nullptr);
+
+/// Above this many episodes `suite run` and `suite plan` ask for --large (issue 27: a 10^5
+/// grid ran silently for minutes and then estimated 21 hours).
+inline constexpr std::size_t kLargeSuiteEpisodes = 10000;
+
+/// Throws InputError for a suite above kLargeSuiteEpisodes unless `large` (--large).
+void requireSizeAllowed(const SuiteFile& suite, bool large);
 
 /// 64-bit FNV-1a as 16 hex digits: the spec hash.
 std::string fnv1aHex(const std::string& text);

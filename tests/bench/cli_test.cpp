@@ -318,6 +318,10 @@ std::vector<BadInputCase> badInputCases() {
       {"SuiteStartJitterLeavesTheFlightVolume",
        {"suite", "run", "{D}/far_jitter.yaml", "--out", "{D}/s_out"},
        "far_jitter.yaml: field 'start_jitter'"},
+      // Issue 27 item 7: a 10^5 grid ran silently for minutes and then estimated 21 hours.
+      {"SuiteAbove10000EpisodesWithoutLarge",
+       {"suite", "plan", "{D}/many.yaml", "--out", "{D}/s_out"},
+       "expands to 10001 episodes, more than 10000"},
       {"SuiteModeFolderIsAFile",
        {"suite", "--scenario", "{S}", "--modes", "kinematic,dynamic", "--seeds", "1", "--out",
         "{D}/suite_out"},
@@ -365,6 +369,9 @@ TEST(CliContract, EveryBadInputExitsTwoNamingTheFieldAndWritesNothing) {
     const std::string small = "name: s\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
                               "modes: [kinematic]\nseeds: 1\n";
     writeFile(scenario.dir(), "huge_time.yaml", small + "time_limit: 1e9\n");
+    writeFile(scenario.dir(), "many.yaml",
+              "name: s\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
+              "modes: [kinematic]\nseeds: 10001\n");
     writeFile(scenario.dir(), "far_jitter.yaml",
               small + "start_jitter: {position: 1000, yaw_deg: 0}\n");
     writeFile(scenario.dir(), "small_suite.yaml",

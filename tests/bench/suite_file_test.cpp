@@ -183,3 +183,19 @@ TEST(SuiteFileHash, IsFnv1a) {
 
 }  // namespace
 }  // namespace peacock::bench
+
+namespace peacock::bench {
+namespace {
+
+TEST(SuiteFile, ALargeSuiteNeedsTheLargeFlag) {
+  SuiteFile suite;
+  suite.file = "big.yaml";
+  suite.episodes.resize(kLargeSuiteEpisodes);
+  EXPECT_NO_THROW(requireSizeAllowed(suite, false));
+  suite.episodes.resize(kLargeSuiteEpisodes + 1);
+  EXPECT_THROW(requireSizeAllowed(suite, false), env::InputError);
+  EXPECT_NO_THROW(requireSizeAllowed(suite, true));
+}
+
+}  // namespace
+}  // namespace peacock::bench

@@ -597,6 +597,9 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
                    "planner labels to rank, comma-separated (default: all)");
   rank->add_option("--out", rank_out, "Markdown file to write")->required();
 
+  CLI::App* planners_list = app.add_subcommand(
+      "planners", "list every planner with each parameter and its default (as a run records it)");
+
   bool host_probe = false;
   CLI::App* host = app.add_subcommand(
       "host", "print this host's record (CPU, x86-64 level, Embree ISA, libm) as results keep it");
@@ -631,9 +634,9 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   // CLI11 reads an unknown first word as an extra argument ("A subcommand is required").
   if (!args.empty() && !args.front().starts_with("-") && args.front() != "fly" &&
       args.front() != "run" && args.front() != "suite" && args.front() != "host" &&
-      args.front() != "claims" && args.front() != "rank") {
+      args.front() != "claims" && args.front() != "rank" && args.front() != "planners") {
     err << "peacock-bench: unknown command '" << args.front()
-        << "' (expected fly, run, suite, claims, rank or host; see --help)\n";
+        << "' (expected fly, run, suite, claims, rank, planners or host; see --help)\n";
     return env::kBadInputExitStatus;
   }
   std::vector<std::string> reversed(args.rbegin(), args.rend());
@@ -662,6 +665,18 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (*suite_baseline) return suiteBaselineCommand(baseline_dir, baseline_file, out);
     if (*suite_compare) return suiteCompareCommand(compare_dir, compare_file, compare_exact, out);
     if (*host) return hostCommand(host_probe, out);
+    if (*planners_list) {
+      // The defaults as the readers resolve them: the same declaration a run records.
+      for (const std::string& name : planners::plannerNames()) {
+        env::YamlFields fields(YAML::Node(YAML::NodeType::Map), "defaults");
+        planners::createPlanner(name, fields);
+        out << name << ":\n";
+        std::istringstream lines(fields.resolvedYaml());
+        for (std::string line; std::getline(lines, line);) out << "  " << line << "\n";
+      }
+      out << "(bounds: docs/bad_input.md \"Limits\"; meanings: docs/planners/)\n";
+      return 0;
+    }
     if (*rank) {
       std::vector<metrics::EpisodeRow> rows;
       for (const std::string& dir : rank_dirs) {

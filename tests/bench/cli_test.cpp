@@ -427,6 +427,15 @@ TEST(Cli, AFailedWriteLeavesNothingHalfWritten) {
   EXPECT_FALSE(std::filesystem::exists(out / "episode.json"));
 }
 
+// Issue 27 item 18: no list of planners and their defaults.
+TEST(Cli, PlannersListsEveryPlannerWithItsDefaults) {
+  const CliResult r = cli({"planners"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"frontier:\n", "mbp:\n", "peacock:\n", "rrt:\n", "rrtstar:\n"})
+    EXPECT_NE(r.out.find(name), std::string::npos) << name;
+  EXPECT_NE(r.out.find("peacock:\n  speed: 4\n  period: 1.5\n"), std::string::npos) << r.out;
+}
+
 TEST(Cli, ExecutableExitsTwoOnBadInput) {
   const std::string command =
       std::string(PEACOCK_BENCH_EXE) +

@@ -1,9 +1,13 @@
 #include "env/yaml_fields.hpp"
 
+#include <yaml-cpp/depthguard.h>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
+#include <fstream>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -286,9 +290,18 @@ YAML::Node loadYamlFile(const std::string& file) {
     throw InputError(file, 0, "file",
                      "expected a YAML file of at most 1 MiB, got " + std::to_string(bytes) +
                          " bytes (yaml-cpp needs about 150 bytes of memory per byte read)");
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in && !in.eof()) throw InputError(file, 0, "", "cannot read the file");
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file);
+    root = YAML::Load(text.str());
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp reports its nesting limit with the message "bad file".
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
+                     "expected YAML nested less deeply: more than " + std::to_string(e.depth()) +
+                         " levels of nested sequences or mappings");
   } catch (const YAML::Exception& e) {
     throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
                      "YAML syntax error: " + e.msg);

@@ -59,6 +59,18 @@ TEST(Scenario, FlightVolumeBoxesAndTheFileSizeAreBounded) {
   EXPECT_NE(errorOf(padding).find("expected a YAML file of at most 1 MiB"), std::string::npos);
 }
 
+// Issue 27 item 12: messages that named the wrong thing.
+TEST(Scenario, DeepYamlAndAStartBesideTheFlightVolumeAreNamedAsSuch) {
+  const std::string deep = errorOf("extra: " + std::string(3000, '[') + std::string(3000, ']') + "\n");
+  EXPECT_NE(deep.find("expected YAML nested less deeply"), std::string::npos) << deep;
+  const std::string beside =
+      errorOf("flight_volume:\n  - {min: [-45, -45, 1], max: [-40, 45, 7]}\n");
+  EXPECT_NE(beside.find(":4: field 'start.position': the start (x, y) lies outside every "
+                        "flight_volume box"),
+            std::string::npos)
+      << beside;
+}
+
 TEST(Scenario, PaperMazeHasTable2Defaults) {
   const Scenario s = loadScenario(kPaperMaze);
   EXPECT_EQ(s.name, "paper_maze");

@@ -14,7 +14,7 @@ namespace {
 
 [[noreturn]] void fail(const std::string& field, const std::string& expected, double got) {
   throw InputError("", 0, "camera." + field,
-                   "expected " + expected + ", got " + std::to_string(got));
+                   "expected " + expected + ", got " + env::numberText(got));
 }
 
 void requireFov(double deg, const char* field) {
@@ -29,7 +29,7 @@ double tanHalf(double fov_deg) { return std::tan(0.5 * fov_deg * std::numbers::p
 void DepthCameraParams::validate() const {
   if (width <= 0) fail("width", "a pixel count > 0", width);
   if (height <= 0) fail("height", "a pixel count > 0", height);
-  const std::string side_limit = std::to_string(limits::kMaxCameraSide);
+  const std::string side_limit = env::numberText(limits::kMaxCameraSide);
   if (width > limits::kMaxCameraSide) fail("width", "at most " + side_limit + " pixels", width);
   if (height > limits::kMaxCameraSide) fail("height", "at most " + side_limit + " pixels", height);
   requireFov(hfov_deg, "hfov_deg");
@@ -49,7 +49,7 @@ void DepthCameraParams::validate() const {
     throw InputError("", 0, "camera.width",
                      "expected at most 2e7 rays per second ((width / pixel_stride) x (height / "
                      "pixel_stride) x rate_hz), got " +
-                         std::to_string(rays_per_second) +
+                         env::numberText(rays_per_second) +
                          "; lower the resolution or the rate, or raise pixel_stride");
   }
   if (!std::isfinite(noise_stddev) || noise_stddev < 0.0) {
@@ -66,7 +66,7 @@ void DepthCameraParams::validate() const {
   if (mount_translation.norm() > limits::kMaxMountOffset) {
     throw InputError("", 0, "camera.mount_translation",
                      "expected an offset of at most 10 m from the body centre, got " +
-                         std::to_string(mount_translation.norm()) + " m");
+                         env::numberText(mount_translation.norm()) + " m");
   }
   const bool orthonormal =
       mount_rotation.allFinite() &&

@@ -1,5 +1,8 @@
 #include "env/input_error.hpp"
 
+#include <charconv>
+#include <system_error>
+
 namespace peacock::env {
 namespace {
 
@@ -16,6 +19,12 @@ std::string formatInputError(const std::string& file, int line, const std::strin
 }
 
 }  // namespace
+
+std::string numberText(double value) {
+  char buffer[32];
+  const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return error == std::errc() ? std::string(buffer, end) : std::to_string(value);
+}
 
 InputError::InputError(std::string file, int line, std::string field, const std::string& message)
     : std::runtime_error(formatInputError(file, line, field, message)),

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <concepts>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +25,14 @@ class InputError : public std::runtime_error {
   std::string field_;
   std::string message_;
 };
+
+/// A number for a message: shortest round-trip form ("0.25", "1e+308"), where std::to_string
+/// prints six decimals, and 1e308 as 309 digits (issue 27). Integers print as integers.
+std::string numberText(double value);
+template <std::integral T>
+std::string numberText(T value) {
+  return std::to_string(value);
+}
 
 /// Exit status of the CLI for any bad input.
 inline constexpr int kBadInputExitStatus = 2;

@@ -16,7 +16,7 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 [[noreturn]] void fail(const std::string& field, const std::string& expected, double got) {
   throw InputError("", 0, "lidar." + field,
-                   "expected " + expected + ", got " + std::to_string(got));
+                   "expected " + expected + ", got " + env::numberText(got));
 }
 
 }  // namespace
@@ -55,12 +55,12 @@ void LidarParams::validate() const {
     throw InputError("", 0, "lidar.azimuth_step_deg",
                      "expected at most 2e7 rays per second (beams x 360 / azimuth_step_deg x "
                      "rate_hz), got " +
-                         std::to_string(rays_per_second));
+                         env::numberText(rays_per_second));
   }
   if (mount_translation.norm() > limits::kMaxMountOffset) {
     throw InputError("", 0, "lidar.mount_translation",
                      "expected an offset of at most 10 m from the body centre, got " +
-                         std::to_string(mount_translation.norm()) + " m");
+                         env::numberText(mount_translation.norm()) + " m");
   }
 }
 

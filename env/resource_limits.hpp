@@ -21,6 +21,10 @@ inline constexpr double kOctomapHalfRangeCells = 32768.0;
 inline constexpr double kMaxMapCells = 1073741824.0;  // 2^30 cells of map_bounds at resolution
 
 // Vehicle and episode.
+inline constexpr double kMaxVehicleRadius = 10.0;         // m, vehicle.radius
+inline constexpr double kMaxVehicleSpeed = 100.0;         // m/s, vehicle.max_speed
+inline constexpr double kMaxVehicleAcceleration = 100.0;  // m/s^2, vehicle.max_acceleration
+inline constexpr double kMaxYawRateDeg = 3600.0;          // deg/s, vehicle.max_yaw_rate_deg
 inline constexpr double kMinPhysicsStep = 1e-5;   // s, vehicle.physics_step
 inline constexpr double kMaxTimeLimit = 86400.0;  // s, time_limit (one day of flight)
 inline constexpr double kMaxPhysicsSteps = 1e8;   // time_limit / physics_step

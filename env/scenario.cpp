@@ -119,11 +119,17 @@ void readVehicle(YamlFields& fields, Scenario& s) {
   fields.read("motor_time_constant", q.motor_time_constant);
   fields.read("physics_step", q.physics_step);
   fields.finish();
-  if (!(s.vehicle_radius > 0.0)) fields.fail("radius", "expected a number > 0");
-  if (!(s.max_speed > 0.0)) fields.fail("max_speed", "expected a number > 0");
-  if (!(s.max_acceleration > 0.0) || !std::isfinite(s.max_acceleration))
-    fields.fail("max_acceleration", "expected a finite number > 0 (m/s^2)");
-  if (!(s.yaw.max_yaw_rate > 0.0)) fields.fail("max_yaw_rate_deg", "expected a number > 0");
+  // Finite but absurd values are refused too (issue 27: max_speed 1e308 flew an episode).
+  if (!(s.vehicle_radius > 0.0 && s.vehicle_radius <= limits::kMaxVehicleRadius))
+    fields.fail("radius", "expected a number in (0, 10] m, got " + numberText(s.vehicle_radius));
+  if (!(s.max_speed > 0.0 && s.max_speed <= limits::kMaxVehicleSpeed))
+    fields.fail("max_speed", "expected a number in (0, 100] m/s, got " + numberText(s.max_speed));
+  if (!(s.max_acceleration > 0.0 && s.max_acceleration <= limits::kMaxVehicleAcceleration))
+    fields.fail("max_acceleration",
+                "expected a number in (0, 100] m/s^2, got " + numberText(s.max_acceleration));
+  if (!(s.yaw.max_yaw_rate > 0.0 && max_yaw_rate_deg <= limits::kMaxYawRateDeg))
+    fields.fail("max_yaw_rate_deg",
+                "expected a number in (0, 3600] deg/s, got " + numberText(max_yaw_rate_deg));
   validateAt(fields, "quadrotor", [&] {
     const std::vector<InputError> found = q.problems();
     if (!found.empty()) throw found.front();
@@ -281,8 +287,14 @@ Scenario loadScenario(const std::filesystem::path& file) {
   root.read("time_limit", s.time_limit);
   root.read("reference_time", s.reference_time);
   if (!(s.takeoff_altitude > 0.0)) root.fail("takeoff_altitude", "expected a number > 0");
+  if (!(s.takeoff_altitude <= s.map_bounds.max.z()))
+    root.fail("takeoff_altitude", "expected at most the top of map_bounds (" +
+                                      numberText(s.map_bounds.max.z()) + " m), got " +
+                                      numberText(s.takeoff_altitude) + " m");
   if (!(s.time_limit > 0.0)) root.fail("time_limit", "expected a number > 0");
-  if (!(s.reference_time >= 0.0)) root.fail("reference_time", "expected a number >= 0");
+  if (!(s.reference_time >= 0.0 && s.reference_time <= limits::kMaxTimeLimit))
+    root.fail("reference_time",
+              "expected a number in [0, 86400] s, got " + numberText(s.reference_time));
 
   YamlFields latency = root.child("planning_latency");
   s.planning_latency = readPlanningLatency(latency);

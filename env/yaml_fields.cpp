@@ -32,8 +32,8 @@ std::string describe(const YAML::Node& node) {
   return "nothing";
 }
 
-// Shortest text that reads back to the same double.
-std::string numberText(double value) {
+// Shortest text that reads back to the same double, in YAML (.nan, .inf).
+std::string yamlNumberText(double value) {
   if (std::isnan(value)) return ".nan";
   if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
   char text[64];
@@ -56,7 +56,7 @@ std::string quotedText(const std::string& value) {
 }
 
 std::string vectorText(const Eigen::Vector3d& v) {
-  return "[" + numberText(v.x()) + ", " + numberText(v.y()) + ", " + numberText(v.z()) + "]";
+  return "[" + yamlNumberText(v.x()) + ", " + yamlNumberText(v.y()) + ", " + yamlNumberText(v.z()) + "]";
 }
 
 std::string listText(const std::vector<std::string>& values) {
@@ -116,7 +116,7 @@ YAML::Node YamlFields::valueOf(const std::string& key) {
 void YamlFields::read(const std::string& key, double& value) {
   if (!has(key)) {
     consumed_.insert(key);
-    resolve(key, numberText(value));
+    resolve(key, yamlNumberText(value));
     return;
   }
   const YAML::Node v = valueOf(key);
@@ -125,7 +125,7 @@ void YamlFields::read(const std::string& key, double& value) {
     fail(key, "expected a finite number, got " + describe(v));
   }
   value = parsed;
-  resolve(key, numberText(value));
+  resolve(key, yamlNumberText(value));
 }
 
 void YamlFields::read(const std::string& key, int& value) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "env/input_error.hpp"
+
 namespace peacock::planners {
 namespace {
 
@@ -10,7 +12,7 @@ using Problems = std::vector<ParamProblem>;
 
 void requireFraction(Problems& out, const char* field, double v) {
   if (!std::isfinite(v) || v <= 0.0 || v > 1.0) {
-    out.push_back({field, "expected a number in (0, 1], got " + std::to_string(v)});
+    out.push_back({field, "expected a number in (0, 1], got " + env::numberText(v)});
   }
 }
 
@@ -19,7 +21,7 @@ void requireOrdered(Problems& out, const char* min_field, double min, const char
                     double max) {
   if (std::isfinite(min) && std::isfinite(max) && min > max) {
     out.push_back({min_field, std::string("expected ") + min_field + " <= " + max_field + ", got " +
-                                  std::to_string(min) + " > " + std::to_string(max)});
+                                  env::numberText(min) + " > " + env::numberText(max)});
   }
 }
 
@@ -80,7 +82,7 @@ std::vector<ParamProblem> validate(const FrontierParams& p) {
       std::abs(p.recovery_yaw_step_deg) > 180.0) {
     out.push_back(
         {"recovery_yaw_step_deg", "expected a non-zero angle in [-180, 180] degrees, got " +
-                                      std::to_string(p.recovery_yaw_step_deg)});
+                                      env::numberText(p.recovery_yaw_step_deg)});
   }
   requireAtLeast(out, "max_start_recoveries", p.max_start_recoveries, 0);
   // Bounds on one cycle's cost (docs/bad_input.md): viewpoints per
@@ -104,11 +106,11 @@ std::vector<ParamProblem> validate(const FrontierParams& p) {
   requireAtMost(out, "hold_duration", p.hold_duration, 60.0);
   if (std::isfinite(p.check_interval) && p.check_interval > 0.0 && p.check_interval < 0.01) {
     out.push_back(
-        {"check_interval", "expected at least 0.01 s, got " + std::to_string(p.check_interval)});
+        {"check_interval", "expected at least 0.01 s, got " + env::numberText(p.check_interval)});
   }
   if (std::isfinite(p.replan_period) && p.replan_period > 0.0 && p.replan_period < 0.01) {
     out.push_back(
-        {"replan_period", "expected at least 0.01 s, got " + std::to_string(p.replan_period)});
+        {"replan_period", "expected at least 0.01 s, got " + env::numberText(p.replan_period)});
   }
   return out;
 }

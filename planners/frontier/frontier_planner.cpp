@@ -22,7 +22,7 @@ constexpr double kViewTakenYaw = 10.0 * kDegToRad;  // a target this close in ya
 
 void requirePositive(const char* field, double v) {
   if (!std::isfinite(v) || v <= 0.0) {
-    throw env::InputError("", 0, field, "expected a finite number > 0, got " + std::to_string(v));
+    throw env::InputError("", 0, field, "expected a finite number > 0, got " + env::numberText(v));
   }
 }
 
@@ -49,7 +49,7 @@ void FrontierPlanner::setup(const PlannerContext& context) {
   if (!std::isfinite(context.vehicle_radius) || context.vehicle_radius < 0.0) {
     throw env::InputError(
         "", 0, "vehicle_radius",
-        "expected a finite number >= 0, got " + std::to_string(context.vehicle_radius));
+        "expected a finite number >= 0, got " + env::numberText(context.vehicle_radius));
   }
   if (!context.map_bounds.valid()) {
     throw env::InputError("", 0, "map_bounds", "expected min < max on every axis");

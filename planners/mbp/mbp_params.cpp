@@ -5,6 +5,8 @@
 #include <string>
 #include <utility>
 
+#include "env/input_error.hpp"
+
 namespace peacock::planners {
 namespace {
 
@@ -54,7 +56,7 @@ std::vector<ParamProblem> validate(const MbpParams& p) {
       out.push_back({"later_level_samples",
                      "expected a tree of at most 1e5 vertices (first_level_samples x "
                      "later_level_samples^branch_limit x the levels after), got " +
-                         std::to_string(vertices)});
+                         env::numberText(vertices)});
     }
   }
   if (std::isfinite(p.primitive_time) && std::isfinite(p.step_time) && p.step_time > 0.0 &&
@@ -62,13 +64,13 @@ std::vector<ParamProblem> validate(const MbpParams& p) {
     out.push_back({"step_time",
                    "expected at most 1000 steps per primitive (primitive_time / "
                    "step_time), got " +
-                       std::to_string(p.primitive_time / p.step_time)});
+                       env::numberText(p.primitive_time / p.step_time)});
   }
   for (const auto& [field, step] :
        {std::pair{"gain_azimuth_step_deg", p.gain_azimuth_step_deg},
         std::pair{"gain_elevation_step_deg", p.gain_elevation_step_deg}}) {
     if (std::isfinite(step) && step > 0.0 && step < kMinGainStepDeg) {
-      out.push_back({field, "expected at least 0.1 deg, got " + std::to_string(step)});
+      out.push_back({field, "expected at least 0.1 deg, got " + env::numberText(step)});
     }
   }
   requireAtLeast(out, "levels", p.levels, 1);
@@ -117,12 +119,12 @@ std::vector<ParamProblem> validate(const MbpParams& p) {
   if (std::isfinite(deceleration) && deceleration > 0.0 && deceleration < kMinBrakingDeceleration) {
     out.push_back({own_deceleration ? "braking_deceleration" : "max_acceleration",
                    "expected a braking deceleration of at least 0.1 m/s^2, got " +
-                       std::to_string(deceleration)});
+                       env::numberText(deceleration)});
   }
   requirePositive(out, "braking_step", p.braking_step);
   if (std::isfinite(p.braking_step) && p.braking_step > 0.0 && p.braking_step < kMinBrakingStep) {
     out.push_back(
-        {"braking_step", "expected at least 0.001 s, got " + std::to_string(p.braking_step)});
+        {"braking_step", "expected at least 0.001 s, got " + env::numberText(p.braking_step)});
   }
   requirePositive(out, "max_traverse_length", p.max_traverse_length);
   requireNonNegative(out, "replan_lead_time", p.replan_lead_time);

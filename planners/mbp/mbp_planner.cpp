@@ -45,10 +45,10 @@ void MbpPlanner::setup(const PlannerContext& context) {
   const auto limit = [](double configured, double scenario, const char* field) {
     if (configured > scenario) {
       throw env::InputError("", 0, field,
-                            "expected 0 (the scenario's " + std::to_string(scenario) +
+                            "expected 0 (the scenario's " + env::numberText(scenario) +
                                 ") or at most the scenario's: a planner parameter may only lower "
                                 "a vehicle limit, got " +
-                                std::to_string(configured));
+                                env::numberText(configured));
     }
     return configured > 0.0 ? configured : scenario;
   };
@@ -63,9 +63,9 @@ void MbpPlanner::setup(const PlannerContext& context) {
   if (!(braking_states <= kMaxBrakingStates)) {
     throw env::InputError("", 0, "braking_step",
                           "expected at most 1000 braking states per test (max speed " +
-                              std::to_string(max_speed_) + " m/s / deceleration " +
-                              std::to_string(braking_deceleration_) +
-                              " m/s^2 / braking_step), got " + std::to_string(braking_states));
+                              env::numberText(max_speed_) + " m/s / deceleration " +
+                              env::numberText(braking_deceleration_) +
+                              " m/s^2 / braking_step), got " + env::numberText(braking_states));
   }
   rays_ = gainRays(context, params_);
   // Every tree vertex casts every gain ray out to the gain range: bound the cells one cycle can
@@ -79,7 +79,7 @@ void MbpPlanner::setup(const PlannerContext& context) {
     throw env::InputError("", 0, "gain_azimuth_step_deg",
                           "expected at most 2.5e7 gain-ray cells per cycle (tree vertices x gain "
                           "rays x gain range / map resolution), got " +
-                              std::to_string(gain_cells) + " (" +
+                              env::numberText(gain_cells) + " (" +
                               std::to_string(rays_.directions.size()) + " rays)");
   }
   const double unknown_radius =
@@ -87,9 +87,9 @@ void MbpPlanner::setup(const PlannerContext& context) {
   if (unknown_radius < context.vehicle_radius) {
     throw env::InputError("", 0, "unknown_radius",
                           "expected 0 (the vehicle radius) or at least the vehicle radius " +
-                              std::to_string(context.vehicle_radius) +
+                              env::numberText(context.vehicle_radius) +
                               " m: unknown cells nearer the centre may be walls, got " +
-                              std::to_string(params_.unknown_radius));
+                              env::numberText(params_.unknown_radius));
   }
   check_.emplace(context.flight_volume, context.map_bounds,
                  context.vehicle_radius + params_.clearance, unknown_radius,

@@ -4,11 +4,13 @@
 #include <string>
 #include <utility>
 
+#include "env/input_error.hpp"
+
 namespace peacock::planners {
 namespace {
 
 std::string str(double v) {
-  std::string s = std::to_string(v);
+  std::string s = env::numberText(v);
   return s;
 }
 
@@ -16,7 +18,7 @@ std::string str(double v) {
 void requireGrid(std::vector<ParamProblem>& out, const std::string& name, int count, double lo,
                  double hi, double bound) {
   if (count < 1) {
-    out.push_back({name + "_count", "expected an integer >= 1, got " + std::to_string(count)});
+    out.push_back({name + "_count", "expected an integer >= 1, got " + env::numberText(count)});
   }
   const std::string min_field = name + "_min_deg";
   const std::string max_field = name + "_max_deg";
@@ -110,15 +112,15 @@ std::vector<ParamProblem> validate(const PeacockParams& p) {
        {std::pair{"yaw_count", p.yaw_count}, std::pair{"pitch_count", p.pitch_count},
         std::pair{"branch_count", p.branch_count}}) {
     if (count > kMaxGridCount)
-      out.push_back({field, "expected at most " + std::to_string(kMaxGridCount) + ", got " +
-                                std::to_string(count)});
+      out.push_back({field, "expected at most " + env::numberText(kMaxGridCount) + ", got " +
+                                env::numberText(count)});
   }
   const double branches = static_cast<double>(p.yaw_count) * p.pitch_count * p.branch_count;
   if (branches > kMaxBranches) {
     out.push_back({"branch_count",
                    "expected yaw_count x pitch_count x branch_count <= 1e5 "
                    "branches per cycle, got " +
-                       std::to_string(branches)});
+                       env::numberText(branches)});
   }
   if (p.sample_spacing > 0.0 && p.sample_spacing < kMinSampleSpacing) {
     out.push_back({"sample_spacing", "expected 0 (the map resolution) or at least " +
@@ -135,11 +137,11 @@ std::vector<ParamProblem> validate(const PeacockParams& p) {
   requireNonNegative(out, "sample_spacing", p.sample_spacing);
   if (p.search_depth < 1 || p.search_depth > 16) {
     out.push_back({"search_depth",
-                   "expected an octree depth in 1..16, got " + std::to_string(p.search_depth)});
+                   "expected an octree depth in 1..16, got " + env::numberText(p.search_depth)});
   }
   if (p.safety_search_depth < 1 || p.safety_search_depth > 16) {
     out.push_back({"safety_search_depth", "expected an octree depth in 1..16, got " +
-                                              std::to_string(p.safety_search_depth)});
+                                              env::numberText(p.safety_search_depth)});
   }
   requireNonNegative(out, "score_free", p.score_free);
   if (!std::isfinite(p.score_unknown) || !(p.score_unknown > p.score_free)) {
@@ -161,11 +163,11 @@ std::vector<ParamProblem> validate(const PeacockParams& p) {
   requireAtMost(out, "recovery_probe_range", p.recovery_probe_range, kMaxProbeRange);
   if (!std::isfinite(p.rest_start_period_factor) || p.rest_start_period_factor < 1.0) {
     out.push_back({"rest_start_period_factor",
-                   "expected a number >= 1, got " + std::to_string(p.rest_start_period_factor)});
+                   "expected a number >= 1, got " + env::numberText(p.rest_start_period_factor)});
   }
   if (p.speed_levels < 1 || p.speed_levels > kMaxSpeedLevels) {
-    out.push_back({"speed_levels", "expected an integer in 1.." + std::to_string(kMaxSpeedLevels) +
-                                       ", got " + std::to_string(p.speed_levels)});
+    out.push_back({"speed_levels", "expected an integer in 1.." + env::numberText(kMaxSpeedLevels) +
+                                       ", got " + env::numberText(p.speed_levels)});
   }
   if (!std::isfinite(p.time_scale_max) || p.time_scale_max < 1.0 ||
       p.time_scale_max > kMaxTimeScale) {
@@ -175,7 +177,7 @@ std::vector<ParamProblem> validate(const PeacockParams& p) {
   requirePositive(out, "recovery_height_step", p.recovery_height_step);
   if (p.max_consecutive_recoveries < 0) {
     out.push_back({"max_consecutive_recoveries", "expected an integer >= 0, got " +
-                                                     std::to_string(p.max_consecutive_recoveries)});
+                                                     env::numberText(p.max_consecutive_recoveries)});
   }
   return out;
 }

@@ -84,20 +84,20 @@ void PeacockPlanner::setup(const PlannerContext& context) {
   if (!std::isfinite(context.vehicle_radius) || context.vehicle_radius < 0.0) {
     throw env::InputError(
         "", 0, "vehicle_radius",
-        "expected a finite number >= 0, got " + std::to_string(context.vehicle_radius));
+        "expected a finite number >= 0, got " + env::numberText(context.vehicle_radius));
   }
   if (!(params_.speed <= context.max_speed)) {
     throw env::InputError("", 0, "speed",
-                          "peacock speed " + std::to_string(params_.speed) +
+                          "peacock speed " + env::numberText(params_.speed) +
                               " m/s exceeds the scenario's max_speed " +
-                              std::to_string(context.max_speed) + " m/s");
+                              env::numberText(context.max_speed) + " m/s");
   }
   double spacing = params_.sample_spacing;
   if (spacing == 0.0) {
     if (!std::isfinite(context.map_resolution) || context.map_resolution <= 0.0) {
       throw env::InputError("", 0, "map_resolution",
                             "sample_spacing 0 means the map resolution, which must be > 0, got " +
-                                std::to_string(context.map_resolution));
+                                env::numberText(context.map_resolution));
     }
     spacing = context.map_resolution;
   }
@@ -125,13 +125,13 @@ void PeacockPlanner::setup(const PlannerContext& context) {
         "expected a bunch of at most 2e6 sample points (yaw_count x pitch_count x (2 + "
         "branch_count) steps of about 2 speed x period / sample_spacing points, and the "
         "stopping paths), got about " +
-            std::to_string(bunch_points) + " at sample spacing " + std::to_string(spacing) + " m");
+            env::numberText(bunch_points) + " at sample spacing " + env::numberText(spacing) + " m");
   }
   if (params_.acceleration_check &&
       !(context.max_acceleration > 0.0 && std::isfinite(context.max_acceleration))) {
     throw env::InputError(
         "", 0, "max_acceleration",
-        "expected a finite number > 0 (m/s^2), got " + std::to_string(context.max_acceleration));
+        "expected a finite number > 0 (m/s^2), got " + env::numberText(context.max_acceleration));
   }
   // time_scale stretches steps to the limits that are checked (none when both checks are off).
   constexpr double kNone = std::numeric_limits<double>::infinity();

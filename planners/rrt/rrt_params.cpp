@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "env/input_error.hpp"
+
 namespace peacock::planners {
 namespace {
 
@@ -19,8 +21,8 @@ std::vector<ParamProblem> validate(const RrtParams& p) {
   requireAtLeast(out, "cutoff_nodes", p.cutoff_nodes, 1);
   if (p.initial_nodes >= 1 && p.cutoff_nodes < p.initial_nodes) {
     out.push_back({"cutoff_nodes", "expected cutoff_nodes >= initial_nodes (" +
-                                       std::to_string(p.initial_nodes) + "), got " +
-                                       std::to_string(p.cutoff_nodes)});
+                                       env::numberText(p.initial_nodes) + "), got " +
+                                       env::numberText(p.cutoff_nodes)});
   }
   requireAtLeast(out, "max_samples", p.max_samples, 1);
   requireNonNegative(out, "clearance", p.clearance);
@@ -42,7 +44,7 @@ std::vector<ParamProblem> validate(const RrtParams& p) {
   requirePositive(out, "hold_duration", p.hold_duration);
   if (!std::isfinite(p.recovery_yaw_step_deg) || std::abs(p.recovery_yaw_step_deg) > 180.0) {
     out.push_back({"recovery_yaw_step_deg", "expected an angle in [-180, 180] degrees, got " +
-                                                std::to_string(p.recovery_yaw_step_deg)});
+                                                env::numberText(p.recovery_yaw_step_deg)});
   }
   requirePositive(out, "rewire_factor", p.rewire_factor);
   requireAtLeast(out, "yaw_samples", p.yaw_samples, 0);
@@ -58,7 +60,7 @@ std::vector<ParamProblem> validate(const RrtParams& p) {
   requireAtMost(out, "extension_range", p.extension_range, 100.0);
   if (p.motion_step > 0.0 && p.motion_step < 1e-3) {
     out.push_back({"motion_step", "expected 0 (half the map resolution) or at least 0.001 m, got " +
-                                      std::to_string(p.motion_step)});
+                                      env::numberText(p.motion_step)});
   }
   requireAtMost(out, "max_infeasible_cycles", p.max_infeasible_cycles, 1000);
   requireAtMost(out, "hold_duration", p.hold_duration, 60.0);

@@ -71,8 +71,8 @@ void RrtPlanner::setup(const PlannerContext& context) {
   if (params_.motion_step > context.map_resolution)
     throw env::InputError("", 0, "motion_step",
                           "expected 0 (half the map resolution) or at most the map resolution (" +
-                              std::to_string(context.map_resolution) + " m), got " +
-                              std::to_string(params_.motion_step));
+                              env::numberText(context.map_resolution) + " m), got " +
+                              env::numberText(params_.motion_step));
   try {
     common::ValidityParams validity;
     validity.clearance = params_.clearance;

@@ -303,13 +303,40 @@ TEST(ScenarioLimits, ExtremeGainIsBlamedOnTheGainNotThePhysicsStep) {
 }
 
 TEST(ScenarioLimits, TakeoffLongerThanTheTimeLimitIsRefused) {
-  const std::string message = errorOf(
-      "flight_volume: [{min: [-45, -45, 0], max: [45, 45, 2000]}]\ntakeoff_altitude: 1000\n"
-      "time_limit: 1\n");
+  // A map 2 km tall, so the climb to 1000 m is inside map_bounds and only its length binds.
+  const ScenarioFile tall(
+      "world: /tmp/none.world\nmap_bounds: {min: [-45, -45, 0], max: [45, 45, 2000]}\n"
+      "goal_region: {min: [45, -15, 0], max: [60, 15, 8]}\nstart: {position: [-37.5, -37.5, 0.5]}\n"
+      "takeoff_altitude: 1000\ntime_limit: 1\n");
+  std::string message;
+  try {
+    loadScenario(tall.path());
+  } catch (const InputError& e) {
+    message = e.what();
+  }
   EXPECT_NE(message.find("field 'takeoff_altitude'"), std::string::npos) << message;
   EXPECT_NE(message.find("take-off climb"), std::string::npos) << message;
   // A short episode still takes off to the usual 2 m (3.3 s of climb).
   EXPECT_EQ(errorOf("time_limit: 1\n"), "");
+}
+
+// Issue 27 item 17: finite but absurd values were accepted (max_speed 1e308 flew an episode,
+// takeoff_altitude 1e308 ended in an internal trajectory error, reference_time 1e308 printed
+// 309 digits).
+TEST(ScenarioLimits, AbsurdButFiniteValuesAreRefusedWithTheLimit) {
+  EXPECT_NE(errorOf("vehicle: {max_speed: 1e308}\n").find("field 'vehicle.max_speed': expected a "
+                                                         "number in (0, 100] m/s, got 1e+308"),
+            std::string::npos);
+  EXPECT_NE(errorOf("vehicle: {radius: 1e9}\n").find("field 'vehicle.radius'"), std::string::npos);
+  EXPECT_NE(errorOf("vehicle: {max_acceleration: 1e5}\n").find("field 'vehicle.max_acceleration'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("vehicle: {max_yaw_rate_deg: 1e9}\n").find("field 'vehicle.max_yaw_rate_deg'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("takeoff_altitude: 1e308\n")
+                .find("field 'takeoff_altitude': expected at most the top of map_bounds (8 m)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("reference_time: 1e308\n").find("got 1e+308"), std::string::npos);
+  EXPECT_NE(errorOf("camera: {rate_hz: 1e308}\n").find("got 1e+308"), std::string::npos);
 }
 
 TEST(ScenarioLimits, TimeLimitAndStepCountAreBounded) {

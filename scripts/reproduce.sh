@@ -4,7 +4,7 @@
 # results/paper_reproduction.md beside the paper's numbers; then the paper suite (30 starts),
 # the Table 1 microbenchmarks and results/claims.md (docs/reproduction.md).
 # Usage: scripts/reproduce.sh [--all] [OUT_DIR]   (--all also reruns paper_rrt, paper_mbp and
-# across_worlds, about 35 minutes more)
+# across_worlds, about 75 minutes more)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 all=0
@@ -111,8 +111,8 @@ for suite in paper_rrt paper_mbp; do
   fi
 done
 
-# --- With --all, the across-worlds suite (every planner on every world of our own, 5 starts:
-# about 14 minutes with -j 2) and its ranking beside the maze's rows.
+# --- With --all, the across-worlds suite (every planner on every world of our own, 20 starts:
+# about 50 minutes with -j 2) and its ranking beside the maze's rows.
 if [ "$all" = 1 ]; then
   run_suite across_worlds
   "$bench" rank "$out/across_worlds" "$out/paper" "$out/paper_rrt" \

@@ -458,7 +458,9 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
                                 " unreachable, blacklisted; " + std::to_string(unsmoothable) +
                                 " paths not smoothable from the current state)";
     if (failed_cycles_ >= params_.max_failed_cycles) {
-      result.status = PlanStatus::failed;
+      // Informative targets exist but none can be reached or flown to: every candidate is
+      // infeasible, which tables count apart from a planner that failed to produce anything.
+      result.status = PlanStatus::no_feasible_move;
       result.message = why_not + " in " + std::to_string(failed_cycles_) + " consecutive cycles";
       return finish(result);
     }

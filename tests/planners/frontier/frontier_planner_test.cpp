@@ -168,7 +168,10 @@ TEST(FrontierPlanner, AStartThatStaysInvalidAfterItsRecoveriesIsNoFeasibleMove) 
   EXPECT_NE(r.message.find("stays invalid for path planning"), std::string::npos) << r.message;
 }
 
-TEST(FrontierPlanner, NoPathForSetCyclesFailsWithTheReason) {
+// Every informative target unreachable for max_failed_cycles cycles is "every candidate
+// infeasible" (no_feasible_move), not a failure of the planner; until 2026-12-22 it ended
+// planner_failed (3 tree-field episodes of results/across_worlds).
+TEST(FrontierPlanner, NoPathForSetCyclesEndsNoFeasibleMoveWithTheReason) {
   const TwoRooms rooms(false);
   FrontierParams p = roomParams();
   p.max_path_attempts = 1;
@@ -184,7 +187,7 @@ TEST(FrontierPlanner, NoPathForSetCyclesFailsWithTheReason) {
     t += hold.replan_after;
   }
   const PlanResult failed = planner.plan({rooms.state, rooms.map, t, nullptr});
-  EXPECT_EQ(failed.status, PlanStatus::failed);
+  EXPECT_EQ(failed.status, PlanStatus::no_feasible_move);
   EXPECT_NE(failed.message.find("no path"), std::string::npos) << failed.message;
   EXPECT_NE(failed.message.find("3 consecutive cycles"), std::string::npos) << failed.message;
 }

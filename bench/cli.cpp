@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <ostream>
 #include <sstream>
@@ -310,6 +311,14 @@ int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
       throw env::InputError("", 0, "--modes", "mode '" + mode + "' is listed twice");
     spec.modes.push_back(m);
   }
+  // The last seed must not wrap past 2^64 - 1 back to 0 (issue 27).
+  if (args.seeds > 0 &&
+      args.first_seed > std::numeric_limits<std::uint64_t>::max() -
+                            static_cast<std::uint64_t>(args.seeds - 1))
+    throw env::InputError("", 0, "--first-seed",
+                          "expected --first-seed + --seeds - 1 <= 18446744073709551615, got " +
+                              std::to_string(args.first_seed) + " + " +
+                              std::to_string(args.seeds) + " - 1");
   for (int i = 0; i < args.seeds; ++i)
     spec.seeds.push_back(args.first_seed + static_cast<std::uint64_t>(i));
   // runSuite makes one planner and sets it up before any flight: bad parameters fail there.
@@ -464,6 +473,7 @@ int hostCommand(bool probe, std::ostream& out) {
 int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   CLI::App app{"peacock-bench: a deterministic benchmark harness for UAV exploration planners"};
   app.require_subcommand(1);
+  app.option_defaults()->always_capture_default();  // --help shows each option's default
 
   EpisodeArgs fly_args;
   std::string waypoints;
@@ -484,21 +494,26 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   run->add_option("--planner-params-yaml", params_text,
                   "planner parameters as inline YAML (e.g. '{speed: 3}'; what suites pass)");
   run->add_option("--time-limit", run_args.time_limit, "override the scenario's time_limit (s)")
-      ->check(kFiniteNumber);
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
   run->add_option("--start-jitter", run_args.start_jitter,
                   "override start.jitter_position: start x, y uniform in +-this many m")
-      ->check(kFiniteNumber);
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
   run->add_option("--yaw-jitter", run_args.yaw_jitter,
                   "override start.jitter_yaw_deg: start yaw uniform in +-this many degrees")
-      ->check(kFiniteNumber);
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
   run->add_option("--camera-noise", run_args.camera_noise,
                   "override camera.noise_stddev: depth noise standard deviation (m)")
-      ->check(kFiniteNumber);
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
   double snapshot_at = -1.0;
   run->add_option("--snapshot-at", snapshot_at,
                   "also save the first planning cycle at or after this episode time (s) as "
                   "snapshot.yaml + snapshot.ot, for benchmarks")
-      ->check(kFiniteNumber);
+      ->check(kFiniteNumber)
+      ->default_str("never");
 
   SuiteArgs suite_args;
   CLI::App* suite = app.add_subcommand(
@@ -524,11 +539,13 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
   suite
       ->add_option("--start-jitter", suite_args.start_jitter,
                    "start x, y uniform in +-this many m (default: the scenario's)")
-      ->check(kFiniteNumber);
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
   suite
       ->add_option("--yaw-jitter", suite_args.yaw_jitter,
                    "start yaw uniform in +-this many degrees (default: the scenario's)")
-      ->check(kFiniteNumber);
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
   suite->add_option("--out", suite_args.out_dir, "(older form) output folder");
 
   SuiteFileArgs suite_run_args;

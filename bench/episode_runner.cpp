@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iostream>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -273,6 +274,8 @@ EpisodeOutput Episode::run() {
     effective_limits_ = planner_.effectiveLimits();
     sense(takeoff.trajectory().sample(vehicle_.time()), true);  // the map at t = 0
   }
+  auto last_progress = std::chrono::steady_clock::now();
+  std::size_t cycles_run = 0;
   while (running) {
     const planners::PlanRequest request{vehicle_.state(), *map_, episodeTime(),
                                         has_reference_ ? &last_reference_ : nullptr};
@@ -282,6 +285,14 @@ EpisodeOutput Episode::run() {
     const double cpu_start = threadCpuSeconds();
     const planners::PlanResult plan = planner_.plan(request);
     const double cpu = threadCpuSeconds() - cpu_start;
+    // A progress line every 10 s of wall-clock time, for slow cycles (issue 27: an rrt run at
+    // 22 s per cycle was silent). Measurement only: nothing the episode computes reads it.
+    ++cycles_run;
+    if (std::chrono::steady_clock::now() - last_progress >= std::chrono::seconds(10)) {
+      last_progress = std::chrono::steady_clock::now();
+      std::cerr << "episode: t = " << episodeTime() << " of " << s_.time_limit << " s, "
+                << cycles_run << " cycles, the last " << cpu << " s of CPU\n";
+    }
     limits_.onPlan({});
     planning_.onPlan({episodeTime(), cpu, plan.status == planners::PlanStatus::recovery,
                       plan.stats.candidates_evaluated, plan.stats.map_lookups,

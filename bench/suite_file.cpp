@@ -368,6 +368,23 @@ void checkSuite(const SuiteFile& suite, std::ostream* progress) {
     checked_scenarios[e.scenario_file] = true;
     env::Scenario scenario = env::loadScenario(e.scenario_file);
     e.overrides.applyTo(scenario);
+    // Without jitter or noise a seed changes only a planner's own random draws: Peacock, which
+    // draws none, flies the same episode from every seed (issue 27).
+    if (progress != nullptr && scenario.start_jitter_position == 0.0 &&
+        scenario.start_jitter_yaw == 0.0 && scenario.camera.noise_stddev == 0.0) {
+      std::set<std::uint64_t> seeds;
+      bool peacock = false;
+      for (const EpisodeSpec& other : suite.episodes)
+        if (other.scenario_file == e.scenario_file) {
+          seeds.insert(other.seed);
+          peacock = peacock || other.planner == "peacock";
+        }
+      if (seeds.size() > 1 && peacock)
+        *progress << "suite: note: scenario " << scenario.name
+                  << " has no start jitter and no camera noise, so Peacock flies the same "
+                     "episode from each of its "
+                  << seeds.size() << " seeds (set start_jitter in the suite to vary them)\n";
+    }
     std::optional<SimulatedWorld> loaded;
     try {
       loaded.emplace(loadSimulatedWorld(scenario));

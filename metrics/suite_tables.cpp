@@ -97,6 +97,13 @@ std::optional<double> published(const Table3Row& row, const std::string& csv_nam
   return std::nullopt;
 }
 
+// Scenarios named paper_maze* fly the paper's maze (env/scenarios/paper_maze*.yaml).
+bool hasPaperMaze(const std::vector<Group>& groups) {
+  return std::any_of(groups.begin(), groups.end(), [](const Group& g) {
+    return g.first->meta.scenario.starts_with("paper_maze");
+  });
+}
+
 std::string metricTable(const std::vector<Group>& groups, bool mean_std) {
   std::string out = "| Scenario | Planner | Variant | Mode | n |";
   std::string rule = "|---|---|---|---|---:|";
@@ -124,6 +131,9 @@ std::string metricTable(const std::vector<Group>& groups, bool mean_std) {
     }
     out += std::to_string(n) + " |" + cells + "\n";
   }
+  // The paper's figures belong beside the paper's maze only (issue 27: they appeared in the
+  // tables of every world).
+  if (!hasPaperMaze(groups)) return out;
   for (const Table3Row& row : {paperPeacockRow(), paperMbpRow()}) {
     out += "| maze (published) | " + row.label + " | published figure | one flight | 1 |";
     for (const SuiteMetric& m : suiteMetrics()) {
@@ -323,8 +333,11 @@ std::string suiteTableMarkdown(const std::vector<SuiteEpisode>& episodes) {
   out +=
       "\nOver the episodes with metrics (n; a crashed process or a wall-limit kill has none); "
       "(n=K): the value is defined for K of them only (the volume at the reference time of an "
-      "episode that ended earlier is undefined, not zero). "
-      "Published rows: the paper's Table 3 figures (one flight each), not measured here.\n\n";
+      "episode that ended earlier is undefined, not zero)." +
+      std::string(hasPaperMaze(groups) ? " Published rows: the paper's Table 3 figures (one "
+                                         "flight each), not measured here."
+                                       : "") +
+      "\n\n";
   out += "## Pairwise: A vs B over the same seeds\n\n" + pairwiseTable(groups) +
          "\nEach row pairs the two groups' episodes by seed. p: two-sided Wilcoxon signed-rank "
          "(exact up to 60 non-zero differences) on the metric, McNemar's exact test on goal "

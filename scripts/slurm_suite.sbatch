@@ -13,6 +13,14 @@
 #SBATCH --output=slurm-%A_%a.out
 set -euo pipefail
 plan=${1:?usage: sbatch --array=1-N scripts/slurm_suite.sbatch PLAN_FILE}
-line=$(sed -n "${SLURM_ARRAY_TASK_ID:?not inside a Slurm array}p" "$plan")
-[[ -n $line ]] || { echo "no line $SLURM_ARRAY_TASK_ID in $plan" >&2; exit 1; }
+task=${SLURM_ARRAY_TASK_ID:?not inside a Slurm array}
+[[ -f $plan && -r $plan ]] || { echo "slurm_suite: plan file '$plan' is not a readable file" >&2; exit 2; }
+lines=$(wc -l <"$plan")
+# Array task ids count lines from 1 (sed took "0p" as a raw error).
+if ! [[ $task =~ ^[0-9]+$ ]] || ((task < 1 || task > lines)); then
+  echo "slurm_suite: array task id '$task' is not a line of $plan (1-$lines): submit with --array=1-$lines" >&2
+  exit 2
+fi
+line=$(sed -n "${task}p" "$plan")
+[[ -n $line ]] || { echo "slurm_suite: line $task of $plan is empty" >&2; exit 2; }
 exec bash -c "$line"

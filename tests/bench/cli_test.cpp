@@ -322,6 +322,10 @@ std::vector<BadInputCase> badInputCases() {
       {"SuiteAbove10000EpisodesWithoutLarge",
        {"suite", "plan", "{D}/many.yaml", "--out", "{D}/s_out"},
        "expands to 10001 episodes, more than 10000"},
+      {"FirstSeedWrapsPastTheLargestSeed",
+       {"suite", "--scenario", "{S}", "--first-seed", "18446744073709551615", "--seeds", "2",
+        "--out", "{O}"},
+       "field '--first-seed'"},
       {"SuiteModeFolderIsAFile",
        {"suite", "--scenario", "{S}", "--modes", "kinematic,dynamic", "--seeds", "1", "--out",
         "{D}/suite_out"},
@@ -434,6 +438,20 @@ TEST(Cli, PlannersListsEveryPlannerWithItsDefaults) {
   for (const char* name : {"frontier:\n", "mbp:\n", "peacock:\n", "rrt:\n", "rrtstar:\n"})
     EXPECT_NE(r.out.find(name), std::string::npos) << name;
   EXPECT_NE(r.out.find("peacock:\n  speed: 4\n  period: 1.5\n"), std::string::npos) << r.out;
+}
+
+// Issue 27 item 18: nothing said that seeds without jitter or noise give Peacock one episode.
+TEST(Cli, ASuiteWithoutJitterSaysPeacockFliesOneEpisodePerSeed) {
+  const TempScenario scenario("time_limit: 1\n");
+  const auto suite = writeFile(scenario.dir(), "plain.yaml",
+                               "name: plain\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
+                               "modes: [kinematic]\nseeds: 3\n");
+  const CliResult r =
+      cli({"suite", "plan", suite.string(), "--out", (scenario.dir() / "plan_out").string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("Peacock flies the same episode from each of its 3 seeds"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(Cli, ExecutableExitsTwoOnBadInput) {

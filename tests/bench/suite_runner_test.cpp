@@ -253,6 +253,27 @@ TEST_F(SuiteRunnerTest, ASecondRunOnTheSameFolderIsRefusedWhileTheFirstRuns) {
   EXPECT_FALSE(std::filesystem::exists(dir("l") / "suite.lock"));
 }
 
+// Issue 27 item 18: array task id 0 gave a raw sed error.
+TEST(SlurmScript, RunsItsLineAndRefusesATaskIdThatIsNoLine) {
+  const std::filesystem::path plan = std::filesystem::temp_directory_path() /
+                                     ("peacock_plan_" + std::to_string(getpid()) + ".txt");
+  std::ofstream(plan) << "echo first\necho second\n";
+  const std::string script = PEACOCK_SOURCE_DIR "/scripts/slurm_suite.sbatch";
+  const auto task = [&](const std::string& id, const std::string& out) {
+    return shell("SLURM_ARRAY_TASK_ID=" + id + " bash " + script + " " + plan.string() + " >" +
+                 out + " 2>&1");
+  };
+  const std::string out = plan.string() + ".out";
+  EXPECT_EQ(task("2", out), 0);
+  EXPECT_EQ(readText(out), "second\n");
+  for (const char* bad : {"0", "3", "x"}) {
+    EXPECT_EQ(task(bad, out), 2) << bad;
+    EXPECT_NE(readText(out).find("is not a line of"), std::string::npos) << readText(out);
+  }
+  std::filesystem::remove(plan);
+  std::filesystem::remove(out);
+}
+
 TEST_F(SuiteRunnerTest, SigintKillsTheEpisodesAndTheSameCommandResumes) {
   // Episodes that hang until killed: SIGINT must end them, not wait for them.
   const auto wrapper = scenario_.dir() / "hang.sh";

@@ -74,8 +74,13 @@ TEST(SuiteTables, MarkdownShowsSpreadOutcomesAndPublishedRows) {
       << md;
   EXPECT_NE(md.find("| 20.00 ± 10.00 |"), std::string::npos);
   EXPECT_NE(md.find("| 20.00 [15.00, 25.00] |"), std::string::npos);
-  EXPECT_NE(md.find("| Ours (paper) | published figure |"), std::string::npos);
-  EXPECT_NE(md.find("| MBP (paper) | published figure |"), std::string::npos);
+  // The paper's figures sit beside the paper's maze only (issue 27: they were in every table).
+  EXPECT_EQ(md.find("published figure"), std::string::npos) << md;
+  std::vector<SuiteEpisode> maze = twoPlanners();
+  for (SuiteEpisode& e : maze) e.meta.scenario = "paper_maze";
+  const std::string maze_md = suiteTableMarkdown(maze);
+  EXPECT_NE(maze_md.find("| Ours (paper) | published figure |"), std::string::npos);
+  EXPECT_NE(maze_md.find("| MBP (paper) | published figure |"), std::string::npos);
 }
 
 TEST(SuiteTables, PairwiseComparesTheSameSeeds) {

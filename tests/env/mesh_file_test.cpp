@@ -117,7 +117,7 @@ TEST(MeshFile, CapsAreCheckedBeforeTheTrianglesAreCopied) {
   // A binary STL header that claims more faces than the cap, with no faces behind it: assimp
   // refuses the short file, and the cap is the first check on what it would have read.
   std::string bytes(80, ' ');
-  const std::uint32_t faces = 3'000'000;
+  const auto faces = static_cast<std::uint32_t>(kMaxMeshTriangles + 1);
   bytes.append(reinterpret_cast<const char*>(&faces), 4);
   bytes.append(static_cast<std::size_t>(faces) * 50, '\0');
   try {

@@ -1,5 +1,6 @@
 #include "bench/cli.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 #include <CLI/CLI.hpp>
 
@@ -226,6 +227,10 @@ int runCommand(const EpisodeArgs& args, const std::string& planner_name,
   if (!params_text.empty()) {
     try {
       params_node = YAML::Load(params_text);
+    } catch (const YAML::DeepRecursion& e) {
+      throw env::InputError("", 0, "--planner-params-yaml",
+                            "expected YAML nested less deeply: more than " +
+                                std::to_string(e.depth()) + " levels");
     } catch (const YAML::Exception& e) {
       throw env::InputError("", 0, "--planner-params-yaml",
                             std::string("expected a YAML mapping: ") + e.what());

@@ -228,9 +228,9 @@ int runCommand(const EpisodeArgs& args, const std::string& planner_name,
     try {
       params_node = YAML::Load(params_text);
     } catch (const YAML::DeepRecursion& e) {
-      throw env::InputError("", 0, "--planner-params-yaml",
-                            "expected YAML nested less deeply: more than " +
-                                std::to_string(e.depth()) + " levels");
+      throw env::InputError(
+          "", 0, "--planner-params-yaml",
+          "expected YAML nested less deeply: more than " + std::to_string(e.depth()) + " levels");
     } catch (const YAML::Exception& e) {
       throw env::InputError("", 0, "--planner-params-yaml",
                             std::string("expected a YAML mapping: ") + e.what());
@@ -317,13 +317,12 @@ int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
     spec.modes.push_back(m);
   }
   // The last seed must not wrap past 2^64 - 1 back to 0 (issue 27).
-  if (args.seeds > 0 &&
-      args.first_seed > std::numeric_limits<std::uint64_t>::max() -
-                            static_cast<std::uint64_t>(args.seeds - 1))
+  if (args.seeds > 0 && args.first_seed > std::numeric_limits<std::uint64_t>::max() -
+                                              static_cast<std::uint64_t>(args.seeds - 1))
     throw env::InputError("", 0, "--first-seed",
                           "expected --first-seed + --seeds - 1 <= 18446744073709551615, got " +
-                              std::to_string(args.first_seed) + " + " +
-                              std::to_string(args.seeds) + " - 1");
+                              std::to_string(args.first_seed) + " + " + std::to_string(args.seeds) +
+                              " - 1");
   for (int i = 0; i < args.seeds; ++i)
     spec.seeds.push_back(args.first_seed + static_cast<std::uint64_t>(i));
   // runSuite makes one planner and sets it up before any flight: bad parameters fail there.
@@ -347,9 +346,9 @@ int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
 // skipped as complete: it is refused before anything runs.
 void requireEpisodeExecutable(const std::string& exe) {
   if (exe.empty() || !findExecutable(exe).empty()) return;
-  throw env::InputError("", 0, "--episode-exe",
-                        "expected an executable file (a path, or a program on PATH), got '" + exe +
-                            "'");
+  throw env::InputError(
+      "", 0, "--episode-exe",
+      "expected an executable file (a path, or a program on PATH), got '" + exe + "'");
 }
 
 // Options of the suite's subcommands.
@@ -560,12 +559,12 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
       ->required();
   suite_run->add_option("--out", suite_run_args.out_dir, "results folder")->required();
   suite_run->add_option("-j,--jobs", suite_run_args.jobs, "episode processes at once (default 1)");
-  suite_run->add_flag("--overwrite", suite_run_args.overwrite,
-                      "remove a suite's own files (marker, episodes, report) from an --out folder of "
-                      "another suite; other files stay");
+  suite_run->add_flag(
+      "--overwrite", suite_run_args.overwrite,
+      "remove a suite's own files (marker, episodes, report) from an --out folder of "
+      "another suite; other files stay");
   suite_run->add_flag("--plots", suite_run_args.plots, "also draw the plots (python3-matplotlib)");
-  suite_run->add_flag("--large", suite_run_args.large,
-                      "allow a suite of more than 10000 episodes");
+  suite_run->add_flag("--large", suite_run_args.large, "allow a suite of more than 10000 episodes");
   suite_run->add_option(
       "--episode-exe", suite_run_args.episode_exe,
       "run each episode as '<this> run ...' instead of peacock-bench (a wrapper)");

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <iostream>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <optional>
 #include <random>

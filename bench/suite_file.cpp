@@ -16,9 +16,9 @@
 #include "bench/planner_context.hpp"
 #include "bench/simulated_world.hpp"
 #include "env/input_error.hpp"
-#include "metrics/number_format.hpp"
 #include "env/resource_limits.hpp"
 #include "env/yaml_fields.hpp"
+#include "metrics/number_format.hpp"
 #include "planners/planner_registry.hpp"
 
 namespace peacock::bench {
@@ -172,8 +172,8 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
             std::set<std::string> values;
             for (const YAML::Node& value : kv.second)
               if (value.IsScalar() && !values.insert(value.Scalar()).second)
-                p.fail("params", "parameter '" + kv.first.Scalar() + "' lists " +
-                                     value.Scalar() + " twice");
+                p.fail("params",
+                       "parameter '" + kv.first.Scalar() + "' lists " + value.Scalar() + " twice");
           }
         }
       }
@@ -397,8 +397,8 @@ void checkSuite(const SuiteFile& suite, std::ostream* progress) {
       // large start_jitter was blamed on the scenario file).
       const std::string field = error.field();
       const bool time = e.overrides.time_limit_s && field == "time_limit";
-      const bool start = e.overrides.start_jitter_m &&
-                         (field.starts_with("start") || field == "takeoff_altitude");
+      const bool start =
+          e.overrides.start_jitter_m && (field.starts_with("start") || field == "takeoff_altitude");
       if (!time && !start) throw;
       throw env::InputError(suite.file, 0, time ? "time_limit" : "start_jitter",
                             error.message() + " (with this suite's " +

@@ -64,8 +64,8 @@ SuiteFolderLock::SuiteFolderLock(const fs::path& dir, const std::string& command
   std::strftime(when, sizeof(when), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   // Written in place, not renamed: only its holder writes it, and only for messages.
   holder_file_ = dir / "suite.lock";
-  std::ofstream(holder_file_) << "pid " << getpid() << " on " << host << " since " << when
-                                    << " (" << command << ")\n";
+  std::ofstream(holder_file_) << "pid " << getpid() << " on " << host << " since " << when << " ("
+                              << command << ")\n";
 }
 
 SuiteFolderLock::~SuiteFolderLock() {

@@ -11,8 +11,9 @@ namespace peacock::bench {
 ///
 /// The lock is flock(2) on the folder itself (created if missing), released by the kernel when
 /// the process ends, however it ends; DIR/suite.lock records who holds it (pid, host, start
-/// time, command) for the message another process gets, and is removed with the lock. Throws env::InputError (field --out)
-/// when the folder is held, naming the holder, or cannot be created or opened.
+/// time, command) for the message another process gets, and is removed with the lock. Throws
+/// env::InputError (field --out) when the folder is held, naming the holder, or cannot be created
+/// or opened.
 class SuiteFolderLock {
  public:
   /// `create`: make a missing folder (suite run, plan); else a missing folder is not locked

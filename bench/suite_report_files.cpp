@@ -11,8 +11,8 @@
 #include <sstream>
 
 #include "bench/child_process.hpp"
-#include "bench/suite_folder.hpp"
 #include "bench/silenced_stderr.hpp"
+#include "bench/suite_folder.hpp"
 #include "env/input_error.hpp"
 #include "env/octree_file_check.hpp"
 #include "metrics/atomic_file.hpp"
@@ -204,8 +204,8 @@ std::size_t writeSuiteReport(const std::filesystem::path& dir, bool plots, std::
   // suite no longer has, a tuning grid it dropped) would describe episodes it left out.
   for (const std::filesystem::directory_entry& entry : std::filesystem::directory_iterator(dir)) {
     const std::string file = entry.path().filename().string();
-    const bool stale_log = file.starts_with("ompl_benchmark.") && file.ends_with(".log") &&
-                           !logs.contains(file);
+    const bool stale_log =
+        file.starts_with("ompl_benchmark.") && file.ends_with(".log") && !logs.contains(file);
     if (stale_log || (file == "tuning.md" && tuning.empty())) std::filesystem::remove(entry.path());
   }
   metrics::writeFileAtomically(dir / "build.txt",

@@ -14,7 +14,8 @@ void requireWritableFolder(const fs::path& dir, const std::string& field,
                            std::size_t longest_below) {
   std::error_code ec;
   const fs::path absolute = fs::absolute(dir, ec);
-  if (ec) throw env::InputError("", 0, field, "cannot resolve " + dir.string() + ": " + ec.message());
+  if (ec)
+    throw env::InputError("", 0, field, "cannot resolve " + dir.string() + ": " + ec.message());
   if (absolute.string().size() + 1 + longest_below >= PATH_MAX)
     throw env::InputError("", 0, field,
                           "expected a path of at most " +
@@ -30,8 +31,8 @@ void requireWritableFolder(const fs::path& dir, const std::string& field,
   const fs::path probe = existing / (".peacock_probe." + std::to_string(getpid()));
   if (!fs::create_directory(probe, ec) || ec)
     throw env::InputError("", 0, field,
-                          "cannot write in '" + existing.string() + "': " +
-                              (ec ? ec.message() : std::string("the probe folder exists")));
+                          "cannot write in '" + existing.string() +
+                              "': " + (ec ? ec.message() : std::string("the probe folder exists")));
   fs::remove(probe, ec);
 }
 

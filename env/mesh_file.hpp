@@ -27,7 +27,7 @@ struct MeshOptions {
 };
 
 /// Caps that bound what a mesh may cost before it is allocated (docs/bad_input.md "Bad input").
-inline constexpr std::uintmax_t kMaxMeshFileBytes = 256u << 20;   // 256 MiB per file
+inline constexpr std::uintmax_t kMaxMeshFileBytes = 256u << 20;  // 256 MiB per file
 // About 1 kB of peak memory per triangle (assimp's scene, the cleaning, Embree, FCL's BVH and
 // the containment grid): 1,000,000 triangles took 975 MB and 7.5 s to start, 2,000,000 (the
 // former per-mesh cap) 2.0 GB (issue 27's audit, docs/bad_input.md).

@@ -25,9 +25,9 @@ inline constexpr double kMaxVehicleRadius = 10.0;         // m, vehicle.radius
 inline constexpr double kMaxVehicleSpeed = 100.0;         // m/s, vehicle.max_speed
 inline constexpr double kMaxVehicleAcceleration = 100.0;  // m/s^2, vehicle.max_acceleration
 inline constexpr double kMaxYawRateDeg = 3600.0;          // deg/s, vehicle.max_yaw_rate_deg
-inline constexpr double kMinPhysicsStep = 1e-5;   // s, vehicle.physics_step
-inline constexpr double kMaxTimeLimit = 86400.0;  // s, time_limit (one day of flight)
-inline constexpr double kMaxPhysicsSteps = 1e8;   // time_limit / physics_step
+inline constexpr double kMinPhysicsStep = 1e-5;           // s, vehicle.physics_step
+inline constexpr double kMaxTimeLimit = 86400.0;          // s, time_limit (one day of flight)
+inline constexpr double kMaxPhysicsSteps = 1e8;           // time_limit / physics_step
 // s: the take-off climb may last as long as the time limit, or this long when that is shorter
 // (short test episodes still take off to 2 m).
 inline constexpr double kMinTakeoffAllowance = 30.0;

@@ -333,14 +333,15 @@ Scenario loadScenario(const std::filesystem::path& file) {
   const Eigen::Vector3d hover(s.start_position.x(), s.start_position.y(), s.takeoff_altitude);
   if (!s.insideFlightVolume(hover)) {
     // Blame the start when no box of the flight volume lies above it at any height.
-    const bool above_a_box = std::any_of(
-        s.flight_volume.begin(), s.flight_volume.end(), [&](const Aabb& box) {
-          return hover.x() >= box.min.x() && hover.x() <= box.max.x() &&
-                 hover.y() >= box.min.y() && hover.y() <= box.max.y();
+    const bool above_a_box =
+        std::any_of(s.flight_volume.begin(), s.flight_volume.end(), [&](const Aabb& box) {
+          return hover.x() >= box.min.x() && hover.x() <= box.max.x() && hover.y() >= box.min.y() &&
+                 hover.y() <= box.max.y();
         });
     if (!above_a_box)
-      start.fail("position", "the start (x, y) lies outside every flight_volume box, so the "
-                             "take-off hover point cannot be inside it");
+      start.fail("position",
+                 "the start (x, y) lies outside every flight_volume box, so the "
+                 "take-off hover point cannot be inside it");
     root.fail("takeoff_altitude", "the take-off hover point is outside the flight volume");
   }
   return s;

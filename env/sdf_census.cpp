@@ -1,7 +1,7 @@
 #include "env/sdf_census.hpp"
 
-#include <sdf/sdf.hh>
 #include <tinyxml2.h>
+#include <sdf/sdf.hh>
 
 #include <algorithm>
 #include <cctype>
@@ -213,12 +213,12 @@ class Census {
         limits::kSdformatBytesPerModel * static_cast<double>(census.models) +
         limits::kSdformatBytesPerCollision * static_cast<double>(census.collisions);
     if (estimate > limits::kMaxWorldLoadBytes) {
-      throw InputError(file.string(), line, "model",
-                       std::to_string(census.models) + " models and " +
-                           std::to_string(census.collisions) +
-                           " collisions (with includes) would take sdformat about " +
-                           std::to_string(static_cast<long long>(estimate / 1e6)) +
-                           " MB to load (2.4 MB per model, 0.17 MB per collision); at most 1000 MB");
+      throw InputError(
+          file.string(), line, "model",
+          std::to_string(census.models) + " models and " + std::to_string(census.collisions) +
+              " collisions (with includes) would take sdformat about " +
+              std::to_string(static_cast<long long>(estimate / 1e6)) +
+              " MB to load (2.4 MB per model, 0.17 MB per collision); at most 1000 MB");
     }
   }
 

@@ -27,7 +27,8 @@ using UriResolver = std::function<std::string(const std::string&)>;
 /// limits::kMaxWorldFileBytes, an `<sdf>` without a version or newer than the linked
 /// libsdformat reads, an include cycle (with the chain of URIs), includes nested deeper than
 /// limits::kMaxIncludeDepth, more models or collisions than limits::kMaxWorldModels /
-/// kMaxWorldCollisions, and more estimated loading memory than limits::kMaxWorldLoadBytes. Malformed XML is left to sdformat to report.
+/// kMaxWorldCollisions, and more estimated loading memory than limits::kMaxWorldLoadBytes.
+/// Malformed XML is left to sdformat to report.
 SdfCensus checkSdfCensus(const std::filesystem::path& file, const UriResolver& resolve);
 
 }  // namespace peacock::env

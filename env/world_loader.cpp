@@ -16,8 +16,8 @@
 #include "env/input_error.hpp"
 #include "env/mesh_file.hpp"
 #include "env/resource_limits.hpp"
-#include "env/utf8.hpp"
 #include "env/sdf_census.hpp"
+#include "env/utf8.hpp"
 #include "env/world_cache.hpp"
 
 namespace peacock::env {
@@ -292,8 +292,8 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
   const Context context = locate(collision.Element(), model_context.file, field);
   // Names reach the JSON records (the obstacle a crash hit): they must be text.
   const std::string collision_name = collision.Name();
-  for (const std::string_view name : {std::string_view(model), std::string_view(link),
-                                      std::string_view(collision_name)})
+  for (const std::string_view name :
+       {std::string_view(model), std::string_view(link), std::string_view(collision_name)})
     if (firstInvalidUtf8(name) != std::string::npos)
       fail(context, "expected model, link and collision names in UTF-8, got bytes that are not");
 
@@ -324,16 +324,16 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
       shape.radius = geometry->CylinderShape()->Radius();
       shape.length = geometry->CylinderShape()->Length();
       requireSize(shape.radius, "cylinder radius",
-                      childContext(geometry_element, "cylinder", "radius", context));
+                  childContext(geometry_element, "cylinder", "radius", context));
       requireSize(shape.length, "cylinder length",
-                      childContext(geometry_element, "cylinder", "length", context));
+                  childContext(geometry_element, "cylinder", "length", context));
       break;
     }
     case sdf::GeometryType::SPHERE: {
       shape.type = ShapeType::sphere;
       shape.radius = geometry->SphereShape()->Radius();
       requireSize(shape.radius, "sphere radius",
-                      childContext(geometry_element, "sphere", "radius", context));
+                  childContext(geometry_element, "sphere", "radius", context));
       break;
     }
     case sdf::GeometryType::PLANE: {
@@ -349,8 +349,8 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
       if (!shape.plane_size.allFinite() || (shape.plane_size.array() < 0.0).any() ||
           (shape.plane_size.array() > limits::kMaxWorldCoordinate).any())
         fail(childContext(geometry_element, "plane", "size", context),
-             "expected plane size components >= 0 and at most 1e5 m, got " +
-                 number(size.X()) + " " + number(size.Y()));
+             "expected plane size components >= 0 and at most 1e5 m, got " + number(size.X()) +
+                 " " + number(size.Y()));
       break;
     }
     case sdf::GeometryType::MESH: {
@@ -375,9 +375,10 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
   if (!shape.pose.matrix().allFinite()) fail(context, "pose is not finite");
   const Eigen::Vector3d& at = shape.pose.translation();
   if (at.cwiseAbs().maxCoeff() > limits::kMaxWorldCoordinate)
-    fail(context, "expected every collision within 1e5 m of the world's origin on each axis, got (" +
-                      number(at.x()) + ", " + number(at.y()) + ", " + number(at.z()) +
-                      ") for model " + model + " (its <pose> and its model's)");
+    fail(context,
+         "expected every collision within 1e5 m of the world's origin on each axis, got (" +
+             number(at.x()) + ", " + number(at.y()) + ", " + number(at.z()) + ") for model " +
+             model + " (its <pose> and its model's)");
   return shape;
 }
 

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 #include <fstream>
 #include <limits>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -56,7 +56,8 @@ std::string quotedText(const std::string& value) {
 }
 
 std::string vectorText(const Eigen::Vector3d& v) {
-  return "[" + yamlNumberText(v.x()) + ", " + yamlNumberText(v.y()) + ", " + yamlNumberText(v.z()) + "]";
+  return "[" + yamlNumberText(v.x()) + ", " + yamlNumberText(v.y()) + ", " + yamlNumberText(v.z()) +
+         "]";
 }
 
 std::string listText(const std::vector<std::string>& values) {

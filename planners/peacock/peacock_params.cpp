@@ -176,8 +176,9 @@ std::vector<ParamProblem> validate(const PeacockParams& p) {
   }
   requirePositive(out, "recovery_height_step", p.recovery_height_step);
   if (p.max_consecutive_recoveries < 0) {
-    out.push_back({"max_consecutive_recoveries", "expected an integer >= 0, got " +
-                                                     env::numberText(p.max_consecutive_recoveries)});
+    out.push_back(
+        {"max_consecutive_recoveries",
+         "expected an integer >= 0, got " + env::numberText(p.max_consecutive_recoveries)});
   }
   return out;
 }

@@ -125,7 +125,8 @@ void PeacockPlanner::setup(const PlannerContext& context) {
         "expected a bunch of at most 2e6 sample points (yaw_count x pitch_count x (2 + "
         "branch_count) steps of about 2 speed x period / sample_spacing points, and the "
         "stopping paths), got about " +
-            env::numberText(bunch_points) + " at sample spacing " + env::numberText(spacing) + " m");
+            env::numberText(bunch_points) + " at sample spacing " + env::numberText(spacing) +
+            " m");
   }
   if (params_.acceleration_check &&
       !(context.max_acceleration > 0.0 && std::isfinite(context.max_acceleration))) {

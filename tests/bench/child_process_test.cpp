@@ -30,8 +30,8 @@ TEST(ChildProcess, ReportsExitCodesAndSignals) {
   EXPECT_THROW(startChild({"no-such-program-on-path-xyz"}, ""), ChildStartError);
   const auto plain = peacock::testing::uniqueTempPath("peacock_not_executable", ".txt");
   std::ofstream(plain) << "echo hello\n";
-  std::filesystem::permissions(plain, std::filesystem::perms::owner_read |
-                                          std::filesystem::perms::owner_write);
+  std::filesystem::permissions(
+      plain, std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
   EXPECT_THROW(startChild({plain.string()}, ""), ChildStartError);  // not executable
   EXPECT_EQ(findExecutable(plain.string()), "");
   std::filesystem::remove(plain);

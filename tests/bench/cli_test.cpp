@@ -280,9 +280,28 @@ std::vector<BadInputCase> badInputCases() {
         "{D}/line.csv"},
        "field '--episode-exe'"},
       {"SuiteEpisodeExeMissing",
-       {"suite", "episode", "--out", "{D}/s_out/e", "--suite", "s", "--spec-hash", "0",
-        "--scenario-name", "x", "--label", "peacock", "--variant", "-", "--episode-exe",
-        "no-such-program-xyz", "--", "--planner", "peacock", "--mode", "kinematic", "--seed",
+       {"suite",
+        "episode",
+        "--out",
+        "{D}/s_out/e",
+        "--suite",
+        "s",
+        "--spec-hash",
+        "0",
+        "--scenario-name",
+        "x",
+        "--label",
+        "peacock",
+        "--variant",
+        "-",
+        "--episode-exe",
+        "no-such-program-xyz",
+        "--",
+        "--planner",
+        "peacock",
+        "--mode",
+        "kinematic",
+        "--seed",
         "0"},
        "field '--episode-exe'"},
       {"SuiteOutIsAFile",
@@ -293,17 +312,20 @@ std::vector<BadInputCase> badInputCases() {
        {"suite", "run", "{D}/small_suite.yaml", "--out", "{D}/taken", "--overwrite"},
        "holds files no suite wrote (trace.csv)"},
       // Issue 27 item 10: these failed only after the episode had flown.
-      {"OutUnderProc", {"run", "--scenario", "{S}", "--out", "/proc/peacock_out"},
+      {"OutUnderProc",
+       {"run", "--scenario", "{S}", "--out", "/proc/peacock_out"},
        "cannot write in '/proc'"},
       {"OutOverPathMax",
        {"run", "--scenario", "{S}", "--out",
-        "{D}/" + [] {
-          std::string deep;
-          for (int i = 0; i < 25; ++i) deep += std::string(200, 'd') + "/";
-          return deep;
-        }()},
+        "{D}/" +
+            [] {
+              std::string deep;
+              for (int i = 0; i < 25; ++i) deep += std::string(200, 'd') + "/";
+              return deep;
+            }()},
        "PATH_MAX"},
-      {"SuiteOutUnderProc", {"suite", "run", "{D}/small_suite.yaml", "--out", "/proc/peacock_s"},
+      {"SuiteOutUnderProc",
+       {"suite", "run", "{D}/small_suite.yaml", "--out", "/proc/peacock_s"},
        "cannot write in '/proc'"},
       {"SuiteLabelTooLongForAFolderName",
        {"suite", "run", "{D}/long_label.yaml", "--out", "{D}/s_out"},
@@ -374,8 +396,9 @@ TEST(CliContract, EveryBadInputExitsTwoNamingTheFieldAndWritesNothing) {
     writeFile(scenario.dir(), "repeated.yaml",
               "name: s\nscenarios: [scenario.yaml]\nplanners: [{name: peacock, params: {speed: "
               "[3, 3]}}]\nmodes: [kinematic]\nseeds: 1\n");
-    const std::string small = "name: s\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
-                              "modes: [kinematic]\nseeds: 1\n";
+    const std::string small =
+        "name: s\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
+        "modes: [kinematic]\nseeds: 1\n";
     writeFile(scenario.dir(), "huge_time.yaml", small + "time_limit: 1e9\n");
     writeFile(scenario.dir(), "many.yaml",
               "name: s\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
@@ -447,9 +470,10 @@ TEST(Cli, PlannersListsEveryPlannerWithItsDefaults) {
 // Issue 27 item 18: nothing said that seeds without jitter or noise give Peacock one episode.
 TEST(Cli, ASuiteWithoutJitterSaysPeacockFliesOneEpisodePerSeed) {
   const TempScenario scenario("time_limit: 1\n");
-  const auto suite = writeFile(scenario.dir(), "plain.yaml",
-                               "name: plain\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
-                               "modes: [kinematic]\nseeds: 3\n");
+  const auto suite =
+      writeFile(scenario.dir(), "plain.yaml",
+                "name: plain\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
+                "modes: [kinematic]\nseeds: 3\n");
   const CliResult r =
       cli({"suite", "plan", suite.string(), "--out", (scenario.dir() / "plan_out").string()});
   ASSERT_EQ(r.status, 0) << r.err;

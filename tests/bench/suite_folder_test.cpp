@@ -18,10 +18,10 @@ class SuiteFolder : public ::testing::Test {
   SuiteFolder() : dir_(testing::uniqueTempPath("peacock_suite_folder")) {
     fs::create_directories(dir_ / "episodes" / "e1");
     fs::create_directories(dir_ / "plots");
-    for (const char* name : {"suite_name.txt", "suite.yaml", "table.md", "table.csv",
-                             "episodes.csv", "timing.md", "build.txt", "episode_ids.txt",
-                             "ompl_benchmark.maze.kinematic.log", "notes.txt", "my_suite.yaml",
-                             "ompl_benchmark.txt"})
+    for (const char* name :
+         {"suite_name.txt", "suite.yaml", "table.md", "table.csv", "episodes.csv", "timing.md",
+          "build.txt", "episode_ids.txt", "ompl_benchmark.maze.kinematic.log", "notes.txt",
+          "my_suite.yaml", "ompl_benchmark.txt"})
       std::ofstream(dir_ / name) << "x\n";
   }
   ~SuiteFolder() override { fs::remove_all(dir_); }

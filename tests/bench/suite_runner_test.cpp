@@ -354,12 +354,14 @@ TEST_F(SuiteRunnerTest, OverwriteRemovesOnlyWhatASuiteWroteAndNeverTheSuiteFile)
 // earlier episodes and kept their OMPL logs.
 TEST_F(SuiteRunnerTest, TheReportCoversOnlyTheSuitesCurrentEpisodes) {
   const auto two_modes = scenario_.dir() / "edit.yaml";
-  std::ofstream(two_modes) << "name: edit\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
-                           << "modes: [kinematic, dynamic]\nseeds: 2\ntime_limit: 1.5\n";
+  std::ofstream(two_modes)
+      << "name: edit\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
+      << "modes: [kinematic, dynamic]\nseeds: 2\ntime_limit: 1.5\n";
   ASSERT_EQ(shell(run(two_modes, dir("e"))), 0);
   EXPECT_TRUE(std::filesystem::exists(dir("e") / "ompl_benchmark.wall_test.dynamic.log"));
-  std::ofstream(two_modes) << "name: edit\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
-                           << "modes: [kinematic]\nseeds: [0]\ntime_limit: 1.5\n";
+  std::ofstream(two_modes)
+      << "name: edit\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
+      << "modes: [kinematic]\nseeds: [0]\ntime_limit: 1.5\n";
   ASSERT_EQ(shell(run(two_modes, dir("e"))), 0);
   const std::string table = readText(dir("e") / "table.md");
   EXPECT_NE(table.find("1 episodes"), std::string::npos) << table;

@@ -61,7 +61,8 @@ TEST(Scenario, FlightVolumeBoxesAndTheFileSizeAreBounded) {
 
 // Issue 27 item 12: messages that named the wrong thing.
 TEST(Scenario, DeepYamlAndAStartBesideTheFlightVolumeAreNamedAsSuch) {
-  const std::string deep = errorOf("extra: " + std::string(3000, '[') + std::string(3000, ']') + "\n");
+  const std::string deep =
+      errorOf("extra: " + std::string(3000, '[') + std::string(3000, ']') + "\n");
   EXPECT_NE(deep.find("expected YAML nested less deeply"), std::string::npos) << deep;
   const std::string beside =
       errorOf("flight_volume:\n  - {min: [-45, -45, 1], max: [-40, 45, 7]}\n");
@@ -324,8 +325,9 @@ TEST(ScenarioLimits, TakeoffLongerThanTheTimeLimitIsRefused) {
 // takeoff_altitude 1e308 ended in an internal trajectory error, reference_time 1e308 printed
 // 309 digits).
 TEST(ScenarioLimits, AbsurdButFiniteValuesAreRefusedWithTheLimit) {
-  EXPECT_NE(errorOf("vehicle: {max_speed: 1e308}\n").find("field 'vehicle.max_speed': expected a "
-                                                         "number in (0, 100] m/s, got 1e+308"),
+  EXPECT_NE(errorOf("vehicle: {max_speed: 1e308}\n")
+                .find("field 'vehicle.max_speed': expected a "
+                      "number in (0, 100] m/s, got 1e+308"),
             std::string::npos);
   EXPECT_NE(errorOf("vehicle: {radius: 1e9}\n").find("field 'vehicle.radius'"), std::string::npos);
   EXPECT_NE(errorOf("vehicle: {max_acceleration: 1e5}\n").find("field 'vehicle.max_acceleration'"),

@@ -184,15 +184,17 @@ TEST(SdfCensus, ACycleThroughFileUrisIsReported) {
   const fs::path b = tree.models() / "fb.sdf";
   const auto includer = [](const fs::path& target) {
     return "<?xml version=\"1.0\"?>\n<sdf version=\"1.6\">\n<model name=\"m\">\n<include><uri>"
-           "file://" + target.string() + "</uri></include>\n</model>\n</sdf>\n";
+           "file://" +
+           target.string() + "</uri></include>\n</model>\n</sdf>\n";
   };
   std::ofstream(a) << includer(b);
   std::ofstream(b) << includer(a);
   const InputError error = censusError(a, tree.resolver());
   EXPECT_EQ(error.field(), "include/uri");
   EXPECT_EQ(error.line(), 4);
-  EXPECT_NE(error.message().find("include cycle: file://" + b.string() + " -> file://" + a.string()),
-            std::string::npos)
+  EXPECT_NE(
+      error.message().find("include cycle: file://" + b.string() + " -> file://" + a.string()),
+      std::string::npos)
       << error.what();
   // The same through absolute paths without a scheme.
   std::ofstream(b) << includer(a).replace(includer(a).find("file://"), 7, "");
@@ -203,9 +205,8 @@ TEST(SdfCensus, ACycleBehindCharacterReferencesIsReported) {
   const ModelTree tree;
   tree.model("ea", "<include><uri>model&#58;//eb</uri></include>\n");
   tree.model("eb", "<include><uri>model&#x3a;//ea</uri></include>\n");
-  const InputError error =
-      censusError(tree.world("<include><uri><![CDATA[model://ea]]></uri></include>\n"),
-                  tree.resolver());
+  const InputError error = censusError(
+      tree.world("<include><uri><![CDATA[model://ea]]></uri></include>\n"), tree.resolver());
   EXPECT_NE(error.message().find("model://ea -> model://eb -> model://ea"), std::string::npos)
       << error.what();
 }
@@ -215,8 +216,8 @@ TEST(SdfCensus, IncludesBehindCharacterReferencesCountTowardsTheModelLimit) {
   tree.model("crate", box(0));
   std::string body;
   for (int i = 0; i <= limits::kMaxWorldModels; ++i)
-    body += "<include><uri>model&#58;//crate</uri><name>c" + std::to_string(i) +
-            "</name></include>\n";
+    body +=
+        "<include><uri>model&#58;//crate</uri><name>c" + std::to_string(i) + "</name></include>\n";
   EXPECT_EQ(censusError(tree.world(body), tree.resolver()).field(), "model");
 }
 

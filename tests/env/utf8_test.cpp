@@ -15,14 +15,14 @@ TEST(Utf8, AcceptsWellFormedTextOfEveryLength) {
 }
 
 TEST(Utf8, FindsTheFirstBadByte) {
-  EXPECT_EQ(firstInvalidUtf8("ok\xE9\xFF"), 2u);     // the model name
-  EXPECT_EQ(firstInvalidUtf8("\xC0\xAF"), 0u);       // overlong '/'
-  EXPECT_EQ(firstInvalidUtf8("\xE0\x80\xAF"), 0u);   // overlong, 3 bytes
-  EXPECT_EQ(firstInvalidUtf8("a\xED\xA0\x80"), 1u);  // a surrogate
+  EXPECT_EQ(firstInvalidUtf8("ok\xE9\xFF"), 2u);        // the model name
+  EXPECT_EQ(firstInvalidUtf8("\xC0\xAF"), 0u);          // overlong '/'
+  EXPECT_EQ(firstInvalidUtf8("\xE0\x80\xAF"), 0u);      // overlong, 3 bytes
+  EXPECT_EQ(firstInvalidUtf8("a\xED\xA0\x80"), 1u);     // a surrogate
   EXPECT_EQ(firstInvalidUtf8("\xF4\x90\x80\x80"), 0u);  // above U+10FFFF
   EXPECT_EQ(firstInvalidUtf8("\xF5\x80\x80\x80"), 0u);
-  EXPECT_EQ(firstInvalidUtf8("ab\xE2\x82"), 2u);     // cut short
-  EXPECT_EQ(firstInvalidUtf8("\x80"), 0u);           // a lone continuation byte
+  EXPECT_EQ(firstInvalidUtf8("ab\xE2\x82"), 2u);  // cut short
+  EXPECT_EQ(firstInvalidUtf8("\x80"), 0u);        // a lone continuation byte
   EXPECT_EQ(firstInvalidUtf8("\xC3\xA9\xC3"), 2u);
 }
 

@@ -331,13 +331,12 @@ TEST(WorldLoaderError, UnknownGeometryElementIsNamed) {
 // Issue 27 item 17: a 1 m box posed at 1e200 m beside a normal ground made `run` crash (exit
 // 139). Every position and size that reaches FCL, Embree and the floods is bounded at input.
 TEST(WorldLoaderError, FarPosesAndHugeSizesAreRefusedWithTheLimit) {
-  const fs::path file = fs::temp_directory_path() /
-                        ("peacock_far_world_" + std::to_string(::getpid()) + ".world");
+  const fs::path file =
+      fs::temp_directory_path() / ("peacock_far_world_" + std::to_string(::getpid()) + ".world");
   const auto worldWith = [&](const std::string& pose, const std::string& geometry) {
     std::ofstream(file) << "<?xml version=\"1.0\"?>\n<sdf version=\"1.6\"><world name=\"w\">\n"
                            "<model name=\"far\"><static>true</static><pose>"
-                        << pose
-                        << "</pose>\n<link name=\"l\"><collision name=\"c\"><geometry>"
+                        << pose << "</pose>\n<link name=\"l\"><collision name=\"c\"><geometry>"
                         << geometry << "</geometry>\n</collision></link></model></world></sdf>\n";
     return loadError(file.string());
   };
@@ -356,12 +355,13 @@ TEST(WorldLoaderError, FarPosesAndHugeSizesAreRefusedWithTheLimit) {
             std::string::npos);
   EXPECT_EQ(worldWith("0 0 0 0 0 0", "<sphere><radius>2e5</radius></sphere>").field(),
             "model[far]/link[l]/collision[c]/geometry/sphere/radius");
-  EXPECT_EQ(worldWith("0 0 0 0 0 0", "<cylinder><radius>1</radius><length>1e300</length></cylinder>")
-                .field(),
-            "model[far]/link[l]/collision[c]/geometry/cylinder/length");
-  EXPECT_EQ(worldWith("0 0 0 0 0 0", "<plane><normal>0 0 1</normal><size>1e6 1</size></plane>")
-                .field(),
-            "model[far]/link[l]/collision[c]/geometry/plane/size");
+  EXPECT_EQ(
+      worldWith("0 0 0 0 0 0", "<cylinder><radius>1</radius><length>1e300</length></cylinder>")
+          .field(),
+      "model[far]/link[l]/collision[c]/geometry/cylinder/length");
+  EXPECT_EQ(
+      worldWith("0 0 0 0 0 0", "<plane><normal>0 0 1</normal><size>1e6 1</size></plane>").field(),
+      "model[far]/link[l]/collision[c]/geometry/plane/size");
   // At the limit it loads.
   {
     std::ofstream(file) << "<?xml version=\"1.0\"?>\n<sdf version=\"1.6\"><world name=\"w\">"
@@ -377,8 +377,8 @@ TEST(WorldLoaderError, FarPosesAndHugeSizesAreRefusedWithTheLimit) {
 // Issue 27 item 6: a model named with the bytes \xe9\xff loaded, and a crash into it wrote
 // them raw into episode.json.
 TEST(WorldLoaderError, NamesThatAreNotUtf8AreRefused) {
-  const fs::path file = fs::temp_directory_path() /
-                        ("peacock_utf8_world_" + std::to_string(::getpid()) + ".world");
+  const fs::path file =
+      fs::temp_directory_path() / ("peacock_utf8_world_" + std::to_string(::getpid()) + ".world");
   std::ofstream(file) << "<?xml version=\"1.0\"?>\n<sdf version=\"1.6\"><world name=\"w\">\n"
                          "<model name=\"wall\xE9\xFF\"><static>true</static><link name=\"l\">\n"
                          "<collision name=\"c\"><geometry><box><size>1 1 1</size></box>"

@@ -105,8 +105,9 @@ TEST(YamlFields, StringsThatAreNotUtf8AreRefusedWithLineAndField) {
   EXPECT_NE(errorIn("a:\n  b: [1, \"x\xC3\"]\n").find(":2: field 'a.b[1]'"), std::string::npos);
   EXPECT_NE(errorIn("k\xFF: 1\n").find("expected UTF-8 text"), std::string::npos);  // a key
   std::filesystem::remove(file);
-  EXPECT_NE(errorOf([] { requireUtf8Scalars(YAML::Load("{speed: \"\xC0\xAF\"}"), "--inline"); })
-                .find("--inline:1: field 'speed'"),
+  EXPECT_NE(errorOf([] {
+              requireUtf8Scalars(YAML::Load("{speed: \"\xC0\xAF\"}"), "--inline");
+            }).find("--inline:1: field 'speed'"),
             std::string::npos);
 }
 

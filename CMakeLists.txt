@@ -24,13 +24,13 @@ find_package(sdformat12 REQUIRED)
 find_package(embree 3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(assimp 5 REQUIRED)  # <mesh> collision geometry (env/mesh_file.cpp)
+find_package(assimp 5 REQUIRED)  # <mesh> collision geometry (env/world/mesh_file.cpp)
 find_package(nlohmann_json 3 REQUIRED)  # header-only: reading episode.json back
 # SLEEF (libsleef-dev) has no CMake package: its deterministic pure-C kernels stand in for
-# glibc's CPU-dispatched libm (env/pinned_libm.cpp).
+# glibc's CPU-dispatched libm (env/core/pinned_libm.cpp).
 find_path(SLEEF_INCLUDE_DIR sleef.h REQUIRED)
 find_library(SLEEF_LIBRARY sleef REQUIRED)
-# tinyxml2 (libtinyxml2-dev), sdformat's XML parser: env/sdf_census.cpp reads the same tree.
+# tinyxml2 (libtinyxml2-dev), sdformat's XML parser: env/world/sdf_census.cpp reads the same tree.
 find_path(TINYXML2_INCLUDE_DIR tinyxml2.h REQUIRED)
 find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
 
@@ -41,13 +41,13 @@ set(PEACOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-
 if(PEACOCK_WERROR)
   list(APPEND PEACOCK_WARNINGS -Werror)
 endif()
-# Same bits on every host (README "Determinism"): no fused multiply-add contraction, whatever
+# Same bits on every host (docs/determinism.md "Determinism"): no fused multiply-add contraction, whatever
 # -march a user adds; the default x86-64 baseline has no FMA to contract to anyway.
 add_compile_options(-ffp-contract=off)
 if(PEACOCK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   # ASan instrumentation makes GCC 12 report false -Wmaybe-uninitialized inside libstdc++'s
-  # std::regex/std::function (seen in env/world_loader.cpp); the plain build keeps the warning.
+  # std::regex/std::function (seen in env/world/world_loader.cpp); the plain build keeps the warning.
   list(APPEND PEACOCK_WARNINGS -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -69,9 +69,9 @@ target_link_libraries(peacock_third_party INTERFACE
   Eigen3::Eigen ${OCTOMAP_LIBRARIES} fcl sdformat12::sdformat12 embree yaml-cpp assimp::assimp
   ${TINYXML2_LIBRARY})
 
-# Every executable takes env/pinned_libm.cpp as an object (peacock_executable below): its sin,
+# Every executable takes env/core/pinned_libm.cpp as an object (peacock_executable below): its sin,
 # exp, pow, ... interpose glibc's CPU-dispatched ones for our code and every library loaded.
-add_library(peacock_pinned_libm OBJECT env/pinned_libm.cpp)
+add_library(peacock_pinned_libm OBJECT env/core/pinned_libm.cpp)
 target_include_directories(peacock_pinned_libm SYSTEM PRIVATE ${SLEEF_INCLUDE_DIR})
 target_compile_options(peacock_pinned_libm PRIVATE ${PEACOCK_WARNINGS} -fno-builtin)
 target_link_libraries(peacock_pinned_libm INTERFACE ${SLEEF_LIBRARY} ${CMAKE_DL_LIBS})
@@ -92,53 +92,93 @@ execute_process(COMMAND ${PEACOCK_GIT_COMMIT_COMMAND})
 add_custom_target(peacock_git_commit ALL COMMAND ${PEACOCK_GIT_COMMIT_COMMAND}
   BYPRODUCTS ${PEACOCK_GIT_COMMIT_HEADER} VERBATIM)
 
-function(peacock_library name)
-  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARGN})
-  list(FILTER sources EXCLUDE REGEX "(_bench|_main|pinned_libm)\\.cpp$")
-  if(NOT sources)  # a folder whose first source has not landed yet
-    set(sources ${PROJECT_BINARY_DIR}/${name}_empty.cpp)
-    file(WRITE ${sources} "")
+# A library is one folder. Its include root (build/include_roots/<library>) holds only a link
+# to that folder, and a target sees the roots of what it links: "env/world/world.hpp" does not
+# resolve in a planner, nor "planners/planner.hpp" in env/ (tests/layering proves both).
+function(peacock_library name folder)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${folder}/*.cpp)
+  # A program's main is not its library's; the pinned libm goes into every executable instead.
+  list(FILTER sources EXCLUDE REGEX "(_main|pinned_libm)\\.cpp$")
+  set(root ${PROJECT_BINARY_DIR}/include_roots/${name})
+  get_filename_component(parent ${root}/${folder} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  if(NOT EXISTS ${root}/${folder})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
   endif()
   add_library(${name} STATIC ${sources})
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(${name} PUBLIC ${root})
   target_compile_options(${name} PRIVATE ${PEACOCK_WARNINGS})
   target_compile_definitions(${name} PUBLIC PEACOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${name} PUBLIC peacock_third_party)
 endfunction()
 
-# Dependencies point one way: bench -> metrics, planners -> env.
-peacock_library(peacock_env ${PROJECT_SOURCE_DIR}/env/*.cpp)
-target_link_libraries(peacock_env PUBLIC peacock_third_party)
+# Layers, lowest first; each links only what it includes (docs/design.md "Layers").
+# env/: the simulated world and what every layer above shares.
+peacock_library(peacock_env_core env/core)
+peacock_library(peacock_env_trajectory env/trajectory)
+target_link_libraries(peacock_env_trajectory PUBLIC peacock_env_core)
+peacock_library(peacock_env_map env/map)
+target_link_libraries(peacock_env_map PUBLIC peacock_env_core)
+peacock_library(peacock_env_sensor_params env/sensor_params)
+target_link_libraries(peacock_env_sensor_params PUBLIC peacock_env_core)
+peacock_library(peacock_env_vehicle env/vehicle)
+target_link_libraries(peacock_env_vehicle PUBLIC peacock_env_trajectory)
+peacock_library(peacock_env_scenario env/scenario)
+target_link_libraries(peacock_env_scenario PUBLIC peacock_env_sensor_params peacock_env_map
+  peacock_env_vehicle)
+# The ground truth: only the episode core (bench/sim) and the reports' host record see it.
+peacock_library(peacock_env_world env/world)
+target_link_libraries(peacock_env_world PUBLIC peacock_env_core)
+peacock_library(peacock_env_sensors env/sensors)
+target_link_libraries(peacock_env_sensors PUBLIC peacock_env_world peacock_env_map
+  peacock_env_sensor_params)
 
-peacock_library(peacock_planners ${PROJECT_SOURCE_DIR}/planners/*.cpp)
-target_link_libraries(peacock_planners PUBLIC peacock_env ${OMPL_LIBRARIES})
+# Planners see the map, the trajectories, the vehicle's state and the sensors' settings.
+peacock_library(peacock_planners planners)
+target_link_libraries(peacock_planners PUBLIC peacock_env_map peacock_env_trajectory
+  peacock_env_sensor_params ${OMPL_LIBRARIES})
 
-peacock_library(peacock_metrics ${PROJECT_SOURCE_DIR}/metrics/*.cpp)
-target_link_libraries(peacock_metrics PUBLIC peacock_env)
+# metrics/: records and files, the collectors that fill them, statistics, reports.
+peacock_library(peacock_metrics_stats metrics/stats)
+peacock_library(peacock_metrics_io metrics/io)
+target_link_libraries(peacock_metrics_io PUBLIC peacock_env_scenario
+  PRIVATE peacock_env_sensors)  # host_info names Embree's ISA
 # Only the build-info source includes the commit header, so a new commit recompiles one file.
-add_dependencies(peacock_metrics peacock_git_commit)
-target_include_directories(peacock_metrics PRIVATE ${PROJECT_BINARY_DIR}/generated)
+add_dependencies(peacock_metrics_io peacock_git_commit)
+target_include_directories(peacock_metrics_io PRIVATE ${PROJECT_BINARY_DIR}/generated)
+peacock_library(peacock_metrics_collectors metrics/collectors)
+target_link_libraries(peacock_metrics_collectors PUBLIC peacock_metrics_io)
+peacock_library(peacock_metrics_report metrics/report)
+target_link_libraries(peacock_metrics_report PUBLIC peacock_metrics_collectors
+  peacock_metrics_stats)
 
-# The episode runner and the CLI's commands; the executables below are thin mains over it.
-peacock_library(peacock_runner ${PROJECT_SOURCE_DIR}/bench/*.cpp)
-target_link_libraries(peacock_runner PUBLIC peacock_planners peacock_metrics CLI11::CLI11)
+# bench/: the episode core, the suite engine over it, and the CLI over both.
+peacock_library(peacock_sim bench/sim)
+target_link_libraries(peacock_sim PUBLIC peacock_planners peacock_metrics_collectors
+  peacock_env_scenario peacock_env_sensors)
+peacock_library(peacock_suite bench/suite)
+target_link_libraries(peacock_suite PUBLIC peacock_sim peacock_metrics_report)
+peacock_library(peacock_cli bench/cli)
+target_link_libraries(peacock_cli PUBLIC peacock_suite CLI11::CLI11)
 
-peacock_executable(peacock-bench bench/peacock_bench_main.cpp)
-target_link_libraries(peacock-bench PRIVATE peacock_runner)
+peacock_executable(peacock-bench bench/cli/peacock_bench_main.cpp)
+target_link_libraries(peacock-bench PRIVATE peacock_cli)
 
-file(GLOB microbench_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*_bench.cpp)
-if(microbench_sources)
-  peacock_executable(peacock_microbench ${microbench_sources})
-  target_link_libraries(peacock_microbench PRIVATE peacock_runner benchmark::benchmark_main)
-endif()
+file(GLOB microbench_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/micro/*_bench.cpp)
+peacock_executable(peacock_microbench ${microbench_sources})
+target_link_libraries(peacock_microbench PRIVATE peacock_cli benchmark::benchmark_main)
+# The top layer (microbenchmarks, tests, fuzz targets) may include anything in the tree.
+target_include_directories(peacock_microbench PRIVATE ${PROJECT_SOURCE_DIR})
 
 enable_testing()
 include(GoogleTest)
 # One test binary per source folder; tests/<folder>/<name>_test.cpp tests <folder>/<name>.cpp.
-foreach(folder env planners metrics bench)
+foreach(folder env planners metrics bench repository)
   file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${folder}/*_test.cpp)
   if(test_sources)
     peacock_executable(${folder}_tests ${test_sources})
-    target_link_libraries(${folder}_tests PRIVATE peacock_runner GTest::gtest_main GTest::gmock)
+    target_link_libraries(${folder}_tests PRIVATE peacock_cli GTest::gtest_main GTest::gmock)
+    target_include_directories(${folder}_tests PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_definitions(${folder}_tests PRIVATE
       PEACOCK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
       PEACOCK_BENCH_EXE="$<TARGET_FILE:peacock-bench>")
@@ -147,14 +187,40 @@ foreach(folder env planners metrics bench)
   endif()
 endforeach()
 
-# libFuzzer targets (README "Bad input and resource limits"): tests/fuzz/<name>_fuzz.cpp.
+# Layering probes: each compiles one source of tests/layering against one library's include
+# view; a refused probe passes when the compiler cannot find the header it names.
+function(peacock_layering_probe test_name source library refused_header)
+  add_library(layering_${source} OBJECT EXCLUDE_FROM_ALL tests/layering/${source}.cpp)
+  target_link_libraries(layering_${source} PRIVATE ${library})
+  add_test(NAME Layering.${test_name}
+    COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target layering_${source})
+  # One build of the tree at a time (ninja does not lock its log).
+  set_tests_properties(Layering.${test_name} PROPERTIES RESOURCE_LOCK peacock_build_tree
+    LABELS unit)
+  if(refused_header)
+    set_tests_properties(Layering.${test_name} PROPERTIES PASS_REGULAR_EXPRESSION
+      "${refused_header}: No such file or directory|'${refused_header}' file not found")
+  endif()
+endfunction()
+peacock_layering_probe(PlannersIncludeTheMapAndSensorSettings planner_includes_map peacock_planners "")
+peacock_layering_probe(PlannersCannotIncludeTheWorld planner_includes_world peacock_planners
+  env/world/world.hpp)
+peacock_layering_probe(PlannersCannotIncludeTheRayCaster planner_includes_ray_caster peacock_planners
+  env/sensors/depth_camera.hpp)
+peacock_layering_probe(EnvCannotIncludePlanners env_includes_planner peacock_env_scenario
+  planners/planner.hpp)
+peacock_layering_probe(MetricsCannotIncludeBench metrics_includes_bench peacock_metrics_report
+  bench/sim/episode_runner.hpp)
+
+# libFuzzer targets (docs/bad_input.md "Bad input and resource limits"): tests/fuzz/<name>_fuzz.cpp.
 if(PEACOCK_FUZZ)
   file(GLOB fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/*_fuzz.cpp)
   foreach(source ${fuzz_sources})
     get_filename_component(name ${source} NAME_WE)
     peacock_executable(${name} ${source})
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-    # peacock_runner brings the planners and bench/ loaders; the env-only targets link it too.
-    target_link_libraries(${name} PRIVATE peacock_runner)
+    # peacock_cli brings the planners and bench/ loaders; the env-only targets link it too.
+    target_link_libraries(${name} PRIVATE peacock_cli)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   endforeach()
 endif()

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "env/yaml_fields.hpp"
+#include "env/core/yaml_fields.hpp"
 
 namespace peacock::planners {
 

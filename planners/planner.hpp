@@ -6,13 +6,13 @@
 #include <utility>
 #include <vector>
 
-#include "env/aabb.hpp"
-#include "env/depth_camera.hpp"
-#include "env/lidar.hpp"
-#include "env/occupancy_map.hpp"
-#include "env/sensor_kind.hpp"
-#include "env/trajectory.hpp"
-#include "env/vehicle_state.hpp"
+#include "env/core/aabb.hpp"
+#include "env/map/occupancy_map.hpp"
+#include "env/sensor_params/depth_camera_params.hpp"
+#include "env/sensor_params/lidar_params.hpp"
+#include "env/sensor_params/sensor_kind.hpp"
+#include "env/trajectory/trajectory.hpp"
+#include "env/trajectory/vehicle_state.hpp"
 
 namespace peacock::planners {
 
@@ -76,7 +76,7 @@ struct PlanResult {
   std::string message;  // why, when status is not ok
 };
 
-/// The vehicle limits a planner plans with after setup(). The harness's rule (README "Fair
+/// The vehicle limits a planner plans with after setup(). The harness's rule (docs/fair_baselines.md "Fair
 /// baselines"): at its defaults every planner plans with the scenario's vehicle.max_speed and
 /// vehicle.max_acceleration; a parameter may only lower one, in a labelled variant, and setup()
 /// refuses one above the scenario's. The runner records these in episode.json

@@ -1,6 +1,6 @@
 #include "planners/planner_registry.hpp"
 
-#include "env/input_error.hpp"
+#include "env/core/input_error.hpp"
 #include "planners/frontier/frontier_params.hpp"
 #include "planners/frontier/frontier_planner.hpp"
 #include "planners/mbp/mbp_params.hpp"

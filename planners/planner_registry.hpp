@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "env/yaml_fields.hpp"
+#include "env/core/yaml_fields.hpp"
 #include "planners/planner.hpp"
 
 namespace peacock::planners {

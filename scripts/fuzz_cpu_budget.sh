@@ -2,7 +2,7 @@
 # Runs one libFuzzer target of BUILD_DIR (built by scripts/fuzz.sh) until the fuzzer's own CPU
 # time (user + system, from /proc/PID/stat, read every 5 s) reaches CPU_SECONDS, then sends
 # SIGINT: libFuzzer prints its final stats and exits 72. The wall time does not count, so a run
-# on a shared machine still gets its full budget (docs/bad_input.md "Fuzzing": the 30 CPU-minute runs).
+# on a shared machine still gets its full budget (docs/bad_input.md: the 30 CPU-minute runs).
 # New inputs go to BUILD_DIR/corpus_<target>, findings to BUILD_DIR/<target>_*.
 # Usage: scripts/fuzz_cpu_budget.sh TARGET CPU_SECONDS [BUILD_DIR]
 set -uo pipefail

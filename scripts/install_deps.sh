@@ -7,9 +7,9 @@ packages=(
   libeigen3-dev liboctomap-dev libompl-dev libfcl-dev
   libbenchmark-dev libgtest-dev libgmock-dev
   libsdformat-dev libembree-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libassimp-dev  # <mesh> geometry: STL, OBJ, COLLADA (env/mesh_file.cpp)
-  libtinyxml2-dev  # env/sdf_census.cpp reads SDF with the XML parser sdformat uses
-  # env/pinned_libm.cpp: SLEEF's deterministic kernels in place of glibc's CPU-dispatched libm
+  libassimp-dev  # <mesh> geometry: STL, OBJ, COLLADA (env/world/mesh_file.cpp)
+  libtinyxml2-dev  # env/world/sdf_census.cpp reads SDF with the XML parser sdformat uses
+  # env/core/pinned_libm.cpp: SLEEF's deterministic kernels in place of glibc's CPU-dispatched libm
   libsleef-dev
   # suite report --plots (scripts/plot_suite.py) and the GNU parallel suite example
   python3-matplotlib python3-numpy parallel

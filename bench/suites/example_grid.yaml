@@ -1,4 +1,4 @@
-# A small example of every suite key (README "Suites"): Peacock's speed as a grid, two seeds.
+# A small example of every suite key (docs/suites.md "Suites"): Peacock's speed as a grid, two seeds.
 name: example_grid
 scenarios: [../../env/scenarios/paper_maze.yaml]
 planners:

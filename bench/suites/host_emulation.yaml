@@ -1,4 +1,4 @@
-# The host emulation suite (README "Determinism"): every registered planner, both vehicle
+# The host emulation suite (docs/determinism.md "Determinism"): every registered planner, both vehicle
 # modes, one seed, short episodes of the paper's maze with the camera (the LiDAR casts through
 # the same EmbreeScene::castPacket). scripts/host_emulation.sh runs it as this host would, then
 # under each forced alternative (Embree's kernels for every ISA this CPU has, glibc's libm

@@ -1,4 +1,4 @@
-# The paper suite's planners with planning latency (README "Fair baselines"): the same maze,
+# The paper suite's planners with planning latency (docs/fair_baselines.md "Fair baselines"): the same maze,
 # starts and limits as paper.yaml, but each planning cycle costs its planner's measured median
 # CPU time on the simulated clock (env/scenarios/paper_maze_latency.yaml), flown on the previous
 # reference, so a planner's cost shows in its exploration, not only in a CPU column. Kinematic,

@@ -34,7 +34,7 @@ planners:
 modes: [kinematic, dynamic]
 seeds: 3
 # Each seed starts within 1 m and 10 deg of the pad's pose, so one lucky or unlucky route is
-# not the result (README "Reproduction").
+# not the result (docs/reproduction.md "Reproduction").
 start_jitter: {position: 1.0, yaw_deg: 10}
 time_limit: 400               # s of episode time, the same for every planner
 episode_wall_limit_s: 900     # wall-clock guard per episode process

@@ -1,4 +1,4 @@
-# The CI regression suite (README "CI regression check"): every registered exploration planner,
+# The CI regression suite (docs/ci.md "CI regression check"): every registered exploration planner,
 # both vehicle modes, 2 seeds, with short episodes: 60 s of the paper's maze, and the held-short
 # L corridor, which Peacock finishes goal_reached, so a goal-reaching regression is caught within
 # CI's budget. `bash scripts/test.sh` runs it and compares it with results/baseline.json;

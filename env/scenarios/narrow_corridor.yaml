@@ -1,5 +1,5 @@
 # A narrow corridor of our own (not in the paper): 3 m wide, 4 m tall, Z-shaped (east, north,
-# west), with a ball and a pillar to pass. README "A narrow corridor".
+# west), with a ball and a pillar to pass. docs/scenarios.md "A narrow corridor".
 name: narrow_corridor
 world: ../worlds/narrow_corridor.world
 model_paths: []

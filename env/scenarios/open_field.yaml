@@ -1,5 +1,5 @@
 # An open field of our own (not in the paper): 60 x 60 m, 40 scattered boxes, cylinders and
-# spheres. The start faces 45 deg, the goal is the far corner. README "An open field".
+# spheres. The start faces 45 deg, the goal is the far corner. docs/scenarios.md "An open field".
 name: open_field
 world: ../worlds/open_field.world
 model_paths: []

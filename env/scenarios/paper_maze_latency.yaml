@@ -1,8 +1,8 @@
-# The paper's maze with planning latency charged to the simulated clock (README "Fair
+# The paper's maze with planning latency charged to the simulated clock (docs/fair_baselines.md "Fair
 # baselines"): each planner's cycle costs its median planning CPU time per cycle on the stated
 # host, flown on the previous reference. Everything else is paper_maze.yaml's.
 # Paths are relative to this file. Every key below is optional except world, map_bounds,
-# goal_region and start; omitted keys take the paper's values (see README "Scenario file").
+# goal_region and start; omitted keys take the paper's values (see docs/scenarios.md "Scenario file").
 name: paper_maze_latency
 world: ../worlds/peacock_maze.world
 model_paths: []
@@ -18,7 +18,7 @@ flight_volume:
 # east, second row west, west column north, fourth row east, top row west), and it ends in the
 # top-left bay behind the upper-blocked wall w205 at x = -30. The gap in the outer wall at
 # x = 45 is not the way out: it opens only onto the middle hall, which w14 closes off from the
-# path (README "Scenario file"; SimulatedWorld.PaperMazeGoalIsTheEndOfTheMazePathNotTheOuterGap).
+# path (docs/scenarios.md "Scenario file"; SimulatedWorld.PaperMazeGoalIsTheEndOfTheMazePathNotTheOuterGap).
 goal_region: {min: [-45, 30.4, 0], max: [-30.4, 45, 8]}
 
 # On the take-off pad (model "home" at x = y = -37.5), facing +x along the first corridor.
@@ -54,5 +54,5 @@ map:              # Table 2
   max_range: 15
   # How max_range is measured: euclidean (distance from the camera, as the paper's
   # octomap_server does; hits near the image corners beyond 15 m only clear their ray) or
-  # depth (along the optical axis, as the camera clips). README "Scenario file".
+  # depth (along the optical axis, as the camera clips). docs/scenarios.md "Scenario file".
   range_model: euclidean

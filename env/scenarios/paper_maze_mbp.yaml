@@ -1,8 +1,8 @@
 # The paper's 3D maze as the paper ran MBP for its Table 3 row: a 20 m LiDAR (mbplanner_ros's
-# VLP16 sensor) and 2.5 m/s. Everything else is paper_maze.yaml's (README "MBP baseline and the
+# VLP16 sensor) and 2.5 m/s. Everything else is paper_maze.yaml's (docs/planners/mbp.md "MBP baseline and the
 # LiDAR").
 # Paths are relative to this file. Every key below is optional except world, map_bounds,
-# goal_region and start; omitted keys take the paper's values (see README "Scenario file").
+# goal_region and start; omitted keys take the paper's values (see docs/scenarios.md "Scenario file").
 name: paper_maze_mbp
 world: ../worlds/peacock_maze.world
 model_paths: []
@@ -18,7 +18,7 @@ flight_volume:
 # east, second row west, west column north, fourth row east, top row west), and it ends in the
 # top-left bay behind the upper-blocked wall w205 at x = -30. The gap in the outer wall at
 # x = 45 is not the way out: it opens only onto the middle hall, which w14 closes off from the
-# path (README "Scenario file"; SimulatedWorld.PaperMazeGoalIsTheEndOfTheMazePathNotTheOuterGap).
+# path (docs/scenarios.md "Scenario file"; SimulatedWorld.PaperMazeGoalIsTheEndOfTheMazePathNotTheOuterGap).
 goal_region: {min: [-45, 30.4, 0], max: [-30.4, 45, 8]}
 
 # On the take-off pad (model "home" at x = y = -37.5), facing +x along the first corridor.
@@ -60,5 +60,5 @@ map:              # Table 2, insertion range raised to the LiDAR's 20 m
   max_range: 20
   # How max_range is measured: euclidean (distance from the camera, as the paper's
   # octomap_server does; hits near the image corners beyond 15 m only clear their ray) or
-  # depth (along the optical axis, as the camera clips). README "Scenario file".
+  # depth (along the optical axis, as the camera clips). docs/scenarios.md "Scenario file".
   range_model: euclidean

@@ -1,5 +1,5 @@
 # A small cluttered world: a field of cylinder trees with 1.6 m gaps (our own, not the paper's;
-# README "A cluttered world"). Paths are relative to this file; omitted keys take the paper's
+# docs/scenarios.md "A cluttered world"). Paths are relative to this file; omitted keys take the paper's
 # values, as in paper_maze.yaml.
 name: tree_field
 world: ../worlds/tree_field.world

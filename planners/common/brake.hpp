@@ -2,7 +2,7 @@
 
 #include <Eigen/Core>
 
-#include "env/trajectory.hpp"
+#include "env/trajectory/trajectory.hpp"
 #include "planners/common/smooth_path.hpp"
 #include "planners/min_snap.hpp"
 

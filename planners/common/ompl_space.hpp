@@ -8,7 +8,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 
-#include "env/occupancy_map.hpp"
+#include "env/map/occupancy_map.hpp"
 #include "planners/common/vehicle_validity.hpp"
 #include "planners/planner.hpp"
 

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "env/yaw_policy.hpp"
+#include "env/trajectory/yaw_policy.hpp"
 
 namespace peacock::planners::common {
 namespace {

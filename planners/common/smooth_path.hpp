@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "env/trajectory.hpp"
+#include "env/trajectory/trajectory.hpp"
 #include "planners/min_snap.hpp"
 #include "planners/planner.hpp"
 

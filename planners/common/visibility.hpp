@@ -3,10 +3,10 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-#include "env/aabb.hpp"
-#include "env/depth_camera.hpp"
-#include "env/lidar.hpp"
-#include "env/occupancy_map.hpp"
+#include "env/core/aabb.hpp"
+#include "env/map/occupancy_map.hpp"
+#include "env/sensor_params/depth_camera_params.hpp"
+#include "env/sensor_params/lidar_params.hpp"
 #include "planners/planner.hpp"
 
 namespace peacock::planners::common {

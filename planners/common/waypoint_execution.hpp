@@ -6,13 +6,13 @@
 #include <string_view>
 #include <vector>
 
-#include "env/trajectory.hpp"
+#include "env/trajectory/trajectory.hpp"
 #include "planners/common/smooth_path.hpp"
 #include "planners/min_snap.hpp"
 
 namespace peacock::planners::common {
 
-/// How a waypoint planner flies the part of its path it executes each cycle (README "Fair
+/// How a waypoint planner flies the part of its path it executes each cycle (docs/fair_baselines.md "Fair
 /// baselines"). NBVP samples its executed edge at constant v_max, so at its 0.2 m/s it never
 /// stopped in any way that mattered; a smooth path that ends at rest at every executed vertex
 /// stops at every cycle.

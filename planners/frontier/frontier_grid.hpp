@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
-#include "env/aabb.hpp"
-#include "env/occupancy_map.hpp"
+#include "env/core/aabb.hpp"
+#include "env/map/occupancy_map.hpp"
 
 namespace peacock::planners {
 
@@ -18,7 +18,7 @@ namespace peacock::planners {
 /// FUEL reads outside-the-map the same way).
 ///
 /// update() is a full pass: every octree leaf inside the bounds is written into the array,
-/// then every cell is tested. BM_FrontierDetect measures it on the maze (README "Frontier
+/// then every cell is tested. BM_FrontierDetect measures it on the maze (docs/planners/frontier.md "Frontier
 /// baseline"): cheap enough per cycle that no incremental bookkeeping is needed.
 class FrontierGrid {
  public:

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "env/input_error.hpp"
+#include "env/core/input_error.hpp"
 
 namespace peacock::planners {
 namespace {

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "env/input_error.hpp"
+#include "env/core/input_error.hpp"
 #include "planners/common/brake.hpp"
 #include "planners/common/ompl_space.hpp"
 #include "planners/common/smooth_path.hpp"

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "env/occupancy_map.hpp"
+#include "env/map/occupancy_map.hpp"
 #include "planners/common/vehicle_validity.hpp"
 #include "planners/common/visibility.hpp"
 #include "planners/frontier/frontier_clusters.hpp"

@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "env/trajectory.hpp"
+#include "env/trajectory/trajectory.hpp"
 #include "planners/common/smooth_path.hpp"
 #include "planners/mbp/local_cells.hpp"
 #include "planners/mbp/vehicle_check.hpp"

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "env/aabb.hpp"
-#include "env/occupancy_map.hpp"
+#include "env/core/aabb.hpp"
+#include "env/map/occupancy_map.hpp"
 
 namespace peacock::planners {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <utility>
 
-#include "env/input_error.hpp"
+#include "env/core/input_error.hpp"
 
 namespace peacock::planners {
 namespace {

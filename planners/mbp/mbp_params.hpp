@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "env/yaml_fields.hpp"
+#include "env/core/yaml_fields.hpp"
 #include "planners/param_problem.hpp"
 
 namespace peacock::planners {
@@ -46,7 +46,7 @@ struct MbpParams {
   // the whole vehicle sphere). ADDITION: MBP blocks unknown in its whole box; a LiDAR's
   // +-15 deg beams leave cells right above and below the vehicle unknown (README: 0.7 mapped
   // half as much in the first 60 s of the maze). 0 = the scenario's vehicle radius; setup()
-  // refuses less, which let the vehicle into a wall it had not seen (README "A narrow
+  // refuses less, which let the vehicle into a wall it had not seen (docs/scenarios.md "A narrow
   // corridor": 0.25 crashed into one beside the ball).
   double unknown_radius = 0.0;
   double local_box_xy = 20.0;  // m, half size of the local box around the root (Local min/max)

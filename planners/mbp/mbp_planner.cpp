@@ -6,7 +6,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "env/input_error.hpp"
+#include "env/core/input_error.hpp"
 #include "planners/common/brake.hpp"
 #include "planners/common/smooth_path.hpp"
 #include "planners/mbp/braking_check.hpp"

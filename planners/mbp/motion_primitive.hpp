@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "env/trajectory.hpp"
+#include "env/trajectory/trajectory.hpp"
 
 namespace peacock::planners {
 

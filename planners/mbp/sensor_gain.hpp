@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "env/aabb.hpp"
+#include "env/core/aabb.hpp"
 #include "planners/mbp/local_cells.hpp"
 #include "planners/mbp/mbp_params.hpp"
 #include "planners/planner.hpp"

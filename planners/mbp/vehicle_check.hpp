@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "env/aabb.hpp"
+#include "env/core/aabb.hpp"
 #include "planners/mbp/local_cells.hpp"
 
 namespace peacock::planners {

@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "env/trajectory.hpp"
+#include "env/trajectory/trajectory.hpp"
 #include "planners/min_snap.hpp"
 #include "planners/peacock/peacock_params.hpp"
 

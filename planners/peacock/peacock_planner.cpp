@@ -10,7 +10,7 @@
 #include <tuple>
 #include <vector>
 
-#include "env/input_error.hpp"
+#include "env/core/input_error.hpp"
 #include "planners/min_snap.hpp"
 
 namespace peacock::planners {

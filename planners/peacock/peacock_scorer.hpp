@@ -5,8 +5,8 @@
 #include <limits>
 #include <vector>
 
-#include "env/aabb.hpp"
-#include "env/occupancy_map.hpp"
+#include "env/core/aabb.hpp"
+#include "env/map/occupancy_map.hpp"
 #include "planners/peacock/peacock_bunch.hpp"
 #include "planners/peacock/peacock_params.hpp"
 
@@ -86,7 +86,7 @@ BestCell selectBest(const Eigen::MatrixXd& scores);
 /// points add to their parent first step. Points of an already-zeroed candidate are skipped:
 /// they cannot change its score, so the scores equal those of a loop over every point that
 /// keeps a killed candidate at 0. (Algorithm 1 as printed resets the score to 0 and keeps
-/// adding the candidate's later points; docs/paper_fidelity.md "Choices" names that third reading.)
+/// adding the candidate's later points; docs/paper_fidelity.md names that third reading.)
 /// ScoreResult::killed counts each killed candidate under the first rule that killed it.
 ///
 /// Cell states are cached per cycle in a dense local grid around the vehicle, so a cell shared

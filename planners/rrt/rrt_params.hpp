@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "env/yaml_fields.hpp"
+#include "env/core/yaml_fields.hpp"
 #include "planners/common/waypoint_execution.hpp"
 #include "planners/param_problem.hpp"
 

@@ -1,6 +1,6 @@
 #include "planners/rrt/rrt_planner.hpp"
 
-#include "env/input_error.hpp"
+#include "env/core/input_error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <numbers>
 #include <random>
 
-#include "env/yaw_policy.hpp"
+#include "env/trajectory/yaw_policy.hpp"
 #include "planners/common/brake.hpp"
 #include "planners/common/ompl_space.hpp"
 #include "planners/common/waypoint_execution.hpp"

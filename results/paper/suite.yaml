@@ -10,7 +10,7 @@ planners:
   - name: peacock
     label: peacock
   - name: peacock
-    label: peacock-v5-t1  # Table 2's v as the nominal speed, and T = 1 s (README "Peacock")
+    label: peacock-v5-t1  # Table 2's v as the nominal speed, and T = 1 s (docs/paper_fidelity.md)
     params: {speed: 5.0, period: 1.0}
   - name: peacock
     label: peacock-no-limit-checks  # the paper's unfiltered bunch: neither speed nor acceleration
@@ -39,7 +39,7 @@ planners:
 modes: [kinematic, dynamic]
 seeds: 30  # issue 24: enough for the paired tests of results/claims.md
 # Each seed starts within 1 m and 10 deg of the pad's pose, so one lucky or unlucky route is
-# not the result (README "Reproduction").
+# not the result (docs/reproduction.md "Reproduction").
 start_jitter: {position: 1.0, yaw_deg: 10}
 time_limit: 400               # s of episode time, the same for every planner
 episode_wall_limit_s: 900     # wall-clock guard per episode process

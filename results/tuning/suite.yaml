@@ -1,4 +1,4 @@
-# The tuning protocol (README "Fair baselines", issue 23): every planner's free parameters get
+# The tuning protocol (docs/fair_baselines.md "Fair baselines", issue 23): every planner's free parameters get
 # the same budget (a 2 x 2 grid = 4 points, on the project's own four worlds, kinematic, 2 seeds:
 # 32 episodes each), never the paper maze we report. `suite report` ranks each entry's grid
 # points per world by success rate, median coverage and median volume at the reference time, and
@@ -13,9 +13,9 @@ scenarios:
   - ../../env/scenarios/open_field.yaml
   - ../../env/scenarios/narrow_corridor.yaml
 planners:
-  - name: peacock  # the paper's open points: its 5 m/s nominal or not, and T (README "Peacock")
+  - name: peacock  # the paper's open points: its 5 m/s nominal or not, and T (docs/paper_fidelity.md)
     params: {speed: [5.0, 4.0], period: [1.0, 1.5]}
-  - name: rrt      # NBVP's edge length and its discount per edge (README "RRT and RRT*")
+  - name: rrt      # NBVP's edge length and its discount per edge (docs/planners/rrt.md "RRT and RRT*")
     params: {extension_range: [3.0, 2.0], lambda_per_extension: [0.5, 0.25]}
   - name: frontier # FUEL's direction-change weight and its replanning period
     params: {w_dir: [1.5, 0.75], replan_period: [1.5, 3.0]}

@@ -16,12 +16,12 @@
 #include <typeinfo>
 #include <vector>
 
-#include "bench/suite_file.hpp"
-#include "bench/waypoint_path.hpp"
-#include "env/input_error.hpp"
-#include "env/scenario.hpp"
-#include "env/world_loader.hpp"
-#include "env/yaml_fields.hpp"
+#include "bench/sim/waypoint_path.hpp"
+#include "bench/suite/suite_file.hpp"
+#include "env/core/input_error.hpp"
+#include "env/core/yaml_fields.hpp"
+#include "env/scenario/scenario.hpp"
+#include "env/world/world_loader.hpp"
 #include "planners/planner_registry.hpp"
 #include "tests/unique_temp_path.hpp"
 

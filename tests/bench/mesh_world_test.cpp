@@ -8,9 +8,9 @@
 #include <numbers>
 #include <string>
 
-#include "bench/episode_runner.hpp"
-#include "bench/simulated_world.hpp"
-#include "env/scenario.hpp"
+#include "bench/sim/episode_runner.hpp"
+#include "bench/sim/simulated_world.hpp"
+#include "env/scenario/scenario.hpp"
 #include "planners/scripted_planner.hpp"
 #include "tests/bench/test_scenarios.hpp"
 #include "tests/unique_temp_path.hpp"

@@ -4,8 +4,8 @@
 #include <fstream>
 #include <string>
 
-#include "env/scenario.hpp"
-#include "env/trajectory.hpp"
+#include "env/scenario/scenario.hpp"
+#include "env/trajectory/trajectory.hpp"
 #include "tests/unique_temp_path.hpp"
 
 namespace peacock::bench::testing {

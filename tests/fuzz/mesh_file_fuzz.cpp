@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "env/mesh_file.hpp"
+#include "env/world/mesh_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;

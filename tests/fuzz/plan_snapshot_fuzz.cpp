@@ -13,8 +13,8 @@
 #include <string>
 #include <string_view>
 
-#include "bench/plan_snapshot.hpp"
-#include "env/input_error.hpp"
+#include "bench/sim/plan_snapshot.hpp"
+#include "env/core/input_error.hpp"
 
 namespace {
 

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "env/input_error.hpp"
-#include "env/occupancy_map.hpp"
-#include "env/yaml_fields.hpp"
+#include "env/core/input_error.hpp"
+#include "env/core/yaml_fields.hpp"
+#include "env/map/occupancy_map.hpp"
 #include "planners/planner.hpp"
 #include "planners/planner_registry.hpp"
 #include "tests/planners/common/hand_map.hpp"

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <string>
 
-#include "env/input_error.hpp"
-#include "env/scenario.hpp"
+#include "env/core/input_error.hpp"
+#include "env/scenario/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // loadScenario reads a file (and resolves paths against its folder): one per process.

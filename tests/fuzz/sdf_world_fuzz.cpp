@@ -9,8 +9,8 @@
 #include <fstream>
 #include <string>
 
-#include "env/input_error.hpp"
-#include "env/world_loader.hpp"
+#include "env/core/input_error.hpp"
+#include "env/world/world_loader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::filesystem::path file =

@@ -12,8 +12,8 @@
 #include <fstream>
 #include <string>
 
-#include "bench/suite_file.hpp"
-#include "env/input_error.hpp"
+#include "bench/suite/suite_file.hpp"
+#include "env/core/input_error.hpp"
 
 namespace {
 

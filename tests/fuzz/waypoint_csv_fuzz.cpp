@@ -1,6 +1,6 @@
 // libFuzzer target: the `fly --waypoints` CSV (bench::loadWaypoints, through a temporary file
 // per input), and for an accepted file the path `fly` flies (bench::waypointTrajectory at the
-// default 2 m/s). Built with -DPEACOCK_FUZZ=ON (clang); see README "Bad input and resource
+// default 2 m/s). Built with -DPEACOCK_FUZZ=ON (clang); see docs/bad_input.md "Bad input and resource
 // limits". Any outcome but a finite path or an env::InputError is a finding: a path whose
 // start or end is not finite aborts, so libFuzzer keeps the input.
 #include <unistd.h>
@@ -13,8 +13,8 @@
 #include <fstream>
 #include <string>
 
-#include "bench/waypoint_path.hpp"
-#include "env/input_error.hpp"
+#include "bench/sim/waypoint_path.hpp"
+#include "env/core/input_error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const std::filesystem::path file =

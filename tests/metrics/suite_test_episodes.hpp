@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "metrics/suite_episode.hpp"
+#include "metrics/report/suite_episode.hpp"
 
 namespace peacock::metrics::testing {
 

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "env/trajectory.hpp"
+#include "env/trajectory/trajectory.hpp"
 
 namespace peacock::planners {
 namespace {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
-#include "env/input_error.hpp"
+#include "env/core/input_error.hpp"
 
 namespace peacock::planners {
 namespace {

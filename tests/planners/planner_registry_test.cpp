@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <string>
 
-#include "bench/planner_context.hpp"
-#include "env/input_error.hpp"
-#include "env/scenario.hpp"
+#include "bench/sim/planner_context.hpp"
+#include "env/core/input_error.hpp"
+#include "env/scenario/scenario.hpp"
 #include "planners/frontier/frontier_planner.hpp"
 #include "planners/peacock/peacock_planner.hpp"
 

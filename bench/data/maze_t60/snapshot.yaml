@@ -1,4 +1,4 @@
-# One planning cycle's inputs (bench/plan_snapshot.hpp). Numbers round-trip.
+# One planning cycle's inputs (bench/sim/plan_snapshot.hpp). Numbers round-trip.
 source: "paper_maze, planner peacock, dynamic mode, seed 0, commit 3d93a609f420"
 time_s: 60.938
 position: [-4.391063843258608, -39.88276987229733, 6.285892941201381]

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "env/occupancy_map.hpp"
+#include "env/map/occupancy_map.hpp"
 
 namespace peacock::planners::common::testing {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "env/yaw_policy.hpp"
+#include "env/trajectory/yaw_policy.hpp"
 
 namespace peacock::planners::common {
 namespace {

@@ -7,8 +7,8 @@
 #include <limits>
 #include <string>
 
-#include "env/input_error.hpp"
-#include "env/yaml_fields.hpp"
+#include "env/core/input_error.hpp"
+#include "env/core/yaml_fields.hpp"
 
 namespace peacock::planners {
 namespace {

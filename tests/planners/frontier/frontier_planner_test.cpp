@@ -6,12 +6,12 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "bench/episode_runner.hpp"
-#include "bench/simulated_world.hpp"
-#include "env/input_error.hpp"
-#include "env/scenario.hpp"
-#include "metrics/build_info.hpp"
-#include "metrics/episode_json.hpp"
+#include "bench/sim/episode_runner.hpp"
+#include "bench/sim/simulated_world.hpp"
+#include "env/core/input_error.hpp"
+#include "env/scenario/scenario.hpp"
+#include "metrics/io/build_info.hpp"
+#include "metrics/io/episode_json.hpp"
 #include "planners/common/smooth_path.hpp"
 #include "tests/bench/test_scenarios.hpp"
 #include "tests/planners/frontier/frontier_test_maps.hpp"

@@ -2,7 +2,7 @@
 
 #include <Eigen/Core>
 
-#include "env/occupancy_map.hpp"
+#include "env/map/occupancy_map.hpp"
 #include "tests/planners/common/hand_map.hpp"
 
 // Hand-built maps for the frontier tests, cell by cell by integer cell index (0.5 m cells from

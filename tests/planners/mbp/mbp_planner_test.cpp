@@ -4,11 +4,11 @@
 
 #include <string>
 
-#include "bench/episode_runner.hpp"
-#include "env/input_error.hpp"
-#include "env/scenario.hpp"
-#include "metrics/build_info.hpp"
-#include "metrics/episode_json.hpp"
+#include "bench/sim/episode_runner.hpp"
+#include "env/core/input_error.hpp"
+#include "env/scenario/scenario.hpp"
+#include "metrics/io/build_info.hpp"
+#include "metrics/io/episode_json.hpp"
 #include "planners/common/smooth_path.hpp"
 #include "planners/mbp/braking_check.hpp"
 #include "tests/bench/test_scenarios.hpp"

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "env/input_error.hpp"
+#include "env/core/input_error.hpp"
 
 namespace peacock::planners {
 namespace {

@@ -6,12 +6,12 @@
 
 #include <string>
 
-#include "bench/episode_runner.hpp"
-#include "env/input_error.hpp"
-#include "env/scenario.hpp"
-#include "env/yaw_policy.hpp"
-#include "metrics/build_info.hpp"
-#include "metrics/episode_json.hpp"
+#include "bench/sim/episode_runner.hpp"
+#include "env/core/input_error.hpp"
+#include "env/scenario/scenario.hpp"
+#include "env/trajectory/yaw_policy.hpp"
+#include "metrics/io/build_info.hpp"
+#include "metrics/io/episode_json.hpp"
 #include "planners/common/smooth_path.hpp"
 #include "planners/common/visibility.hpp"
 #include "tests/bench/test_scenarios.hpp"

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the small mesh fixtures of tests/env/mesh_file_test.cpp and friends (and the mesh
+"""Writes the small mesh fixtures of tests/env/world/mesh_file_test.cpp and friends (and the mesh
 fuzz target's seeds). Deterministic; run from anywhere: python3 make_test_meshes.py."""
 import os
 import struct

@@ -1,0 +1,761 @@
+#include "bench/cli/cli.hpp"
+
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/yaml.h>
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <numbers>
+#include <ostream>
+#include <sstream>
+
+#include "bench/sim/episode_files.hpp"
+#include "bench/sim/episode_runner.hpp"
+#include "bench/sim/planner_context.hpp"
+#include "bench/sim/scenario_overrides.hpp"
+#include "bench/sim/simulated_world.hpp"
+#include "bench/sim/waypoint_path.hpp"
+#include "bench/suite/child_process.hpp"
+#include "bench/suite/episode_job.hpp"
+#include "bench/suite/suite.hpp"
+#include "bench/suite/suite_file.hpp"
+#include "bench/suite/suite_folder_lock.hpp"
+#include "bench/suite/suite_report_files.hpp"
+#include "bench/suite/suite_runner.hpp"
+#include "env/core/input_error.hpp"
+#include "env/core/libm_probe.hpp"
+#include "env/core/resource_limits.hpp"
+#include "env/core/yaml_fields.hpp"
+#include "env/scenario/scenario.hpp"
+#include "env/sensors/embree_isa_probe.hpp"
+#include "metrics/io/atomic_file.hpp"
+#include "metrics/io/build_info.hpp"
+#include "metrics/io/host_info.hpp"
+#include "metrics/io/scenario_yaml.hpp"
+#include "metrics/report/claims.hpp"
+#include "metrics/report/episode_table.hpp"
+#include "metrics/report/suite_compare.hpp"
+#include "metrics/report/suite_episode.hpp"
+#include "metrics/report/suite_report.hpp"
+#include "metrics/report/table3_report.hpp"
+#include "metrics/report/world_ranking.hpp"
+#include "planners/planner_registry.hpp"
+#include "planners/scripted_planner.hpp"
+
+namespace peacock::bench {
+namespace {
+
+// Options shared by the episode commands.
+struct EpisodeArgs {
+  std::string scenario;
+  std::vector<std::string> model_paths;
+  std::string mode = "kinematic";
+  std::uint64_t seed = 0;
+  std::string out_dir;
+  // Suite overrides of the scenario's values (NaN: the scenario's own).
+  double time_limit = std::nan("");
+  double start_jitter = std::nan("");
+  double yaw_jitter = std::nan("");
+  double camera_noise = std::nan("");
+};
+
+ScenarioOverrides overridesOf(const EpisodeArgs& args) {
+  ScenarioOverrides o;
+  if (!std::isnan(args.time_limit)) o.time_limit_s = args.time_limit;
+  if (!std::isnan(args.start_jitter)) o.start_jitter_m = args.start_jitter;
+  if (!std::isnan(args.yaw_jitter)) o.yaw_jitter_deg = args.yaw_jitter;
+  if (!std::isnan(args.camera_noise)) o.camera_noise_m = args.camera_noise;
+  o.validate("");
+  return o;
+}
+
+// A number option must be a finite number: "nan" and "inf" would otherwise pass as values
+// (a NaN override even reads as "not given").
+const CLI::Validator kFiniteNumber(
+    [](std::string& text) -> std::string {
+      char* end = nullptr;
+      const double value = std::strtod(text.c_str(), &end);
+      if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value))
+        return "expected a finite number, got '" + text + "'";
+      return "";
+    },
+    "NUMBER");
+
+// A seed is an unsigned 64-bit integer in decimal: no sign, no wrap-around, not empty.
+const CLI::Validator kSeedNumber(
+    [](std::string& text) -> std::string {
+      std::uint64_t value = 0;
+      const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (text.empty() || error != std::errc() || end != text.data() + text.size())
+        return "expected an unsigned 64-bit integer (0 to 18446744073709551615), got '" + text +
+               "'";
+      return "";
+    },
+    "UINT64");
+
+// The input file options must name something before anything is loaded.
+void requirePath(const std::string& path, const std::string& option) {
+  if (path.empty()) throw env::InputError("", 0, option, "expected a file, got an empty path");
+}
+
+// The planner is named on the command line, not in the parameter file: an unknown name is
+// the option's error.
+void requirePlannerName(const std::string& name) {
+  const std::vector<std::string> names = planners::plannerNames();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw env::InputError("", 0, "--planner",
+                        "unknown planner '" + name + "'; known planners: " + known);
+}
+
+void addEpisodeOptions(CLI::App& command, EpisodeArgs& args) {
+  command
+      .add_option("--scenario", args.scenario, "scenario YAML (e.g. env/scenarios/paper_maze.yaml)")
+      ->required();
+  command.add_option("--model-path", args.model_paths,
+                     "extra folder to resolve model:// includes (repeatable; GAZEBO_MODEL_PATH "
+                     "is also searched)");
+  command.add_option("--mode", args.mode, "vehicle model")
+      ->check(CLI::IsMember({"kinematic", "dynamic"}));
+  command.add_option("--seed", args.seed, "episode seed (recorded in every result)")
+      ->check(kSeedNumber);
+  command.add_option("--out", args.out_dir, "output folder for episode.json, CSVs and map.bt")
+      ->required();
+}
+
+// The scenario file with the command line's extra model:// folders.
+env::Scenario loadScenarioWith(const std::string& file,
+                               const std::vector<std::string>& model_paths) {
+  env::Scenario scenario = env::loadScenario(file);
+  for (const std::string& path : model_paths) scenario.model_paths.emplace_back(path);
+  return scenario;
+}
+
+SimulatedWorld prepareWorld(const EpisodeArgs& args) {
+  requirePath(args.scenario, "--scenario");
+  checkEpisodeFolder(args.out_dir, "--out");  // before the episode flies, not after
+  env::Scenario scenario = loadScenarioWith(args.scenario, args.model_paths);
+  overridesOf(args).applyTo(scenario);
+  return loadSimulatedWorld(scenario);
+}
+
+// What ran, resolved, into the record (item of design.md "Results schema").
+void recordResolved(EpisodeOutput& output, const std::string& planner_params,
+                    const SimulatedWorld& world) {
+  output.record.planner_resolved_params = planner_params;
+  output.record.scenario_resolved = metrics::scenarioYaml(world.scenario);
+}
+
+EpisodeOptions episodeOptions(const EpisodeArgs& args) {
+  EpisodeOptions options;
+  options.mode = args.mode == "dynamic" ? env::VehicleMode::dynamic : env::VehicleMode::kinematic;
+  options.seed = args.seed;
+  return options;
+}
+
+void printSummary(const EpisodeOutput& output, const std::string& out_dir, std::ostream& out) {
+  const metrics::EpisodeRecord& r = output.record;
+  char at_reference[96];
+  if (r.reference_time_reached) {
+    std::snprintf(at_reference, sizeof at_reference, "%.1f m^3 at t = %.2f s",
+                  r.mapped_volume_at_reference_time_m3, r.reference_time_s);
+  } else {  // there is no volume at a time the episode did not reach
+    std::snprintf(at_reference, sizeof at_reference, "no volume at t = %.2f s (ended earlier)",
+                  r.reference_time_s);
+  }
+  char line[640];
+  std::snprintf(line, sizeof line,
+                "status: %s (%s) at t = %.2f s, position (%.2f, %.2f, %.2f)\n"
+                "mapped volume: %.1f m^3 in bounds (%.1f unbounded), coverage %.3f, %s\n"
+                "tracking error: rms %.4f m, max %.4f m; cycles %llu, recoveries %llu; "
+                "frames %llu; real-time factor %.1f\n",
+                r.status.c_str(), r.status_detail.c_str(), r.end_time_s, r.end_position.x(),
+                r.end_position.y(), r.end_position.z(), r.table3.mapped_volume_m3,
+                r.mapped_volume_unbounded_m3, r.coverage, at_reference, r.tracking_error_rms_m,
+                r.tracking_error_max_m, static_cast<unsigned long long>(r.cycles),
+                static_cast<unsigned long long>(r.recoveries),
+                static_cast<unsigned long long>(r.frames), output.timing.real_time_factor);
+  out << line << "results: " << out_dir << "\n";
+}
+
+int flyCommand(const EpisodeArgs& args, const std::string& waypoints, double speed,
+               std::ostream& out) {
+  if (!(speed >= env::limits::kMinFlySpeed && speed <= env::limits::kMaxFlySpeed))
+    throw env::InputError("", 0, "--speed", "expected a speed in [0.01, 100] m/s");
+  requirePath(waypoints, "--waypoints");
+  const std::vector<Eigen::Vector3d> points = loadWaypoints(waypoints);
+  const SimulatedWorld world = prepareWorld(args);
+  const env::Trajectory path = waypointTrajectory(points, speed);
+  planners::ScriptedPlanner planner(path);
+  EpisodeOptions options = episodeOptions(args);
+  options.planner_params_yaml = "{waypoints: " + waypoints + "}";
+  EpisodeOutput output = runEpisode(world, planner, options);
+  YAML::Node fly_params;
+  fly_params["waypoints"] = waypoints;
+  fly_params["speed"] = speed;
+  std::string waypoints_file;
+  double cruise_speed = 0.0;
+  env::YamlFields resolved(fly_params, "fly");  // the same resolved form as a planner's
+  resolved.read("waypoints", waypoints_file);
+  resolved.read("speed", cruise_speed);
+  recordResolved(output, resolved.resolvedYaml(), world);
+  writeEpisodeFiles(args.out_dir, output);
+  out << metrics::table3Markdown({{"scripted flight", output.record.table3}});
+  printSummary(output, args.out_dir, out);
+  return 0;
+}
+
+int runCommand(const EpisodeArgs& args, const std::string& planner_name,
+               const std::string& params_file, const std::string& params_text, double snapshot_at,
+               std::ostream& out, std::ostream& err) {
+  if (!std::isfinite(snapshot_at) || (snapshot_at < 0.0 && snapshot_at != -1.0))
+    throw env::InputError("", 0, "--snapshot-at", "expected a finite time >= 0 s");
+  if (!params_file.empty() && !params_text.empty())
+    throw env::InputError("", 0, "--planner-params-yaml",
+                          "give --planner-params or --planner-params-yaml, not both");
+  requirePlannerName(planner_name);
+  const SimulatedWorld world = prepareWorld(args);
+  YAML::Node params_node;
+  if (!params_file.empty()) params_node = env::loadYamlFile(params_file);
+  if (!params_text.empty()) {
+    try {
+      params_node = YAML::Load(params_text);
+    } catch (const YAML::DeepRecursion& e) {
+      throw env::InputError(
+          "", 0, "--planner-params-yaml",
+          "expected YAML nested less deeply: more than " + std::to_string(e.depth()) + " levels");
+    } catch (const YAML::Exception& e) {
+      throw env::InputError("", 0, "--planner-params-yaml",
+                            std::string("expected a YAML mapping: ") + e.what());
+    }
+    env::requireUtf8Scalars(params_node, "--planner-params-yaml");
+  }
+  const std::string params_label = params_file.empty() ? "--planner-params" : params_file;
+  env::YamlFields params(params_node, params_label);
+  const std::unique_ptr<planners::Planner> planner = planners::createPlanner(planner_name, params);
+  {
+    env::YamlFields probe_params(params_node, params_label);
+    checkPlannerSetup(*planners::createPlanner(planner_name, probe_params), world.scenario,
+                      params_label);
+  }
+  EpisodeOptions options = episodeOptions(args);
+  options.planner_params_yaml = params_node ? YAML::Dump(params_node) : "{}";
+  options.snapshot_time = snapshot_at;
+  EpisodeOutput output = runEpisode(world, *planner, options);
+  recordResolved(output, params.resolvedYaml(), world);
+  writeEpisodeFiles(args.out_dir, output);
+  if (snapshot_at >= 0.0 && !output.snapshot) {
+    err << "note: the episode ended before a planning cycle at or after --snapshot-at "
+        << snapshot_at << " s: no snapshot written\n";
+  }
+  out << metrics::table3Markdown(
+      {{planner_name + " (" + args.mode + ", seed " + std::to_string(args.seed) + ")",
+        output.record.table3},
+       metrics::paperPeacockRow(),
+       metrics::paperMbpRow()});
+  printSummary(output, args.out_dir, out);
+  return 0;
+}
+
+// Options of the suite command.
+struct SuiteArgs {
+  std::string scenario;
+  std::vector<std::string> model_paths;
+  std::string planner = "peacock";
+  std::string params_file;
+  std::vector<std::string> modes = {"kinematic", "dynamic"};
+  int seeds = 10;
+  std::uint64_t first_seed = 0;
+  double start_jitter = -1.0;  // m; negative: the scenario's
+  double yaw_jitter = -1.0;    // deg; negative: the scenario's
+  std::string out_dir;
+};
+
+int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
+  if (args.seeds < 1) throw env::InputError("", 0, "--seeds", "expected at least 1 episode");
+  if (args.seeds > env::limits::kMaxSuiteSeeds)
+    throw env::InputError("", 0, "--seeds",
+                          "expected at most " + std::to_string(env::limits::kMaxSuiteSeeds) +
+                              " episodes per mode, got " + std::to_string(args.seeds));
+  requirePath(args.scenario, "--scenario");
+  requirePlannerName(args.planner);
+  checkEpisodeFolder(args.out_dir, "--out");
+  if (args.modes.empty() ||
+      std::any_of(args.modes.begin(), args.modes.end(),
+                  [](const std::string& m) { return m != "kinematic" && m != "dynamic"; })) {
+    std::string given;
+    for (std::size_t i = 0; i < args.modes.size(); ++i) given += (i ? "," : "") + args.modes[i];
+    throw env::InputError("", 0, "--modes",
+                          "expected kinematic, dynamic or kinematic,dynamic, got '" + given + "'");
+  }
+  if (!std::isfinite(args.start_jitter) || (args.start_jitter < 0.0 && args.start_jitter != -1.0))
+    throw env::InputError("", 0, "--start-jitter", "expected a finite distance >= 0 m");
+  if ((args.yaw_jitter < 0.0 && args.yaw_jitter != -1.0) || args.yaw_jitter > 180.0)
+    throw env::InputError("", 0, "--yaw-jitter", "expected an angle in [0, 180] degrees");
+  env::Scenario scenario = loadScenarioWith(args.scenario, args.model_paths);
+  if (args.start_jitter >= 0.0) scenario.start_jitter_position = args.start_jitter;
+  if (args.yaw_jitter >= 0.0)
+    scenario.start_jitter_yaw = args.yaw_jitter * std::numbers::pi / 180.0;
+  const SimulatedWorld world = loadSimulatedWorld(scenario);
+
+  YAML::Node params_node;
+  if (!args.params_file.empty()) params_node = env::loadYamlFile(args.params_file);
+  const std::string params_label = args.params_file.empty() ? "--planner-params" : args.params_file;
+  SuiteSpec spec;
+  for (const std::string& mode : args.modes) {
+    const env::VehicleMode m =
+        mode == "dynamic" ? env::VehicleMode::dynamic : env::VehicleMode::kinematic;
+    if (std::find(spec.modes.begin(), spec.modes.end(), m) != spec.modes.end())
+      throw env::InputError("", 0, "--modes", "mode '" + mode + "' is listed twice");
+    spec.modes.push_back(m);
+  }
+  // The last seed must not wrap past 2^64 - 1 back to 0 (issue 27).
+  if (args.seeds > 0 && args.first_seed > std::numeric_limits<std::uint64_t>::max() -
+                                              static_cast<std::uint64_t>(args.seeds - 1))
+    throw env::InputError("", 0, "--first-seed",
+                          "expected --first-seed + --seeds - 1 <= 18446744073709551615, got " +
+                              std::to_string(args.first_seed) + " + " + std::to_string(args.seeds) +
+                              " - 1");
+  for (int i = 0; i < args.seeds; ++i)
+    spec.seeds.push_back(args.first_seed + static_cast<std::uint64_t>(i));
+  // runSuite makes one planner and sets it up before any flight: bad parameters fail there.
+  spec.make_planner = [&] {
+    env::YamlFields fields(params_node, params_label);
+    return planners::createPlanner(args.planner, fields);
+  };
+  spec.planner_params_yaml = params_node ? YAML::Dump(params_node) : "{}";
+  spec.planner_params_label = params_label;
+  if (scenario.start_jitter_position == 0.0 && scenario.start_jitter_yaw == 0.0 &&
+      scenario.camera.noise_stddev == 0.0) {
+    err << "note: start jitter and camera noise are 0, so a deterministic planner flies the same "
+           "episode for every seed (set --start-jitter / --yaw-jitter)\n";
+  }
+  const auto records = runSuite(world, spec, args.out_dir);
+  out << metrics::suiteMarkdown(records) << "results: " << args.out_dir << "\n";
+  return 0;
+}
+
+// A mistyped --episode-exe made every episode a recorded process_failed that a rerun then
+// skipped as complete: it is refused before anything runs.
+void requireEpisodeExecutable(const std::string& exe) {
+  if (exe.empty() || !findExecutable(exe).empty()) return;
+  throw env::InputError(
+      "", 0, "--episode-exe",
+      "expected an executable file (a path, or a program on PATH), got '" + exe + "'");
+}
+
+// Options of the suite's subcommands.
+struct SuiteFileArgs {
+  std::string file;
+  std::string out_dir;
+  int jobs = 1;
+  bool overwrite = false;
+  bool plots = false;
+  bool large = false;  // --large: more than kLargeSuiteEpisodes episodes
+  std::string episode_exe;
+};
+
+SuiteRunOptions suiteRunOptions(const SuiteFileArgs& args) {
+  if (args.jobs < 1) throw env::InputError("", 0, "-j", "expected at least 1 job");
+  SuiteRunOptions options;
+  options.out = args.out_dir;
+  options.jobs = args.jobs;
+  options.overwrite = args.overwrite;
+  options.episode_executable = args.episode_exe;
+  requireEpisodeExecutable(args.episode_exe);
+  return options;
+}
+
+int suiteRunCommand(const SuiteFileArgs& args, std::ostream& out, std::ostream& err) {
+  const SuiteRunOptions options = suiteRunOptions(args);
+  const SuiteFile suite = loadSuiteFile(args.file);
+  requireSizeAllowed(suite, args.large);
+  checkSuite(suite, &err);
+  const SuiteFolderLock lock(options.out, "suite run " + args.file, true);
+  prepareSuiteDir(suite, options);
+  const SuiteRunSummary summary = runSuiteProcesses(suite, options, err);
+  if (summary.interrupted) {
+    err << "suite: interrupted; rerun the same command to resume\n";
+    return 130;
+  }
+  writeSuiteReport(options.out, args.plots, out, err);
+  out << "suite " << suite.name << ": " << summary.total << " episodes, " << summary.skipped
+      << " already complete, " << summary.ran << " run, " << summary.failed << " failed\n";
+  return 0;
+}
+
+int suitePlanCommand(const SuiteFileArgs& args, std::ostream& out, std::ostream& err) {
+  const SuiteRunOptions options = suiteRunOptions(args);
+  const SuiteFile suite = loadSuiteFile(args.file);
+  requireSizeAllowed(suite, args.large);
+  checkSuite(suite, &err);
+  const SuiteFolderLock lock(options.out, "suite plan " + args.file, true);
+  prepareSuiteDir(suite, options);
+  for (const std::string& line : planLines(suite, options)) out << line << "\n";
+  return 0;
+}
+
+// The value after option in a `run` argument list ("" when absent).
+std::string argumentAfter(const std::vector<std::string>& args, const std::string& option) {
+  for (std::size_t i = 0; i + 1 < args.size(); ++i)
+    if (args[i] == option) return args[i + 1];
+  return "";
+}
+
+int suiteEpisodeCommand(EpisodeJob job, std::ostream& err) {
+  requireEpisodeExecutable(job.executable);
+  job.meta.planner = argumentAfter(job.run_args, "--planner");
+  job.meta.mode = argumentAfter(job.run_args, "--mode");
+  const std::string seed = argumentAfter(job.run_args, "--seed");
+  if (job.meta.planner.empty() || job.meta.mode.empty() || seed.empty() ||
+      seed.find_first_not_of("0123456789") != std::string::npos)
+    throw env::InputError("", 0, "suite episode",
+                          "expected run arguments with --planner, --mode and --seed after --");
+  job.meta.seed = std::stoull(seed);
+  if (job.wall_limit_s < 0.0 || !std::isfinite(job.wall_limit_s))
+    throw env::InputError("", 0, "--wall-limit", "expected a finite number of seconds >= 0");
+  // Idempotent: a complete folder of the same spec is not run again (resumable under GNU
+  // parallel or a resubmitted Slurm array too).
+  if (metrics::completedSpecHash(job.out) == job.meta.spec_hash) {
+    err << "episode " << job.out.filename().string() << ": already complete, skipped\n";
+    return 0;
+  }
+  const std::string status = runEpisodeJob(job);
+  if (status == "ok") return 0;
+  err << "episode " << job.out.filename().string() << ": " << status << "\n";
+  return 1;
+}
+
+// Every episode of dir, or InputError when the folder has none or one fails to read (a
+// baseline or a comparison must never pass silently over a broken folder).
+std::vector<metrics::SuiteEpisode> allEpisodes(const std::string& dir) {
+  std::vector<std::string> problems;
+  auto episodes =
+      metrics::readSuiteEpisodes(std::filesystem::path(dir) / "episodes", false, problems);
+  if (!problems.empty()) throw env::InputError(dir, 0, "episodes", problems.front());
+  if (episodes.empty()) throw env::InputError(dir, 0, "episodes", "no episode folders");
+  return episodes;
+}
+
+int suiteBaselineCommand(const std::string& dir, const std::string& file, std::ostream& out) {
+  const auto episodes = allEpisodes(dir);
+  metrics::writeFileAtomically(file, metrics::baselineJson(episodes, metrics::currentBuildInfo()));
+  out << "baseline: " << file << " (" << episodes.size() << " episodes)\n";
+  return 0;
+}
+
+int suiteCompareCommand(const std::string& dir, const std::string& file, bool exact,
+                        std::ostream& out) {
+  const metrics::BaselineComparison c = metrics::compareToBaseline(allEpisodes(dir), file, exact);
+  out << c.report;
+  return c.regressions == 0 ? 0 : 1;
+}
+
+// The host record, and with `probe` the hashes scripts/host_emulation.sh checks.
+int hostCommand(bool probe, std::ostream& out) {
+  const metrics::HostInfo host = metrics::currentHostInfo();
+  out << "cpu_model: " << host.cpu_model << "\nisa_level: " << host.isa_level
+      << "\nembree_isa: " << host.embree_isa << "\nglibc_tunables: " << host.glibc_tunables
+      << "\nlibm: " << host.libm << "\n";
+  if (!probe) return 0;
+  out << "embree_native_hash: " << env::embreeNativeHitHash()
+      << "\nembree_exact_hash: " << env::exactSceneHitHash()
+      << "\nlibm_glibc_hash: " << env::libmProbeHash(env::LibmSource::glibc)
+      << "\nlibm_process_hash: " << env::libmProbeHash(env::LibmSource::process) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  CLI::App app{"peacock-bench: a deterministic benchmark harness for UAV exploration planners"};
+  app.require_subcommand(1);
+  app.option_defaults()->always_capture_default();  // --help shows each option's default
+
+  EpisodeArgs fly_args;
+  std::string waypoints;
+  double speed = 2.0;
+  CLI::App* fly = app.add_subcommand("fly", "fly a scripted waypoint path with the camera on");
+  addEpisodeOptions(*fly, fly_args);
+  fly->add_option("--waypoints", waypoints, "CSV of x,y,z waypoints")->required();
+  fly->add_option("--speed", speed, "cruise speed along the path, m/s")->check(kFiniteNumber);
+
+  EpisodeArgs run_args;
+  std::string planner_name = "peacock";
+  std::string params_file;
+  CLI::App* run = app.add_subcommand("run", "run one exploration episode");
+  addEpisodeOptions(*run, run_args);
+  run->add_option("--planner", planner_name, "planner name");
+  run->add_option("--planner-params", params_file, "planner parameter YAML");
+  std::string params_text;
+  run->add_option("--planner-params-yaml", params_text,
+                  "planner parameters as inline YAML (e.g. '{speed: 3}'; what suites pass)");
+  run->add_option("--time-limit", run_args.time_limit, "override the scenario's time_limit (s)")
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
+  run->add_option("--start-jitter", run_args.start_jitter,
+                  "override start.jitter_position: start x, y uniform in +-this many m")
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
+  run->add_option("--yaw-jitter", run_args.yaw_jitter,
+                  "override start.jitter_yaw_deg: start yaw uniform in +-this many degrees")
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
+  run->add_option("--camera-noise", run_args.camera_noise,
+                  "override camera.noise_stddev: depth noise standard deviation (m)")
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
+  double snapshot_at = -1.0;
+  run->add_option("--snapshot-at", snapshot_at,
+                  "also save the first planning cycle at or after this episode time (s) as "
+                  "snapshot.yaml + snapshot.ot, for benchmarks")
+      ->check(kFiniteNumber)
+      ->default_str("never");
+
+  SuiteArgs suite_args;
+  CLI::App* suite = app.add_subcommand(
+      "suite",
+      "comparison suites: suite run / plan / report (docs/suites.md); without a "
+      "subcommand, "
+      "the older in-process form: one planner over seeds and modes (--scenario ... --out)");
+  suite->require_subcommand(0, 1);
+  suite->add_option("--scenario", suite_args.scenario,
+                    "(older form) scenario YAML (e.g. env/scenarios/paper_maze.yaml)");
+  suite->add_option("--model-path", suite_args.model_paths,
+                    "extra folder to resolve model:// includes (repeatable)");
+  suite->add_option("--planner", suite_args.planner, "planner name");
+  suite->add_option("--planner-params", suite_args.params_file, "planner parameter YAML");
+  std::string suite_modes;
+  // One comma-separated word, split here: with CLI11's delimiter an empty item ("--modes ,")
+  // took the next option as a mode.
+  suite->add_option("--modes", suite_modes,
+                    "vehicle models, comma-separated: kinematic,dynamic (the default)");
+  suite->add_option("--seeds", suite_args.seeds, "number of episodes per mode (default 10)");
+  suite->add_option("--first-seed", suite_args.first_seed, "seed of the first episode")
+      ->check(kSeedNumber);
+  suite
+      ->add_option("--start-jitter", suite_args.start_jitter,
+                   "start x, y uniform in +-this many m (default: the scenario's)")
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
+  suite
+      ->add_option("--yaw-jitter", suite_args.yaw_jitter,
+                   "start yaw uniform in +-this many degrees (default: the scenario's)")
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
+  suite->add_option("--out", suite_args.out_dir, "(older form) output folder");
+
+  SuiteFileArgs suite_run_args;
+  CLI::App* suite_run = suite->add_subcommand(
+      "run", "run every episode of a suite file as its own process, resumable; then report");
+  suite_run->add_option("file", suite_run_args.file, "suite YAML (e.g. bench/suites/paper.yaml)")
+      ->required();
+  suite_run->add_option("--out", suite_run_args.out_dir, "results folder")->required();
+  suite_run->add_option("-j,--jobs", suite_run_args.jobs, "episode processes at once (default 1)");
+  suite_run->add_flag(
+      "--overwrite", suite_run_args.overwrite,
+      "remove a suite's own files (marker, episodes, report) from an --out folder of "
+      "another suite; other files stay");
+  suite_run->add_flag("--plots", suite_run_args.plots, "also draw the plots (python3-matplotlib)");
+  suite_run->add_flag("--large", suite_run_args.large, "allow a suite of more than 10000 episodes");
+  suite_run->add_option(
+      "--episode-exe", suite_run_args.episode_exe,
+      "run each episode as '<this> run ...' instead of peacock-bench (a wrapper)");
+
+  SuiteFileArgs suite_plan_args;
+  CLI::App* suite_plan = suite->add_subcommand(
+      "plan", "print one self-contained episode command per line (GNU parallel, Slurm arrays)");
+  suite_plan->add_option("file", suite_plan_args.file, "suite YAML")->required();
+  suite_plan->add_option("--out", suite_plan_args.out_dir, "results folder")->required();
+  suite_plan->add_flag("--overwrite", suite_plan_args.overwrite,
+                       "remove a suite's own files (marker, episodes, report) from an --out "
+                       "folder of another suite; other files stay");
+  suite_plan->add_flag("--large", suite_plan_args.large,
+                       "allow a suite of more than 10000 episodes");
+  suite_plan->add_option("--episode-exe", suite_plan_args.episode_exe,
+                         "run each episode as '<this> run ...' instead of peacock-bench");
+
+  std::string report_dir;
+  bool report_plots = false;
+  CLI::App* suite_report = suite->add_subcommand(
+      "report", "merge the episode folders of DIR into tables, OMPL logs (and plots)");
+  suite_report->add_option("dir", report_dir, "results folder")->required();
+  suite_report->add_flag("--plots", report_plots, "also draw the plots (python3-matplotlib)");
+
+  std::string baseline_dir, baseline_file;
+  CLI::App* suite_baseline = suite->add_subcommand(
+      "baseline", "write the regression baseline (status and metrics per episode) of DIR");
+  suite_baseline->add_option("dir", baseline_dir, "results folder")->required();
+  suite_baseline->add_option("--out", baseline_file, "baseline JSON to write")->required();
+  std::string compare_dir, compare_file;
+  CLI::App* suite_compare = suite->add_subcommand(
+      "compare", "compare DIR with a baseline: exit 1 on a regression, 2 on bad input");
+  suite_compare->add_option("dir", compare_dir, "results folder")->required();
+  suite_compare->add_option("baseline", compare_file, "baseline JSON")->required();
+  bool compare_exact = false;
+  suite_compare->add_flag("--exact", compare_exact,
+                          "every difference is a regression: any metric, any map hash");
+
+  std::string claims_file, claims_out;
+  CLI::App* claims = app.add_subcommand(
+      "claims", "re-test every claim of a claims file on committed results (results/claims.md)");
+  claims->add_option("file", claims_file, "claims file (results/claims.yaml)")->required();
+  claims->add_option("--out", claims_out, "Markdown file to write")->required();
+
+  std::vector<std::string> rank_dirs;
+  std::string rank_labels, rank_out;
+  CLI::App* rank = app.add_subcommand(
+      "rank", "rank planners per world and across worlds from results folders' episodes.csv");
+  rank->add_option("dirs", rank_dirs, "results folders (each with episodes.csv)")->required();
+  rank->add_option("--labels", rank_labels,
+                   "planner labels to rank, comma-separated (default: all)");
+  rank->add_option("--out", rank_out, "Markdown file to write")->required();
+
+  CLI::App* planners_list = app.add_subcommand(
+      "planners", "list every planner with each parameter and its default (as a run records it)");
+
+  bool host_probe = false;
+  CLI::App* host = app.add_subcommand(
+      "host", "print this host's record (CPU, x86-64 level, Embree ISA, libm) as results keep it");
+  host->add_flag("--probe", host_probe,
+                 "also print the ISA probe hashes (scripts/host_emulation.sh reads them)");
+
+  EpisodeJob episode_job;
+  std::string episode_out;
+  CLI::App* suite_episode = suite->add_subcommand(
+      "episode", "run one suite episode as a supervised child (what suite plan prints)");
+  suite_episode->add_option("--out", episode_out, "the episode's folder")->required();
+  suite_episode->add_option("--suite", episode_job.meta.suite, "suite name")->required();
+  suite_episode->add_option("--spec-hash", episode_job.meta.spec_hash, "spec hash")->required();
+  suite_episode->add_option("--scenario-name", episode_job.meta.scenario, "scenario name")
+      ->required();
+  suite_episode->add_option("--label", episode_job.meta.label, "planner label")->required();
+  suite_episode->add_option("--variant", episode_job.meta.variant, "parameter grid point");
+  suite_episode->add_option("--wall-limit", episode_job.wall_limit_s,
+                            "kill the episode after this many wall-clock seconds (0: never)");
+  suite_episode->add_option("--episode-exe", episode_job.executable,
+                            "run '<this> run ...' instead of peacock-bench run");
+  suite_episode->add_option("run_args", episode_job.run_args, "peacock-bench run arguments")
+      ->required();
+
+  // --version: the build an episode.json would record (commit, compiler, libraries).
+  if (args.size() == 1 && args.front() == "--version") {
+    const metrics::BuildInfo build = metrics::currentBuildInfo();
+    out << "peacock-bench " << build.git_commit << " (" << build.compiler << ", "
+        << build.build_type << "; " << build.libraries << ")\n";
+    return 0;
+  }
+  // CLI11 reads an unknown first word as an extra argument ("A subcommand is required").
+  if (!args.empty() && !args.front().starts_with("-") && args.front() != "fly" &&
+      args.front() != "run" && args.front() != "suite" && args.front() != "host" &&
+      args.front() != "claims" && args.front() != "rank" && args.front() != "planners") {
+    err << "peacock-bench: unknown command '" << args.front()
+        << "' (expected fly, run, suite, claims, rank, planners or host; see --help)\n";
+    return env::kBadInputExitStatus;
+  }
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    out << app.help();
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) {
+      out << app.help();
+      return 0;
+    }
+    err << "peacock-bench: " << e.what() << "\n";
+    return env::kBadInputExitStatus;
+  }
+  try {
+    if (*fly) return flyCommand(fly_args, waypoints, speed, out);
+    if (*suite_run) return suiteRunCommand(suite_run_args, out, err);
+    if (*suite_plan) return suitePlanCommand(suite_plan_args, out, err);
+    if (*suite_report) {
+      const SuiteFolderLock lock(report_dir, "suite report", false);
+      writeSuiteReport(report_dir, report_plots, out, err);
+      return 0;
+    }
+    if (*suite_baseline) return suiteBaselineCommand(baseline_dir, baseline_file, out);
+    if (*suite_compare) return suiteCompareCommand(compare_dir, compare_file, compare_exact, out);
+    if (*host) return hostCommand(host_probe, out);
+    if (*planners_list) {
+      // The defaults as the readers resolve them: the same declaration a run records.
+      for (const std::string& name : planners::plannerNames()) {
+        env::YamlFields fields(YAML::Node(YAML::NodeType::Map), "defaults");
+        planners::createPlanner(name, fields);
+        out << name << ":\n";
+        std::istringstream lines(fields.resolvedYaml());
+        for (std::string line; std::getline(lines, line);) out << "  " << line << "\n";
+      }
+      out << "(bounds: docs/bad_input.md \"Limits\"; meanings: docs/planners/)\n";
+      return 0;
+    }
+    if (*rank) {
+      std::vector<metrics::EpisodeRow> rows;
+      for (const std::string& dir : rank_dirs) {
+        const std::vector<metrics::EpisodeRow> more =
+            metrics::readEpisodeTableCsv(std::filesystem::path(dir) / "episodes.csv");
+        rows.insert(rows.end(), more.begin(), more.end());
+      }
+      std::vector<std::string> labels;
+      std::stringstream items(rank_labels);
+      for (std::string item; std::getline(items, item, ',');)
+        if (!item.empty()) labels.push_back(item);
+      const metrics::WorldRanking ranking = metrics::rankWorlds(rows, labels);
+      if (ranking.cells.empty())
+        throw env::InputError(rank_dirs.front(), 0, "--labels",
+                              "expected a world where two of the labels flew, found none");
+      std::string command = "peacock-bench rank";
+      for (const std::string& d : rank_dirs) command += " " + d;
+      if (!rank_labels.empty()) command += " --labels " + rank_labels;
+      command += " --out " + rank_out;
+      metrics::writeFileAtomically(
+          rank_out, "# Planners ranked per world and across worlds\n\nMade by `" + command +
+                        "`.\n\n" + metrics::worldRankingMarkdown(ranking, rank_dirs));
+      out << "rank: " << ranking.planners.size() << " planners over " << ranking.cells.size()
+          << " cells -> " << rank_out << "\n";
+      return 0;
+    }
+    if (*claims) {
+      const std::vector<metrics::Claim> spec = metrics::readClaimsFile(claims_file);
+      const std::vector<metrics::ClaimRow> rows = metrics::evaluateClaims(spec);
+      metrics::writeFileAtomically(claims_out, metrics::claimsMarkdown(spec, rows, claims_file));
+      out << "claims: " << spec.size() << " claims, " << rows.size() << " rows -> " << claims_out
+          << "\n";
+      return 0;
+    }
+    if (*suite_episode) {
+      episode_job.out = episode_out;
+      return suiteEpisodeCommand(episode_job, err);
+    }
+    if (*suite) {
+      if (suite->count("--modes") > 0) {
+        suite_args.modes.clear();
+        std::stringstream items(suite_modes);
+        for (std::string item; std::getline(items, item, ',');) suite_args.modes.push_back(item);
+        if (suite_modes.empty() || suite_modes.back() == ',') suite_args.modes.push_back("");
+      }
+      if (suite_args.scenario.empty() || suite_args.out_dir.empty())
+        throw env::InputError("", 0, "suite",
+                              "expected a subcommand (run, plan, report) or --scenario and --out");
+      return suiteCommand(suite_args, out, err);
+    }
+    return runCommand(run_args, planner_name, params_file, params_text, snapshot_at, out, err);
+  } catch (const env::InputError& e) {
+    err << "peacock-bench: bad input: " << e.what() << "\n";
+    return env::kBadInputExitStatus;
+  } catch (const std::exception& e) {
+    err << "peacock-bench: error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace peacock::bench

@@ -1,0 +1,2 @@
+// Refused: metrics/ is below bench/ and cannot include the episode core.
+#include "bench/sim/episode_runner.hpp"

@@ -1,0 +1,2 @@
+// Refused: a planner cannot read the ground truth.
+#include "env/world/world.hpp"

@@ -9,6 +9,7 @@
 #include "env/core/input_error.hpp"
 #include "env/core/resource_limits.hpp"
 #include "env/core/yaml_fields.hpp"
+#include "env/scenario/scenario_keys.hpp"
 #include "env/trajectory/takeoff.hpp"
 
 namespace peacock::env {
@@ -50,74 +51,57 @@ void validateAt(YamlFields& section, const std::string& prefix, Validate&& valid
   }
 }
 
-void readMap(YamlFields& fields, MapParams& map) {
-  fields.read("resolution", map.resolution);
-  fields.read("prob_hit", map.prob_hit);
-  fields.read("prob_miss", map.prob_miss);
-  fields.read("clamping_min", map.clamping_min);
-  fields.read("clamping_max", map.clamping_max);
-  fields.read("occupancy_threshold", map.occupancy_threshold);
-  fields.read("max_range", map.max_range);
-  fields.read("surface_offset", map.surface_offset);
-  std::string range_model = toString(map.range_model);
-  fields.read("range_model", range_model);
-  if (range_model == "euclidean") {
-    map.range_model = RangeModel::euclidean;
-  } else if (range_model == "depth") {
-    map.range_model = RangeModel::depth;
-  } else {
-    fields.fail("range_model", "expected euclidean or depth, got '" + range_model + "'");
+// Reads one section's keys (scenario_keys.hpp) into its struct; a key left out keeps the
+// default. Degrees read the default back from radians, as the file would spell it.
+struct KeyReader {
+  YamlFields& fields;
+  double degrees = 0.0;  // the last Degrees key as read, for its range message
+
+  template <typename T>
+  void operator()(const char* key, T& value) {
+    fields.read(key, value);
   }
+  void operator()(const char* key, Degrees member) {
+    degrees = member.radians / kDegToRad;
+    fields.read(key, degrees);
+    member.radians = degrees * kDegToRad;
+  }
+  void operator()(const char* key, RangeModel& model) {
+    std::string text = toString(model);
+    fields.read(key, text);
+    if (text == "euclidean") {
+      model = RangeModel::euclidean;
+    } else if (text == "depth") {
+      model = RangeModel::depth;
+    } else {
+      fields.fail(key, "expected euclidean or depth, got '" + text + "'");
+    }
+  }
+};
+
+void readMap(YamlFields& fields, MapParams& map) {
+  mapKeys(map, KeyReader{fields});
   fields.finish();
   validateAt(fields, "map", [&] { map.validate(); });
 }
 
 void readCamera(YamlFields& fields, DepthCameraParams& camera) {
-  fields.read("width", camera.width);
-  fields.read("height", camera.height);
-  fields.read("hfov_deg", camera.hfov_deg);
-  fields.read("vfov_deg", camera.vfov_deg);
-  fields.read("min_range", camera.min_range);
-  fields.read("max_range", camera.max_range);
-  fields.read("rate_hz", camera.rate_hz);
-  fields.read("pixel_stride", camera.pixel_stride);
-  fields.read("noise_stddev", camera.noise_stddev);
-  fields.read("free_ray_margin", camera.free_ray_margin);
-  fields.read("mount_translation", camera.mount_translation);
+  cameraKeys(camera, KeyReader{fields});
   fields.finish();
   validateAt(fields, "camera", [&] { camera.validate(); });
 }
 
 void readLidar(YamlFields& fields, LidarParams& lidar) {
-  fields.read("beams", lidar.beams);
-  fields.read("min_elevation_deg", lidar.min_elevation_deg);
-  fields.read("max_elevation_deg", lidar.max_elevation_deg);
-  fields.read("azimuth_step_deg", lidar.azimuth_step_deg);
-  fields.read("min_range", lidar.min_range);
-  fields.read("max_range", lidar.max_range);
-  fields.read("rate_hz", lidar.rate_hz);
-  fields.read("free_ray_margin", lidar.free_ray_margin);
-  fields.read("mount_translation", lidar.mount_translation);
+  lidarKeys(lidar, KeyReader{fields});
   fields.finish();
   validateAt(fields, "lidar", [&] { lidar.validate(); });
 }
 
 void readVehicle(YamlFields& fields, Scenario& s) {
-  fields.read("radius", s.vehicle_radius);
-  fields.read("max_speed", s.max_speed);
-  fields.read("max_acceleration", s.max_acceleration);
-  double max_yaw_rate_deg = s.yaw.max_yaw_rate / kDegToRad;
-  fields.read("max_yaw_rate_deg", max_yaw_rate_deg);
-  s.yaw.max_yaw_rate = max_yaw_rate_deg * kDegToRad;
-  QuadrotorParams& q = s.quadrotor;
-  fields.read("mass", q.mass);
-  fields.read("inertia", q.inertia);
-  fields.read("gravity", q.gravity);
-  fields.read("min_thrust", q.min_thrust);
-  fields.read("max_thrust", q.max_thrust);
-  fields.read("max_torque", q.max_torque);
-  fields.read("motor_time_constant", q.motor_time_constant);
-  fields.read("physics_step", q.physics_step);
+  KeyReader reader{fields};
+  vehicleKeys(s, reader);
+  const double max_yaw_rate_deg = reader.degrees;
+  const QuadrotorParams& q = s.quadrotor;
   fields.finish();
   // Finite but absurd values are refused too (issue 27: max_speed 1e308 flew an episode).
   if (!(s.vehicle_radius > 0.0 && s.vehicle_radius <= limits::kMaxVehicleRadius))
@@ -138,11 +122,7 @@ void readVehicle(YamlFields& fields, Scenario& s) {
 
 void readController(YamlFields& fields, Scenario& s) {
   ControllerGains& g = s.controller;
-  fields.read("kx", g.kx);
-  fields.read("kv", g.kv);
-  fields.read("kR", g.kR);
-  fields.read("kOmega", g.kOmega);
-  fields.read("max_yaw_error", g.max_yaw_error);
+  controllerKeys(g, KeyReader{fields});
   fields.finish();
   validateAt(fields, "controller", [&] {
     const std::vector<InputError> gain_problems = g.problems();

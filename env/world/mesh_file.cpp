@@ -35,9 +35,10 @@ std::string number(double v) {
 }
 
 Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
+  // assimp's matrices are float (ai_real); each entry widens exactly to double.
   Eigen::Matrix4d out;
-  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
-      m.d4;
+  for (unsigned row = 0; row < 4; ++row)
+    for (unsigned col = 0; col < 4; ++col) out(row, col) = static_cast<double>(m[row][col]);
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <numbers>
 
+#include "env/scenario/scenario_keys.hpp"
 #include "metrics/io/json_writer.hpp"
 #include "metrics/io/number_format.hpp"
 
@@ -9,6 +10,7 @@ namespace peacock::metrics {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 // Block YAML with two-space nesting; numbers shortest round-trip, strings JSON-quoted (valid
 // YAML flow scalars).
@@ -58,9 +60,30 @@ class YamlText {
   int depth_ = 0;
 };
 
+// Writes one section's keys (env/scenario/scenario_keys.hpp), the list the reader reads.
+struct KeyWriter {
+  YamlText& y;
+  template <typename T>
+  void operator()(const char* key, const T& value) {
+    y.add(key, value);
+  }
+  void operator()(const char* key, env::Degrees member) { y.add(key, member.radians / kDegToRad); }
+  void operator()(const char* key, env::RangeModel model) {
+    y.add(key, std::string(env::toString(model)));
+  }
+};
+
+template <typename Keys>
+void section(YamlText& y, const char* name, Keys&& keys) {
+  y.section(name);
+  keys(KeyWriter{y});
+  y.end();
+}
+
 }  // namespace
 
-std::string scenarioYaml(const env::Scenario& s) {
+std::string scenarioYaml(const env::Scenario& resolved) {
+  env::Scenario s = resolved;  // the key lists take their struct by reference
   YamlText y;
   y.add("name", s.name);
   y.add("world", s.world_file.string());
@@ -95,49 +118,12 @@ std::string scenarioYaml(const env::Scenario& s) {
     y.end();
   }
   y.end();
-  y.section("vehicle");
-  y.add("radius", s.vehicle_radius);
-  y.add("max_speed", s.max_speed);
-  y.add("max_acceleration", s.max_acceleration);
-  y.add("max_yaw_rate_deg", s.yaw.max_yaw_rate * kRadToDeg);
-  y.add("mass", s.quadrotor.mass);
-  y.add("inertia", s.quadrotor.inertia);
-  y.add("gravity", s.quadrotor.gravity);
-  y.add("min_thrust", s.quadrotor.min_thrust);
-  y.add("max_thrust", s.quadrotor.max_thrust);
-  y.add("max_torque", s.quadrotor.max_torque);
-  y.add("motor_time_constant", s.quadrotor.motor_time_constant);
-  y.add("physics_step", s.quadrotor.physics_step);
-  y.end();
-  y.section("controller");
-  y.add("kx", s.controller.kx);
-  y.add("kv", s.controller.kv);
-  y.add("kR", s.controller.kR);
-  y.add("kOmega", s.controller.kOmega);
-  y.end();
-  y.section("camera");
-  y.add("width", s.camera.width);
-  y.add("height", s.camera.height);
-  y.add("hfov_deg", s.camera.hfov_deg);
-  y.add("vfov_deg", s.camera.vfov_deg);
-  y.add("min_range", s.camera.min_range);
-  y.add("max_range", s.camera.max_range);
-  y.add("rate_hz", s.camera.rate_hz);
-  y.add("pixel_stride", s.camera.pixel_stride);
-  y.add("noise_stddev", s.camera.noise_stddev);
-  y.add("free_ray_margin", s.camera.free_ray_margin);
-  y.add("mount_translation", s.camera.mount_translation);
-  y.end();
-  y.section("map");
-  y.add("resolution", s.map.resolution);
-  y.add("prob_hit", s.map.prob_hit);
-  y.add("prob_miss", s.map.prob_miss);
-  y.add("clamping_min", s.map.clamping_min);
-  y.add("clamping_max", s.map.clamping_max);
-  y.add("occupancy_threshold", s.map.occupancy_threshold);
-  y.add("max_range", s.map.max_range);
-  y.add("range_model", std::string(env::toString(s.map.range_model)));
-  y.end();
+  section(y, "vehicle", [&](auto&& key) { env::vehicleKeys(s, key); });
+  section(y, "controller", [&](auto&& key) { env::controllerKeys(s.controller, key); });
+  y.add("sensor", std::string(env::toString(s.sensor)));
+  section(y, "camera", [&](auto&& key) { env::cameraKeys(s.camera, key); });
+  section(y, "lidar", [&](auto&& key) { env::lidarKeys(s.lidar, key); });
+  section(y, "map", [&](auto&& key) { env::mapKeys(s.map, key); });
   return y.text();
 }
 

@@ -12,6 +12,14 @@ endif()
 option(PEACOCK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(PEACOCK_WERROR "Treat warnings as errors" ON)
 option(PEACOCK_FUZZ "Build the libFuzzer targets of tests/fuzz (clang, with ASan + UBSan)" OFF)
+option(PEACOCK_CCACHE "Compile through ccache when it is installed" ON)
+
+# ccache returns the object a compiler would write for the same preprocessed source and flags,
+# so results are unchanged; scripts/test.sh sets CCACHE_BASEDIR so clones in other folders share.
+find_program(PEACOCK_CCACHE_PROGRAM ccache)
+if(PEACOCK_CCACHE AND PEACOCK_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${PEACOCK_CCACHE_PROGRAM})
+endif()
 
 # Every dependency is a Debian 12 package (scripts/install_deps.sh installs exactly these).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -35,9 +43,12 @@ find_path(TINYXML2_INCLUDE_DIR tinyxml2.h REQUIRED)
 find_library(TINYXML2_LIBRARY tinyxml2 REQUIRED)
 
 set(PEACOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
-    -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2
-    # GCC 12 reports false -Wrestrict positives inside libstdc++ string code at -O3 (GCC PR 105329).
-    -Wno-restrict)
+    -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2)
+# GCC 12 reports false -Wrestrict positives inside libstdc++ string code at -O3 (GCC PR 105329);
+# clang has no such warning and would report the option as unknown.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND PEACOCK_WARNINGS -Wno-restrict)
+endif()
 if(PEACOCK_WERROR)
   list(APPEND PEACOCK_WARNINGS -Werror)
 endif()
@@ -183,7 +194,20 @@ foreach(folder env planners metrics bench repository)
       PEACOCK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
       PEACOCK_BENCH_EXE="$<TARGET_FILE:peacock-bench>")
     add_dependencies(${folder}_tests peacock-bench)
-    gtest_discover_tests(${folder}_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+    # One label per test (docs/ci.md): unit (the libraries' tests), integration (bench's:
+    # episodes through the CLI), slow (integration tests of seconds: the suite engine's, input
+    # mutation). ctest -L unit runs the unit tests alone, ctest -LE slow all but the slow.
+    if(folder STREQUAL "bench")
+      gtest_discover_tests(${folder}_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+        DISCOVERY_TIMEOUT 60 TEST_FILTER "-SuiteRunnerTest.*:InputMutation.*"
+        PROPERTIES LABELS integration)
+      gtest_discover_tests(${folder}_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+        DISCOVERY_TIMEOUT 60 TEST_FILTER "SuiteRunnerTest.*:InputMutation.*"
+        PROPERTIES LABELS slow)
+    else()
+      gtest_discover_tests(${folder}_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+        DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+    endif()
   endif()
 endforeach()
 

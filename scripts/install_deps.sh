@@ -15,6 +15,8 @@ packages=(
   python3-matplotlib python3-numpy parallel
   # scripts/fuzz.sh (the libFuzzer pass scripts/test.sh runs): clang 14 and its fuzzer runtime
   clang-14 libclang-rt-14-dev
+  # a rebuild after a small change recompiles only what changed (CMakeLists.txt uses it if present)
+  ccache
   # Debian's libompl-dev CMake config links these without depending on their -dev packages.
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libode-dev
 )

@@ -240,7 +240,8 @@ void OccupancyMap::countNewlyKnown(const octomap::OcTreeKey& key) {
   const double voxel = params_.resolution;
   tracked_volume_unbounded_ += voxel * voxel * voxel;
   const octomap::point3d c = tree_->keyToCoord(key);
-  const Eigen::Vector3d centre(c.x(), c.y(), c.z());
+  const Eigen::Vector3d centre(static_cast<double>(c.x()), static_cast<double>(c.y()),
+                               static_cast<double>(c.z()));
   const Eigen::Vector3d lo = (centre.array() - 0.5 * voxel).max(tracked_bounds_.min.array());
   const Eigen::Vector3d hi = (centre.array() + 0.5 * voxel).min(tracked_bounds_.max.array());
   tracked_volume_ += (hi - lo).cwiseMax(0.0).prod();

@@ -66,13 +66,14 @@ void insertRayKeys(const octomap::OcTree& tree, const octomap::point3d& origin,
   double t_delta[3];
   octomap::OcTreeKey current = key_origin;
   for (unsigned i = 0; i < 3; ++i) {
-    const double d = direction(i);  // compared as a double, as computeRayKeys does
+    const double d =
+        static_cast<double>(direction(i));  // compared as a double, as computeRayKeys does
     step[i] = d > 0.0 ? 1 : (d < 0.0 ? -1 : 0);
     if (step[i] != 0) {
       double border = tree.keyToCoord(current[i]);
-      border += double{static_cast<float>(step[i] * resolution * 0.5)};
-      t_max[i] = (border - double{origin(i)}) / double{direction(i)};
-      t_delta[i] = resolution / std::fabs(double{direction(i)});
+      border += static_cast<double>(static_cast<float>(step[i] * resolution * 0.5));
+      t_max[i] = (border - static_cast<double>(origin(i))) / static_cast<double>(direction(i));
+      t_delta[i] = resolution / std::fabs(static_cast<double>(direction(i)));
     } else {
       t_max[i] = std::numeric_limits<double>::max();
       t_delta[i] = std::numeric_limits<double>::max();
@@ -81,7 +82,7 @@ void insertRayKeys(const octomap::OcTree& tree, const octomap::point3d& origin,
   const std::size_t origin_index = cells.indexOf(key_origin);
   const std::size_t end_index = cells.indexOf(key_end);
   if (origin_index == KeyBoxSet::npos || end_index == KeyBoxSet::npos) {
-    walkKeys(current, key_end, step, t_max, t_delta, double{length}, cells);
+    walkKeys(current, key_end, step, t_max, t_delta, static_cast<double>(length), cells);
     return;
   }
   // The same walk with the key kept as its bit index and its offsets in the box, each value
@@ -94,7 +95,7 @@ void insertRayKeys(const octomap::OcTree& tree, const octomap::point3d& origin,
   const double d0 = t_delta[0];
   const double d1 = t_delta[1];
   const double d2 = t_delta[2];
-  const double len = double{length};
+  const double len = static_cast<double>(length);
   // Offsets from the box's lowest key; unsigned wrap-around makes one compare per step.
   std::size_t off0 = std::size_t{key_origin[0]} - cells.lo()[0];
   std::size_t off1 = std::size_t{key_origin[1]} - cells.lo()[1];

@@ -105,7 +105,8 @@ void DepthCamera::capture(const Eigen::Vector3d& position, const Eigen::Matrix3d
     }
     scene_->castPacket(org, wx, wy, wz, count, t_far, t);
     for (int i = 0; i < count; ++i) {
-      const Eigen::Vector3d d(wx[i], wy[i], wz[i]);  // unit optical-axis component
+      const Eigen::Vector3d d(static_cast<double>(wx[i]), static_cast<double>(wy[i]),
+                              static_cast<double>(wz[i]));  // unit optical-axis component
       double z = static_cast<double>(t[i]);
       if (std::isfinite(z) && noisy) z += params_.noise_stddev * noise_(rng_);
       if (std::isfinite(z) && z < params_.min_range) continue;  // too close: no return at all

@@ -166,10 +166,13 @@ void primitiveIntersect(const RTCIntersectFunctionNArguments* args) {
     const unsigned int id = RTCRayN_id(ray, n, i);
     if (id >= context->best.size()) continue;  // not one of ours (cannot happen)
     double& best = context->best[id];
-    const Eigen::Vector3d org(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i),
-                              RTCRayN_org_z(ray, n, i));
-    const Eigen::Vector3d dir(RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i),
-                              RTCRayN_dir_z(ray, n, i));
+    // Embree's rays are float; each coordinate widens exactly.
+    const Eigen::Vector3d org(static_cast<double>(RTCRayN_org_x(ray, n, i)),
+                              static_cast<double>(RTCRayN_org_y(ray, n, i)),
+                              static_cast<double>(RTCRayN_org_z(ray, n, i)));
+    const Eigen::Vector3d dir(static_cast<double>(RTCRayN_dir_x(ray, n, i)),
+                              static_cast<double>(RTCRayN_dir_y(ray, n, i)),
+                              static_cast<double>(RTCRayN_dir_z(ray, n, i)));
     const double t_far = std::min(best, context->t_far);
     const double t = std::visit(
         [&](const auto& shape) { return intersect(shape, org, dir, context->t_near, t_far); }, p);
@@ -294,7 +297,7 @@ double EmbreeScene::castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d
 
 void EmbreeScene::castPacket(const float origin[3], const float* dir_x, const float* dir_y,
                              const float* dir_z, int count, float t_far, float* t_out) const {
-  ExactHitContext context(0.0, t_far, RTC_INTERSECT_CONTEXT_FLAG_COHERENT);
+  ExactHitContext context(0.0, static_cast<double>(t_far), RTC_INTERSECT_CONTEXT_FLAG_COHERENT);
   EmbreePacket packet(origin, dir_x, dir_y, dir_z, count, t_far);
   rtcIntersect16(packet.valid, scene_, &context.embree, &packet.rays);
   for (int i = 0; i < count; ++i) {

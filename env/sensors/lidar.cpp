@@ -75,7 +75,10 @@ void Lidar::capture(const Eigen::Vector3d& position, const Eigen::Matrix3d& body
     scene_->castPacket(org, wx, wy, wz, count, t_far, t);
     for (int i = 0; i < count; ++i) {
       // Directions are unit length (up to float rounding), so t is the Euclidean range.
-      const Eigen::Vector3d d = Eigen::Vector3d(wx[i], wy[i], wz[i]).normalized();
+      const Eigen::Vector3d d =
+          Eigen::Vector3d(static_cast<double>(wx[i]), static_cast<double>(wy[i]),
+                          static_cast<double>(wz[i]))
+              .normalized();
       const double r = static_cast<double>(t[i]);
       if (std::isfinite(r) && r < params_.min_range) continue;  // too close: no return
       if (std::isfinite(r) && r <= params_.max_range) {

@@ -10,6 +10,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 # ccache (when installed) hashes paths below the clone relative to it, so another clone of the
 # same commit reuses the objects.
 export CCACHE_BASEDIR="$root"
+# Tests that need an installed tool or ../shared fail instead of skipping (tests/skip_unless_ci.hpp).
+export PEACOCK_CI=1
 timings=()
 # Runs one step and keeps its wall time for the summary at the end.
 phase() {

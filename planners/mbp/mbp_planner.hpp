@@ -55,7 +55,6 @@ class MbpPlanner final : public Planner {
   const CycleRecord& lastCycle() const { return last_; }
   const MbpParams& params() const { return params_; }
   const GlobalGraph& graph() const { return *graph_; }
-  double exploringDirection() const { return exploring_direction_; }
 
  private:
   PlanResult fail(PlanResult result, const PlanRequest& request, bool tree_grew);

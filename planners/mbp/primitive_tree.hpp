@@ -74,7 +74,6 @@ class PrimitiveTree {
   /// Every integrated state from the root to `node` (root first).
   std::vector<PrimitiveState> branchStates(int node) const;
   const TreeCounts& counts() const { return counts_; }
-  double maxSpeed() const { return max_speed_; }
 
  private:
   Eigen::Vector3d sampleChild(const TreeNode& parent, bool first, bool first_level, int slot,

@@ -118,8 +118,6 @@ class PeacockScorer {
   bool segmentClear(const env::OccupancyMap& map, const Eigen::Vector3d& a,
                     const Eigen::Vector3d& b);
 
-  double safetyRadius() const { return safety_radius_; }
-
  private:
   // The cache grids' margin around what a score or check reads: the safety ball and one coarse
   // cell of slack.

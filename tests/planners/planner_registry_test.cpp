@@ -13,6 +13,7 @@
 #include "env/scenario/scenario.hpp"
 #include "planners/frontier/frontier_planner.hpp"
 #include "planners/peacock/peacock_planner.hpp"
+#include "tests/planners/common/hand_map.hpp"
 
 namespace peacock::planners {
 namespace {
@@ -151,6 +152,40 @@ TEST(PlannerRegistry, UnknownParameterKeyIsAnInputError) {
     EXPECT_EQ(e.field(), "planner.params.branches");
     EXPECT_EQ(e.line(), 2);
   }
+}
+
+// The fuzz target planner_params' findings that are too slow for the fuzz build's pass
+// (tests/fuzz/findings/planner_params/<planner>_<what>.yaml) fly here, in the build under test:
+// parameters, setup and one plan on the target's small room end in a plan or an InputError.
+TEST(PlannerRegistry, FuzzFindingsReplayInRelease) {
+  const std::filesystem::path folder =
+      std::filesystem::path(PEACOCK_SOURCE_DIR) / "tests/fuzz/findings/planner_params";
+  int replayed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string file = entry.path().filename().string();
+    const std::string planner = file.substr(0, file.find('_'));
+    SCOPED_TRACE(file);
+    env::OccupancyMap map(common::testing::handMapParams());
+    common::testing::markFreeBox(map, {4.0, 1.0, 0.5}, {8.0, 5.0, 2.5});
+    PlannerContext context;
+    context.map_bounds = {{0, 0, 0}, {12, 6, 3}};
+    context.flight_volume = {context.map_bounds};
+    context.goal_region = {{100, 100, 100}, {101, 101, 101}};
+    context.camera.max_range = 5.0;
+    context.seed = 7;
+    try {
+      env::YamlFields params(YAML::LoadFile(entry.path().string()), entry.path().string());
+      const std::unique_ptr<Planner> created = createPlanner(planner, params);
+      created->setup(context);
+      env::VehicleState state;
+      state.position = {6.0, 3.0, 1.5};
+      created->plan({state, map, 0.0, nullptr});
+    } catch (const env::InputError&) {
+      // refused with a message: as good an outcome as a plan
+    }
+    ++replayed;
+  }
+  EXPECT_GE(replayed, 1);
 }
 
 }  // namespace

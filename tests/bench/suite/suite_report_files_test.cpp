@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/skip_unless_ci.hpp"
+
 #include <fstream>
 #include <sstream>
 
@@ -89,7 +91,7 @@ TEST(SuiteReportFiles, ACorruptMapIsRefusedBeforeAnythingIsWritten) {
 }
 
 TEST(SuiteReportFiles, PlotsEveryFigureWhenMatplotlibIsInstalled) {
-  if (plottingPython().empty()) GTEST_SKIP() << "python3-matplotlib not installed";
+  if (plottingPython().empty()) PEACOCK_SKIP_UNLESS_CI("python3-matplotlib not installed");
   const testing::TempScenario file;
   const auto dir = file.dir() / "suite";
   writeEpisodes(file, dir);

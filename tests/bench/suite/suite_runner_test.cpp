@@ -1,8 +1,10 @@
 #include "bench/suite/suite_runner.hpp"
 
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
+#include "tests/skip_unless_ci.hpp"
 
 #include <csignal>
 #include <cstdlib>
@@ -129,7 +131,8 @@ TEST_F(SuiteRunnerTest, RunWritesEveryEpisodeAndTheReport) {
 }
 
 TEST_F(SuiteRunnerTest, PlanLinesUnderGnuParallelGiveTheSameTablesAsRun) {
-  if (shell("command -v parallel >/dev/null") != 0) GTEST_SKIP() << "GNU parallel not installed";
+  if (shell("command -v parallel >/dev/null") != 0)
+    PEACOCK_SKIP_UNLESS_CI("GNU parallel not installed");
   ASSERT_EQ(shell(run(suiteFile(), dir("run"))), 0);
   const std::string plan = dir("plan").string() + ".txt";
   ASSERT_EQ(shell(kExe + " suite plan " + suiteFile().string() + " --out " + dir("plan").string() +

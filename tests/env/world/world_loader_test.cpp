@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/skip_unless_ci.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -469,7 +471,8 @@ TEST(WorldLoaderUpstream, OwnMazeHas37WallsPadAndGround) {
 
 TEST(WorldLoaderUpstream, SameBoxesAsUpstreamMaze) {
   const std::string upstream_file = kUpstreamDir + "/easy_maze.world";
-  if (!fs::exists(upstream_file)) GTEST_SKIP() << "upstream maze not present: " << upstream_file;
+  if (!fs::exists(upstream_file))
+    PEACOCK_SKIP_UNLESS_CI("upstream maze not present: " << upstream_file);
   const ScopedEnv no_env("GAZEBO_MODEL_PATH", std::nullopt);
   const World ours = loadWorld(kMaze, {});
   const World upstream = loadWorld(upstream_file, {kUpstreamDir});

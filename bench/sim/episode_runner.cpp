@@ -11,6 +11,7 @@
 #include <random>
 
 #include "bench/sim/planner_context.hpp"
+#include "metrics/io/episode_status.hpp"
 #include "env/core/input_error.hpp"
 #include "env/sensors/depth_camera.hpp"
 #include "env/sensors/lidar.hpp"
@@ -102,7 +103,7 @@ class Episode {
   // Advances one physics step tracking ref; false when the episode ended.
   bool step(const env::Trajectory& trajectory, double tau, bool counted);
   void sense(const env::ReferenceSample& ref, bool counted);
-  void end(const std::string& status, const std::string& detail);
+  void end(metrics::EpisodeStatus status, const std::string& detail);
   // The first obstacle the vehicle sphere meets on the straight step from `from` to `to`.
   std::optional<env::Collision> sweptCollision(const Eigen::Vector3d& from,
                                                const Eigen::Vector3d& to) const;
@@ -174,8 +175,8 @@ std::optional<env::Collision> Episode::sweptCollision(const Eigen::Vector3d& fro
   return world_.collision->sphereCollides(to, radius);
 }
 
-void Episode::end(const std::string& status, const std::string& detail) {
-  status_ = status;
+void Episode::end(metrics::EpisodeStatus status, const std::string& detail) {
+  status_ = metrics::toString(status);
   detail_ = detail;
 }
 
@@ -206,7 +207,7 @@ bool Episode::step(const env::Trajectory& trajectory, double tau, bool counted) 
   vehicle_.step(ref, commanded_yaw);
   const env::VehicleState& state = vehicle_.state();
   if (vehicle_.diverged()) {
-    end("diverged", "the vehicle state became non-finite or ran away");
+    end(metrics::EpisodeStatus::diverged, "the vehicle state became non-finite or ran away");
     return false;
   }
   // The step that ends in a collision is flown, so it counts before the crash ends the episode.
@@ -228,17 +229,18 @@ bool Episode::step(const env::Trajectory& trajectory, double tau, bool counted) 
   }
   if (const auto hit = sweptCollision(before, state.position)) {
     ++collisions_;
-    end("crashed", "collision with '" + hit->model + "'");
+    end(metrics::EpisodeStatus::crashed, "collision with '" + hit->model + "'");
     return false;
   }
   if (vehicle_.steps() % steps_per_frame_ == 0) sense(ref_end, counted);
   if (!counted) return true;
   if (s_.goal_region.contains(state.position)) {
-    end("goal_reached", "arrived in the goal region");
+    end(metrics::EpisodeStatus::goal_reached, "arrived in the goal region");
     return false;
   }
   if (episodeTime() >= s_.time_limit) {
-    end("time_limit", "time limit of " + std::to_string(s_.time_limit) + " s reached");
+    end(metrics::EpisodeStatus::time_limit,
+        "time limit of " + std::to_string(s_.time_limit) + " s reached");
     return false;
   }
   return true;
@@ -298,15 +300,16 @@ EpisodeOutput Episode::run() {
                       plan.stats.candidates_evaluated, plan.stats.map_lookups,
                       plan.stats.counters});
     if (plan.status == planners::PlanStatus::no_informative_move) {
-      end("exploration_complete", plan.message);
+      end(metrics::EpisodeStatus::exploration_complete, plan.message);
       break;
     }
     if (plan.status == planners::PlanStatus::no_feasible_move) {
-      end("no_feasible_move", plan.message);
+      end(metrics::EpisodeStatus::no_feasible_move, plan.message);
       break;
     }
     if (plan.status == planners::PlanStatus::failed || plan.trajectory.empty()) {
-      end("planner_failed", plan.message.empty() ? "no trajectory" : plan.message);
+      end(metrics::EpisodeStatus::planner_failed,
+          plan.message.empty() ? "no trajectory" : plan.message);
       break;
     }
     // A reference that starts away from both the last reference and the vehicle would move
@@ -316,9 +319,10 @@ EpisodeOutput Episode::run() {
                                  has_reference_ ? (plan_start - last_reference_.position).norm()
                                                 : std::numeric_limits<double>::infinity());
     if (!(jump <= s_.vehicle_radius)) {
-      end("planner_failed", "the trajectory starts " + std::to_string(jump) +
-                                " m away from the vehicle and its reference (more than the "
-                                "vehicle radius): a jump, not a path");
+      end(metrics::EpisodeStatus::planner_failed,
+          "the trajectory starts " + std::to_string(jump) +
+              " m away from the vehicle and its reference (more than the "
+              "vehicle radius): a jump, not a path");
       break;
     }
     // The cycle's latency (whole physics steps) is flown on the previous reference; the plan

@@ -11,6 +11,7 @@
 
 #include "env/core/input_error.hpp"
 #include "env/core/yaml_fields.hpp"
+#include "metrics/io/episode_status.hpp"
 #include "metrics/io/number_format.hpp"
 #include "metrics/report/suite_tables.hpp"
 #include "metrics/stats/paired_tests.hpp"
@@ -21,7 +22,7 @@ namespace {
 
 constexpr double kLevel = 0.05;
 constexpr std::uint64_t kBootstrapSeed = 1;  // fixed, as the suite report's: deterministic
-const std::string kGoalReached = "goal_reached";
+const std::string kGoalReached = toString(EpisodeStatus::goal_reached);
 const std::string kTimeToGoal = "time_to_goal_s";
 
 // Whether higher values of a metric are better, its title and how many decimals it is shown

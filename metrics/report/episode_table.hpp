@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "metrics/io/episode_status.hpp"
 #include "metrics/report/suite_episode.hpp"
 
 namespace peacock::metrics {
@@ -34,7 +35,9 @@ struct EpisodeRow {
   std::map<std::string, double> values;  // every value column; NaN when undefined
 
   /// Goal reached with no crash: the report's success.
-  bool succeeded() const { return status == "goal_reached" && collisions == 0; }
+  bool succeeded() const {
+    return isStatus(status, EpisodeStatus::goal_reached) && collisions == 0;
+  }
   /// values.at(column), NaN when the column is not one of the value columns.
   double value(const std::string& column) const;
 };

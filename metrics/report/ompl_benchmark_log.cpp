@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 
+#include "metrics/io/episode_status.hpp"
 #include "metrics/io/number_format.hpp"
 #include "metrics/report/suite_tables.hpp"
 
@@ -38,7 +39,9 @@ const std::vector<RunProperty>& runProperties() {
   static const std::vector<RunProperty> all = {
       {"time", "REAL", [](R e) { return number(e.record.table3.duration_s); }},
       {"solved", "BOOLEAN",
-       [](R e) { return std::string(e.record.status == "goal_reached" ? "1" : "0"); }},
+       [](R e) {
+         return std::string(isStatus(e.record.status, EpisodeStatus::goal_reached) ? "1" : "0");
+       }},
       {"status", "ENUM", statusIndex},
       {"seed", "INTEGER", [](R e) { return std::to_string(e.meta.seed); }},
       {"duration_s", "REAL", [](R e) { return number(e.record.table3.duration_s); }},

@@ -8,14 +8,18 @@
 
 #include "metrics/collectors/metric_collector.hpp"
 #include "metrics/io/episode_record.hpp"
+#include "metrics/io/episode_status.hpp"
 
 namespace peacock::metrics {
 
 /// Outcomes of an episode process that did not finish its episode (the runner's own outcomes
 /// are in EpisodeRecord::status).
-inline constexpr const char* kProcessCrashed = "process_crashed";  // killed by a signal
-inline constexpr const char* kWallLimit = "wall_limit";            // killed by episode_wall_limit_s
-inline constexpr const char* kProcessFailed = "process_failed";    // exited non-zero
+inline constexpr const char* kProcessCrashed =
+    toString(EpisodeStatus::process_crashed);  // killed by a signal
+inline constexpr const char* kWallLimit =
+    toString(EpisodeStatus::wall_limit);  // killed by episode_wall_limit_s
+inline constexpr const char* kProcessFailed =
+    toString(EpisodeStatus::process_failed);  // exited non-zero
 
 /// Where one suite episode belongs, written by `suite episode` as suite_episode.json beside
 /// episode.json: the spec hash that resume compares and the labels the report groups by.

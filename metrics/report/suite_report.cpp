@@ -5,6 +5,7 @@
 #include <functional>
 #include <utility>
 
+#include "metrics/io/episode_status.hpp"
 #include "metrics/io/number_format.hpp"
 
 namespace peacock::metrics {
@@ -81,9 +82,10 @@ std::string suiteMarkdown(const std::vector<EpisodeRecord>& records) {
       return std::count_if(members.begin(), members.end(),
                            [&](const EpisodeRecord* r) { return r->status == status; });
     };
-    const auto reached = count("goal_reached");
-    const auto crashed = count("crashed");
-    const auto stuck = count("no_feasible_move");  // apart from exploration_complete
+    const auto reached = count(toString(EpisodeStatus::goal_reached));
+    const auto crashed = count(toString(EpisodeStatus::crashed));
+    const auto stuck =
+        count(toString(EpisodeStatus::no_feasible_move));  // apart from exploration_complete
     const auto n = static_cast<long>(members.size());
     out += "| " + group + " | " + std::to_string(n) + " | " + std::to_string(reached) + " | " +
            std::to_string(crashed) + " | " + std::to_string(stuck) + " | " +

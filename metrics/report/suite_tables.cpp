@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 
+#include "metrics/io/episode_status.hpp"
 #include "metrics/io/number_format.hpp"
 #include "metrics/report/table3_report.hpp"
 #include "metrics/stats/paired_tests.hpp"
@@ -83,7 +84,7 @@ std::string plannerLabel(const SuiteEpisode& e) {
   return e.meta.label + (e.meta.variant.empty() ? "" : " " + e.meta.variant);
 }
 
-std::size_t successes(const Group& g) { return g.count("goal_reached"); }
+std::size_t successes(const Group& g) { return g.count(toString(EpisodeStatus::goal_reached)); }
 
 // Table 3's published value of a metric, when the paper gives one.
 std::optional<double> published(const Table3Row& row, const std::string& csv_name) {
@@ -207,9 +208,10 @@ std::string pairwiseTable(const std::vector<Group>& groups) {
         const auto it = b_by_seed.find(e->meta.seed);
         if (it == b_by_seed.end()) continue;
         ++common;
-        const bool a = e->record.status == "goal_reached" && e->record.collisions == 0;
-        const bool b =
-            it->second->record.status == "goal_reached" && it->second->record.collisions == 0;
+        const bool a =
+            isStatus(e->record.status, EpisodeStatus::goal_reached) && e->record.collisions == 0;
+        const bool b = isStatus(it->second->record.status, EpisodeStatus::goal_reached) &&
+                       it->second->record.collisions == 0;
         a_only += a && !b ? 1 : 0;
         b_only += b && !a ? 1 : 0;
       }
@@ -281,10 +283,11 @@ std::string pairwiseTable(const std::vector<Group>& groups) {
 }  // namespace
 
 const std::vector<std::string>& suiteOutcomes() {
-  static const std::vector<std::string> all = {
-      "goal_reached",     "crashed",        "time_limit", "exploration_complete",
-      "no_feasible_move", "planner_failed", "diverged",   kProcessCrashed,
-      kWallLimit,         kProcessFailed};
+  static const std::vector<std::string> all = [] {
+    std::vector<std::string> names;
+    for (const EpisodeStatus status : kEpisodeStatuses) names.emplace_back(toString(status));
+    return names;
+  }();
   return all;
 }
 

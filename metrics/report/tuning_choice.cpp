@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "metrics/io/episode_status.hpp"
 #include "metrics/io/number_format.hpp"
 #include "metrics/report/suite_report.hpp"
 #include "metrics/stats/statistics.hpp"
@@ -50,7 +51,8 @@ std::vector<TuningPoint> tuningPoints(const std::vector<SuiteEpisode>& episodes)
           if (e.meta.label != label || e.meta.variant != points[v] || e.meta.scenario != scenario)
             continue;
           ++n;
-          if (e.record.status == "goal_reached" && e.record.collisions == 0) ++successes;
+          if (isStatus(e.record.status, EpisodeStatus::goal_reached) && e.record.collisions == 0)
+            ++successes;
           // A process that did not finish has no metrics: it maps nothing, as a crash at once.
           cov.push_back(e.has_metrics ? e.record.coverage : 0.0);
           // An episode that ended before the reference time has no volume there (NaN when

@@ -7,13 +7,13 @@
 
 namespace peacock::metrics {
 
-/// The tuning protocol's score of one parameter grid point of one planner entry (docs/fair_baselines.md "Fair
-/// baselines"): on each scenario, every grid point of the entry is ranked by three measures
-/// (success rate, median coverage, median volume at the reference time or at the episode's end
-/// when it ended earlier), 1 for the best and tied points sharing the mean of their ranks;
-/// the score is the sum of those ranks over the scenarios and the three measures (lower is
-/// better). Every planner gets the same budget by construction of the suite (the same number of
-/// grid points, scenarios, modes and seeds), which tuning.md states per entry.
+/// The tuning protocol's score of one parameter grid point of one planner entry
+/// (docs/fair_baselines.md "Fair baselines"): on each scenario, every grid point of the entry is
+/// ranked by three measures (success rate, median coverage, median volume at the reference time or
+/// at the episode's end when it ended earlier), 1 for the best and tied points sharing the mean of
+/// their ranks; the score is the sum of those ranks over the scenarios and the three measures
+/// (lower is better). Every planner gets the same budget by construction of the suite (the same
+/// number of grid points, scenarios, modes and seeds), which tuning.md states per entry.
 struct TuningPoint {
   std::string label;    // the planner entry
   std::string variant;  // its grid point ("key=value,...")

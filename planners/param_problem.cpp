@@ -1,19 +1,10 @@
 #include "planners/param_problem.hpp"
 
-#include <charconv>
+#include "env/core/input_error.hpp"
+
 #include <cmath>
 
 namespace peacock::planners {
-
-namespace {
-
-std::string shortest(double value) {
-  char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
-  return std::string(text, end);
-}
-
-}  // namespace
 
 void requirePositive(std::vector<ParamProblem>& out, const char* field, double value) {
   if (!std::isfinite(value) || value <= 0.0) {
@@ -36,7 +27,8 @@ void requireAtLeast(std::vector<ParamProblem>& out, const char* field, int value
 
 void requireAtMost(std::vector<ParamProblem>& out, const char* field, double value, double most) {
   if (value > most) {
-    out.push_back({field, "expected at most " + shortest(most) + ", got " + shortest(value)});
+    out.push_back(
+        {field, "expected at most " + env::numberText(most) + ", got " + env::numberText(value)});
   }
 }
 

@@ -7,16 +7,6 @@
 #include "metrics/io/number_format.hpp"
 
 namespace peacock::bench {
-namespace {
-
-std::string shortest(double v) {
-  std::string out;
-  metrics::appendShortest(out, v);
-  return out;
-}
-
-}  // namespace
-
 void ScenarioOverrides::validate(const std::string& file) const {
   if (time_limit_s && !(std::isfinite(*time_limit_s) && *time_limit_s > 0.0))
     throw env::InputError(file, 0, "--time-limit", "expected a finite number > 0 (s)");
@@ -37,10 +27,13 @@ void ScenarioOverrides::applyTo(env::Scenario& s) const {
 
 std::vector<std::string> ScenarioOverrides::runArgs() const {
   std::vector<std::string> args;
-  if (time_limit_s) args.insert(args.end(), {"--time-limit", shortest(*time_limit_s)});
-  if (start_jitter_m) args.insert(args.end(), {"--start-jitter", shortest(*start_jitter_m)});
-  if (yaw_jitter_deg) args.insert(args.end(), {"--yaw-jitter", shortest(*yaw_jitter_deg)});
-  if (camera_noise_m) args.insert(args.end(), {"--camera-noise", shortest(*camera_noise_m)});
+  if (time_limit_s) args.insert(args.end(), {"--time-limit", metrics::shortestText(*time_limit_s)});
+  if (start_jitter_m)
+    args.insert(args.end(), {"--start-jitter", metrics::shortestText(*start_jitter_m)});
+  if (yaw_jitter_deg)
+    args.insert(args.end(), {"--yaw-jitter", metrics::shortestText(*yaw_jitter_deg)});
+  if (camera_noise_m)
+    args.insert(args.end(), {"--camera-noise", metrics::shortestText(*camera_noise_m)});
   return args;
 }
 

@@ -10,16 +10,6 @@
 #include "metrics/io/number_format.hpp"
 
 namespace peacock::bench {
-namespace {
-
-std::string shortest(double v) {
-  std::string out;
-  metrics::appendShortest(out, v);
-  return out;
-}
-
-}  // namespace
-
 std::string shellQuoted(const std::string& text) {
   const bool plain = !text.empty() && text.find_first_not_of(
                                           "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
@@ -36,7 +26,8 @@ std::vector<std::string> episodeJobArgs(const EpisodeJob& job) {
                                    "--suite",         m.suite,    "--spec-hash", m.spec_hash,
                                    "--scenario-name", m.scenario, "--label",     m.label,
                                    "--variant",       m.variant};
-  if (job.wall_limit_s > 0.0) args.insert(args.end(), {"--wall-limit", shortest(job.wall_limit_s)});
+  if (job.wall_limit_s > 0.0)
+    args.insert(args.end(), {"--wall-limit", metrics::shortestText(job.wall_limit_s)});
   if (!job.executable.empty()) args.insert(args.end(), {"--episode-exe", job.executable});
   args.push_back("--");
   for (const std::string& a : job.run_args) args.push_back(a);
@@ -80,7 +71,8 @@ std::string runEpisodeJob(const EpisodeJob& job) {
   std::string detail;
   if (wall_limited) {
     status = metrics::kWallLimit;
-    detail = "killed after the episode wall-clock limit of " + shortest(job.wall_limit_s) + " s";
+    detail = "killed after the episode wall-clock limit of " +
+             metrics::shortestText(job.wall_limit_s) + " s";
   } else if (exit->signaled) {
     status = metrics::kProcessCrashed;
     detail = "the episode process died by " + exit->describe();

@@ -34,12 +34,6 @@ std::string safeName(const std::string& text) {
   return out;
 }
 
-std::string shortest(double v) {
-  std::string out;
-  metrics::appendShortest(out, v);
-  return out;
-}
-
 std::string nowUtc() {
   const std::time_t now = std::time(nullptr);
   std::tm utc{};
@@ -70,8 +64,8 @@ std::string occupiedCells(const std::filesystem::path& file) {
   std::string out = "x,y,z,size\n";
   for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
-    out += shortest(it.getX()) + "," + shortest(it.getY()) + "," + shortest(it.getZ()) + "," +
-           shortest(it.getSize()) + "\n";
+    out += metrics::shortestText(it.getX()) + "," + metrics::shortestText(it.getY()) + "," +
+           metrics::shortestText(it.getZ()) + "," + metrics::shortestText(it.getSize()) + "\n";
   }
   return out;
 }
@@ -109,8 +103,9 @@ void exportMaps(const std::filesystem::path& dir,
     const std::string map_file = safeName(e->id) + ".occupied.csv";
     metrics::writeFileAtomically(data / map_file, occupiedCells(episode_dir / "map.bt"));
     index += e->meta.scenario + "," + e->meta.label + "," + e->meta.variant + "," + e->meta.mode +
-             "," + std::to_string(e->meta.seed) + "," + shortest(e->record.table3.duration_s) +
-             "," + e->id + "," + map_file + "\n";
+             "," + std::to_string(e->meta.seed) + "," +
+             metrics::shortestText(e->record.table3.duration_s) + "," + e->id + "," + map_file +
+             "\n";
   }
   metrics::writeFileAtomically(data / "median_episodes.csv", index);
 }

@@ -1,6 +1,7 @@
 #include "env/core/input_error.hpp"
 
 #include <charconv>
+#include <sstream>
 #include <system_error>
 
 namespace peacock::env {
@@ -24,6 +25,12 @@ std::string numberText(double value) {
   char buffer[32];
   const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
   return error == std::errc() ? std::string(buffer, end) : std::to_string(value);
+}
+
+std::string roundedText(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
 }
 
 InputError::InputError(std::string file, int line, std::string field, const std::string& message)

@@ -34,6 +34,10 @@ std::string numberText(T value) {
   return std::to_string(value);
 }
 
+/// A number as a person reads it in a message about sizes: six significant digits
+/// ("2e+300", "1.5e+06"), as std::ostream prints it.
+std::string roundedText(double value);
+
 /// Exit status of the CLI for any bad input.
 inline constexpr int kBadInputExitStatus = 2;
 

@@ -17,13 +17,6 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
-// A number as a person writes it (6 significant digits, "2e+300" rather than 301 digits).
-std::string number(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 Aabb readBox(YamlFields fields) {
   Aabb box;
   fields.require("min", box.min);
@@ -151,7 +144,7 @@ void checkMapSize(YamlFields& root, YamlFields& map_fields, const Scenario& s) {
     map_fields.fail("resolution",
                     "expected a cell no larger than the smallest extent of "
                     "map_bounds (" +
-                        number(size.minCoeff()) + " m), got " + number(cell) + " m");
+                        roundedText(size.minCoeff()) + " m), got " + roundedText(cell) + " m");
   }
   if (!s.flight_volume.empty()) {
     // The reachability flood runs on the box around the flight volume, at this cell.
@@ -164,23 +157,24 @@ void checkMapSize(YamlFields& root, YamlFields& map_fields, const Scenario& s) {
       map_fields.fail("resolution",
                       "expected a cell no larger than the smallest extent of the "
                       "flight volume (" +
-                          number(box.size().minCoeff()) + " m), got " + number(cell) + " m");
+                          roundedText(box.size().minCoeff()) + " m), got " + roundedText(cell) +
+                          " m");
     }
   }
   const double cells = (size / cell).prod();
   if (!(cells <= limits::kMaxMapCells)) {
-    map_fields.fail("resolution", "map_bounds (" + number(size.x()) + " x " + number(size.y()) +
-                                      " x " + number(size.z()) + " m) at this resolution hold " +
-                                      number(cells) +
+    map_fields.fail("resolution", "map_bounds (" + roundedText(size.x()) + " x " +
+                                      roundedText(size.y()) + " x " + roundedText(size.z()) +
+                                      " m) at this resolution hold " + roundedText(cells) +
                                       " cells, more than the limit of 2^30; use a coarser "
                                       "resolution or smaller map_bounds");
   }
   const double reach = limits::kOctomapHalfRangeCells * cell;
   if (s.map_bounds.min.cwiseAbs().maxCoeff() >= reach ||
       s.map_bounds.max.cwiseAbs().maxCoeff() >= reach) {
-    root.fail("map_bounds", "expected coordinates within +-" + number(reach) +
+    root.fail("map_bounds", "expected coordinates within +-" + roundedText(reach) +
                                 " m: OctoMap addresses 32768 cells of map.resolution (" +
-                                number(cell) + " m) on either side of the origin");
+                                roundedText(cell) + " m) on either side of the origin");
   }
 }
 
@@ -189,12 +183,12 @@ void checkMapSize(YamlFields& root, YamlFields& map_fields, const Scenario& s) {
 void checkEpisodeLength(const Scenario& s) {
   if (!(s.time_limit <= limits::kMaxTimeLimit)) {
     throw InputError(s.file, 0, "time_limit",
-                     "expected at most 86400 s, got " + number(s.time_limit) + " s");
+                     "expected at most 86400 s, got " + roundedText(s.time_limit) + " s");
   }
   const double steps = s.time_limit / s.quadrotor.physics_step;
   if (!(steps <= limits::kMaxPhysicsSteps)) {
     throw InputError(s.file, 0, "vehicle.physics_step",
-                     "time_limit / physics_step = " + number(steps) +
+                     "time_limit / physics_step = " + roundedText(steps) +
                          " steps, more than the limit of 1e8; use a larger step or a shorter "
                          "time limit");
   }
@@ -206,8 +200,8 @@ void checkEpisodeLength(const Scenario& s) {
   const double allowed = std::max(s.time_limit, limits::kMinTakeoffAllowance);
   if (climb > allowed) {
     throw InputError(s.file, 0, "takeoff_altitude",
-                     "the take-off climb takes " + number(climb) +
-                         " s, longer than the time limit (" + number(s.time_limit) +
+                     "the take-off climb takes " + roundedText(climb) +
+                         " s, longer than the time limit (" + roundedText(s.time_limit) +
                          " s) and than 30 s");
   }
 }

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <vector>
 
+#include "env/core/input_error.hpp"
 #include "env/core/resource_limits.hpp"
 
 namespace peacock::env {
@@ -26,12 +27,6 @@ std::string lower(std::string_view text) {
   std::transform(out.begin(), out.end(), out.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return out;
-}
-
-std::string number(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
 }
 
 Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
@@ -261,8 +256,8 @@ void checkMeshOptions(const MeshOptions& options) {
   for (int i = 0; i < 3; ++i) {
     if (!std::isfinite(options.scale[i]) || options.scale[i] <= 0.0)
       throw MeshFileError("expected every <scale> component finite and > 0, got " +
-                          number(options.scale.x()) + " " + number(options.scale.y()) + " " +
-                          number(options.scale.z()));
+                          roundedText(options.scale.x()) + " " + roundedText(options.scale.y()) +
+                          " " + roundedText(options.scale.z()));
   }
 }
 

@@ -165,12 +165,6 @@ Eigen::Isometry3d poseInParent(const T& element, const Context& context) {
 
 bool finite(double value) { return std::isfinite(value); }
 
-std::string number(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 const char* geometryName(sdf::GeometryType type) {
   switch (type) {
     case sdf::GeometryType::EMPTY:
@@ -214,9 +208,9 @@ Context childContext(const sdf::ElementPtr& geometry, const std::string& shape,
 // A size: > 0, finite and within the world's extent (limits::kMaxWorldCoordinate).
 void requireSize(double value, const std::string& what, const Context& context) {
   if (!finite(value) || value <= 0.0)
-    fail(context, "expected " + what + " > 0 and finite, got " + number(value));
+    fail(context, "expected " + what + " > 0 and finite, got " + roundedText(value));
   if (value > limits::kMaxWorldCoordinate)
-    fail(context, "expected " + what + " at most 1e5 m, got " + number(value));
+    fail(context, "expected " + what + " at most 1e5 m, got " + roundedText(value));
 }
 
 // What every <collision> of one load shares: the model folders and the world's triangle count.
@@ -316,7 +310,8 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
         if (!finite(shape.box_size[i]) || shape.box_size[i] <= 0.0 ||
             shape.box_size[i] > limits::kMaxWorldCoordinate)
           fail(where, "expected box size components > 0 and at most 1e5 m, got " +
-                          number(size.X()) + " " + number(size.Y()) + " " + number(size.Z()));
+                          roundedText(size.X()) + " " + roundedText(size.Y()) + " " +
+                          roundedText(size.Z()));
       break;
     }
     case sdf::GeometryType::CYLINDER: {
@@ -349,8 +344,8 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
       if (!shape.plane_size.allFinite() || (shape.plane_size.array() < 0.0).any() ||
           (shape.plane_size.array() > limits::kMaxWorldCoordinate).any())
         fail(childContext(geometry_element, "plane", "size", context),
-             "expected plane size components >= 0 and at most 1e5 m, got " + number(size.X()) +
-                 " " + number(size.Y()));
+             "expected plane size components >= 0 and at most 1e5 m, got " + roundedText(size.X()) +
+                 " " + roundedText(size.Y()));
       break;
     }
     case sdf::GeometryType::MESH: {
@@ -377,8 +372,8 @@ Shape toShape(const sdf::Collision& collision, const std::string& model, const s
   if (at.cwiseAbs().maxCoeff() > limits::kMaxWorldCoordinate)
     fail(context,
          "expected every collision within 1e5 m of the world's origin on each axis, got (" +
-             number(at.x()) + ", " + number(at.y()) + ", " + number(at.z()) + ") for model " +
-             model + " (its <pose> and its model's)");
+             roundedText(at.x()) + ", " + roundedText(at.y()) + ", " + roundedText(at.z()) +
+             ") for model " + model + " (its <pose> and its model's)");
   return shape;
 }
 

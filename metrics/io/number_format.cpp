@@ -17,4 +17,10 @@ std::string fixedDigits(double value, int digits) {
   return text;
 }
 
+std::string shortestText(double value) {
+  std::string out;
+  appendShortest(out, value);
+  return out;
+}
+
 }  // namespace peacock::metrics

@@ -26,12 +26,6 @@ std::string shortP(double p) {
   return text;
 }
 
-std::string shortest(double value) {
-  std::string out;
-  appendShortest(out, value);
-  return out;
-}
-
 // Episodes of one group, in readSuiteEpisodes order.
 struct Group {
   std::string key;
@@ -382,7 +376,7 @@ std::string suiteTableCsv(const std::vector<SuiteEpisode>& episodes) {
     };
     out += field(e.meta.scenario) + "," + field(e.meta.label) + "," + field(e.meta.variant) + "," +
            e.meta.mode + "," + std::to_string(g.members.size()) + "," +
-           std::to_string(successes(g)) + "," + shortest(ci.low) + "," + shortest(ci.high);
+           std::to_string(successes(g)) + "," + shortestText(ci.low) + "," + shortestText(ci.high);
     for (const std::string& outcome : suiteOutcomes())
       out += "," + std::to_string(g.count(outcome));
     std::uint64_t speed = 0, accel = 0;
@@ -394,7 +388,7 @@ std::string suiteTableCsv(const std::vector<SuiteEpisode>& episodes) {
     for (const SuiteMetric& m : suiteMetrics()) {
       const Distribution d = distributionOf(g.values(m));
       out += "," + std::to_string(d.count);
-      for (const double v : {d.mean, d.stddev, d.median, d.q1, d.q3}) out += "," + shortest(v);
+      for (const double v : {d.mean, d.stddev, d.median, d.q1, d.q3}) out += "," + shortestText(v);
     }
     out += "\n";
   }

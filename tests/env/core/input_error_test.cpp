@@ -25,5 +25,14 @@ TEST(InputError, AnOptionWithoutAFileIsTheCommandLines) {
   EXPECT_STREQ(InputError("", 0, "speed", "too fast").what(), "<input>: field 'speed': too fast");
 }
 
+TEST(InputError, NumbersInMessages) {
+  EXPECT_EQ(numberText(0.25), "0.25");
+  EXPECT_EQ(numberText(1e308), "1e+308");
+  EXPECT_EQ(numberText(7), "7");
+  EXPECT_EQ(roundedText(2.0e300), "2e+300");
+  EXPECT_EQ(roundedText(1234567.0), "1.23457e+06");
+  EXPECT_EQ(roundedText(0.5), "0.5");
+}
+
 }  // namespace
 }  // namespace peacock::env

@@ -15,5 +15,14 @@ TEST(NumberFormat, ShortestRoundTrip) {
   EXPECT_EQ(out, "0.1,27712.125,1e-300");
 }
 
+TEST(NumberFormat, ShortestTextIsAppendShortest) {
+  for (const double v : {0.1, 1.0 / 3.0, 1e-300, 140.24, -0.0}) {
+    std::string appended;
+    appendShortest(appended, v);
+    EXPECT_EQ(shortestText(v), appended);
+  }
+  EXPECT_EQ(shortestText(0.1), "0.1");
+}
+
 }  // namespace
 }  // namespace peacock::metrics

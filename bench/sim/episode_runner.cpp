@@ -11,8 +11,8 @@
 #include <random>
 
 #include "bench/sim/planner_context.hpp"
-#include "metrics/io/episode_status.hpp"
 #include "env/core/input_error.hpp"
+#include "env/core/seed_stream.hpp"
 #include "env/sensors/depth_camera.hpp"
 #include "env/sensors/lidar.hpp"
 #include "env/trajectory/takeoff.hpp"
@@ -22,6 +22,7 @@
 #include "metrics/collectors/mapping_collector.hpp"
 #include "metrics/collectors/planning_collector.hpp"
 #include "metrics/io/build_info.hpp"
+#include "metrics/io/episode_status.hpp"
 
 namespace peacock::bench {
 namespace {
@@ -395,10 +396,7 @@ const char* toString(env::VehicleMode mode) {
 }
 
 std::uint64_t derivedSeed(std::uint64_t episode_seed, std::uint64_t stream) {
-  std::uint64_t z = episode_seed + 0x9E3779B97F4A7C15ULL * (stream + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  return env::streamSeed(episode_seed, stream);
 }
 
 EpisodeOutput runEpisode(const SimulatedWorld& world, planners::Planner& planner,

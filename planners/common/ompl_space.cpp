@@ -14,6 +14,8 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 
+#include "env/core/seed_stream.hpp"
+
 namespace peacock::planners::common {
 namespace {
 
@@ -92,12 +94,7 @@ void silenceOmplLogging() {
 }
 
 std::uint32_t derivedSeed(std::uint64_t seed, std::uint64_t stream) {
-  auto mix = [](std::uint64_t z) {
-    z += 0x9e3779b97f4a7c15ULL;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  };
+  auto mix = [](std::uint64_t z) { return env::splitMix64Finalize(z + env::kGoldenGamma); };
   const std::uint64_t mixed = mix(mix(seed) ^ (stream + 0x632be59bd9b4e019ULL));
   return static_cast<std::uint32_t>(mixed >> 32);
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "env/core/input_error.hpp"
+#include "env/core/seed_stream.hpp"
 #include "planners/common/brake.hpp"
 #include "planners/common/smooth_path.hpp"
 #include "planners/mbp/braking_check.hpp"
@@ -22,10 +23,7 @@ double wrapAngle(double a) {
 }
 
 std::uint64_t cycleSeed(std::uint64_t seed, std::uint64_t cycle) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * (cycle + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
+  return env::streamSeed(seed, cycle);
 }
 
 env::Aabb intersect(const env::Aabb& a, const env::Aabb& b) {

@@ -76,12 +76,12 @@ struct PlanResult {
   std::string message;  // why, when status is not ok
 };
 
-/// The vehicle limits a planner plans with after setup(). The harness's rule (docs/fair_baselines.md "Fair
-/// baselines"): at its defaults every planner plans with the scenario's vehicle.max_speed and
-/// vehicle.max_acceleration; a parameter may only lower one, in a labelled variant, and setup()
-/// refuses one above the scenario's. The runner records these in episode.json
-/// (planner.effective_limits), and PlannerLimits tests check every registered planner at its
-/// defaults. Infinity: a variant that does not keep that limit (its check switched off).
+/// The vehicle limits a planner plans with after setup(). The harness's rule
+/// (docs/fair_baselines.md "Fair baselines"): at its defaults every planner plans with the
+/// scenario's vehicle.max_speed and vehicle.max_acceleration; a parameter may only lower one, in a
+/// labelled variant, and setup() refuses one above the scenario's. The runner records these in
+/// episode.json (planner.effective_limits), and PlannerLimits tests check every registered planner
+/// at its defaults. Infinity: a variant that does not keep that limit (its check switched off).
 struct PlannerLimits {
   double max_speed = 0.0;         // m/s, the reference's peak speed
   double max_acceleration = 0.0;  // m/s^2, the reference's peak acceleration magnitude

@@ -70,14 +70,14 @@ std::string runEpisodeJob(const EpisodeJob& job) {
   std::string status = "ok";
   std::string detail;
   if (wall_limited) {
-    status = metrics::kWallLimit;
+    status = metrics::toString(metrics::EpisodeStatus::wall_limit);
     detail = "killed after the episode wall-clock limit of " +
              metrics::shortestText(job.wall_limit_s) + " s";
   } else if (exit->signaled) {
-    status = metrics::kProcessCrashed;
+    status = metrics::toString(metrics::EpisodeStatus::process_crashed);
     detail = "the episode process died by " + exit->describe();
   } else if (exit->exit_code != 0 || !std::filesystem::exists(partial / "episode.json")) {
-    status = metrics::kProcessFailed;
+    status = metrics::toString(metrics::EpisodeStatus::process_failed);
     detail = "the episode process ended with " + exit->describe() + " (see run.log)";
   }
   if (status != "ok") {

@@ -65,7 +65,9 @@ SuiteEpisodeMeta readMeta(const std::filesystem::path& file) {
 }
 
 bool isProcessOutcome(const std::string& status) {
-  return status == kProcessCrashed || status == kWallLimit || status == kProcessFailed;
+  return isStatus(status, EpisodeStatus::process_crashed) ||
+         isStatus(status, EpisodeStatus::wall_limit) ||
+         isStatus(status, EpisodeStatus::process_failed);
 }
 
 // Physical ranges of what an episode can measure: a value beyond them was not measured (a

@@ -12,15 +12,6 @@
 
 namespace peacock::metrics {
 
-/// Outcomes of an episode process that did not finish its episode (the runner's own outcomes
-/// are in EpisodeRecord::status).
-inline constexpr const char* kProcessCrashed =
-    toString(EpisodeStatus::process_crashed);  // killed by a signal
-inline constexpr const char* kWallLimit =
-    toString(EpisodeStatus::wall_limit);  // killed by episode_wall_limit_s
-inline constexpr const char* kProcessFailed =
-    toString(EpisodeStatus::process_failed);  // exited non-zero
-
 /// Where one suite episode belongs, written by `suite episode` as suite_episode.json beside
 /// episode.json: the spec hash that resume compares and the labels the report groups by.
 struct SuiteEpisodeMeta {

@@ -12,8 +12,8 @@
 
 namespace peacock::planners::common {
 
-/// How a waypoint planner flies the part of its path it executes each cycle (docs/fair_baselines.md "Fair
-/// baselines"). NBVP samples its executed edge at constant v_max, so at its 0.2 m/s it never
+/// How a waypoint planner flies the part of its path it executes each cycle (docs/fair_baselines.md
+/// "Fair baselines"). NBVP samples its executed edge at constant v_max, so at its 0.2 m/s it never
 /// stopped in any way that mattered; a smooth path that ends at rest at every executed vertex
 /// stops at every cycle.
 enum class ExecutionPattern {

@@ -18,8 +18,8 @@ namespace peacock::planners {
 /// FUEL reads outside-the-map the same way).
 ///
 /// update() is a full pass: every octree leaf inside the bounds is written into the array,
-/// then every cell is tested. BM_FrontierDetect measures it on the maze (docs/planners/frontier.md "Frontier
-/// baseline"): cheap enough per cycle that no incremental bookkeeping is needed.
+/// then every cell is tested. BM_FrontierDetect measures it on the maze (docs/planners/frontier.md
+/// "Frontier baseline"): cheap enough per cycle that no incremental bookkeeping is needed.
 class FrontierGrid {
  public:
   /// resolution must equal the map's; throws std::invalid_argument on invalid bounds or a

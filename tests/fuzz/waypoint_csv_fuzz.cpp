@@ -1,7 +1,7 @@
 // libFuzzer target: the `fly --waypoints` CSV (bench::loadWaypoints, through a temporary file
 // per input), and for an accepted file the path `fly` flies (bench::waypointTrajectory at the
-// default 2 m/s). Built with -DPEACOCK_FUZZ=ON (clang); see docs/bad_input.md "Bad input and resource
-// limits". Any outcome but a finite path or an env::InputError is a finding: a path whose
+// default 2 m/s). Built with -DPEACOCK_FUZZ=ON (clang); see docs/bad_input.md "Bad input and
+// resource limits". Any outcome but a finite path or an env::InputError is a finding: a path whose
 // start or end is not finite aborts, so libFuzzer keeps the input.
 #include <unistd.h>
 

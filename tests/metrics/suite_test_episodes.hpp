@@ -33,7 +33,7 @@ inline SuiteEpisode crashedProcess(const std::string& label, std::uint64_t seed)
   SuiteEpisode e;
   e.id = label + "_crash_" + std::to_string(seed);
   e.meta = {"test", "hash", "wall_test", "peacock", label, "", "kinematic", seed};
-  e.record.status = kProcessCrashed;
+  e.record.status = toString(EpisodeStatus::process_crashed);
   e.record.status_detail = "signal 11";
   return e;
 }

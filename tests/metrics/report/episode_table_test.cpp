@@ -44,7 +44,7 @@ TEST(EpisodeTable, EveryValueReadsBackBitForBitAndUndefinedStaysUndefined) {
   EXPECT_EQ(rows[1].collisions, 2u);
   EXPECT_FALSE(rows[1].succeeded());
   // A process that crashed has a status and no numbers.
-  EXPECT_EQ(rows[2].status, kProcessCrashed);
+  EXPECT_EQ(rows[2].status, toString(EpisodeStatus::process_crashed));
   for (const std::string& column : episodeTableValueColumns())
     EXPECT_TRUE(std::isnan(rows[2].value(column))) << column;
   EXPECT_TRUE(std::isnan(rows[0].value("no_such_column")));

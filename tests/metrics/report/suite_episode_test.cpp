@@ -110,7 +110,8 @@ TEST_F(SuiteEpisodeFolder, AnEpisodeWrittenBeforeTimeToCoverageReadsItAsUndefine
 }
 
 TEST_F(SuiteEpisodeFolder, AFailedProcessHasAStatusAndNoMetrics) {
-  write(dir() / "episode.json", failedEpisodeJson(meta(), kProcessCrashed, "signal 11"));
+  write(dir() / "episode.json",
+        failedEpisodeJson(meta(), toString(EpisodeStatus::process_crashed), "signal 11"));
   write(dir() / "suite_episode.json", suiteEpisodeMetaJson(meta()));
   const SuiteEpisode e = readSuiteEpisode(dir(), true);
   EXPECT_FALSE(e.has_metrics);
@@ -144,7 +145,8 @@ TEST_F(SuiteEpisodeFolder, EpisodesAreSortedByGroupThenSeed) {
     m.label = label;
     m.mode = mode;
     m.seed = static_cast<std::uint64_t>(seed);
-    write(root_ / id / "episode.json", failedEpisodeJson(m, kWallLimit, ""));
+    write(root_ / id / "episode.json",
+          failedEpisodeJson(m, toString(EpisodeStatus::wall_limit), ""));
     write(root_ / id / "suite_episode.json", suiteEpisodeMetaJson(m));
   }
   std::filesystem::remove_all(dir());

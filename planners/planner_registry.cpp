@@ -1,5 +1,8 @@
 #include "planners/planner_registry.hpp"
 
+#include <algorithm>
+#include <array>
+
 #include "env/core/input_error.hpp"
 #include "planners/frontier/frontier_params.hpp"
 #include "planners/frontier/frontier_planner.hpp"
@@ -11,17 +14,50 @@
 #include "planners/rrt/rrt_planner.hpp"
 
 namespace peacock::planners {
+namespace {
 
-std::vector<std::string> plannerNames() { return {"peacock", "rrt", "rrtstar", "frontier", "mbp"}; }
+// The one list of planners: a name and how to build it from its parameters.
+struct RegisteredPlanner {
+  const char* name;
+  std::unique_ptr<Planner> (*make)(env::YamlFields& params);
+};
+
+constexpr std::array kPlanners{
+    RegisteredPlanner{"peacock",
+                      [](env::YamlFields& p) -> std::unique_ptr<Planner> {
+                        return std::make_unique<PeacockPlanner>(peacockParamsFromYaml(p));
+                      }},
+    RegisteredPlanner{"rrt",
+                      [](env::YamlFields& p) -> std::unique_ptr<Planner> {
+                        return std::make_unique<RrtPlanner>(rrtParamsFromYaml(p), TreeKind::rrt);
+                      }},
+    RegisteredPlanner{"rrtstar",
+                      [](env::YamlFields& p) -> std::unique_ptr<Planner> {
+                        return std::make_unique<RrtPlanner>(rrtParamsFromYaml(p),
+                                                            TreeKind::rrtstar);
+                      }},
+    RegisteredPlanner{"frontier",
+                      [](env::YamlFields& p) -> std::unique_ptr<Planner> {
+                        return std::make_unique<FrontierPlanner>(frontierParamsFromYaml(p));
+                      }},
+    RegisteredPlanner{"mbp",
+                      [](env::YamlFields& p) -> std::unique_ptr<Planner> {
+                        return std::make_unique<MbpPlanner>(mbpParamsFromYaml(p));
+                      }},
+};
+
+}  // namespace
+
+std::vector<std::string> plannerNames() {
+  std::vector<std::string> names;
+  for (const RegisteredPlanner& p : kPlanners) names.emplace_back(p.name);
+  return names;
+}
 
 std::unique_ptr<Planner> createPlanner(const std::string& name, env::YamlFields& params) {
-  if (name == "peacock") return std::make_unique<PeacockPlanner>(peacockParamsFromYaml(params));
-  if (name == "rrt") return std::make_unique<RrtPlanner>(rrtParamsFromYaml(params), TreeKind::rrt);
-  if (name == "rrtstar") {
-    return std::make_unique<RrtPlanner>(rrtParamsFromYaml(params), TreeKind::rrtstar);
-  }
-  if (name == "frontier") return std::make_unique<FrontierPlanner>(frontierParamsFromYaml(params));
-  if (name == "mbp") return std::make_unique<MbpPlanner>(mbpParamsFromYaml(params));
+  const auto* found = std::find_if(kPlanners.begin(), kPlanners.end(),
+                                   [&](const RegisteredPlanner& p) { return name == p.name; });
+  if (found != kPlanners.end()) return found->make(params);
   std::string known;
   for (const std::string& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
   throw env::InputError(params.file(), 0, "planner",

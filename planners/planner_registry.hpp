@@ -13,7 +13,7 @@ namespace peacock::planners {
 /// unknown name (listing the known ones), an unknown parameter key or an invalid value.
 std::unique_ptr<Planner> createPlanner(const std::string& name, env::YamlFields& params);
 
-/// Names createPlanner() accepts, sorted.
+/// Names createPlanner() accepts, in the registry's order (the paper's planner first).
 std::vector<std::string> plannerNames();
 
 }  // namespace peacock::planners

@@ -10,8 +10,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <limits>
-#include <numbers>
 #include <ostream>
 #include <sstream>
 
@@ -23,7 +21,6 @@
 #include "bench/sim/waypoint_path.hpp"
 #include "bench/suite/child_process.hpp"
 #include "bench/suite/episode_job.hpp"
-#include "bench/suite/suite.hpp"
 #include "bench/suite/suite_file.hpp"
 #include "bench/suite/suite_folder_lock.hpp"
 #include "bench/suite/suite_report_files.hpp"
@@ -42,7 +39,6 @@
 #include "metrics/report/episode_table.hpp"
 #include "metrics/report/suite_compare.hpp"
 #include "metrics/report/suite_episode.hpp"
-#include "metrics/report/suite_report.hpp"
 #include "metrics/report/table3_report.hpp"
 #include "metrics/report/world_ranking.hpp"
 #include "planners/planner_registry.hpp"
@@ -264,84 +260,6 @@ int runCommand(const EpisodeArgs& args, const std::string& planner_name,
   return 0;
 }
 
-// Options of the suite command.
-struct SuiteArgs {
-  std::string scenario;
-  std::vector<std::string> model_paths;
-  std::string planner = "peacock";
-  std::string params_file;
-  std::vector<std::string> modes = {"kinematic", "dynamic"};
-  int seeds = 10;
-  std::uint64_t first_seed = 0;
-  double start_jitter = -1.0;  // m; negative: the scenario's
-  double yaw_jitter = -1.0;    // deg; negative: the scenario's
-  std::string out_dir;
-};
-
-int suiteCommand(const SuiteArgs& args, std::ostream& out, std::ostream& err) {
-  if (args.seeds < 1) throw env::InputError("", 0, "--seeds", "expected at least 1 episode");
-  if (args.seeds > env::limits::kMaxSuiteSeeds)
-    throw env::InputError("", 0, "--seeds",
-                          "expected at most " + std::to_string(env::limits::kMaxSuiteSeeds) +
-                              " episodes per mode, got " + std::to_string(args.seeds));
-  requirePath(args.scenario, "--scenario");
-  requirePlannerName(args.planner);
-  checkEpisodeFolder(args.out_dir, "--out");
-  if (args.modes.empty() ||
-      std::any_of(args.modes.begin(), args.modes.end(),
-                  [](const std::string& m) { return m != "kinematic" && m != "dynamic"; })) {
-    std::string given;
-    for (std::size_t i = 0; i < args.modes.size(); ++i) given += (i ? "," : "") + args.modes[i];
-    throw env::InputError("", 0, "--modes",
-                          "expected kinematic, dynamic or kinematic,dynamic, got '" + given + "'");
-  }
-  if (!std::isfinite(args.start_jitter) || (args.start_jitter < 0.0 && args.start_jitter != -1.0))
-    throw env::InputError("", 0, "--start-jitter", "expected a finite distance >= 0 m");
-  if ((args.yaw_jitter < 0.0 && args.yaw_jitter != -1.0) || args.yaw_jitter > 180.0)
-    throw env::InputError("", 0, "--yaw-jitter", "expected an angle in [0, 180] degrees");
-  env::Scenario scenario = loadScenarioWith(args.scenario, args.model_paths);
-  if (args.start_jitter >= 0.0) scenario.start_jitter_position = args.start_jitter;
-  if (args.yaw_jitter >= 0.0)
-    scenario.start_jitter_yaw = args.yaw_jitter * std::numbers::pi / 180.0;
-  const SimulatedWorld world = loadSimulatedWorld(scenario);
-
-  YAML::Node params_node;
-  if (!args.params_file.empty()) params_node = env::loadYamlFile(args.params_file);
-  const std::string params_label = args.params_file.empty() ? "--planner-params" : args.params_file;
-  SuiteSpec spec;
-  for (const std::string& mode : args.modes) {
-    const env::VehicleMode m =
-        mode == "dynamic" ? env::VehicleMode::dynamic : env::VehicleMode::kinematic;
-    if (std::find(spec.modes.begin(), spec.modes.end(), m) != spec.modes.end())
-      throw env::InputError("", 0, "--modes", "mode '" + mode + "' is listed twice");
-    spec.modes.push_back(m);
-  }
-  // The last seed must not wrap past 2^64 - 1 back to 0 (issue 27).
-  if (args.seeds > 0 && args.first_seed > std::numeric_limits<std::uint64_t>::max() -
-                                              static_cast<std::uint64_t>(args.seeds - 1))
-    throw env::InputError("", 0, "--first-seed",
-                          "expected --first-seed + --seeds - 1 <= 18446744073709551615, got " +
-                              std::to_string(args.first_seed) + " + " + std::to_string(args.seeds) +
-                              " - 1");
-  for (int i = 0; i < args.seeds; ++i)
-    spec.seeds.push_back(args.first_seed + static_cast<std::uint64_t>(i));
-  // runSuite makes one planner and sets it up before any flight: bad parameters fail there.
-  spec.make_planner = [&] {
-    env::YamlFields fields(params_node, params_label);
-    return planners::createPlanner(args.planner, fields);
-  };
-  spec.planner_params_yaml = params_node ? YAML::Dump(params_node) : "{}";
-  spec.planner_params_label = params_label;
-  if (scenario.start_jitter_position == 0.0 && scenario.start_jitter_yaw == 0.0 &&
-      scenario.camera.noise_stddev == 0.0) {
-    err << "note: start jitter and camera noise are 0, so a deterministic planner flies the same "
-           "episode for every seed (set --start-jitter / --yaw-jitter)\n";
-  }
-  const auto records = runSuite(world, spec, args.out_dir);
-  out << metrics::suiteMarkdown(records) << "results: " << args.out_dir << "\n";
-  return 0;
-}
-
 // A mistyped --episode-exe made every episode a recorded process_failed that a rerun then
 // skipped as complete: it is refused before anything runs.
 void requireEpisodeExecutable(const std::string& exe) {
@@ -519,38 +437,9 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
       ->check(kFiniteNumber)
       ->default_str("never");
 
-  SuiteArgs suite_args;
   CLI::App* suite = app.add_subcommand(
-      "suite",
-      "comparison suites: suite run / plan / report (docs/suites.md); without a "
-      "subcommand, "
-      "the older in-process form: one planner over seeds and modes (--scenario ... --out)");
+      "suite", "comparison suites: suite run / plan / report / ... (docs/suites.md)");
   suite->require_subcommand(0, 1);
-  suite->add_option("--scenario", suite_args.scenario,
-                    "(older form) scenario YAML (e.g. env/scenarios/paper_maze.yaml)");
-  suite->add_option("--model-path", suite_args.model_paths,
-                    "extra folder to resolve model:// includes (repeatable)");
-  suite->add_option("--planner", suite_args.planner, "planner name");
-  suite->add_option("--planner-params", suite_args.params_file, "planner parameter YAML");
-  std::string suite_modes;
-  // One comma-separated word, split here: with CLI11's delimiter an empty item ("--modes ,")
-  // took the next option as a mode.
-  suite->add_option("--modes", suite_modes,
-                    "vehicle models, comma-separated: kinematic,dynamic (the default)");
-  suite->add_option("--seeds", suite_args.seeds, "number of episodes per mode (default 10)");
-  suite->add_option("--first-seed", suite_args.first_seed, "seed of the first episode")
-      ->check(kSeedNumber);
-  suite
-      ->add_option("--start-jitter", suite_args.start_jitter,
-                   "start x, y uniform in +-this many m (default: the scenario's)")
-      ->check(kFiniteNumber)
-      ->default_str("the scenario's");
-  suite
-      ->add_option("--yaw-jitter", suite_args.yaw_jitter,
-                   "start yaw uniform in +-this many degrees (default: the scenario's)")
-      ->check(kFiniteNumber)
-      ->default_str("the scenario's");
-  suite->add_option("--out", suite_args.out_dir, "(older form) output folder");
 
   SuiteFileArgs suite_run_args;
   CLI::App* suite_run = suite->add_subcommand(
@@ -736,18 +625,10 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
       episode_job.out = episode_out;
       return suiteEpisodeCommand(episode_job, err);
     }
-    if (*suite) {
-      if (suite->count("--modes") > 0) {
-        suite_args.modes.clear();
-        std::stringstream items(suite_modes);
-        for (std::string item; std::getline(items, item, ',');) suite_args.modes.push_back(item);
-        if (suite_modes.empty() || suite_modes.back() == ',') suite_args.modes.push_back("");
-      }
-      if (suite_args.scenario.empty() || suite_args.out_dir.empty())
-        throw env::InputError("", 0, "suite",
-                              "expected a subcommand (run, plan, report) or --scenario and --out");
-      return suiteCommand(suite_args, out, err);
-    }
+    if (*suite)  // the in-process form (suite --scenario ... --out) was removed: suite files only
+      throw env::InputError("", 0, "suite",
+                            "expected a subcommand: run, plan, report, baseline, compare or "
+                            "episode with a suite file (docs/suites.md)");
     return runCommand(run_args, planner_name, params_file, params_text, snapshot_at, out, err);
   } catch (const env::InputError& e) {
     err << "peacock-bench: bad input: " << e.what() << "\n";

@@ -58,7 +58,7 @@ inline constexpr std::uintmax_t kMaxWaypointFileBytes = 16ull << 20;
 inline constexpr double kMaxWaypointCoordinate = 1e6;  // m, |x|, |y|, |z| of a waypoint
 inline constexpr double kMinFlySpeed = 0.01;           // m/s, fly --speed
 inline constexpr double kMaxFlySpeed = 100.0;          // m/s, fly --speed
-inline constexpr int kMaxSuiteSeeds = 100000;          // suite --seeds, a suite file's seeds
+inline constexpr int kMaxSuiteSeeds = 100000;          // a suite file's seeds
 inline constexpr int kMaxSuiteEpisodes = 100000;       // a suite file's expanded grid
 
 }  // namespace peacock::env::limits

@@ -7,7 +7,6 @@
 
 #include "metrics/io/episode_status.hpp"
 #include "metrics/io/number_format.hpp"
-#include "metrics/report/suite_report.hpp"
 #include "metrics/stats/statistics.hpp"
 
 namespace peacock::metrics {

@@ -36,6 +36,17 @@ Distribution distributionOf(std::vector<double> values) {
   return d;
 }
 
+Spread spreadOf(std::vector<double> values) {
+  Spread s;
+  if (values.empty()) return s;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  s.min = values.front();
+  s.max = values.back();
+  s.median = n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  return s;
+}
+
 Interval wilsonInterval(std::size_t successes, std::size_t trials) {
   if (trials == 0) return {};
   constexpr double z = 1.959963984540054;  // the 97.5th percentile of the standard normal

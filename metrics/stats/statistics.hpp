@@ -22,6 +22,16 @@ struct Distribution {
 
 Distribution distributionOf(std::vector<double> values);
 
+/// Median, min and max of values (all zero when empty); the median of an even count is
+/// 0.5 * (a + b) of the two middle values. The tuning choice ranks by it (its rounding can differ
+/// from distributionOf's interpolated median in the last digit, so it is kept as it was).
+struct Spread {
+  double median = 0.0;
+  double min = 0.0;
+  double max = 0.0;
+};
+Spread spreadOf(std::vector<double> values);
+
 /// Ranks of values, higher better: 1 for the best, ties share the mean of their ranks (so n
 /// values' ranks always sum to n(n + 1)/2). +inf ranks first and -inf last, like any value.
 std::vector<double> ranksHigherBetter(const std::vector<double>& values);

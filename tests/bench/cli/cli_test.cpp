@@ -133,30 +133,18 @@ TEST(Cli, BadWaypointsAndBadOptionsExitTwo) {
   EXPECT_FALSE(std::filesystem::exists(out_dir));
 }
 
-TEST(Cli, SuiteRunsSeedsAndModesAndRejectsBadOptions) {
+// The older in-process form (suite --scenario ... --out) is gone: every suite is a suite file.
+TEST(Cli, SuiteNeedsASubcommand) {
   const TempScenario scenario("time_limit: 15\n");
   const auto out_dir = scenario.dir() / "suite";
-  CliResult r = cli(
-      {"suite", "--scenario", scenario.path().string(), "--seeds", "0", "--out", out_dir.string()});
+  CliResult r = cli({"suite"});
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--seeds"), std::string::npos) << r.err;
-  const auto params = writeFile(scenario.dir(), "p.yaml", "speeed: 3\n");
-  r = cli({"suite", "--scenario", scenario.path().string(), "--planner-params", params.string(),
-           "--out", out_dir.string()});
-  EXPECT_EQ(r.status, 2);  // before any flight
-  EXPECT_NE(r.err.find("speeed"), std::string::npos) << r.err;
-  r = cli({"suite", "--scenario", scenario.path().string(), "--modes", "kinematic,fast", "--out",
-           out_dir.string()});
+  EXPECT_NE(r.err.find("field 'suite': expected a subcommand: run, plan"), std::string::npos)
+      << r.err;
+  r = cli({"suite", "--scenario", scenario.path().string(), "--out", out_dir.string()});
   EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--scenario"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out_dir));
-
-  // A short real suite (at most 15 s of flight per episode).
-  r = cli({"suite", "--scenario", scenario.path().string(), "--modes", "kinematic", "--seeds", "2",
-           "--start-jitter", "0.3", "--out", out_dir.string()});
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("| peacock, kinematic | 2 |"), std::string::npos) << r.out;
-  EXPECT_TRUE(std::filesystem::exists(out_dir / "suite.md"));
-  EXPECT_TRUE(std::filesystem::exists(out_dir / "kinematic" / "seed_1" / "episode.json"));
 }
 
 TEST(Cli, RunTakesInlineParametersAndSuiteOverridesAndRecordsWhatRan) {
@@ -255,12 +243,6 @@ std::vector<BadInputCase> badInputCases() {
       {"UnknownPlanner", with(run, {"--planner", "rrrt"}), "field '--planner'"},
       {"PlannerParamsDoNotFitTheScenario", with(run, {"--planner-params", "{D}/fast.yaml"}),
        "fast.yaml: field 'speed'"},
-      {"SuiteModesEmpty",
-       {"suite", "--scenario", "{S}", "--modes", ",", "--out", "{O}"},
-       "--modes"},
-      {"SuiteSeedsHuge",
-       {"suite", "--scenario", "{S}", "--seeds", "2147483647", "--out", "{O}"},
-       "field '--seeds'"},
       {"ClaimsFileMissing",
        {"claims", "{D}/no_claims.yaml", "--out", "{D}/claims.md"},
        "no_claims.yaml"},
@@ -344,18 +326,10 @@ std::vector<BadInputCase> badInputCases() {
       {"SuiteAbove10000EpisodesWithoutLarge",
        {"suite", "plan", "{D}/many.yaml", "--out", "{D}/s_out"},
        "expands to 10001 episodes, more than 10000"},
-      {"FirstSeedWrapsPastTheLargestSeed",
-       {"suite", "--scenario", "{S}", "--first-seed", "18446744073709551615", "--seeds", "2",
-        "--out", "{O}"},
-       "field '--first-seed'"},
       {"InlineParamsNestedTooDeep",
        with(run, {"--planner-params-yaml",
                   "{a: " + std::string(3000, '[') + std::string(3000, ']') + "}"}),
        "expected YAML nested less deeply"},
-      {"SuiteModeFolderIsAFile",
-       {"suite", "--scenario", "{S}", "--modes", "kinematic,dynamic", "--seeds", "1", "--out",
-        "{D}/suite_out"},
-       "dynamic' exists and is not a folder"},
   };
 }
 
@@ -409,7 +383,6 @@ TEST(CliContract, EveryBadInputExitsTwoNamingTheFieldAndWritesNothing) {
               "name: s\nscenarios: [scenario.yaml]\nplanners: [{name: peacock}]\n"
               "modes: [kinematic]\nseeds: 1\n");
     std::filesystem::create_directories(scenario.dir() / "suite_out");
-    writeFile(scenario.dir() / "suite_out", "dynamic", "a file where a folder goes\n");
     const auto out = scenario.dir() / "out";
     std::vector<std::string> args;
     for (const std::string& arg : c.args) args.push_back(substituted(arg, scenario, out));

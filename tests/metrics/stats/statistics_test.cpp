@@ -76,5 +76,16 @@ TEST(Statistics, RanksPutTheBestFirstAndTiesShareTheirMeanRank) {
   EXPECT_TRUE(ranksHigherBetter({}).empty());
 }
 
+TEST(Statistics, SpreadIsMedianMinMax) {
+  const Spread odd = spreadOf({3.0, 1.0, 2.0});
+  EXPECT_EQ(odd.median, 2.0);
+  EXPECT_EQ(odd.min, 1.0);
+  EXPECT_EQ(odd.max, 3.0);
+  EXPECT_EQ(spreadOf({4.0, 1.0, 2.0, 3.0}).median, 2.5);
+  const Spread none = spreadOf({});
+  EXPECT_EQ(none.median, 0.0);
+  EXPECT_EQ(none.max, 0.0);
+}
+
 }  // namespace
 }  // namespace peacock::metrics

@@ -509,6 +509,10 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
 
   CLI::App* planners_list = app.add_subcommand(
       "planners", "list every planner with each parameter and its default (as a run records it)");
+  std::string planner_table;
+  planners_list->add_option("--table", planner_table,
+                            "print NAME's parameters as a Markdown table (key, default, allowed, "
+                            "meaning), as its docs/planners page holds it");
 
   bool host_probe = false;
   CLI::App* host = app.add_subcommand(
@@ -576,6 +580,10 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (*suite_compare) return suiteCompareCommand(compare_dir, compare_file, compare_exact, out);
     if (*host) return hostCommand(host_probe, out);
     if (*planners_list) {
+      if (!planner_table.empty()) {
+        out << planners::plannerParameterTable(planner_table);
+        return 0;
+      }
       // The defaults as the readers resolve them: the same declaration a run records.
       for (const std::string& name : planners::plannerNames()) {
         env::YamlFields fields(YAML::Node(YAML::NodeType::Map), "defaults");

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "env/core/yaml_fields.hpp"
-#include "planners/param_problem.hpp"
+#include "planners/param_table.hpp"
 
 namespace peacock::planners {
 
@@ -105,11 +105,16 @@ struct FrontierParams {
 };
 
 /// Every problem with params (empty when valid).
+/// Every parameter of FrontierParams, declared once: key, member, range, doc line
+/// (param_table.hpp).
+const ParamTable<FrontierParams>& frontierParamTable();
+
+/// The table's range checks, then the rules between parameters.
 std::vector<ParamProblem> validate(const FrontierParams& params);
 
-/// Reads every field of FrontierParams from fields (absent keys keep the defaults), rejects
-/// unknown keys (fields.finish()) and invalid values (InputError naming the first bad field and
-/// listing every problem).
+/// Reads every field of FrontierParams through frontierParamTable() from fields (absent keys keep
+/// the defaults), rejects unknown keys (fields.finish()) and invalid values (InputError naming the
+/// first bad field and listing every problem).
 FrontierParams frontierParamsFromYaml(env::YamlFields& fields);
 
 }  // namespace peacock::planners

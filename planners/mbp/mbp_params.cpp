@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "env/core/input_error.hpp"
+#include "planners/param_table.hpp"
 
 namespace peacock::planners {
 namespace {
@@ -42,12 +43,87 @@ double maxTreeVertices(const MbpParams& p) {
          (1.0 + std::max(0, p.levels - 1 - branching));
 }
 
+const ParamTable<MbpParams>& mbpParamTable() {
+  using P = MbpParams;
+  static const ParamTable<P> table = {
+      integer("levels", &P::levels, Bounds::atLeast(1, kMaxLevels),
+              "tree levels (MBParams iterations)"),
+      number("primitive_time", &P::primitive_time, Bounds::positive(),
+             "s per motion primitive (MBParams t)"),
+      allowing("> 0, <= primitive_time",
+               number("step_time", &P::step_time, Bounds::positive(),
+                      "s between integrated and checked states (MBParams dt)")),
+      integer("first_level_samples", &P::first_level_samples, Bounds::atLeast(1, kMaxSamples),
+              "primitives from the root (MBParams sample_steps)"),
+      integer("later_level_samples", &P::later_level_samples, Bounds::atLeast(1, kMaxSamples),
+              "children per node below level 1 (MBParams later_iter_samples)"),
+      integer("branch_limit", &P::branch_limit, Bounds::atLeast(0),
+              "levels after the first that branch (MBParams branch_limit)"),
+      number("max_acceleration", &P::max_acceleration, Bounds::nonNegative(),
+             "m/s^2, horizontal bound; 0 = the scenario's (may only lower it)"),
+      number("max_vertical_acceleration", &P::max_vertical_acceleration, Bounds::nonNegative(),
+             "m/s^2, |az| bound (az_min/az_max)"),
+      number("acceleration_cone", &P::acceleration_cone, Bounds::nonNegative(),
+             "rad, children's heading around the parent's (a_cone)"),
+      number("vertical_cone", &P::vertical_cone, Bounds::nonNegative(),
+             "m/s^2, children's az around the parent's"),
+      number("max_speed", &P::max_speed, Bounds::nonNegative(),
+             "m/s, speed clip; 0 = the scenario's (may only lower it)"),
+      integer("min_edge_steps", &P::min_edge_steps, Bounds::atLeast(0),
+              "steps a primitive keeps before an obstacle (MBParams min_edge_length)"),
+      integer("max_sampling_iters", &P::max_sampling_iters, Bounds::atLeast(1, kMaxSamplingIters),
+              "rejected draws per node before giving up"),
+      number("min_vertex_separation", &P::min_vertex_separation, Bounds::nonNegative(),
+             "m between vertices from level 3 on"),
+      flag("x_bias", &P::x_bias, "one first-level sample along world +x (MBParams x_bias)"),
+      number("clearance", &P::clearance, Bounds::nonNegative(kMaxClearance),
+             "m added to the vehicle radius (0.7 m: MBP's robot box half width)"),
+      number("unknown_radius", &P::unknown_radius, Bounds::nonNegative(),
+             "m, radius within which unknown cells count as blocked; 0 = the vehicle radius"),
+      number("local_box_xy", &P::local_box_xy, Bounds::positive(kMaxLocalBox),
+             "m, half size of the local box around the root"),
+      number("local_box_z", &P::local_box_z, Bounds::positive(kMaxLocalBox),
+             "m, half height of the local box"),
+      number("gain_unknown", &P::gain_unknown, Bounds::nonNegative(), "gain per unknown cell"),
+      number("gain_free", &P::gain_free, Bounds::nonNegative(), "gain per free cell"),
+      number("gain_occupied", &P::gain_occupied, Bounds::nonNegative(),
+             "gain per occupied cell; one of the three > 0"),
+      allowing(">= 0.1", number("gain_azimuth_step_deg", &P::gain_azimuth_step_deg,
+                                Bounds::positive(), "deg between gain rays (VLP16 resolution)")),
+      allowing(">= 0.1", number("gain_elevation_step_deg", &P::gain_elevation_step_deg,
+                                Bounds::positive(), "deg between gain rays in elevation")),
+      number("gain_range", &P::gain_range, Bounds::nonNegative(kMaxRange),
+             "m, gain ray length; 0 = the sensor's range"),
+      number("cluster_range", &P::cluster_range, Bounds::nonNegative(),
+             "m, interior vertices this close share one gain (kdtree_range)"),
+      number("min_path_length", &P::min_path_length, Bounds::nonNegative(),
+             "m, shorter branches are not candidates"),
+      allowing("0, >= 0.1",
+               number("braking_deceleration", &P::braking_deceleration, Bounds::nonNegative(),
+                      "m/s^2 of the braking check; 0 = max_acceleration")),
+      allowing(">= 0.001", number("braking_step", &P::braking_step, Bounds::positive(),
+                                  "s between checked braking states")),
+      number("max_traverse_length", &P::max_traverse_length, Bounds::positive(),
+             "m of the best branch flown per cycle (tuned 5; mbplanner_ros 10)"),
+      number("replan_lead_time", &P::replan_lead_time, Bounds::nonNegative(),
+             "s before the segment's end at which the next tree is planned"),
+      integer("global_trigger_cycles", &P::global_trigger_cycles, Bounds::atLeast(1),
+              "cycles without unknown in view before the global planner runs (tuned 6)"),
+      number("global_distance_decay", &P::global_distance_decay, Bounds::nonNegative(),
+             "1/m, frontier value = gain x exp(-decay x distance)"),
+      number("graph_link_range", &P::graph_link_range, Bounds::positive(kMaxRange),
+             "m, graph vertices this close are linked if the segment is free"),
+      number("hold_duration", &P::hold_duration, Bounds::positive(),
+             "s held at rest before retrying with new samples"),
+      integer("max_failed_cycles", &P::max_failed_cycles, Bounds::atLeast(1),
+              "cycles in a row at rest without a move before no_feasible_move"),
+  };
+  return table;
+}
+
 std::vector<ParamProblem> validate(const MbpParams& p) {
-  std::vector<ParamProblem> out;
-  requireAtMost(out, "levels", p.levels, kMaxLevels);
-  requireAtMost(out, "first_level_samples", p.first_level_samples, kMaxSamples);
-  requireAtMost(out, "later_level_samples", p.later_level_samples, kMaxSamples);
-  requireAtMost(out, "max_sampling_iters", p.max_sampling_iters, kMaxSamplingIters);
+  std::vector<ParamProblem> out = checkParams(mbpParamTable(), p);
+  // Rules between parameters and beyond a range.
   if (p.levels >= 1 && p.levels <= kMaxLevels && p.first_level_samples >= 1 &&
       p.later_level_samples >= 1 && p.first_level_samples <= kMaxSamples &&
       p.later_level_samples <= kMaxSamples) {
@@ -66,6 +142,10 @@ std::vector<ParamProblem> validate(const MbpParams& p) {
                    "step_time), got " +
                        env::numberText(p.primitive_time / p.step_time)});
   }
+  if (std::isfinite(p.primitive_time) && std::isfinite(p.step_time) && p.step_time > 0.0 &&
+      p.step_time > p.primitive_time) {
+    out.push_back({"step_time", "expected at most primitive_time"});
+  }
   for (const auto& [field, step] :
        {std::pair{"gain_azimuth_step_deg", p.gain_azimuth_step_deg},
         std::pair{"gain_elevation_step_deg", p.gain_elevation_step_deg}}) {
@@ -73,45 +153,10 @@ std::vector<ParamProblem> validate(const MbpParams& p) {
       out.push_back({field, "expected at least 0.1 deg, got " + env::numberText(step)});
     }
   }
-  requireAtLeast(out, "levels", p.levels, 1);
-  requirePositive(out, "primitive_time", p.primitive_time);
-  requirePositive(out, "step_time", p.step_time);
-  if (std::isfinite(p.primitive_time) && std::isfinite(p.step_time) && p.step_time > 0.0 &&
-      p.step_time > p.primitive_time) {
-    out.push_back({"step_time", "expected at most primitive_time"});
-  }
-  requireAtLeast(out, "first_level_samples", p.first_level_samples, 1);
-  requireAtLeast(out, "later_level_samples", p.later_level_samples, 1);
-  requireAtLeast(out, "branch_limit", p.branch_limit, 0);
-  requireNonNegative(out, "max_acceleration", p.max_acceleration);
-  requireNonNegative(out, "max_vertical_acceleration", p.max_vertical_acceleration);
-  requireNonNegative(out, "acceleration_cone", p.acceleration_cone);
-  requireNonNegative(out, "vertical_cone", p.vertical_cone);
-  requireNonNegative(out, "max_speed", p.max_speed);
-  requireAtLeast(out, "min_edge_steps", p.min_edge_steps, 0);
-  requireAtLeast(out, "max_sampling_iters", p.max_sampling_iters, 1);
-  requireNonNegative(out, "min_vertex_separation", p.min_vertex_separation);
-  requireNonNegative(out, "clearance", p.clearance);
-  requireAtMost(out, "clearance", p.clearance, kMaxClearance);
-  requireNonNegative(out, "unknown_radius", p.unknown_radius);
-  requirePositive(out, "local_box_xy", p.local_box_xy);
-  requirePositive(out, "local_box_z", p.local_box_z);
-  requireAtMost(out, "local_box_xy", p.local_box_xy, kMaxLocalBox);
-  requireAtMost(out, "local_box_z", p.local_box_z, kMaxLocalBox);
-  requireNonNegative(out, "gain_unknown", p.gain_unknown);
-  requireNonNegative(out, "gain_free", p.gain_free);
-  requireNonNegative(out, "gain_occupied", p.gain_occupied);
   if (std::isfinite(p.gain_unknown) && std::isfinite(p.gain_free) &&
       std::isfinite(p.gain_occupied) && p.gain_unknown + p.gain_free + p.gain_occupied <= 0.0) {
     out.push_back({"gain_unknown", "expected at least one gain weight > 0, all are 0"});
   }
-  requirePositive(out, "gain_azimuth_step_deg", p.gain_azimuth_step_deg);
-  requirePositive(out, "gain_elevation_step_deg", p.gain_elevation_step_deg);
-  requireNonNegative(out, "gain_range", p.gain_range);
-  requireAtMost(out, "gain_range", p.gain_range, kMaxRange);
-  requireNonNegative(out, "cluster_range", p.cluster_range);
-  requireNonNegative(out, "min_path_length", p.min_path_length);
-  requireNonNegative(out, "braking_deceleration", p.braking_deceleration);
   // The deceleration braking uses: braking_deceleration, or max_acceleration when it is 0 (and
   // the scenario's when that is 0 too: setup() then bounds the braking states it checks).
   const bool own_deceleration = p.braking_deceleration != 0.0;
@@ -121,63 +166,15 @@ std::vector<ParamProblem> validate(const MbpParams& p) {
                    "expected a braking deceleration of at least 0.1 m/s^2, got " +
                        env::numberText(deceleration)});
   }
-  requirePositive(out, "braking_step", p.braking_step);
   if (std::isfinite(p.braking_step) && p.braking_step > 0.0 && p.braking_step < kMinBrakingStep) {
     out.push_back(
         {"braking_step", "expected at least 0.001 s, got " + env::numberText(p.braking_step)});
   }
-  requirePositive(out, "max_traverse_length", p.max_traverse_length);
-  requireNonNegative(out, "replan_lead_time", p.replan_lead_time);
-  requireAtLeast(out, "global_trigger_cycles", p.global_trigger_cycles, 1);
-  requireNonNegative(out, "global_distance_decay", p.global_distance_decay);
-  requirePositive(out, "graph_link_range", p.graph_link_range);
-  requireAtMost(out, "graph_link_range", p.graph_link_range, kMaxRange);
-  requirePositive(out, "hold_duration", p.hold_duration);
-  requireAtLeast(out, "max_failed_cycles", p.max_failed_cycles, 1);
   return out;
 }
 
 MbpParams mbpParamsFromYaml(env::YamlFields& fields) {
-  MbpParams p;
-  fields.read("levels", p.levels);
-  fields.read("primitive_time", p.primitive_time);
-  fields.read("step_time", p.step_time);
-  fields.read("first_level_samples", p.first_level_samples);
-  fields.read("later_level_samples", p.later_level_samples);
-  fields.read("branch_limit", p.branch_limit);
-  fields.read("max_acceleration", p.max_acceleration);
-  fields.read("max_vertical_acceleration", p.max_vertical_acceleration);
-  fields.read("acceleration_cone", p.acceleration_cone);
-  fields.read("vertical_cone", p.vertical_cone);
-  fields.read("max_speed", p.max_speed);
-  fields.read("min_edge_steps", p.min_edge_steps);
-  fields.read("max_sampling_iters", p.max_sampling_iters);
-  fields.read("min_vertex_separation", p.min_vertex_separation);
-  fields.read("x_bias", p.x_bias);
-  fields.read("clearance", p.clearance);
-  fields.read("unknown_radius", p.unknown_radius);
-  fields.read("local_box_xy", p.local_box_xy);
-  fields.read("local_box_z", p.local_box_z);
-  fields.read("gain_unknown", p.gain_unknown);
-  fields.read("gain_free", p.gain_free);
-  fields.read("gain_occupied", p.gain_occupied);
-  fields.read("gain_azimuth_step_deg", p.gain_azimuth_step_deg);
-  fields.read("gain_elevation_step_deg", p.gain_elevation_step_deg);
-  fields.read("gain_range", p.gain_range);
-  fields.read("cluster_range", p.cluster_range);
-  fields.read("min_path_length", p.min_path_length);
-  fields.read("braking_deceleration", p.braking_deceleration);
-  fields.read("braking_step", p.braking_step);
-  fields.read("max_traverse_length", p.max_traverse_length);
-  fields.read("replan_lead_time", p.replan_lead_time);
-  fields.read("global_trigger_cycles", p.global_trigger_cycles);
-  fields.read("global_distance_decay", p.global_distance_decay);
-  fields.read("graph_link_range", p.graph_link_range);
-  fields.read("hold_duration", p.hold_duration);
-  fields.read("max_failed_cycles", p.max_failed_cycles);
-  fields.finish();
-  failOnProblems(fields, validate(p));
-  return p;
+  return readParams(mbpParamTable(), fields, &validate);
 }
 
 }  // namespace peacock::planners

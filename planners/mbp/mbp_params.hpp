@@ -3,7 +3,7 @@
 #include <vector>
 
 #include "env/core/yaml_fields.hpp"
-#include "planners/param_problem.hpp"
+#include "planners/param_table.hpp"
 
 namespace peacock::planners {
 
@@ -86,9 +86,14 @@ struct MbpParams {
 /// x (1 + the levels after), branching = min(branch_limit, levels - 1).
 double maxTreeVertices(const MbpParams& params);
 
+/// Every parameter of MbpParams, declared once: key, member, range, doc line (param_table.hpp).
+const ParamTable<MbpParams>& mbpParamTable();
+
+/// The table's range checks, then the rules between parameters.
 std::vector<ParamProblem> validate(const MbpParams& params);
 
-/// Reads every key of `fields` (an unknown key is an error), then validate(); throws
+/// Reads every key of `fields` through mbpParamTable() (an unknown key is an error), then
+/// validate(); throws
 /// env::InputError naming the file, line and field on a problem.
 MbpParams mbpParamsFromYaml(env::YamlFields& fields);
 

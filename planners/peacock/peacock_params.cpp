@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "env/core/input_error.hpp"
+#include "planners/param_table.hpp"
 
 namespace peacock::planners {
 namespace {
@@ -14,12 +15,9 @@ std::string str(double v) {
   return s;
 }
 
-// An angle grid: count >= 1, limits finite, min <= max, |limits| < bound (exclusive).
-void requireGrid(std::vector<ParamProblem>& out, const std::string& name, int count, double lo,
-                 double hi, double bound) {
-  if (count < 1) {
-    out.push_back({name + "_count", "expected an integer >= 1, got " + env::numberText(count)});
-  }
+// An angle grid's limits: finite, min <= max, |limits| < bound (exclusive).
+void requireGrid(std::vector<ParamProblem>& out, const std::string& name, double lo, double hi,
+                 double bound) {
   const std::string min_field = name + "_min_deg";
   const std::string max_field = name + "_max_deg";
   bool ok = true;
@@ -102,19 +100,99 @@ constexpr double kMaxProbeRange = 1000.0;  // m
 // A yaw recovery is one trajectory segment this long: 1e300 s gave non-finite coefficients.
 constexpr double kMaxRecoveryYawDuration = 60.0;  // s
 
+const ParamTable<PeacockParams>& peacockParamTable() {
+  using P = PeacockParams;
+  static const ParamTable<P> table = {
+      number("speed", &P::speed, Bounds::positive(),
+             "m/s, v of Eq. 4-5 (Table 2: 5 m/s; tuned 4); <= vehicle.max_speed"),
+      number("period", &P::period, Bounds::positive(kMaxPeriod),
+             "s, T of Eq. 4-5 (not in the paper; tuned 1.5)"),
+      choice("speed_is", &P::speed_is, {{"nominal", SpeedIs::nominal}, {"peak", SpeedIs::peak}},
+             "Table 2's v read as the steps' nominal speed or as their peak"),
+      integer("yaw_count", &P::yaw_count, Bounds::atLeast(1, kMaxGridCount),
+              "columns psi_i (Table 2: 9)"),
+      allowing("(-180, 180)", number("yaw_min_deg", &P::yaw_min_deg, Bounds::any(),
+                                     "deg, first column (Table 2: -60)")),
+      allowing("(-180, 180)", number("yaw_max_deg", &P::yaw_max_deg, Bounds::any(),
+                                     "deg, last column (Table 2: 60), >= yaw_min_deg")),
+      integer("pitch_count", &P::pitch_count, Bounds::atLeast(1, kMaxGridCount),
+              "rows theta_j (Table 2: 9)"),
+      allowing("(-90, 90)", number("pitch_min_deg", &P::pitch_min_deg, Bounds::any(),
+                                   "deg, first row (Table 2: -40)")),
+      allowing("(-90, 90)", number("pitch_max_deg", &P::pitch_max_deg, Bounds::any(),
+                                   "deg, last row (Table 2: 40), >= pitch_min_deg")),
+      number("rest_start_period_factor", &P::rest_start_period_factor, Bounds::any(),
+             "periods a first step from rest lasts, in [1, 10] (an addition)"),
+      integer("branch_count", &P::branch_count, Bounds::atLeast(1, kMaxGridCount),
+              "second-step branches per first step (Table 2: 7)"),
+      allowing("(-180, 180)", number("branch_min_deg", &P::branch_min_deg, Bounds::any(),
+                                     "deg, first branch relative to the heading (Table 2: -27)")),
+      allowing("(-180, 180)", number("branch_max_deg", &P::branch_max_deg, Bounds::any(),
+                                     "deg, last branch (Table 2: 27), >= branch_min_deg")),
+      allowing("0, >= 0.01", number("sample_spacing", &P::sample_spacing, Bounds::nonNegative(),
+                                    "m between sample points; 0 = the map resolution")),
+      integer("search_depth", &P::search_depth, Bounds::atLeast(1, 16),
+              "octree depth scored (Table 2: 15, 1 m cells)"),
+      number("score_free", &P::score_free, Bounds::nonNegative(), "a, score of a free point"),
+      allowing("> score_free", number("score_unknown", &P::score_unknown, Bounds::any(),
+                                      "b, score of an unknown point (Algorithm 1: b > a)")),
+      choice("second_step_occupied", &P::second_step_occupied,
+             {{"whole_candidate", SecondStepOccupied::whole_candidate},
+              {"branch_only", SecondStepOccupied::branch_only}},
+             "what an occupied second-step point kills (literal: the whole candidate)"),
+      flag("safety_check", &P::safety_check,
+           "block points whose safety ball meets an occupied cell (an addition)"),
+      number("safety_margin", &P::safety_margin, Bounds::nonNegative(kMaxSafetyMargin),
+             "m added to the vehicle radius for the safety ball"),
+      integer("safety_search_depth", &P::safety_search_depth, Bounds::atLeast(1, 16),
+              "octree depth of the cells the safety ball is tested against (16: 0.5 m)"),
+      flag("unknown_first_step_blocks", &P::unknown_first_step_blocks,
+           "an unknown first-step point blocks its candidate (an addition)"),
+      flag("unknown_in_safety_ball_blocks", &P::unknown_in_safety_ball_blocks,
+           "an unknown cell in a first-step point's safety ball blocks it (an addition)"),
+      flag("flight_volume_check", &P::flight_volume_check,
+           "points outside the flight volume are blocked (an addition)"),
+      flag("acceleration_check", &P::acceleration_check,
+           "first steps above vehicle.max_acceleration are time-scaled or blocked (an addition)"),
+      flag("speed_check", &P::speed_check,
+           "first steps above vehicle.max_speed are time-scaled or blocked (an addition)"),
+      choice("limit_rule", &P::limit_rule,
+             {{"time_scale", LimitRule::time_scale}, {"kill", LimitRule::kill}},
+             "a first step above a checked limit is stretched in time or blocked (the variant)"),
+      integer("speed_levels", &P::speed_levels, Bounds::atLeast(1, kMaxSpeedLevels),
+              "end-speed levels a time-scaled step may drop to"),
+      allowing("[1, 10]", number("time_scale_max", &P::time_scale_max, Bounds::any(),
+                                 "longest stretch of a first step's nominal duration")),
+      flag("stopping_path_check", &P::stopping_path_check,
+           "the straight stopping path beyond a first step must be clear (an addition)"),
+      flag("anchor_at_reference", &P::anchor_at_reference,
+           "plan from the previous reference (true) or the measured state"),
+      allowing("[-180, 180], != 0",
+               number("recovery_yaw_step_deg", &P::recovery_yaw_step_deg, Bounds::any(),
+                      "deg, yaw in place per recovery step (positive: counter-clockwise)")),
+      flag("recovery_stop_first", &P::recovery_stop_first,
+           "a moving vehicle with nothing to score first brakes and replans from rest"),
+      flag("recovery_toward_unknown", &P::recovery_toward_unknown,
+           "the first recovery yaw turns toward the side with more unknown space"),
+      number("recovery_probe_range", &P::recovery_probe_range, Bounds::positive(kMaxProbeRange),
+             "m, reach of the recovery's side and height probes"),
+      number("recovery_yaw_duration", &P::recovery_yaw_duration,
+             Bounds::positive(kMaxRecoveryYawDuration), "s per recovery yaw step"),
+      number("recovery_brake_duration", &P::recovery_brake_duration, Bounds::positive(),
+             "s to brake from the current velocity to rest"),
+      integer("max_consecutive_recoveries", &P::max_consecutive_recoveries, Bounds::atLeast(0),
+              "recoveries in a row before no_informative_move"),
+      flag("recovery_change_height", &P::recovery_change_height,
+           "a recovery may move to another height where the rest bunch scores (an addition)"),
+      number("recovery_height_step", &P::recovery_height_step, Bounds::positive(),
+             "m between the heights a recovery probes"),
+  };
+  return table;
+}
+
 std::vector<ParamProblem> validate(const PeacockParams& p) {
-  std::vector<ParamProblem> out;
-  requirePositive(out, "speed", p.speed);
-  requirePositive(out, "period", p.period);
-  if (p.period > kMaxPeriod)
-    out.push_back({"period", "expected at most " + str(kMaxPeriod) + " s, got " + str(p.period)});
-  for (const auto& [field, count] :
-       {std::pair{"yaw_count", p.yaw_count}, std::pair{"pitch_count", p.pitch_count},
-        std::pair{"branch_count", p.branch_count}}) {
-    if (count > kMaxGridCount)
-      out.push_back({field, "expected at most " + env::numberText(kMaxGridCount) + ", got " +
-                                env::numberText(count)});
-  }
+  std::vector<ParamProblem> out = checkParams(peacockParamTable(), p);
+  // Rules between parameters and beyond a range.
   const double branches = static_cast<double>(p.yaw_count) * p.pitch_count * p.branch_count;
   if (branches > kMaxBranches) {
     out.push_back({"branch_count",
@@ -127,133 +205,35 @@ std::vector<ParamProblem> validate(const PeacockParams& p) {
                                          str(kMinSampleSpacing) + " m, got " +
                                          str(p.sample_spacing)});
   }
-  if (p.rest_start_period_factor > kMaxRestStartFactor) {
-    out.push_back({"rest_start_period_factor",
-                   "expected at most 10, got " + str(p.rest_start_period_factor)});
-  }
-  requireGrid(out, "yaw", p.yaw_count, p.yaw_min_deg, p.yaw_max_deg, 180.0);
-  requireGrid(out, "pitch", p.pitch_count, p.pitch_min_deg, p.pitch_max_deg, 90.0);
-  requireGrid(out, "branch", p.branch_count, p.branch_min_deg, p.branch_max_deg, 180.0);
-  requireNonNegative(out, "sample_spacing", p.sample_spacing);
-  if (p.search_depth < 1 || p.search_depth > 16) {
-    out.push_back({"search_depth",
-                   "expected an octree depth in 1..16, got " + env::numberText(p.search_depth)});
-  }
-  if (p.safety_search_depth < 1 || p.safety_search_depth > 16) {
-    out.push_back({"safety_search_depth", "expected an octree depth in 1..16, got " +
-                                              env::numberText(p.safety_search_depth)});
-  }
-  requireNonNegative(out, "score_free", p.score_free);
+  requireGrid(out, "yaw", p.yaw_min_deg, p.yaw_max_deg, 180.0);
+  requireGrid(out, "pitch", p.pitch_min_deg, p.pitch_max_deg, 90.0);
+  requireGrid(out, "branch", p.branch_min_deg, p.branch_max_deg, 180.0);
   if (!std::isfinite(p.score_unknown) || !(p.score_unknown > p.score_free)) {
     out.push_back({"score_unknown", "expected a finite number > score_free (" + str(p.score_free) +
                                         ") (Algorithm 1: b > a), got " + str(p.score_unknown)});
   }
-  requireNonNegative(out, "safety_margin", p.safety_margin);
-  requireAtMost(out, "safety_margin", p.safety_margin, kMaxSafetyMargin);
   if (!std::isfinite(p.recovery_yaw_step_deg) || p.recovery_yaw_step_deg == 0.0 ||
       std::abs(p.recovery_yaw_step_deg) > 180.0) {
     out.push_back(
         {"recovery_yaw_step_deg",
          "expected a non-zero angle in [-180, 180] degrees, got " + str(p.recovery_yaw_step_deg)});
   }
-  requirePositive(out, "recovery_yaw_duration", p.recovery_yaw_duration);
-  requireAtMost(out, "recovery_yaw_duration", p.recovery_yaw_duration, kMaxRecoveryYawDuration);
-  requirePositive(out, "recovery_brake_duration", p.recovery_brake_duration);
-  requirePositive(out, "recovery_probe_range", p.recovery_probe_range);
-  requireAtMost(out, "recovery_probe_range", p.recovery_probe_range, kMaxProbeRange);
-  if (!std::isfinite(p.rest_start_period_factor) || p.rest_start_period_factor < 1.0) {
-    out.push_back({"rest_start_period_factor",
-                   "expected a number >= 1, got " + env::numberText(p.rest_start_period_factor)});
-  }
-  if (p.speed_levels < 1 || p.speed_levels > kMaxSpeedLevels) {
-    out.push_back({"speed_levels", "expected an integer in 1.." + env::numberText(kMaxSpeedLevels) +
-                                       ", got " + env::numberText(p.speed_levels)});
+  if (!std::isfinite(p.rest_start_period_factor) || p.rest_start_period_factor < 1.0 ||
+      p.rest_start_period_factor > kMaxRestStartFactor) {
+    out.push_back({"rest_start_period_factor", "expected a number in [1, " +
+                                                   str(kMaxRestStartFactor) + "], got " +
+                                                   str(p.rest_start_period_factor)});
   }
   if (!std::isfinite(p.time_scale_max) || p.time_scale_max < 1.0 ||
       p.time_scale_max > kMaxTimeScale) {
     out.push_back({"time_scale_max", "expected a number in [1, " + str(kMaxTimeScale) + "], got " +
                                          str(p.time_scale_max)});
   }
-  requirePositive(out, "recovery_height_step", p.recovery_height_step);
-  if (p.max_consecutive_recoveries < 0) {
-    out.push_back(
-        {"max_consecutive_recoveries",
-         "expected an integer >= 0, got " + env::numberText(p.max_consecutive_recoveries)});
-  }
   return out;
 }
 
 PeacockParams peacockParamsFromYaml(env::YamlFields& fields) {
-  PeacockParams p;
-  fields.read("speed", p.speed);
-  fields.read("period", p.period);
-  fields.read("yaw_count", p.yaw_count);
-  fields.read("yaw_min_deg", p.yaw_min_deg);
-  fields.read("yaw_max_deg", p.yaw_max_deg);
-  fields.read("pitch_count", p.pitch_count);
-  fields.read("pitch_min_deg", p.pitch_min_deg);
-  fields.read("pitch_max_deg", p.pitch_max_deg);
-  fields.read("branch_count", p.branch_count);
-  fields.read("branch_min_deg", p.branch_min_deg);
-  fields.read("branch_max_deg", p.branch_max_deg);
-  fields.read("sample_spacing", p.sample_spacing);
-  fields.read("search_depth", p.search_depth);
-  fields.read("safety_search_depth", p.safety_search_depth);
-  fields.read("score_free", p.score_free);
-  fields.read("score_unknown", p.score_unknown);
-  std::string mode = toString(p.second_step_occupied);
-  fields.read("second_step_occupied", mode);
-  if (mode == "whole_candidate") {
-    p.second_step_occupied = SecondStepOccupied::whole_candidate;
-  } else if (mode == "branch_only") {
-    p.second_step_occupied = SecondStepOccupied::branch_only;
-  } else {
-    fields.fail("second_step_occupied",
-                "expected whole_candidate or branch_only, got '" + mode + "'");
-  }
-  std::string speed_is = toString(p.speed_is);
-  fields.read("speed_is", speed_is);
-  if (speed_is == "nominal") {
-    p.speed_is = SpeedIs::nominal;
-  } else if (speed_is == "peak") {
-    p.speed_is = SpeedIs::peak;
-  } else {
-    fields.fail("speed_is", "expected nominal or peak, got '" + speed_is + "'");
-  }
-  std::string rule = toString(p.limit_rule);
-  fields.read("limit_rule", rule);
-  if (rule == "time_scale") {
-    p.limit_rule = LimitRule::time_scale;
-  } else if (rule == "kill") {
-    p.limit_rule = LimitRule::kill;
-  } else {
-    fields.fail("limit_rule", "expected time_scale or kill, got '" + rule + "'");
-  }
-  fields.read("speed_levels", p.speed_levels);
-  fields.read("time_scale_max", p.time_scale_max);
-  fields.read("safety_check", p.safety_check);
-  fields.read("safety_margin", p.safety_margin);
-  fields.read("unknown_first_step_blocks", p.unknown_first_step_blocks);
-  fields.read("unknown_in_safety_ball_blocks", p.unknown_in_safety_ball_blocks);
-  fields.read("flight_volume_check", p.flight_volume_check);
-  fields.read("acceleration_check", p.acceleration_check);
-  fields.read("speed_check", p.speed_check);
-  fields.read("stopping_path_check", p.stopping_path_check);
-  fields.read("anchor_at_reference", p.anchor_at_reference);
-  fields.read("rest_start_period_factor", p.rest_start_period_factor);
-  fields.read("recovery_yaw_step_deg", p.recovery_yaw_step_deg);
-  fields.read("recovery_toward_unknown", p.recovery_toward_unknown);
-  fields.read("recovery_stop_first", p.recovery_stop_first);
-  fields.read("recovery_probe_range", p.recovery_probe_range);
-  fields.read("recovery_yaw_duration", p.recovery_yaw_duration);
-  fields.read("recovery_brake_duration", p.recovery_brake_duration);
-  fields.read("max_consecutive_recoveries", p.max_consecutive_recoveries);
-  fields.read("recovery_change_height", p.recovery_change_height);
-  fields.read("recovery_height_step", p.recovery_height_step);
-  fields.finish();
-
-  failOnProblems(fields, validate(p));
-  return p;
+  return readParams(peacockParamTable(), fields, &validate);
 }
 
 }  // namespace peacock::planners

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "env/core/yaml_fields.hpp"
-#include "planners/param_problem.hpp"
+#include "planners/param_table.hpp"
 
 namespace peacock::planners {
 
@@ -198,12 +198,17 @@ struct PeacockParams {
 /// walls at once. scripts/reproduce.sh's "literal" variant is the same set.
 PeacockParams literalAlgorithm1Params();
 
-/// Every problem with params (empty when valid).
+/// Every parameter of PeacockParams, declared once: key, member, range, doc line
+/// (param_table.hpp).
+const ParamTable<PeacockParams>& peacockParamTable();
+
+/// Every problem with params (empty when valid): the table's range checks, then the rules
+/// between parameters.
 std::vector<ParamProblem> validate(const PeacockParams& params);
 
-/// Reads every field of PeacockParams from fields (absent keys keep the defaults), rejects
-/// unknown keys (fields.finish()) and invalid values (InputError naming the first bad field and
-/// listing every problem).
+/// Reads every field of PeacockParams through peacockParamTable() (absent keys keep the
+/// defaults), rejects unknown keys (fields.finish()) and invalid values (InputError naming the
+/// first bad field and listing every problem).
 PeacockParams peacockParamsFromYaml(env::YamlFields& fields);
 
 }  // namespace peacock::planners

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "env/core/input_error.hpp"
+#include "planners/param_table.hpp"
 
 namespace peacock::planners {
 namespace {
@@ -14,93 +15,86 @@ constexpr double kMaxClearance = 1.0;  // m
 
 }  // namespace
 
+const ParamTable<RrtParams>& rrtParamTable() {
+  using P = RrtParams;
+  static const ParamTable<P> table = {
+      number("extension_range", &P::extension_range, Bounds::positive(100.0),
+             "m, longest tree edge (NBVP 1.0 for a 5 m sensor, scaled x3)"),
+      integer("initial_nodes", &P::initial_nodes, Bounds::atLeast(1, 10000),
+              "nodes before the best branch is taken (NBVP initial_iterations)"),
+      integer("cutoff_nodes", &P::cutoff_nodes, Bounds::atLeast(1, 10000),
+              "nodes after which no positive gain ends exploration (NBVP cuttoff_iterations)"),
+      integer("max_samples", &P::max_samples, Bounds::atLeast(1, 1e6),
+              "samples drawn per cycle at most (an addition: bounds a cycle by a count)"),
+      number("clearance", &P::clearance, Bounds::nonNegative(kMaxClearance),
+             "m added to the vehicle radius for the tree's collision sphere"),
+      allowing("0, >= 0.001", number("motion_step", &P::motion_step, Bounds::nonNegative(),
+                                     "m between checked points on an edge; 0 = half the map "
+                                     "resolution")),
+      number("gain_range", &P::gain_range, Bounds::nonNegative(100.0),
+             "m, radius of the gain volume in view; 0 = the sensor's range"),
+      number("gain_unknown", &P::gain_unknown, Bounds::nonNegative(),
+             "gain per unknown cell (NBVP gain/unmapped)"),
+      number("gain_free", &P::gain_free, Bounds::nonNegative(),
+             "gain per free cell (NBVP gain/free)"),
+      number("gain_occupied", &P::gain_occupied, Bounds::nonNegative(),
+             "gain per occupied cell (NBVP gain/occupied); one of the three > 0"),
+      number("lambda_per_extension", &P::lambda_per_extension, Bounds::nonNegative(100.0),
+             "discount exp(-lambda d / extension_range) (NBVP degressive_coeff per edge)"),
+      choice("execution", &P::execution,
+             {{"continuous", common::ExecutionPattern::continuous},
+              {"stop_and_go", common::ExecutionPattern::stop_and_go}},
+             "fly through the executed prefix's end at speed, or to rest (the labelled variant)"),
+      number("execute_length", &P::execute_length, Bounds::nonNegative(),
+             "m of the best branch flown per cycle; 0 = its first edge (NBVP)"),
+      number("replan_lead_time", &P::replan_lead_time, Bounds::nonNegative(),
+             "s before a resting trajectory's end at which the next cycle plans"),
+      flag("anchor_at_reference", &P::anchor_at_reference,
+           "plan from the previous reference (true) or the measured state"),
+      integer("max_infeasible_cycles", &P::max_infeasible_cycles, Bounds::atLeast(1, 1000),
+              "cycles in a row from rest without a move before no_feasible_move (an addition)"),
+      number("hold_duration", &P::hold_duration, Bounds::positive(60.0),
+             "s at rest between retries from rest (an addition)"),
+      allowing("[-180, 180]",
+               number("recovery_yaw_step_deg", &P::recovery_yaw_step_deg, Bounds::any(),
+                      "deg, turn in place when a tree from rest has no edge; 0 holds")),
+      integer("yaw_samples", &P::yaw_samples, Bounds::atLeast(0, 36),
+              "yaws a vertex's gain is evaluated at; 0 = 1 for rrt, 4 for rrtstar"),
+      number("rewire_factor", &P::rewire_factor, Bounds::positive(),
+             "RRT* only: OMPL's rewire factor (r-nearest, r <= extension_range)"),
+      flag("value_rewiring", &P::value_rewiring,
+           "RRT* only: rewire on exploration value (mav_active_3d_planning) or path length"),
+      integer("rewire_neighbours", &P::rewire_neighbours, Bounds::atLeast(1, 1000),
+              "RRT* only: nearest vertices considered for rewiring (n_neighbors)"),
+  };
+  return table;
+}
+
 std::vector<ParamProblem> validate(const RrtParams& p) {
-  std::vector<ParamProblem> out;
-  requirePositive(out, "extension_range", p.extension_range);
-  requireAtLeast(out, "initial_nodes", p.initial_nodes, 1);
-  requireAtLeast(out, "cutoff_nodes", p.cutoff_nodes, 1);
+  std::vector<ParamProblem> out = checkParams(rrtParamTable(), p);
+  // Rules between parameters and beyond a range.
   if (p.initial_nodes >= 1 && p.cutoff_nodes < p.initial_nodes) {
     out.push_back({"cutoff_nodes", "expected cutoff_nodes >= initial_nodes (" +
                                        env::numberText(p.initial_nodes) + "), got " +
                                        env::numberText(p.cutoff_nodes)});
   }
-  requireAtLeast(out, "max_samples", p.max_samples, 1);
-  requireNonNegative(out, "clearance", p.clearance);
-  requireAtMost(out, "clearance", p.clearance, kMaxClearance);
-  requireNonNegative(out, "motion_step", p.motion_step);
-  requireNonNegative(out, "gain_range", p.gain_range);
-  requireNonNegative(out, "gain_unknown", p.gain_unknown);
-  requireNonNegative(out, "gain_free", p.gain_free);
-  requireNonNegative(out, "gain_occupied", p.gain_occupied);
   if (std::isfinite(p.gain_unknown) && std::isfinite(p.gain_free) &&
       std::isfinite(p.gain_occupied) && p.gain_unknown + p.gain_free + p.gain_occupied <= 0.0) {
     out.push_back({"gain_unknown", "expected at least one gain weight > 0, all are 0"});
   }
-  requireNonNegative(out, "lambda_per_extension", p.lambda_per_extension);
-  requireAtMost(out, "lambda_per_extension", p.lambda_per_extension, 100.0);
-  requireNonNegative(out, "execute_length", p.execute_length);
-  requireNonNegative(out, "replan_lead_time", p.replan_lead_time);
-  requireAtLeast(out, "max_infeasible_cycles", p.max_infeasible_cycles, 1);
-  requirePositive(out, "hold_duration", p.hold_duration);
   if (!std::isfinite(p.recovery_yaw_step_deg) || std::abs(p.recovery_yaw_step_deg) > 180.0) {
     out.push_back({"recovery_yaw_step_deg", "expected an angle in [-180, 180] degrees, got " +
                                                 env::numberText(p.recovery_yaw_step_deg)});
   }
-  requirePositive(out, "rewire_factor", p.rewire_factor);
-  requireAtLeast(out, "yaw_samples", p.yaw_samples, 0);
-  requireAtMost(out, "yaw_samples", p.yaw_samples, 36);
-  requireAtLeast(out, "rewire_neighbours", p.rewire_neighbours, 1);
-  requireAtMost(out, "rewire_neighbours", p.rewire_neighbours, 1000);
-  // Bounds on one cycle's cost (docs/bad_input.md): the tree's
-  // linear nearest-neighbour search and its gains grow with the node count, a gain with range^3.
-  requireAtMost(out, "cutoff_nodes", p.cutoff_nodes, 10000);
-  requireAtMost(out, "initial_nodes", p.initial_nodes, 10000);
-  requireAtMost(out, "max_samples", p.max_samples, 1e6);
-  requireAtMost(out, "gain_range", p.gain_range, 100.0);
-  requireAtMost(out, "extension_range", p.extension_range, 100.0);
   if (p.motion_step > 0.0 && p.motion_step < 1e-3) {
     out.push_back({"motion_step", "expected 0 (half the map resolution) or at least 0.001 m, got " +
                                       env::numberText(p.motion_step)});
   }
-  requireAtMost(out, "max_infeasible_cycles", p.max_infeasible_cycles, 1000);
-  requireAtMost(out, "hold_duration", p.hold_duration, 60.0);
   return out;
 }
 
 RrtParams rrtParamsFromYaml(env::YamlFields& fields) {
-  RrtParams p;
-  fields.read("extension_range", p.extension_range);
-  fields.read("initial_nodes", p.initial_nodes);
-  fields.read("cutoff_nodes", p.cutoff_nodes);
-  fields.read("max_samples", p.max_samples);
-  fields.read("clearance", p.clearance);
-  fields.read("motion_step", p.motion_step);
-  fields.read("gain_range", p.gain_range);
-  fields.read("gain_unknown", p.gain_unknown);
-  fields.read("gain_free", p.gain_free);
-  fields.read("gain_occupied", p.gain_occupied);
-  fields.read("lambda_per_extension", p.lambda_per_extension);
-  std::string execution = common::toString(p.execution);
-  fields.read("execution", execution);
-  if (const auto pattern = common::executionPatternFromString(execution)) {
-    p.execution = *pattern;
-  } else {
-    fields.fail("execution", "expected continuous or stop_and_go, got '" + execution + "'");
-  }
-  fields.read("execute_length", p.execute_length);
-  fields.read("replan_lead_time", p.replan_lead_time);
-  fields.read("anchor_at_reference", p.anchor_at_reference);
-  fields.read("max_infeasible_cycles", p.max_infeasible_cycles);
-  fields.read("hold_duration", p.hold_duration);
-  fields.read("recovery_yaw_step_deg", p.recovery_yaw_step_deg);
-  fields.read("yaw_samples", p.yaw_samples);
-  fields.read("rewire_factor", p.rewire_factor);
-  fields.read("value_rewiring", p.value_rewiring);
-  fields.read("rewire_neighbours", p.rewire_neighbours);
-  fields.finish();
-
-  failOnProblems(fields, validate(p));
-  return p;
+  return readParams(rrtParamTable(), fields, &validate);
 }
 
 }  // namespace peacock::planners

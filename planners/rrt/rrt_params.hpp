@@ -5,7 +5,7 @@
 
 #include "env/core/yaml_fields.hpp"
 #include "planners/common/waypoint_execution.hpp"
-#include "planners/param_problem.hpp"
+#include "planners/param_table.hpp"
 
 namespace peacock::planners {
 
@@ -102,10 +102,14 @@ struct RrtParams {
   int rewire_neighbours = 10;  // mav_active_3d_planning n_neighbors
 };
 
+/// Every parameter of RrtParams, declared once: key, member, range, doc line (param_table.hpp).
+const ParamTable<RrtParams>& rrtParamTable();
+
+/// The table's range checks, then the rules between parameters.
 std::vector<ParamProblem> validate(const RrtParams& params);
 
-/// Reads every key of `fields` (an unknown key is an error), then validate(); throws
-/// env::InputError naming the file, line and field on a problem.
+/// Reads every key of `fields` through rrtParamTable() (an unknown key is an error), then
+/// validate(); throws env::InputError naming the file, line and field on a problem.
 RrtParams rrtParamsFromYaml(env::YamlFields& fields);
 
 }  // namespace peacock::planners

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "bench/sim/planner_context.hpp"
@@ -21,6 +23,54 @@ namespace {
 TEST(PlannerRegistry, ListsPeacockRrtRrtStarAndFrontier) {
   EXPECT_EQ(plannerNames(),
             (std::vector<std::string>{"peacock", "rrt", "rrtstar", "frontier", "mbp"}));
+}
+
+// Each planner's doc page holds the Markdown its parameter table generates, so the docs cannot
+// drift from the reader: regenerate with `peacock-bench planners --table NAME`.
+TEST(PlannerRegistry, EveryDocPageHoldsItsGeneratedParameterTable) {
+  const std::string begin = "<!-- parameter table: begin -->\n";
+  const std::string end = "<!-- parameter table: end -->";
+  for (const std::string& name : plannerNames()) {
+    ASSERT_FALSE(plannerDoc(name).empty()) << name;
+    const std::filesystem::path page = std::filesystem::path(PEACOCK_SOURCE_DIR) / plannerDoc(name);
+    std::ifstream in(page);
+    ASSERT_TRUE(in) << page;
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string doc = text.str();
+    const auto from = doc.find(begin);
+    const auto to = doc.find(end);
+    ASSERT_NE(from, std::string::npos) << page;
+    ASSERT_NE(to, std::string::npos) << page;
+    EXPECT_EQ(doc.substr(from + begin.size(), to - from - begin.size()),
+              plannerParameterTable(name))
+        << page << " is stale: paste `peacock-bench planners --table " << name << "` between its "
+        << "parameter table markers";
+  }
+  EXPECT_THROW(plannerParameterTable("rrrt"), env::InputError);
+}
+
+// The reader is the table: reading the defaults resolves exactly the table's keys, once each and
+// in its order, so the record of a run lists every parameter the docs list.
+TEST(PlannerRegistry, EveryPlannerReadsExactlyItsTableKeys) {
+  for (const std::string& name : plannerNames()) {
+    env::YamlFields fields(YAML::Node(YAML::NodeType::Map), "defaults");
+    createPlanner(name, fields);
+    std::vector<std::string> resolved;
+    std::istringstream lines(fields.resolvedYaml());
+    for (std::string line; std::getline(lines, line);)
+      resolved.push_back(line.substr(0, line.find(':')));
+    std::vector<std::string> documented;
+    std::istringstream rows(plannerParameterTable(name));
+    for (std::string row; std::getline(rows, row);) {
+      if (row.rfind("| `", 0) != 0) continue;
+      documented.push_back(row.substr(3, row.find('`', 3) - 3));
+    }
+    EXPECT_EQ(resolved, documented) << name;
+    std::vector<std::string> unique = documented;
+    std::sort(unique.begin(), unique.end());
+    EXPECT_EQ(std::adjacent_find(unique.begin(), unique.end()), unique.end()) << name;
+  }
 }
 
 TEST(PlannerRegistry, CreatesFrontierWithItsParameters) {

@@ -18,4 +18,8 @@ const char* toString(PlanStatus status) {
   return "unknown";
 }
 
+env::MotionLimits limitsOf(const PlannerContext& context) {
+  return {context.max_speed, context.max_acceleration, context.max_yaw_rate};
+}
+
 }  // namespace peacock::planners

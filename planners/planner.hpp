@@ -11,6 +11,7 @@
 #include "env/sensor_params/depth_camera_params.hpp"
 #include "env/sensor_params/lidar_params.hpp"
 #include "env/sensor_params/sensor_kind.hpp"
+#include "env/trajectory/smooth_path.hpp"
 #include "env/trajectory/trajectory.hpp"
 #include "env/trajectory/vehicle_state.hpp"
 
@@ -86,6 +87,9 @@ struct PlannerLimits {
   double max_speed = 0.0;         // m/s, the reference's peak speed
   double max_acceleration = 0.0;  // m/s^2, the reference's peak acceleration magnitude
 };
+
+/// The context's limits as the shared trajectory code takes them (env/trajectory/smooth_path).
+env::MotionLimits limitsOf(const PlannerContext& context);
 
 /// The interface every planner implements (Peacock, RRT, RRT*, frontier).
 /// Termination inside plan() must be by deterministic budgets (iterations, nodes), never by

@@ -18,7 +18,6 @@
 #include "bench/sim/planner_context.hpp"
 #include "bench/sim/scenario_overrides.hpp"
 #include "bench/sim/simulated_world.hpp"
-#include "bench/sim/waypoint_path.hpp"
 #include "bench/suite/child_process.hpp"
 #include "bench/suite/episode_job.hpp"
 #include "bench/suite/suite_file.hpp"
@@ -31,6 +30,7 @@
 #include "env/core/yaml_fields.hpp"
 #include "env/scenario/scenario.hpp"
 #include "env/sensors/embree_isa_probe.hpp"
+#include "env/trajectory/waypoint_path.hpp"
 #include "metrics/io/atomic_file.hpp"
 #include "metrics/io/build_info.hpp"
 #include "metrics/io/host_info.hpp"
@@ -186,9 +186,9 @@ int flyCommand(const EpisodeArgs& args, const std::string& waypoints, double spe
   if (!(speed >= env::limits::kMinFlySpeed && speed <= env::limits::kMaxFlySpeed))
     throw env::InputError("", 0, "--speed", "expected a speed in [0.01, 100] m/s");
   requirePath(waypoints, "--waypoints");
-  const std::vector<Eigen::Vector3d> points = loadWaypoints(waypoints);
+  const std::vector<Eigen::Vector3d> points = env::loadWaypoints(waypoints);
   const SimulatedWorld world = prepareWorld(args);
-  const env::Trajectory path = waypointTrajectory(points, speed);
+  const env::Trajectory path = env::waypointTrajectory(points, speed);
   planners::ScriptedPlanner planner(path);
   EpisodeOptions options = episodeOptions(args);
   options.planner_params_yaml = "{waypoints: " + waypoints + "}";

@@ -14,7 +14,7 @@
 #include "bench/sim/planner_context.hpp"
 #include "env/map/occupancy_map.hpp"
 #include "env/scenario/scenario.hpp"
-#include "planners/min_snap.hpp"
+#include "env/trajectory/min_snap.hpp"
 #include "planners/peacock/peacock_bunch.hpp"
 #include "planners/peacock/peacock_params.hpp"
 #include "planners/peacock/peacock_planner.hpp"
@@ -45,8 +45,8 @@ BENCHMARK(BM_PeacockPrecompute)->Unit(benchmark::kMicrosecond);
 
 // One minimum-snap boundary solve with a prefactored solver (the bunch's inner step).
 void BM_MinSnapSolve(benchmark::State& state) {
-  const MinSnapBoundarySolver solver(1.0);
-  BoundaryState from, to;
+  const env::MinSnapBoundarySolver solver(1.0);
+  env::BoundaryState from, to;
   from.velocity = Eigen::Vector3d(5, 0, 0);
   to.position = Eigen::Vector3d(4, 2, 1);
   to.velocity = Eigen::Vector3d(4, 3, 0);

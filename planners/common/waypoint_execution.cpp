@@ -6,11 +6,11 @@
 namespace peacock::planners::common {
 namespace {
 
-// How many legs (segments) smoothPath through `waypoints` from `start` has up to waypoint
+// How many legs (segments) env::smoothPath through `waypoints` from `start` has up to waypoint
 // `index`: one per waypoint, but a first one at the start is skipped.
-std::size_t legsTo(const std::vector<Eigen::Vector3d>& waypoints, const BoundaryState& start,
+std::size_t legsTo(const std::vector<Eigen::Vector3d>& waypoints, const env::BoundaryState& start,
                    std::size_t index) {
-  return index + 1 - (skipsFirstWaypoint(waypoints, start) ? 1 : 0);
+  return index + 1 - (env::skipsFirstWaypoint(waypoints, start) ? 1 : 0);
 }
 
 // Trajectory time at the end of the first `legs` segments.
@@ -67,9 +67,9 @@ std::optional<ExecutionPlan> planExecution(
       waypoints.insert(waypoints.end(), continuations[c].begin(), continuations[c].end());
       // Timed to cruise through the prefix's end, turning to final_yaw by then.
       const std::size_t legs = legsTo(waypoints, request.start, request.executed.size() - 1);
-      const SmoothPathOptions options{TimeAllocation::cruise, legs};
-      env::Trajectory t = smoothPath(waypoints, request.start, request.start_yaw, request.final_yaw,
-                                     request.limits, options);
+      const env::SmoothPathOptions options{env::TimeAllocation::cruise, legs};
+      env::Trajectory t = env::smoothPath(waypoints, request.start, request.start_yaw,
+                                          request.final_yaw, request.limits, options);
       if (!acceptable(t)) {
         ++plan.rejected;
         continue;
@@ -81,8 +81,8 @@ std::optional<ExecutionPlan> planExecution(
     }
   }
 
-  env::Trajectory t = smoothPath(request.executed, request.start, request.start_yaw,
-                                 request.final_yaw, request.limits);
+  env::Trajectory t = env::smoothPath(request.executed, request.start, request.start_yaw,
+                                      request.final_yaw, request.limits);
   if (!acceptable(t)) return std::nullopt;
   plan.rests_at_prefix_end = true;
   plan.replan_after = std::max(0.5 * t.duration(), t.duration() - request.lead_time);

@@ -6,9 +6,9 @@
 #include <string_view>
 #include <vector>
 
+#include "env/trajectory/min_snap.hpp"
+#include "env/trajectory/smooth_path.hpp"
 #include "env/trajectory/trajectory.hpp"
-#include "planners/common/smooth_path.hpp"
-#include "planners/min_snap.hpp"
 
 namespace peacock::planners::common {
 
@@ -36,10 +36,10 @@ struct ExecutionRequest {
   // m: when no continuation fits, a straight extension past the prefix's end along its last
   // leg (this length, then half of it) is tried; 0 = none.
   double look_ahead = 0.0;
-  BoundaryState start;
+  env::BoundaryState start;
   double start_yaw = 0.0;
-  std::optional<double> final_yaw;  // as smoothPath's
-  MotionLimits limits;
+  std::optional<double> final_yaw;  // as env::smoothPath's
+  env::MotionLimits limits;
   ExecutionPattern pattern = ExecutionPattern::continuous;
   // s before the end of a trajectory that rests at the prefix's end at which the next cycle
   // plans (at most half the trajectory), as the stop-and-go executor did.
@@ -60,12 +60,12 @@ struct ExecutionPlan {
 /// `acceptable` (the caller's map and limit check) takes. continuous: prefix + whole
 /// continuation; prefix + its first point; prefix + look-ahead (full, half); then the prefix to
 /// rest. stop_and_go: the prefix to rest only. The continuous candidates are timed to cruise
-/// (TimeAllocation::cruise) and turn to final_yaw by the prefix's end, where the next cycle
-/// takes over; the rests are timed as before 2026-12-21. Each is smoothPath from the start, so the
-/// reference stays continuous in position and its derivatives, and every candidate ends at rest
+/// (env::TimeAllocation::cruise) and turn to final_yaw by the prefix's end, where the next cycle
+/// takes over; the rests are timed as before 2026-12-21. Each is env::smoothPath from the start, so
+/// the reference stays continuous in position and its derivatives, and every candidate ends at rest
 /// in space the caller checked: if the next cycle finds nothing, flying on is safe.
 /// nullopt: no candidate is acceptable. Throws std::invalid_argument on an empty prefix and as
-/// smoothPath does.
+/// env::smoothPath does.
 std::optional<ExecutionPlan> planExecution(
     const ExecutionRequest& request, const std::function<bool(const env::Trajectory&)>& acceptable);
 

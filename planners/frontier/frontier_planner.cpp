@@ -7,11 +7,11 @@
 #include <stdexcept>
 
 #include "env/core/input_error.hpp"
-#include "planners/common/brake.hpp"
+#include "env/trajectory/brake.hpp"
+#include "env/trajectory/min_snap.hpp"
+#include "env/trajectory/smooth_path.hpp"
 #include "planners/common/ompl_space.hpp"
-#include "planners/common/smooth_path.hpp"
 #include "planners/frontier/frontier_target_cost.hpp"
-#include "planners/min_snap.hpp"
 
 namespace peacock::planners {
 namespace {
@@ -142,7 +142,7 @@ const std::vector<Viewpoint>& FrontierPlanner::viewpointsOf(const FrontierCluste
 
 bool FrontierPlanner::flyable(const env::Trajectory& trajectory, const Start& start,
                               const env::OccupancyMap& map) const {
-  if (!common::withinLimits(trajectory, start.boundary, common::limitsOf(context_))) return false;
+  if (!env::withinLimits(trajectory, start.boundary, limitsOf(context_))) return false;
   const double step = 0.5 * context_.map_resolution / context_.max_speed;
   for (double s = 0.0; s <= trajectory.duration() + 0.5 * step; s += step) {
     if (!validity_->positionValid(map, trajectory.sample(s).position)) return false;
@@ -153,28 +153,28 @@ bool FrontierPlanner::flyable(const env::Trajectory& trajectory, const Start& st
 std::optional<env::Trajectory> FrontierPlanner::smoothTrajectory(
     const std::vector<Eigen::Vector3d>& path, const Start& start, double final_yaw,
     const env::OccupancyMap& map, bool* braked_first) const {
-  const common::MotionLimits limits = common::limitsOf(context_);
-  // smoothPath from the reference's full state, so the reference stays continuous.
-  auto smooth = [&](const std::vector<Eigen::Vector3d>& points, const BoundaryState& from,
+  const env::MotionLimits limits = limitsOf(context_);
+  // env::smoothPath from the reference's full state, so the reference stays continuous.
+  auto smooth = [&](const std::vector<Eigen::Vector3d>& points, const env::BoundaryState& from,
                     double yaw0, double yaw1) -> std::optional<env::Trajectory> {
     try {
-      return common::smoothPath(points, from, yaw0, yaw1, limits);
+      return env::smoothPath(points, from, yaw0, yaw1, limits);
     } catch (const std::invalid_argument&) {
       return std::nullopt;  // e.g. a non-finite segment: treat as not smoothable
     }
   };
   // Stop-and-go: at rest at every waypoint, so each leg after the first is a straight motion
   // OMPL already checked.
-  auto stopAndGo = [&](const BoundaryState& first) -> std::optional<env::Trajectory> {
+  auto stopAndGo = [&](const env::BoundaryState& first) -> std::optional<env::Trajectory> {
     env::Trajectory legs;
-    BoundaryState from = first;
+    env::BoundaryState from = first;
     for (std::size_t i = 1; i < path.size(); ++i) {
       const bool last = i + 1 == path.size();
       const std::optional<env::Trajectory> leg =
           smooth({path[i]}, from, start.yaw, last ? final_yaw : start.yaw);
       if (!leg) return std::nullopt;
       legs = legs.empty() ? *leg : legs.concatenated(*leg);
-      from = BoundaryState{};
+      from = env::BoundaryState{};
       from.position = legs.sample(legs.duration()).position;
     }
     if (legs.empty()) return std::nullopt;
@@ -189,15 +189,15 @@ std::optional<env::Trajectory> FrontierPlanner::smoothTrajectory(
   // space: stop along the velocity first (the shortest checked brake), then stop-and-go from
   // the stop point. Its first leg is not the straight line OMPL checked, but every sample of
   // the whole is checked here.
-  for (const double factor : common::kBrakeDistanceFactors) {
+  for (const double factor : env::kBrakeDistanceFactors) {
     env::Trajectory brake;
     try {
-      brake = common::brakeToRest(start.boundary, start.yaw, factor, limits);
+      brake = env::brakeToRest(start.boundary, start.yaw, factor, limits);
     } catch (const std::invalid_argument&) {
       return std::nullopt;
     }
     if (!flyable(brake, start, map)) continue;
-    BoundaryState stopped;
+    env::BoundaryState stopped;
     stopped.position = brake.sample(brake.duration()).position;
     const std::optional<env::Trajectory> rest = stopAndGo(stopped);
     if (!rest) return std::nullopt;
@@ -214,7 +214,7 @@ PlanResult FrontierPlanner::keepOrHold(const Start& start, double elapsed, PlanR
   result.message = why;
   if (!trajectory_.empty() && elapsed < trajectory_.duration() - 1e-6) {
     result.status = PlanStatus::ok;
-    result.trajectory = common::trajectoryFrom(trajectory_, elapsed);
+    result.trajectory = env::trajectoryFrom(trajectory_, elapsed);
     result.replan_after = std::min(params_.check_interval, result.trajectory.duration());
     return result;
   }
@@ -226,27 +226,27 @@ PlanResult FrontierPlanner::keepOrHold(const Start& start, double elapsed, PlanR
     // Brake along the current velocity: the shortest stop that stays in known free space within
     // the limits; if none does (a cell beside the vehicle turned occupied closer than it can
     // stop), the shortest within the limits, counted as unchecked.
-    const common::MotionLimits limits = common::limitsOf(context_);
+    const env::MotionLimits limits = limitsOf(context_);
     std::optional<env::Trajectory> unchecked;
-    for (const double factor : common::kBrakeDistanceFactors) {
-      env::Trajectory brake = common::brakeToRest(start.boundary, start.yaw, factor, limits);
+    for (const double factor : env::kBrakeDistanceFactors) {
+      env::Trajectory brake = env::brakeToRest(start.boundary, start.yaw, factor, limits);
       if (flyable(brake, start, map)) {
         result.trajectory = std::move(brake);
         break;
       }
-      if (!unchecked && common::withinLimits(brake, start.boundary, limits)) unchecked = brake;
+      if (!unchecked && env::withinLimits(brake, start.boundary, limits)) unchecked = brake;
     }
     if (result.trajectory.empty()) {
       result.trajectory = unchecked ? std::move(*unchecked)
-                                    : common::brakeToRest(start.boundary, start.yaw,
-                                                          common::kBrakeDistanceFactors[0], limits);
+                                    : env::brakeToRest(start.boundary, start.yaw,
+                                                       env::kBrakeDistanceFactors[0], limits);
       for (auto& [name, value] : result.stats.counters) {
         if (name == "unchecked_brakes") value += 1.0;
       }
     }
   } else {
     result.trajectory =
-        env::Trajectory({yawInPlaceSegment(p, start.yaw, 0.0, params_.hold_duration)});
+        env::Trajectory({env::yawInPlaceSegment(p, start.yaw, 0.0, params_.hold_duration)});
   }
   result.replan_after = result.trajectory.duration();
   return result;
@@ -301,7 +301,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
   const std::string why = replanReason(request, elapsed);
   if (why.empty()) {
     result.status = PlanStatus::ok;
-    result.trajectory = common::trajectoryFrom(trajectory_, elapsed);
+    result.trajectory = env::trajectoryFrom(trajectory_, elapsed);
     result.replan_after = std::min(params_.check_interval, result.trajectory.duration());
     return finish(result);
   }
@@ -318,7 +318,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
   std::vector<Candidate> candidates;
   std::size_t dormant = 0, blacklisted = 0;
   next_cache_.clear();
-  const common::MotionLimits limits = common::limitsOf(context_);
+  const env::MotionLimits limits = limitsOf(context_);
   for (std::size_t c = 0; c < clusters_.size(); ++c) {
     const std::vector<Viewpoint>& viewpoints = viewpointsOf(clusters_[c], request.map, stats);
     if (viewpoints.empty()) ++dormant;
@@ -385,10 +385,10 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
     trajectory_ = env::Trajectory();
     target_cells_.clear();
     const double step = params_.recovery_yaw_step_deg * kDegToRad;
-    const double duration = yawInPlaceDuration(step, context_.max_yaw_rate);
+    const double duration = env::yawInPlaceDuration(step, context_.max_yaw_rate);
     result.status = PlanStatus::recovery;
-    result.trajectory =
-        env::Trajectory({yawInPlaceSegment(start.boundary.position, start.yaw, step, duration)});
+    result.trajectory = env::Trajectory(
+        {env::yawInPlaceSegment(start.boundary.position, start.yaw, step, duration)});
     result.replan_after = duration;
     result.message = "start position not in known free space; yaw recovery " +
                      std::to_string(start_recoveries_) + " of " +
@@ -480,7 +480,7 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
 }
 
 PlannerLimits FrontierPlanner::effectiveLimits() const {
-  const common::MotionLimits limits = common::limitsOf(context_);
+  const env::MotionLimits limits = limitsOf(context_);
   return {limits.max_speed, limits.max_acceleration};
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "env/trajectory/min_snap.hpp"
 #include "planners/common/vehicle_validity.hpp"
 #include "planners/common/visibility.hpp"
 #include "planners/frontier/frontier_blacklist.hpp"
@@ -13,7 +14,6 @@
 #include "planners/frontier/frontier_grid.hpp"
 #include "planners/frontier/frontier_params.hpp"
 #include "planners/frontier/frontier_viewpoints.hpp"
-#include "planners/min_snap.hpp"
 #include "planners/planner.hpp"
 
 namespace peacock::planners {
@@ -24,7 +24,7 @@ namespace peacock::planners {
 /// viewpoints (findViewpoints, cached while its cells stay the same); when a
 /// replan is due the target viewpoint is chosen by target_choice among those
 /// not blacklisted, an OMPL path (planners/common planPath, known free space)
-/// leads there, and planners/common smoothPath turns it into a trajectory
+/// leads there, and planners/common env::smoothPath turns it into a trajectory
 /// within the limits, yaw turning to the viewpoint's.
 ///
 /// Between replans plan() hands back the rest of the current trajectory
@@ -62,7 +62,7 @@ class FrontierPlanner final : public Planner {
 
  private:
   struct Start {
-    BoundaryState boundary;
+    env::BoundaryState boundary;
     double yaw = 0.0;
   };
   Start startOf(const PlanRequest& request) const;
@@ -72,10 +72,10 @@ class FrontierPlanner final : public Planner {
   const std::vector<Viewpoint>& viewpointsOf(const FrontierCluster& cluster,
                                              const env::OccupancyMap& map, PlanStats& stats);
   // Every sample of the trajectory keeps the vehicle sphere in known free space, and its peaks
-  // keep the speed and acceleration limits (common::withinLimits from the start's state).
+  // keep the speed and acceleration limits (env::withinLimits from the start's state).
   bool flyable(const env::Trajectory& trajectory, const Start& start,
                const env::OccupancyMap& map) const;
-  // smoothPath through the OMPL path if it is flyable; else the same path stop-and-go (at rest
+  // env::smoothPath through the OMPL path if it is flyable; else the same path stop-and-go (at rest
   // at each waypoint, so each leg after the first is straight); else, when moving, a checked
   // brake to rest then stop-and-go (sets *braked_first); else nullopt.
   std::optional<env::Trajectory> smoothTrajectory(const std::vector<Eigen::Vector3d>& path,

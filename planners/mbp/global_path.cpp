@@ -31,16 +31,16 @@ std::vector<Eigen::Vector3d> subdivided(const Eigen::Vector3d& start,
 
 std::optional<env::Trajectory> globalPath(const Eigen::Vector3d& start, double start_yaw,
                                           const std::vector<Eigen::Vector3d>& waypoints,
-                                          const common::MotionLimits& limits, double spacing,
+                                          const env::MotionLimits& limits, double spacing,
                                           const LocalCells& cells, VehicleCheck check) {
   if (waypoints.empty()) return std::nullopt;
   check.clearLocalBox();
-  BoundaryState from;
+  env::BoundaryState from;
   from.position = start;
   for (const bool fine : {false, true}) {
     const std::vector<Eigen::Vector3d> through =
         fine ? subdivided(start, waypoints, spacing) : waypoints;
-    env::Trajectory path = common::smoothPath(through, from, start_yaw, std::nullopt, limits);
+    env::Trajectory path = env::smoothPath(through, from, start_yaw, std::nullopt, limits);
     if (allFree(path, cells, check)) return path;
   }
   return std::nullopt;

@@ -4,15 +4,15 @@
 #include <optional>
 #include <vector>
 
+#include "env/trajectory/smooth_path.hpp"
 #include "env/trajectory/trajectory.hpp"
-#include "planners/common/smooth_path.hpp"
 #include "planners/mbp/local_cells.hpp"
 #include "planners/mbp/vehicle_check.hpp"
 
 namespace peacock::planners {
 
 /// The trajectory of a global re-positioning from rest at `start` along the graph path
-/// `waypoints` (its target last): a min-snap curve (common::smoothPath) through the path's
+/// `waypoints` (its target last): a min-snap curve (env::smoothPath) through the path's
 /// own vertices, which keeps its speed at the joints, or, when that curve leaves known free
 /// space, through waypoints at most `spacing` apart, which keeps it close to the checked graph
 /// edges at the price of speed (every leg then starts and ends slow). A curve is accepted
@@ -22,7 +22,7 @@ namespace peacock::planners {
 /// nullopt when neither curve is free.
 std::optional<env::Trajectory> globalPath(const Eigen::Vector3d& start, double start_yaw,
                                           const std::vector<Eigen::Vector3d>& waypoints,
-                                          const common::MotionLimits& limits, double spacing,
+                                          const env::MotionLimits& limits, double spacing,
                                           const LocalCells& cells, VehicleCheck check);
 
 /// The polyline from `start` through `points`, cut into pieces at most `spacing` long (the

@@ -8,8 +8,8 @@
 
 #include "env/core/input_error.hpp"
 #include "env/core/seed_stream.hpp"
-#include "planners/common/brake.hpp"
-#include "planners/common/smooth_path.hpp"
+#include "env/trajectory/brake.hpp"
+#include "env/trajectory/smooth_path.hpp"
 #include "planners/mbp/braking_check.hpp"
 #include "planners/mbp/global_path.hpp"
 
@@ -146,7 +146,7 @@ void MbpPlanner::growGraph(const std::vector<std::pair<double, int>>& ranked,
 PlanResult MbpPlanner::brake(PlanResult result, const std::string& why) {
   // The stop at the end of the current segment was checked when that segment was chosen.
   env::Trajectory trajectory =
-      common::trajectoryFrom(current_, elapsed_)
+      env::trajectoryFrom(current_, elapsed_)
           .concatenated(brakingTrajectory(pending_end_, braking_deceleration_));
   result.status = PlanStatus::recovery;
   result.replan_after = trajectory.duration();
@@ -185,7 +185,7 @@ PlanResult MbpPlanner::reposition(PlanResult result, const PlanRequest& request)
                                              context_.map_bounds, params_)
                                       .unknown;
   };
-  common::MotionLimits limits = common::limitsOf(context_);
+  env::MotionLimits limits = limitsOf(context_);
   limits.max_speed = max_speed_;
   limits.max_acceleration = max_acceleration_;
   constexpr int kAttempts = 3;
@@ -225,7 +225,7 @@ PlanResult MbpPlanner::reposition(PlanResult result, const PlanRequest& request)
     // Every attempt this cycle failed, and those frontiers are dropped: hold, and the next
     // cycle tries the next ones rather than ending with frontiers untried.
     result.status = PlanStatus::recovery;
-    result.trajectory = common::holdAt(at, request.state.yaw, params_.hold_duration);
+    result.trajectory = env::holdAt(at, request.state.yaw, params_.hold_duration);
     result.replan_after = params_.hold_duration;
     result.message = "global planner: the " + std::to_string(kAttempts) +
                      " best frontiers had no smooth path; holding to try the next";
@@ -426,7 +426,7 @@ PlanResult MbpPlanner::plan(const PlanRequest& request) {
 
   const env::Trajectory segment = primitiveTrajectory(executed, params_.step_time);
   env::Trajectory trajectory =
-      moving_ ? common::trajectoryFrom(current_, elapsed_).concatenated(segment) : segment;
+      moving_ ? env::trajectoryFrom(current_, elapsed_).concatenated(segment) : segment;
   const double lead = std::min(params_.replan_lead_time, 0.5 * segment.duration());
   result.status = PlanStatus::ok;
   result.replan_after = trajectory.duration() - lead;
@@ -474,7 +474,7 @@ PlanResult MbpPlanner::fail(PlanResult result, const PlanRequest& request, bool 
   const Eigen::Vector3d at =
       request.reference ? request.reference->position : request.state.position;
   result.status = PlanStatus::recovery;
-  result.trajectory = common::holdAt(at, request.state.yaw, params_.hold_duration);
+  result.trajectory = env::holdAt(at, request.state.yaw, params_.hold_duration);
   result.replan_after = params_.hold_duration;
   result.message = "holding at rest";
   last_.held = true;

@@ -95,12 +95,12 @@ double nominalPeakSpeed(const PeacockParams& p, const std::vector<double>& yaw,
   double peak = p.speed;
   for (const double start_speed : {p.speed, 0.0}) {
     const double duration = start_speed > 0.0 ? p.period : p.rest_start_period_factor * p.period;
-    const MinSnapBoundarySolver solver(duration);
-    BoundaryState from;
+    const env::MinSnapBoundarySolver solver(duration);
+    env::BoundaryState from;
     from.velocity = Eigen::Vector3d(start_speed, 0.0, 0.0);
     for (const double psi : yaw) {
       for (const double theta : pitch) {
-        BoundaryState to;
+        env::BoundaryState to;
         to.position = p.speed * p.period *
                       Eigen::Vector3d(std::cos(psi) * std::cos(theta),
                                       std::sin(psi) * std::cos(theta), std::sin(theta));
@@ -184,7 +184,7 @@ PeacockBunch::PeacockBunch(const PeacockParams& params, double sample_spacing, d
   stopping_points_.offsets.reserve(n + 1);
   stopping_points_.offsets.push_back(0);
   for (std::size_t c = 0; c < n; ++c) {
-    const BoundaryState end = firstStepEnd(static_cast<int>(c));
+    const env::BoundaryState end = firstStepEnd(static_cast<int>(c));
     const Eigen::Vector3d direction = end.velocity.normalized();
     for (int k = 1; k <= stop_points; ++k) {
       const Eigen::Vector3d p = end.position + stop_length * k / stop_points * direction;
@@ -226,10 +226,10 @@ void PeacockBunch::buildFirstSteps(int level, const PeacockParams& params, bool 
   const bool mirror_z = params.pitch_min_deg == -params.pitch_max_deg;
   FirstSteps& set = first_[static_cast<std::size_t>(level)];
   set.built = true;
-  const BoundaryState from = firstStepStart(level);
+  const env::BoundaryState from = firstStepStart(level);
   // From rest, covering vT within T would peak near 2v; the rest bunch takes longer.
   const double nominal = level == 0 ? params.rest_start_period_factor * period_ : period_;
-  const MinSnapBoundarySolver solver(nominal);
+  const env::MinSnapBoundarySolver solver(nominal);
   set.steps.reserve(n);
   set.peak_acceleration.reserve(n);
   set.peak_speed.reserve(n);
@@ -251,10 +251,10 @@ void PeacockBunch::buildFirstSteps(int level, const PeacockParams& params, bool 
       if (time_scale && !within(peaks)) {
         double best_cost = std::numeric_limits<double>::infinity();
         for (int e = top; e >= 1; --e) {
-          BoundaryState to = firstStepEnd(c);
+          env::BoundaryState to = firstStepEnd(c);
           to.velocity *= levelSpeed(e) / speed_;
           const auto fits = [&](double duration, env::PolynomialSegment& out, Peaks& at) {
-            out = minSnapSegment(from, to, duration);
+            out = env::minSnapSegment(from, to, duration);
             at = peaksOf(out);
             return within(at);
           };
@@ -330,7 +330,7 @@ void PeacockBunch::buildSecondSteps(int end_level) {
   // first step's end. The min-snap solution is linear in the boundary states, so the rotated
   // solution is exactly the solution for rotated boundary states, and arc-length sampling is
   // rotation-invariant: 7 solves and samplings instead of 567.
-  const MinSnapBoundarySolver solver(period_);
+  const env::MinSnapBoundarySolver solver(period_);
   const std::size_t n = static_cast<std::size_t>(candidates());
   const std::size_t nb = n * static_cast<std::size_t>(branches_);
   SecondSteps& out = second_[static_cast<std::size_t>(end_level)];
@@ -343,9 +343,9 @@ void PeacockBunch::buildSecondSteps(int end_level) {
   base_points.offsets.push_back(0);
   std::vector<Eigen::Vector3d> base_grid;  // time-grid positions, for the reach bounds
   for (int b = 0; b < branches_; ++b) {
-    BoundaryState from;
+    env::BoundaryState from;
     from.velocity = Eigen::Vector3d(levelSpeed(end_level), 0.0, 0.0);
-    BoundaryState to;
+    env::BoundaryState to;
     to.position = speed_ * period_ * horizontal(branchYaw(b));
     to.velocity = speed_ * horizontal(branchYaw(b));
     base[static_cast<std::size_t>(b)] = solver.solve(from, to);
@@ -389,32 +389,32 @@ int PeacockBunch::levelFor(double speed) const {
   return level;
 }
 
-BoundaryState PeacockBunch::firstStepStart(int level) const {
-  BoundaryState s;
+env::BoundaryState PeacockBunch::firstStepStart(int level) const {
+  env::BoundaryState s;
   s.velocity = Eigen::Vector3d(levelSpeed(level), 0.0, 0.0);
   return s;
 }
 
-BoundaryState PeacockBunch::firstStepEnd(int candidate) const {
+env::BoundaryState PeacockBunch::firstStepEnd(int candidate) const {
   const double psi = yaw(candidate / cols_);
   const double theta = pitch(candidate % cols_);
   const double d = speed_ * period_;
-  BoundaryState s;
+  env::BoundaryState s;
   s.position = d * Eigen::Vector3d(std::cos(psi) * std::cos(theta), std::sin(psi) * std::cos(theta),
                                    std::sin(theta));
   s.velocity = speed_ * horizontal(psi);
   return s;
 }
 
-BoundaryState PeacockBunch::firstStepEnd(int level, int candidate) const {
-  BoundaryState s = firstStepEnd(candidate);
+env::BoundaryState PeacockBunch::firstStepEnd(int level, int candidate) const {
+  env::BoundaryState s = firstStepEnd(candidate);
   s.velocity = levelSpeed(endLevel(level, candidate)) * horizontal(yaw(candidate / cols_));
   return s;
 }
 
-BoundaryState PeacockBunch::secondStepEnd(int candidate, int branch) const {
+env::BoundaryState PeacockBunch::secondStepEnd(int candidate, int branch) const {
   const double heading = yaw(candidate / cols_) + branchYaw(branch);
-  BoundaryState s;
+  env::BoundaryState s;
   s.position = firstStepEnd(candidate).position + speed_ * period_ * horizontal(heading);
   s.velocity = speed_ * horizontal(heading);
   return s;

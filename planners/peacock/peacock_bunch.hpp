@@ -6,8 +6,8 @@
 #include <span>
 #include <vector>
 
+#include "env/trajectory/min_snap.hpp"
 #include "env/trajectory/trajectory.hpp"
-#include "planners/min_snap.hpp"
 #include "planners/peacock/peacock_params.hpp"
 
 namespace peacock::planners {
@@ -118,13 +118,13 @@ class PeacockBunch {
   const env::PolynomialSegment& secondStep(int level, int candidate, int branch) const;
   /// The second step after the nominal (cruise-speed) end of the first step.
   const env::PolynomialSegment& secondStep(int candidate, int branch) const;
-  BoundaryState firstStepStart(int level) const;
-  BoundaryState firstStepStart(BunchStart start) const { return firstStepStart(level(start)); }
+  env::BoundaryState firstStepStart(int level) const;
+  env::BoundaryState firstStepStart(BunchStart start) const { return firstStepStart(level(start)); }
   /// The nominal end state (velocity v along the heading).
-  BoundaryState firstStepEnd(int candidate) const;
+  env::BoundaryState firstStepEnd(int candidate) const;
   /// The end state of first step (level, candidate): end speed levelSpeed(endLevel(...)).
-  BoundaryState firstStepEnd(int level, int candidate) const;
-  BoundaryState secondStepEnd(int candidate, int branch) const;
+  env::BoundaryState firstStepEnd(int level, int candidate) const;
+  env::BoundaryState secondStepEnd(int candidate, int branch) const;
 
   std::span<const Eigen::Vector3d> firstStepPoints(int level, int candidate) const;
   std::span<const Eigen::Vector3d> firstStepPoints(BunchStart start, int candidate) const {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "env/core/input_error.hpp"
-#include "planners/min_snap.hpp"
+#include "env/trajectory/min_snap.hpp"
 
 namespace peacock::planners {
 namespace {
@@ -22,11 +22,11 @@ constexpr double kAtRest = 1e-3;  // m/s below which no brake segment is needed
 // Peak |acceleration| of the brake from speed 1 to rest over 1 s (distance 1/2, zero
 // acceleration and jerk at both ends); it scales as speed / duration. About 1.875.
 double unitBrakePeakAcceleration() {
-  BoundaryState from;
+  env::BoundaryState from;
   from.velocity = Eigen::Vector3d::UnitX();
-  BoundaryState to;
+  env::BoundaryState to;
   to.position = Eigen::Vector3d(0.5, 0.0, 0.0);
-  const env::Trajectory brake({minSnapSegment(from, to, 1.0)});
+  const env::Trajectory brake({env::minSnapSegment(from, to, 1.0)});
   double peak = 0.0;
   constexpr int kSamples = 1000;
   for (int i = 0; i <= kSamples; ++i)
@@ -37,9 +37,9 @@ double unitBrakePeakAcceleration() {
 // Peak speed and acceleration of the rest-to-rest minimum-snap move over distance 1 in 1 s:
 // 35/16 and about 7.5; they scale as distance / duration and distance / duration^2.
 std::pair<double, double> unitMovePeaks() {
-  BoundaryState to;
+  env::BoundaryState to;
   to.position = Eigen::Vector3d::UnitX();
-  const env::Trajectory move({minSnapSegment(BoundaryState{}, to, 1.0)});
+  const env::Trajectory move({env::minSnapSegment(env::BoundaryState{}, to, 1.0)});
   double speed = 0.0;
   double acceleration = 0.0;
   constexpr int kSamples = 1000;
@@ -219,19 +219,19 @@ env::Trajectory PeacockPlanner::stopTrajectory(const env::VehicleState& state,
     // Brake to rest over the distance a linear deceleration would cover: v Tb / 2, with Tb
     // short enough to stop before what lies ahead (an addition: the paper has no recovery).
     const double duration = brakeDuration(state, map);
-    BoundaryState from;
+    env::BoundaryState from;
     from.velocity = to_body * state.velocity;
-    BoundaryState to;
+    env::BoundaryState to;
     to.position = 0.5 * duration * from.velocity;
-    env::PolynomialSegment brake = minSnapSegment(from, to, duration);
+    env::PolynomialSegment brake = env::minSnapSegment(from, to, duration);
     brake.explicit_yaw = true;  // hold the heading; "face the velocity" is undefined at rest
     segments.push_back(brake);
     rest = to.position;
   }
   if (yaw_step != 0.0) {
-    segments.push_back(yawInPlaceSegment(rest, 0.0, yaw_step, params_.recovery_yaw_duration));
+    segments.push_back(env::yawInPlaceSegment(rest, 0.0, yaw_step, params_.recovery_yaw_duration));
   } else if (segments.empty()) {
-    segments.push_back(yawInPlaceSegment(rest, 0.0, 0.0, hold));
+    segments.push_back(env::yawInPlaceSegment(rest, 0.0, 0.0, hold));
   }
   return env::Trajectory(std::move(segments)).transformed(state.yaw, state.position);
 }
@@ -369,11 +369,11 @@ std::optional<env::Trajectory> PeacockPlanner::heightMove(const env::VehicleStat
   const double duration =
       std::max({move_peak_speed_per_unit_ * d / max_speed_,
                 std::sqrt(move_peak_acceleration_per_unit_ * d / max_acceleration_), 1e-3});
-  BoundaryState from;
+  env::BoundaryState from;
   from.position = state.position;
-  BoundaryState to;
+  env::BoundaryState to;
   to.position = state.position + Eigen::Vector3d(0.0, 0.0, best_dz);
-  env::PolynomialSegment move = minSnapSegment(from, to, duration);
+  env::PolynomialSegment move = env::minSnapSegment(from, to, duration);
   move.explicit_yaw = true;  // hold the heading the probe scored
   move.yaw_coefficients.setZero();
   move.yaw_coefficients(0) = state.yaw;

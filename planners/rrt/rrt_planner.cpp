@@ -8,11 +8,11 @@
 #include <numbers>
 #include <random>
 
+#include "env/trajectory/brake.hpp"
+#include "env/trajectory/min_snap.hpp"
 #include "env/trajectory/yaw_policy.hpp"
-#include "planners/common/brake.hpp"
 #include "planners/common/ompl_space.hpp"
 #include "planners/common/waypoint_execution.hpp"
-#include "planners/min_snap.hpp"
 #include "planners/rrt/branch_value.hpp"
 #include "planners/rrt/value_rewiring.hpp"
 
@@ -87,7 +87,7 @@ void RrtPlanner::setup(const PlannerContext& context) {
     setup_error_ = e.what();
   }
   weights_ = {params_.gain_unknown, params_.gain_free, params_.gain_occupied};
-  limits_ = common::limitsOf(context);
+  limits_ = limitsOf(context);
   common::silenceOmplLogging();
 }
 
@@ -115,7 +115,7 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
   last_ = {};
 
   // The root: where the reference is (dynamic mode keeps it continuous), else the state.
-  BoundaryState start;
+  env::BoundaryState start;
   double start_yaw = request.state.yaw;
   if (params_.anchor_at_reference && request.reference != nullptr) {
     start.position = request.reference->position;
@@ -167,7 +167,7 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
   // Acceptable: every sampled point a valid vehicle position, and within the limits (or no
   // worse than a start that is already beyond them).
   auto acceptable = [&](const env::Trajectory& t) {
-    if (!common::withinLimits(t, start, limits_)) return false;
+    if (!env::withinLimits(t, start, limits_)) return false;
     const double dt = validity.motionStep() / std::max(limits_.max_speed, 1e-3);
     const int steps = static_cast<int>(std::ceil(t.duration() / dt));
     for (int i = 0; i <= steps; ++i) {
@@ -201,8 +201,8 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
                     bool look_around = false) {
     PlanResult r;
     if (!at_rest) {
-      for (const double factor : common::kBrakeDistanceFactors) {
-        env::Trajectory brake = common::brakeToRest(start, start_yaw, factor, limits_);
+      for (const double factor : env::kBrakeDistanceFactors) {
+        env::Trajectory brake = env::brakeToRest(start, start_yaw, factor, limits_);
         if (!acceptable(brake)) continue;
         last_.braked = true;
         return hand(std::move(brake), PlanStatus::recovery, why + "; braking to rest", best_value,
@@ -211,7 +211,7 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
       if (!previous_.empty()) {
         // (From a moving start the turn onto the new branch can swing out of free space or
         // over a limit, and no straight stop may fit either.)
-        env::Trajectory rest = common::trajectoryFrom(previous_, request.sim_time - previous_time_);
+        env::Trajectory rest = env::trajectoryFrom(previous_, request.sim_time - previous_time_);
         if (acceptable(rest)) {
           last_.kept_previous = true;
           return hand(std::move(rest), PlanStatus::ok, why + "; kept flying the previous plan",
@@ -222,7 +222,7 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
         // No checked stop exists (a cell beside the vehicle turned occupied within its sphere's
         // reach, closer than it can stop): the reference keeps stopping as it already does, at
         // the end of the previous plan, and the next cycle escapes from rest.
-        env::Trajectory rest = common::trajectoryFrom(previous_, request.sim_time - previous_time_);
+        env::Trajectory rest = env::trajectoryFrom(previous_, request.sim_time - previous_time_);
         last_.kept_previous = true;
         last_.unchecked = true;
         return hand(std::move(rest), PlanStatus::recovery,
@@ -246,16 +246,16 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
     if (look_around && params_.recovery_yaw_step_deg != 0.0) {
       last_.turned = true;
       const double step = params_.recovery_yaw_step_deg * std::numbers::pi / 180.0;
-      const double duration = yawInPlaceDuration(step, context_.max_yaw_rate);
-      return hand(env::Trajectory({yawInPlaceSegment(start.position, start_yaw, step, duration)}),
-                  PlanStatus::recovery,
-                  why + "; turning in place to see more (" + std::to_string(infeasible_cycles_) +
-                      " of " + std::to_string(params_.max_infeasible_cycles) + ")",
-                  best_value, nodes);
+      const double duration = env::yawInPlaceDuration(step, context_.max_yaw_rate);
+      return hand(
+          env::Trajectory({env::yawInPlaceSegment(start.position, start_yaw, step, duration)}),
+          PlanStatus::recovery,
+          why + "; turning in place to see more (" + std::to_string(infeasible_cycles_) + " of " +
+              std::to_string(params_.max_infeasible_cycles) + ")",
+          best_value, nodes);
     }
     last_.held = true;
-    return hand(common::holdAt(start.position, start_yaw, params_.hold_duration),
-                PlanStatus::recovery,
+    return hand(env::holdAt(start.position, start_yaw, params_.hold_duration), PlanStatus::recovery,
                 why + "; holding at rest to retry (" + std::to_string(infeasible_cycles_) + " of " +
                     std::to_string(params_.max_infeasible_cycles) + ")",
                 best_value, nodes);
@@ -283,7 +283,7 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
               }
               if (deeper) continue;
               last_.escaped = true;
-              return hand(common::smoothPath({end}, start, start_yaw, start_yaw, limits_),
+              return hand(env::smoothPath({end}, start, start_yaw, start_yaw, limits_),
                           PlanStatus::recovery,
                           "the start is not a valid vehicle position; escaping " +
                               std::to_string(length) + " m to a valid one");

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "planners/common/smooth_path.hpp"
+#include "env/trajectory/smooth_path.hpp"
 #include "planners/common/vehicle_validity.hpp"
 #include "planners/common/visibility.hpp"
 #include "planners/planner.hpp"
@@ -78,7 +78,7 @@ class RrtPlanner final : public Planner {
   std::optional<common::VehicleValidity> bare_validity_;
   std::optional<common::Frustum> frustum_;
   common::GainWeights weights_;
-  common::MotionLimits limits_;
+  env::MotionLimits limits_;
   std::string setup_error_;  // non-empty: every plan() fails with it
   std::uint64_t cycle_ = 0;
   std::vector<BranchNode> remembered_;

@@ -16,11 +16,11 @@
 #include <typeinfo>
 #include <vector>
 
-#include "bench/sim/waypoint_path.hpp"
 #include "bench/suite/suite_file.hpp"
 #include "env/core/input_error.hpp"
 #include "env/core/yaml_fields.hpp"
 #include "env/scenario/scenario.hpp"
+#include "env/trajectory/waypoint_path.hpp"
 #include "env/world/world_loader.hpp"
 #include "planners/planner_registry.hpp"
 #include "tests/unique_temp_path.hpp"
@@ -169,8 +169,8 @@ TEST(InputMutation, WaypointCsv) {
   const std::string text =
       readFile(PEACOCK_SOURCE_DIR "/env/scenarios/first_corridor_waypoints.csv");
   mutateAndLoad(text, ".csv", 600, 14, [](const fs::path& file) {
-    const auto points = loadWaypoints(file);
-    waypointTrajectory(points, 2.0);
+    const auto points = env::loadWaypoints(file);
+    env::waypointTrajectory(points, 2.0);
   });
 }
 

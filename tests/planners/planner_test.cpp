@@ -18,5 +18,16 @@ TEST(PlanStatus, EveryStatusHasItsOwnName) {
                                           "no_feasible_move", "failed"}));
 }
 
+TEST(Planner, LimitsComeFromTheContext) {
+  PlannerContext c;
+  c.max_speed = 2.0;
+  c.max_acceleration = 3.0;
+  c.max_yaw_rate = 0.7;
+  const env::MotionLimits l = limitsOf(c);
+  EXPECT_EQ(l.max_speed, 2.0);
+  EXPECT_EQ(l.max_acceleration, 3.0);
+  EXPECT_EQ(l.max_yaw_rate, 0.7);
+}
+
 }  // namespace
 }  // namespace peacock::planners

@@ -6,11 +6,11 @@
 #include <functional>
 #include <numbers>
 
-#include "bench/sim/waypoint_path.hpp"
 #include "env/core/input_error.hpp"
+#include "env/trajectory/min_snap.hpp"
+#include "env/trajectory/waypoint_path.hpp"
 #include "metrics/io/build_info.hpp"
 #include "metrics/io/episode_json.hpp"
-#include "planners/min_snap.hpp"
 #include "planners/peacock/peacock_planner.hpp"
 #include "planners/rrt/rrt_planner.hpp"
 #include "planners/scripted_planner.hpp"
@@ -291,7 +291,7 @@ TEST(EpisodeRunner, FixedLatencyWithoutATimeForThePlannerIsAnInputError) {
 }
 
 TEST(EpisodeRunner, GoalRegionEndsTheEpisode) {
-  const EpisodeOutput out = runScripted("", waypointTrajectory({{0, 0, 2}, {0, 9, 2}}, 2.0));
+  const EpisodeOutput out = runScripted("", env::waypointTrajectory({{0, 0, 2}, {0, 9, 2}}, 2.0));
   EXPECT_EQ(out.record.status, "goal_reached");
   EXPECT_GE(out.record.end_position.y(), 8.0);
   EXPECT_GT(out.record.table3.flight_length_m, 7.9);
@@ -363,8 +363,9 @@ TEST(EpisodeRunner, OverflowingReferenceEndsDivergedNotWithGarbage) {
 }
 
 TEST(EpisodeRunner, DynamicModeTracksAndReportsError) {
-  const EpisodeOutput out = runScripted(
-      "", waypointTrajectory({{0, 0, 2}, {0, -6, 2}, {4, -6, 3}}, 2.0), env::VehicleMode::dynamic);
+  const EpisodeOutput out =
+      runScripted("", env::waypointTrajectory({{0, 0, 2}, {0, -6, 2}, {4, -6, 3}}, 2.0),
+                  env::VehicleMode::dynamic);
   EXPECT_EQ(out.record.status, "exploration_complete");
   EXPECT_GT(out.record.tracking_error_max_m, 0.0);
   EXPECT_LT(out.record.tracking_error_rms_m, 0.15);
@@ -375,7 +376,7 @@ TEST(EpisodeRunner, SameInputsGiveBitIdenticalResultsInBothModes) {
   const TempScenario file;
   const SimulatedWorld world = loadSimulatedWorld(env::loadScenario(file.path()));
   for (const auto mode : {env::VehicleMode::kinematic, env::VehicleMode::dynamic}) {
-    const env::Trajectory path = waypointTrajectory({{0, 0, 2}, {5, -5, 2}, {0, -8, 3}}, 2.5);
+    const env::Trajectory path = env::waypointTrajectory({{0, 0, 2}, {5, -5, 2}, {0, -8, 3}}, 2.5);
     const EpisodeOutput a = runScripted(world, path, mode);
     const EpisodeOutput b = runScripted(world, path, mode);
     EXPECT_EQ(metrics::episodeJson(a.record, metrics::currentBuildInfo()),
@@ -392,7 +393,7 @@ TEST(EpisodeRunner, SameInputsGiveBitIdenticalResultsInBothModes) {
 TEST(EpisodeRunner, SnapshotCapturesOneCycleAndChangesNothing) {
   const TempScenario file;
   const SimulatedWorld world = loadSimulatedWorld(env::loadScenario(file.path()));
-  const env::Trajectory path = waypointTrajectory({{0, 0, 2}, {5, -5, 2}, {0, -8, 3}}, 2.5);
+  const env::Trajectory path = env::waypointTrajectory({{0, 0, 2}, {5, -5, 2}, {0, -8, 3}}, 2.5);
   planners::ScriptedPlanner plain_planner(path), snap_planner(path);
   EpisodeOptions options;
   options.mode = env::VehicleMode::dynamic;

@@ -9,8 +9,8 @@
 
 #include "bench/sim/episode_files.hpp"
 #include "bench/sim/episode_runner.hpp"
-#include "bench/sim/waypoint_path.hpp"
 #include "env/core/input_error.hpp"
+#include "env/trajectory/waypoint_path.hpp"
 #include "metrics/io/atomic_file.hpp"
 #include "metrics/report/suite_episode.hpp"
 #include "planners/scripted_planner.hpp"
@@ -25,7 +25,7 @@ void writeEpisodes(const testing::TempScenario& file, const std::filesystem::pat
   scenario.time_limit = 3.0;
   const SimulatedWorld world = loadSimulatedWorld(scenario);
   for (const std::uint64_t seed : {0, 1}) {
-    planners::ScriptedPlanner planner(waypointTrajectory({{0, 0, 2}, {3, -3, 2}}, 2.0));
+    planners::ScriptedPlanner planner(env::waypointTrajectory({{0, 0, 2}, {3, -3, 2}}, 2.0));
     EpisodeOptions options;
     options.seed = seed;
     const EpisodeOutput output = runEpisode(world, planner, options);

@@ -7,7 +7,7 @@
 namespace peacock::planners::common {
 namespace {
 
-const MotionLimits kLimits{5.0, 10.0, 3.0};
+const env::MotionLimits kLimits{5.0, 10.0, 3.0};
 
 ExecutionRequest straightRequest() {
   ExecutionRequest r;
@@ -50,7 +50,7 @@ TEST(PlanExecution, ContinuousPassesThePrefixEndAtSpeedAndRestsAtTheContinuation
   EXPECT_LT((end.position - request.continuation.back()).norm(), 1e-9);
   EXPECT_LT(end.velocity.norm(), 1e-9);
   EXPECT_NEAR(end.yaw, 0.5, 1e-9);
-  const TrajectoryPeaks peaks = samplePeaks(plan->trajectory, 1e-3);
+  const env::TrajectoryPeaks peaks = env::samplePeaks(plan->trajectory, 1e-3);
   EXPECT_LE(peaks.speed, kLimits.max_speed);
   EXPECT_LE(peaks.acceleration, kLimits.max_acceleration);
 }
@@ -62,7 +62,7 @@ TEST(PlanExecution, APrefixOfSeveralPointsReplansAtItsLastPoint) {
   ASSERT_TRUE(plan);
   EXPECT_LT((plan->trajectory.sample(plan->replan_after).position - request.executed.back()).norm(),
             1e-9);
-  // A first point at the start is skipped by smoothPath; the passing time still counts right.
+  // A first point at the start is skipped by env::smoothPath; the passing time still counts right.
   request.executed = {request.start.position, {2.0, 0.0, 1.5}, {3.0, 1.0, 1.5}};
   const std::optional<ExecutionPlan> skipped = planExecution(request, kAcceptAll);
   ASSERT_TRUE(skipped);
@@ -107,8 +107,8 @@ TEST(PlanExecution, StopAndGoIsTheSmoothPathToRestAtThePrefixEnd) {
   const std::optional<ExecutionPlan> plan = planExecution(request, kAcceptAll);
   ASSERT_TRUE(plan);
   EXPECT_TRUE(plan->rests_at_prefix_end);
-  const env::Trajectory expected =
-      smoothPath(request.executed, request.start, request.start_yaw, request.final_yaw, kLimits);
+  const env::Trajectory expected = env::smoothPath(request.executed, request.start,
+                                                   request.start_yaw, request.final_yaw, kLimits);
   EXPECT_TRUE(sameTrajectory(plan->trajectory, expected));
   EXPECT_DOUBLE_EQ(plan->replan_after,
                    std::max(0.5 * expected.duration(), expected.duration() - 0.3));

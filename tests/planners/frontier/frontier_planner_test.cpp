@@ -10,9 +10,9 @@
 #include "bench/sim/simulated_world.hpp"
 #include "env/core/input_error.hpp"
 #include "env/scenario/scenario.hpp"
+#include "env/trajectory/smooth_path.hpp"
 #include "metrics/io/build_info.hpp"
 #include "metrics/io/episode_json.hpp"
-#include "planners/common/smooth_path.hpp"
 #include "tests/bench/test_scenarios.hpp"
 #include "tests/planners/frontier/frontier_test_maps.hpp"
 
@@ -217,7 +217,7 @@ TEST(FrontierPlanner, AnAcceleratingStartStillGetsAPlanWithinTheLimits) {
   // Mid-flight references as the maze episodes hand them over: about 9.6 m/s^2 of braking
   // acceleration, and jerk, that a new plan inherits. A minimum-snap curve from such a state to
   // a target some metres off can overshoot the speed or acceleration limit whatever its timing
-  // (smoothPath keeps the least-violating one), so the planner has to check, then brake first
+  // (env::smoothPath keeps the least-violating one), so the planner has to check, then brake first
   // or keep flying something within them.
   // One free hall, x in [0, 20], y in [0, 10], z in [0, 6] m, its only unknown cells a column at
   // its east end (x = 19.75, y = 5.25): the chosen viewpoint is where the recorded one was.
@@ -232,7 +232,7 @@ TEST(FrontierPlanner, AnAcceleratingStartStillGetsAPlanWithinTheLimits) {
   context.goal_region = {{100, 100, 100}, {101, 101, 101}};
   context.camera.max_range = 15.0;
   context.seed = 7;
-  const common::MotionLimits limits = common::limitsOf(context);
+  const env::MotionLimits limits = limitsOf(context);
   int over_before_check = 0, planned = 0;
   for (int k = 0; k < 12; ++k) {
     // A state recorded in the default dynamic maze episode, turned by k * 30 deg about z.
@@ -244,7 +244,8 @@ TEST(FrontierPlanner, AnAcceleratingStartStillGetsAPlanWithinTheLimits) {
     moving.velocity = turn * Eigen::Vector3d(0.990, 0.843, 0.173);
     moving.acceleration = turn * Eigen::Vector3d(-7.754, -5.105, -2.284);
     moving.jerk = turn * Eigen::Vector3d(-2.404, 9.522, -6.224);
-    const BoundaryState start{moving.position, moving.velocity, moving.acceleration, moving.jerk};
+    const env::BoundaryState start{moving.position, moving.velocity, moving.acceleration,
+                                   moving.jerk};
     env::VehicleState state;
     state.position = moving.position;
     state.velocity = moving.velocity;
@@ -254,15 +255,14 @@ TEST(FrontierPlanner, AnAcceleratingStartStillGetsAPlanWithinTheLimits) {
     const PlanResult result = planner.plan({state, map, 0.0, &moving});
     ASSERT_FALSE(result.trajectory.empty()) << k << ": " << result.message;
     // The start's own speed and acceleration are within the limits, so the limits hold.
-    EXPECT_TRUE(common::withinLimits(result.trajectory, start, limits))
-        << k << ": " << result.message;
-    // Would the direct smoothPath to the chosen target have broken them? (The check is what
+    EXPECT_TRUE(env::withinLimits(result.trajectory, start, limits)) << k << ": " << result.message;
+    // Would the direct env::smoothPath to the chosen target have broken them? (The check is what
     // this test is about: some of these starts must need it.)
     if (result.status == PlanStatus::ok && planner.target()) {
       ++planned;
-      const env::Trajectory direct = common::smoothPath({planner.target()->position}, start,
-                                                        state.yaw, planner.target()->yaw, limits);
-      if (!common::withinLimits(direct, start, limits)) ++over_before_check;
+      const env::Trajectory direct = env::smoothPath({planner.target()->position}, start, state.yaw,
+                                                     planner.target()->yaw, limits);
+      if (!env::withinLimits(direct, start, limits)) ++over_before_check;
     }
   }
   EXPECT_GT(planned, 6);

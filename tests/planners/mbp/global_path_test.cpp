@@ -7,8 +7,8 @@
 namespace peacock::planners {
 namespace {
 
-common::MotionLimits limits() {
-  common::MotionLimits l;
+env::MotionLimits limits() {
+  env::MotionLimits l;
   l.max_speed = 2.5;
   l.max_acceleration = 2.0;
   return l;
@@ -45,7 +45,7 @@ TEST(GlobalPath, FliesThroughTheVerticesWhenThatCurveIsFreeEvenBeyondTheLocalBox
   EXPECT_EQ(path->segments().size(), 2u);  // the vertices, not 1 m pieces
   EXPECT_TRUE(path->sample(path->duration()).position.isApprox(route.back()));
   EXPECT_TRUE(everyStateFree(*path, cells, check));
-  const common::TrajectoryPeaks peaks = common::samplePeaks(*path, 0.01);
+  const env::TrajectoryPeaks peaks = env::samplePeaks(*path, 0.01);
   EXPECT_LE(peaks.speed, 2.5 * 1.02);
   EXPECT_LE(peaks.acceleration, 2.0 * 1.02);
 }
@@ -65,10 +65,10 @@ TEST(GlobalPath, FallsBackToFineWaypointsWhenTheCurveThroughTheVerticesCutsIntoU
   const VehicleCheck check(context.flight_volume, context.map_bounds, 0.7, 0.25, 0.5);
   const Eigen::Vector3d start(1.0, 1.0, 2.25);
   const std::vector<Eigen::Vector3d> route{{11.0, 1.0, 2.25}, {11.0, 11.0, 2.25}};
-  BoundaryState from;
+  env::BoundaryState from;
   from.position = start;
   ASSERT_FALSE(
-      everyStateFree(common::smoothPath(route, from, 0.0, std::nullopt, limits()), cells, check))
+      everyStateFree(env::smoothPath(route, from, 0.0, std::nullopt, limits()), cells, check))
       << "the test needs a coarse curve that leaves the corridors";
   const std::optional<env::Trajectory> path =
       globalPath(start, 0.0, route, limits(), 1.0, cells, check);

@@ -7,9 +7,9 @@
 #include "bench/sim/episode_runner.hpp"
 #include "env/core/input_error.hpp"
 #include "env/scenario/scenario.hpp"
+#include "env/trajectory/smooth_path.hpp"
 #include "metrics/io/build_info.hpp"
 #include "metrics/io/episode_json.hpp"
-#include "planners/common/smooth_path.hpp"
 #include "planners/mbp/braking_check.hpp"
 #include "tests/bench/test_scenarios.hpp"
 #include "tests/planners/mbp/mbp_test_world.hpp"
@@ -58,7 +58,7 @@ TEST(MbpPlanner, FliesTheFirstTenMetresOfTheBestBranchWithinTheLimitsAndBrakesSa
   // Starts where the vehicle is, at rest; within the speed and acceleration limits.
   EXPECT_EQ(r.trajectory.sample(0.0).position, state.position);
   EXPECT_EQ(r.trajectory.sample(0.0).velocity, Eigen::Vector3d::Zero());
-  const common::TrajectoryPeaks peaks = common::samplePeaks(r.trajectory, 0.01);
+  const env::TrajectoryPeaks peaks = env::samplePeaks(r.trajectory, 0.01);
   EXPECT_LE(peaks.speed, 2.5 + 1e-9);
   // The scenario's acceleration limit (docs/fair_baselines.md), the vertical range
   // on top.

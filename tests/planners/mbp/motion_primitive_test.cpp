@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "planners/common/smooth_path.hpp"
+#include "env/trajectory/smooth_path.hpp"
 
 namespace peacock::planners {
 namespace {
@@ -36,7 +36,7 @@ TEST(MotionPrimitive, SpeedIsClippedAndTheStepAccelerationNeverExceedsTheCommand
     EXPECT_NEAR((r.position - states[i].position).norm(), 0.0, 1e-9) << i;
     EXPECT_NEAR((r.velocity - states[i].velocity).norm(), 0.0, 1e-9) << i;
   }
-  const common::TrajectoryPeaks peaks = common::samplePeaks(t, 0.01);
+  const env::TrajectoryPeaks peaks = env::samplePeaks(t, 0.01);
   EXPECT_LE(peaks.speed, 2.5 + 1e-9);
   EXPECT_LE(peaks.acceleration, a.norm() + 1e-9);
 }

@@ -215,7 +215,7 @@ TEST_F(PeacockBunchTest, ReachBoundsEveryPoint) {
 TEST_F(PeacockBunchTest, StoppingPathsRunStraightAlongTheEndVelocity) {
   const double length = 0.5 * 5.0 * params.recovery_brake_duration;  // v Tb / 2 = 2.5 m
   for (int c = 0; c < bunch.candidates(); ++c) {
-    const BoundaryState end = bunch.firstStepEnd(c);
+    const env::BoundaryState end = bunch.firstStepEnd(c);
     const Eigen::Vector3d direction = end.velocity.normalized();
     const auto points = bunch.stoppingPoints(c);
     ASSERT_EQ(points.size(), 5u) << c;  // 2.5 m at 0.5 m spacing, end included
@@ -255,8 +255,8 @@ TEST_F(PeacockBunchTest, PeakAccelerationIsZeroStraightAheadAndMirrorSymmetric) 
 // symmetric grid (mirrored) and an asymmetric one (all solved directly).
 void expectEveryStepIsItsDirectSolve(const PeacockParams& p) {
   const PeacockBunch b(p, 0.5);
-  const MinSnapBoundarySolver cruise(p.period);
-  const MinSnapBoundarySolver rest(p.rest_start_period_factor * p.period);
+  const env::MinSnapBoundarySolver cruise(p.period);
+  const env::MinSnapBoundarySolver rest(p.rest_start_period_factor * p.period);
   for (int c = 0; c < b.candidates(); ++c) {
     for (const BunchStart start : {BunchStart::cruise, BunchStart::rest}) {
       const env::PolynomialSegment direct = (start == BunchStart::rest ? rest : cruise)
@@ -266,7 +266,7 @@ void expectEveryStepIsItsDirectSolve(const PeacockParams& p) {
           << c;
     }
     for (int branch = 0; branch < b.branches(); ++branch) {
-      const BoundaryState from = b.firstStepEnd(c);
+      const env::BoundaryState from = b.firstStepEnd(c);
       const env::PolynomialSegment direct = cruise.solve(from, b.secondStepEnd(c, branch));
       EXPECT_LT((b.secondStep(c, branch).coefficients - direct.coefficients).cwiseAbs().maxCoeff(),
                 1e-9)
@@ -503,7 +503,7 @@ void expectTodaysBunch(const PeacockBunch& b) {
       EXPECT_FALSE(b.timeScaled(level, c));
       EXPECT_EQ(b.endLevel(level, c), b.level(BunchStart::cruise));
       // Exactly the nominal solve, bit for bit.
-      const MinSnapBoundarySolver solver(start == BunchStart::rest ? 2.0 : 1.0);
+      const env::MinSnapBoundarySolver solver(start == BunchStart::rest ? 2.0 : 1.0);
       const env::PolynomialSegment expected =
           solver.solve(b.firstStepStart(start), b.firstStepEnd(c));
       EXPECT_TRUE(

@@ -9,10 +9,10 @@
 #include "bench/sim/episode_runner.hpp"
 #include "env/core/input_error.hpp"
 #include "env/scenario/scenario.hpp"
+#include "env/trajectory/smooth_path.hpp"
 #include "env/trajectory/yaw_policy.hpp"
 #include "metrics/io/build_info.hpp"
 #include "metrics/io/episode_json.hpp"
-#include "planners/common/smooth_path.hpp"
 #include "planners/common/visibility.hpp"
 #include "tests/bench/test_scenarios.hpp"
 #include "tests/planners/rrt/rrt_test_world.hpp"
@@ -112,7 +112,7 @@ TEST_P(RrtPlannerTest, FliesTheBestBranchTowardTheUnknownPocketWithinTheLimits) 
   EXPECT_LT(end.velocity.norm(), 1e-9);
   EXPECT_NEAR(env::wrapAngle(end.yaw - cycle.yaws[static_cast<std::size_t>(cycle.best_branch[1])]),
               0.0, 1e-9);
-  const common::TrajectoryPeaks peaks = common::samplePeaks(r.trajectory, 1e-3);
+  const env::TrajectoryPeaks peaks = env::samplePeaks(r.trajectory, 1e-3);
   EXPECT_LE(peaks.speed, room.context.max_speed);
   EXPECT_LE(peaks.acceleration, room.context.max_acceleration);
   EXPECT_LE(peaks.yaw_rate, room.context.max_yaw_rate);
@@ -415,7 +415,7 @@ TEST_P(RrtPlannerTest, AnInfeasibleTrajectoryFromAMovingStartBrakesToRestAndRepl
   EXPECT_LT(stop.position.x(), reference.position.x());
   EXPECT_NEAR(stop.position.y(), 3.0, 1e-9);
   EXPECT_TRUE(staysValid(room, brake, reference.position));
-  const common::TrajectoryPeaks peaks = common::samplePeaks(brake, 1e-3);
+  const env::TrajectoryPeaks peaks = env::samplePeaks(brake, 1e-3);
   EXPECT_LE(peaks.speed, 4.0 + 1e-9);
   EXPECT_LE(peaks.acceleration, room.context.max_acceleration);
   EXPECT_DOUBLE_EQ(braking.replan_after, brake.duration());

@@ -1,4 +1,4 @@
-#include "planners/common/smooth_path.hpp"
+#include "env/trajectory/smooth_path.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "env/trajectory/yaw_policy.hpp"
 
-namespace peacock::planners::common {
+namespace peacock::env {
 namespace {
 
 constexpr double kLimitMargin = 0.98;   // scale until peaks are within 98% of the limits
@@ -28,13 +28,13 @@ struct Peaks {
   double acceleration = 0.0;
 };
 
-Peaks segmentPeaks(const env::PolynomialSegment& s) {
+Peaks segmentPeaks(const PolynomialSegment& s) {
   Peaks peaks;
   for (int i = 0; i <= kSamplesPerSegment; ++i) {
     const double t = s.duration * i / kSamplesPerSegment;
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
     Eigen::Vector3d a = Eigen::Vector3d::Zero();
-    for (int k = 1; k < env::PolynomialSegment::kCoefficients; ++k) {
+    for (int k = 1; k < PolynomialSegment::kCoefficients; ++k) {
       v += k * s.coefficients.col(k) * std::pow(t, k - 1);
       if (k >= 2) a += k * (k - 1) * s.coefficients.col(k) * std::pow(t, k - 2);
     }
@@ -57,9 +57,9 @@ Eigen::Matrix<double, 1, 8> shifted(const Eigen::Matrix<double, 1, 8>& c, double
   return out;
 }
 
-std::vector<env::PolynomialSegment> solveSegments(const std::vector<Eigen::Vector3d>& points,
-                                                  const BoundaryState& start,
-                                                  const std::vector<double>& times) {
+std::vector<PolynomialSegment> solveSegments(const std::vector<Eigen::Vector3d>& points,
+                                             const BoundaryState& start,
+                                             const std::vector<double>& times) {
   const std::size_t n = times.size();
   std::vector<BoundaryState> states{start};
   for (std::size_t i = 1; i <= n; ++i) {
@@ -77,7 +77,7 @@ std::vector<env::PolynomialSegment> solveSegments(const std::vector<Eigen::Vecto
     const double speed = 0.5 * (in.norm() / times[i - 1] + out.norm() / times[i]);
     states[i].velocity = bisector.normalized() * speed * cos_half_turn;
   }
-  std::vector<env::PolynomialSegment> segments;
+  std::vector<PolynomialSegment> segments;
   segments.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     segments.push_back(minSnapSegment(states[i], states[i + 1], times[i]));
@@ -87,24 +87,19 @@ std::vector<env::PolynomialSegment> solveSegments(const std::vector<Eigen::Vecto
 
 }  // namespace
 
-MotionLimits limitsOf(const PlannerContext& context) {
-  return {context.max_speed, context.max_acceleration, context.max_yaw_rate};
-}
-
 bool skipsFirstWaypoint(const std::vector<Eigen::Vector3d>& waypoints, const BoundaryState& start) {
   return waypoints.size() > 1 && (waypoints[0] - start.position).norm() < 1e-6;
 }
 
-env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
-                           const BoundaryState& start, double start_yaw,
-                           std::optional<double> final_yaw, const MotionLimits& limits) {
+Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints, const BoundaryState& start,
+                      double start_yaw, std::optional<double> final_yaw,
+                      const MotionLimits& limits) {
   return smoothPath(waypoints, start, start_yaw, final_yaw, limits, SmoothPathOptions{});
 }
 
-env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
-                           const BoundaryState& start, double start_yaw,
-                           std::optional<double> final_yaw, const MotionLimits& limits,
-                           const SmoothPathOptions& options) {
+Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints, const BoundaryState& start,
+                      double start_yaw, std::optional<double> final_yaw, const MotionLimits& limits,
+                      const SmoothPathOptions& options) {
   if (waypoints.empty()) throw std::invalid_argument("smoothPath: no waypoints");
   if (!(limits.max_speed > 0.0) || !(limits.max_acceleration > 0.0) ||
       !(limits.max_yaw_rate > 0.0) || !std::isfinite(limits.max_speed) ||
@@ -143,7 +138,7 @@ env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
     times[i] = std::max(kMinSegmentTime, t);
   }
   // The yaw turn needs T >= (15/8) |turn| / max_yaw_rate.
-  const double turn = final_yaw ? env::wrapAngle(*final_yaw - start_yaw) : 0.0;
+  const double turn = final_yaw ? wrapAngle(*final_yaw - start_yaw) : 0.0;
   const double yaw_time = 15.0 / 8.0 * std::abs(turn) / (kLimitMargin * limits.max_yaw_rate);
   double total = 0.0;
   for (double t : times) total += t;
@@ -151,18 +146,18 @@ env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
     for (double& t : times) t *= yaw_time / total;
   }
 
-  std::vector<env::PolynomialSegment> segments = solveSegments(points, start, times);
+  std::vector<PolynomialSegment> segments = solveSegments(points, start, times);
   // A start already beyond a limit (a tracked reference can be) cannot be slowed by time: it
   // only has to be no worse than the start.
   const double speed_limit = std::max(limits.max_speed, start.velocity.norm() / kLimitMargin);
   const double accel_limit =
       std::max(limits.max_acceleration, start.acceleration.norm() / kLimitMargin);
-  std::vector<env::PolynomialSegment> best = segments;
+  std::vector<PolynomialSegment> best = segments;
   double best_ratio = std::numeric_limits<double>::infinity();
   int rounds_without_progress = 0;
   for (int round = 0; round < kMaxScalings; ++round) {
     Peaks peaks;
-    for (const env::PolynomialSegment& s : segments) {
+    for (const PolynomialSegment& s : segments) {
       const Peaks p = segmentPeaks(s);
       peaks.speed = std::max(peaks.speed, p.speed);
       peaks.acceleration = std::max(peaks.acceleration, p.acceleration);
@@ -194,7 +189,7 @@ env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
                                     : std::min(options.yaw_segments, segments.size());
     total = 0.0;
     std::size_t turn_segments = 0;
-    for (const env::PolynomialSegment& s : segments) {
+    for (const PolynomialSegment& s : segments) {
       if (turn_segments >= turning && total >= yaw_time) break;
       total += s.duration;
       ++turn_segments;
@@ -207,7 +202,7 @@ env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
     global[5] = 6.0 * turn / std::pow(total, 5);
     double t0 = 0.0;
     for (std::size_t i = 0; i < segments.size(); ++i) {
-      env::PolynomialSegment& s = segments[i];
+      PolynomialSegment& s = segments[i];
       s.explicit_yaw = true;
       if (i < turn_segments) {
         s.yaw_coefficients = shifted(global, t0);
@@ -218,19 +213,19 @@ env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
       t0 += s.duration;
     }
   }
-  return env::Trajectory(std::move(segments));
+  return Trajectory(std::move(segments));
 }
 
-env::Trajectory trajectoryFrom(const env::Trajectory& trajectory, double t) {
+Trajectory trajectoryFrom(const Trajectory& trajectory, double t) {
   if (trajectory.empty()) throw std::invalid_argument("trajectoryFrom: empty trajectory");
   const double from = std::clamp(t, 0.0, trajectory.duration());
-  std::vector<env::PolynomialSegment> tail;
+  std::vector<PolynomialSegment> tail;
   double start = 0.0;
-  for (const env::PolynomialSegment& s : trajectory.segments()) {
+  for (const PolynomialSegment& s : trajectory.segments()) {
     const double end = start + s.duration;
     if (end - from > 1e-9) {
       const double offset = std::max(0.0, from - start);
-      env::PolynomialSegment piece = s;
+      PolynomialSegment piece = s;
       piece.duration = s.duration - offset;
       for (int axis = 0; axis < 3; ++axis) {
         piece.coefficients.row(axis) = shifted(s.coefficients.row(axis), offset);
@@ -241,23 +236,23 @@ env::Trajectory trajectoryFrom(const env::Trajectory& trajectory, double t) {
     start = end;
   }
   if (tail.empty()) {  // at (or past) the end: hold the last sample for a moment
-    env::PolynomialSegment hold;
+    PolynomialSegment hold;
     hold.duration = kMinSegmentTime;
-    const env::ReferenceSample last = trajectory.sample(trajectory.duration());
+    const ReferenceSample last = trajectory.sample(trajectory.duration());
     hold.coefficients.col(0) = last.position;
     hold.explicit_yaw = last.explicit_yaw;
     hold.yaw_coefficients[0] = last.yaw;
     tail.push_back(hold);
   }
-  return env::Trajectory(std::move(tail));
+  return Trajectory(std::move(tail));
 }
 
-TrajectoryPeaks samplePeaks(const env::Trajectory& trajectory, double dt) {
+TrajectoryPeaks samplePeaks(const Trajectory& trajectory, double dt) {
   TrajectoryPeaks peaks;
   const double duration = trajectory.duration();
   const int steps = static_cast<int>(std::ceil(duration / dt));
   for (int i = 0; i <= steps; ++i) {
-    const env::ReferenceSample s = trajectory.sample(std::min(duration, i * dt));
+    const ReferenceSample s = trajectory.sample(std::min(duration, i * dt));
     peaks.speed = std::max(peaks.speed, s.velocity.norm());
     peaks.acceleration = std::max(peaks.acceleration, s.acceleration.norm());
     if (s.explicit_yaw) peaks.yaw_rate = std::max(peaks.yaw_rate, std::abs(s.yaw_rate));
@@ -265,11 +260,11 @@ TrajectoryPeaks samplePeaks(const env::Trajectory& trajectory, double dt) {
   return peaks;
 }
 
-bool withinLimits(const env::Trajectory& trajectory, const BoundaryState& start,
+bool withinLimits(const Trajectory& trajectory, const BoundaryState& start,
                   const MotionLimits& limits) {
   const TrajectoryPeaks peaks = samplePeaks(trajectory, 0.01);
   return peaks.speed <= std::max(limits.max_speed, start.velocity.norm()) + 1e-6 &&
          peaks.acceleration <= std::max(limits.max_acceleration, start.acceleration.norm()) + 1e-6;
 }
 
-}  // namespace peacock::planners::common
+}  // namespace peacock::env

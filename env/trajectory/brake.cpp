@@ -1,13 +1,13 @@
-#include "planners/common/brake.hpp"
+#include "env/trajectory/brake.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
-namespace peacock::planners::common {
+namespace peacock::env {
 
-env::Trajectory brakeToRest(const BoundaryState& start, double start_yaw, double distance_factor,
-                            const MotionLimits& limits) {
+Trajectory brakeToRest(const BoundaryState& start, double start_yaw, double distance_factor,
+                       const MotionLimits& limits) {
   if (!std::isfinite(distance_factor) || distance_factor < 0.0) {
     throw std::invalid_argument("brakeToRest: distance_factor must be finite and >= 0");
   }
@@ -20,16 +20,16 @@ env::Trajectory brakeToRest(const BoundaryState& start, double start_yaw, double
   return smoothPath({stop}, start, start_yaw, start_yaw, limits);
 }
 
-env::Trajectory holdAt(const Eigen::Vector3d& position, double yaw, double duration) {
+Trajectory holdAt(const Eigen::Vector3d& position, double yaw, double duration) {
   if (!std::isfinite(duration) || duration <= 0.0) {
     throw std::invalid_argument("holdAt: duration must be finite and > 0");
   }
-  env::PolynomialSegment hold;
+  PolynomialSegment hold;
   hold.duration = duration;
   hold.coefficients.col(0) = position;
   hold.explicit_yaw = true;
   hold.yaw_coefficients[0] = yaw;
-  return env::Trajectory({hold});
+  return Trajectory({hold});
 }
 
-}  // namespace peacock::planners::common
+}  // namespace peacock::env

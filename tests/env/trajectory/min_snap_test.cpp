@@ -1,4 +1,4 @@
-#include "planners/min_snap.hpp"
+#include "env/trajectory/min_snap.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "env/trajectory/trajectory.hpp"
 
-namespace peacock::planners {
+namespace peacock::env {
 namespace {
 
 using Poly = std::vector<double>;  // coefficients of t^0, t^1, ...
@@ -68,8 +68,8 @@ double numericSnapCost(const std::vector<Poly>& axes, double duration) {
   return sum * h / 3.0;
 }
 
-BoundaryState state(double a, double b, double c, double d) {
-  BoundaryState s;
+env::BoundaryState state(double a, double b, double c, double d) {
+  env::BoundaryState s;
   s.position = Eigen::Vector3d(a, -b, 0.5 * c);
   s.velocity = Eigen::Vector3d(b, c, -d);
   s.acceleration = Eigen::Vector3d(-c, 0.25 * d, a);
@@ -77,8 +77,8 @@ BoundaryState state(double a, double b, double c, double d) {
   return s;
 }
 
-void expectBoundary(const env::PolynomialSegment& segment, const BoundaryState& start,
-                    const BoundaryState& end) {
+void expectBoundary(const env::PolynomialSegment& segment, const env::BoundaryState& start,
+                    const env::BoundaryState& end) {
   const env::Trajectory trajectory({segment});
   const env::ReferenceSample s0 = trajectory.sample(0.0);
   const env::ReferenceSample s1 = trajectory.sample(segment.duration);
@@ -95,19 +95,19 @@ void expectBoundary(const env::PolynomialSegment& segment, const BoundaryState& 
 }
 
 TEST(MinSnap, MeetsEveryBoundaryConditionForSeveralDurations) {
-  const BoundaryState start = state(1.0, 2.0, -0.5, 0.3);
-  const BoundaryState end = state(4.0, -1.5, 2.0, -0.7);
+  const env::BoundaryState start = state(1.0, 2.0, -0.5, 0.3);
+  const env::BoundaryState end = state(4.0, -1.5, 2.0, -0.7);
   for (const double duration : {0.25, 1.0, 2.0, 5.0}) {
     SCOPED_TRACE(duration);
-    expectBoundary(minSnapSegment(start, end, duration), start, end);
+    expectBoundary(env::minSnapSegment(start, end, duration), start, end);
   }
 }
 
 TEST(MinSnap, RestToRestIsTheClassicDegreeSevenSmoothstep) {
   // 0 -> 1 at rest over T = 1: x = 35 t^4 - 84 t^5 + 70 t^6 - 20 t^7 (all derivatives to 3 zero).
-  BoundaryState end;
+  env::BoundaryState end;
   end.position = Eigen::Vector3d(1.0, 0.0, 0.0);
-  const env::PolynomialSegment s = minSnapSegment(BoundaryState{}, end, 1.0);
+  const env::PolynomialSegment s = env::minSnapSegment(env::BoundaryState{}, end, 1.0);
   const double expected[8] = {0, 0, 0, 0, 35, -84, 70, -20};
   for (int k = 0; k < 8; ++k) {
     EXPECT_NEAR(s.coefficients(0, k), expected[k], 1e-9);
@@ -117,13 +117,13 @@ TEST(MinSnap, RestToRestIsTheClassicDegreeSevenSmoothstep) {
 }
 
 TEST(MinSnap, SolverReusedForManyRightHandSidesMatchesOneOffSolves) {
-  const MinSnapBoundarySolver solver(1.5);
+  const env::MinSnapBoundarySolver solver(1.5);
   EXPECT_EQ(solver.duration(), 1.5);
   for (int i = 0; i < 5; ++i) {
-    const BoundaryState start = state(i, 0.5 * i, -1.0, 0.1 * i);
-    const BoundaryState end = state(-i, 2.0, 0.3 * i, 1.0);
+    const env::BoundaryState start = state(i, 0.5 * i, -1.0, 0.1 * i);
+    const env::BoundaryState end = state(-i, 2.0, 0.3 * i, 1.0);
     const env::PolynomialSegment a = solver.solve(start, end);
-    const env::PolynomialSegment b = minSnapSegment(start, end, 1.5);
+    const env::PolynomialSegment b = env::minSnapSegment(start, end, 1.5);
     EXPECT_EQ(a.duration, 1.5);
     EXPECT_TRUE((a.coefficients.array() == b.coefficients.array()).all());  // same arithmetic
     expectBoundary(a, start, end);
@@ -133,8 +133,8 @@ TEST(MinSnap, SolverReusedForManyRightHandSidesMatchesOneOffSolves) {
 TEST(MinSnap, AnalyticSnapCostMatchesNumericIntegration) {
   const double duration = 1.7;
   const env::PolynomialSegment s =
-      minSnapSegment(state(1.0, 2.0, -0.5, 0.3), state(4.0, -1.5, 2.0, -0.7), duration);
-  const double analytic = snapCost(s);
+      env::minSnapSegment(state(1.0, 2.0, -0.5, 0.3), state(4.0, -1.5, 2.0, -0.7), duration);
+  const double analytic = env::snapCost(s);
   const double numeric = numericSnapCost({axis(s, 0), axis(s, 1), axis(s, 2)}, duration);
   ASSERT_GT(analytic, 1.0);
   EXPECT_NEAR(analytic, numeric, 1e-9 * analytic);
@@ -142,12 +142,12 @@ TEST(MinSnap, AnalyticSnapCostMatchesNumericIntegration) {
 
 TEST(MinSnap, PerturbationsKeepingTheBoundaryConditionsIncreaseTheSnapCost) {
   const double duration = 1.3;
-  const BoundaryState start = state(1.0, 2.0, -0.5, 0.3);
-  const BoundaryState end = state(4.0, -1.5, 2.0, -0.7);
-  const env::PolynomialSegment s = minSnapSegment(start, end, duration);
+  const env::BoundaryState start = state(1.0, 2.0, -0.5, 0.3);
+  const env::BoundaryState end = state(4.0, -1.5, 2.0, -0.7);
+  const env::PolynomialSegment s = env::minSnapSegment(start, end, duration);
   const std::vector<Poly> optimum = {axis(s, 0), axis(s, 1), axis(s, 2)};
   const double best = numericSnapCost(optimum, duration);
-  EXPECT_NEAR(best, snapCost(s), 1e-9 * best);
+  EXPECT_NEAR(best, env::snapCost(s), 1e-9 * best);
 
   // q = t^4 (T - t)^4 t^m vanishes with its first three derivatives at t = 0 and t = T, so
   // p + c q satisfies every boundary condition. At the optimum the first variation is zero, so
@@ -179,7 +179,7 @@ TEST(MinSnap, PerturbationsKeepingTheBoundaryConditionsIncreaseTheSnapCost) {
 
 TEST(MinSnap, YawInPlaceHoldsPositionAndTurnsRestToRest) {
   const Eigen::Vector3d p(1, 2, 3);
-  const env::Trajectory turn({yawInPlaceSegment(p, 0.5, 1.0, 2.0)});
+  const env::Trajectory turn({env::yawInPlaceSegment(p, 0.5, 1.0, 2.0)});
   for (const double t : {0.0, 0.7, 2.0}) {
     const env::ReferenceSample s = turn.sample(t);
     EXPECT_EQ(s.position, p);
@@ -196,34 +196,35 @@ TEST(MinSnap, YawInPlaceHoldsPositionAndTurnsRestToRest) {
 TEST(MinSnap, YawInPlaceDurationKeepsThePeakRateFivePercentUnderTheLimit) {
   const double max_yaw_rate = 0.8;
   for (const double delta : {std::numbers::pi / 2.0, -std::numbers::pi / 2.0, 0.3}) {
-    const double duration = yawInPlaceDuration(delta, max_yaw_rate);
-    const env::Trajectory turn({yawInPlaceSegment(Eigen::Vector3d::Zero(), 0.0, delta, duration)});
+    const double duration = env::yawInPlaceDuration(delta, max_yaw_rate);
+    const env::Trajectory turn(
+        {env::yawInPlaceSegment(Eigen::Vector3d::Zero(), 0.0, delta, duration)});
     EXPECT_NEAR(std::abs(turn.sample(duration / 2.0).yaw_rate), max_yaw_rate / 1.05, 1e-9);
   }
-  EXPECT_EQ(yawInPlaceDuration(0.0, max_yaw_rate), 0.0);
+  EXPECT_EQ(env::yawInPlaceDuration(0.0, max_yaw_rate), 0.0);
 }
 
 TEST(MinSnap, RejectsBadDurations) {
-  const BoundaryState s;
+  const env::BoundaryState s;
   for (const double bad : {0.0, -1.0, std::numeric_limits<double>::infinity(),
                            std::numeric_limits<double>::quiet_NaN()}) {
-    EXPECT_THROW(minSnapSegment(s, s, bad), std::invalid_argument);
-    EXPECT_THROW(MinSnapBoundarySolver{bad}, std::invalid_argument);
+    EXPECT_THROW(env::minSnapSegment(s, s, bad), std::invalid_argument);
+    EXPECT_THROW(env::MinSnapBoundarySolver{bad}, std::invalid_argument);
   }
 }
 
 TEST(MinSnap, RejectsNonFiniteBoundaryValues) {
-  const MinSnapBoundarySolver solver(1.0);
+  const env::MinSnapBoundarySolver solver(1.0);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   for (int field = 0; field < 4; ++field) {
-    BoundaryState bad;
+    env::BoundaryState bad;
     Eigen::Vector3d* fields[4] = {&bad.position, &bad.velocity, &bad.acceleration, &bad.jerk};
     (*fields[field])(field % 3) = field % 2 == 0 ? nan : inf;
-    EXPECT_THROW(solver.solve(bad, BoundaryState{}), std::invalid_argument);
-    EXPECT_THROW(solver.solve(BoundaryState{}, bad), std::invalid_argument);
+    EXPECT_THROW(solver.solve(bad, env::BoundaryState{}), std::invalid_argument);
+    EXPECT_THROW(solver.solve(env::BoundaryState{}, bad), std::invalid_argument);
   }
 }
 
 }  // namespace
-}  // namespace peacock::planners
+}  // namespace peacock::env

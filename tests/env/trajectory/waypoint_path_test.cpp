@@ -1,4 +1,4 @@
-#include "bench/sim/waypoint_path.hpp"
+#include "env/trajectory/waypoint_path.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include "env/core/input_error.hpp"
 #include "tests/unique_temp_path.hpp"
 
-namespace peacock::bench {
+namespace peacock::env {
 namespace {
 
 std::filesystem::path writeCsv(const std::string& text) {
@@ -20,7 +20,7 @@ std::filesystem::path writeCsv(const std::string& text) {
 std::string errorOf(const std::string& text) {
   const auto path = writeCsv(text);
   try {
-    loadWaypoints(path);
+    env::loadWaypoints(path);
   } catch (const env::InputError& e) {
     std::filesystem::remove(path);
     return e.what();
@@ -31,7 +31,7 @@ std::string errorOf(const std::string& text) {
 
 TEST(Waypoints, ReadsPointsSkippingHeaderCommentsAndBlanks) {
   const auto path = writeCsv("# comment\nx,y,z\n1, 2, 3\n\n4,5,6\n");
-  const auto points = loadWaypoints(path);
+  const auto points = env::loadWaypoints(path);
   std::filesystem::remove(path);
   ASSERT_EQ(points.size(), 2u);
   EXPECT_EQ(points[0], Eigen::Vector3d(1, 2, 3));
@@ -46,20 +46,20 @@ TEST(Waypoints, BadLinesNameTheLine) {
   EXPECT_NE(errorOf("1,2,3\n").find("at least two"), std::string::npos);
   EXPECT_NE(errorOf("1,2,3\n1,2,3\n").find("coincide"), std::string::npos);
   EXPECT_NE(errorOf("1,2,3\n4,5,6x\n").find(":2:"), std::string::npos);
-  EXPECT_THROW(loadWaypoints("/nonexistent/w.csv"), env::InputError);
+  EXPECT_THROW(env::loadWaypoints("/nonexistent/w.csv"), env::InputError);
 }
 
 // Issue 14: /dev/zero was read for 2.2 GB, a folder was "expected at least two waypoints",
 // 1e-320 was "not a finite number" and 1e300 reached the solver.
 TEST(Waypoints, OnlyBoundedRegularFilesOfBoundedNumbersAreRead) {
   try {
-    loadWaypoints("/dev/zero");
+    env::loadWaypoints("/dev/zero");
     ADD_FAILURE() << "read /dev/zero";
   } catch (const env::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
   }
   try {
-    loadWaypoints(std::filesystem::temp_directory_path());
+    env::loadWaypoints(std::filesystem::temp_directory_path());
     ADD_FAILURE() << "read a folder";
   } catch (const env::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
@@ -70,7 +70,7 @@ TEST(Waypoints, OnlyBoundedRegularFilesOfBoundedNumbersAreRead) {
   const auto big = writeCsv("");
   std::filesystem::resize_file(big, (16u << 20) + 1);
   try {
-    loadWaypoints(big);
+    env::loadWaypoints(big);
     ADD_FAILURE() << "read a 16 MiB + 1 file";
   } catch (const env::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("at most 16 MiB"), std::string::npos) << e.what();
@@ -80,7 +80,7 @@ TEST(Waypoints, OnlyBoundedRegularFilesOfBoundedNumbersAreRead) {
 
 TEST(WaypointTrajectory, PassesThroughWaypointsContinuously) {
   const std::vector<Eigen::Vector3d> points = {{0, 0, 2}, {10, 0, 2}, {10, 10, 2}};
-  const env::Trajectory path = waypointTrajectory(points, 2.0);
+  const env::Trajectory path = env::waypointTrajectory(points, 2.0);
   ASSERT_EQ(path.segments().size(), 2u);
   EXPECT_LT((path.sample(0.0).position - points[0]).norm(), 1e-9);
   EXPECT_LT(path.sample(0.0).velocity.norm(), 1e-9);
@@ -97,4 +97,4 @@ TEST(WaypointTrajectory, PassesThroughWaypointsContinuously) {
 }
 
 }  // namespace
-}  // namespace peacock::bench
+}  // namespace peacock::env

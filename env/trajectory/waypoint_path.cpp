@@ -1,4 +1,4 @@
-#include "bench/sim/waypoint_path.hpp"
+#include "env/trajectory/waypoint_path.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -9,9 +9,9 @@
 
 #include "env/core/input_error.hpp"
 #include "env/core/resource_limits.hpp"
-#include "planners/min_snap.hpp"
+#include "env/trajectory/min_snap.hpp"
 
-namespace peacock::bench {
+namespace peacock::env {
 namespace {
 
 std::string trimmed(const std::string& text) {
@@ -34,15 +34,15 @@ bool parseNumber(const std::string& cell, double& value) {
 std::vector<Eigen::Vector3d> loadWaypoints(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
-    throw env::InputError(file.string(), 0, "", "file not found or not a regular file");
+    throw InputError(file.string(), 0, "", "file not found or not a regular file");
   const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
-  if (ec || bytes > env::limits::kMaxWaypointFileBytes) {
-    throw env::InputError(
+  if (ec || bytes > limits::kMaxWaypointFileBytes) {
+    throw InputError(
         file.string(), 0, "",
         "expected a waypoint file of at most 16 MiB, got " + std::to_string(bytes) + " bytes");
   }
   std::ifstream in(file);
-  if (!in) throw env::InputError(file.string(), 0, "", "file not found or unreadable");
+  if (!in) throw InputError(file.string(), 0, "", "file not found or unreadable");
   std::vector<Eigen::Vector3d> points;
   std::string line;
   int number = 0;
@@ -58,28 +58,28 @@ std::vector<Eigen::Vector3d> loadWaypoints(const std::filesystem::path& file) {
       cell = trimmed(cell);
       double value = 0.0;
       if (!parseNumber(cell, value)) {
-        throw env::InputError(file.string(), number, "waypoint",
-                              "expected a finite number, got '" + cell + "'");
+        throw InputError(file.string(), number, "waypoint",
+                         "expected a finite number, got '" + cell + "'");
       }
-      if (std::abs(value) > env::limits::kMaxWaypointCoordinate) {
-        throw env::InputError(file.string(), number, "waypoint",
-                              "expected coordinates within +-1e6 m, got '" + cell + "'");
+      if (std::abs(value) > limits::kMaxWaypointCoordinate) {
+        throw InputError(file.string(), number, "waypoint",
+                         "expected coordinates within +-1e6 m, got '" + cell + "'");
       }
       values.push_back(value);
     }
     if (values.size() != 3) {
-      throw env::InputError(
+      throw InputError(
           file.string(), number, "waypoint",
           "expected three comma-separated numbers x,y,z, got " + std::to_string(values.size()));
     }
     points.emplace_back(values[0], values[1], values[2]);
   }
   if (points.size() < 2) {
-    throw env::InputError(file.string(), number, "waypoint", "expected at least two waypoints");
+    throw InputError(file.string(), number, "waypoint", "expected at least two waypoints");
   }
   for (std::size_t i = 1; i < points.size(); ++i) {
     if ((points[i] - points[i - 1]).norm() < 1e-6) {
-      throw env::InputError(
+      throw InputError(
           file.string(), 0, "waypoint",
           "waypoints " + std::to_string(i) + " and " + std::to_string(i + 1) + " coincide");
     }
@@ -87,7 +87,7 @@ std::vector<Eigen::Vector3d> loadWaypoints(const std::filesystem::path& file) {
   return points;
 }
 
-env::Trajectory waypointTrajectory(const std::vector<Eigen::Vector3d>& waypoints, double speed) {
+Trajectory waypointTrajectory(const std::vector<Eigen::Vector3d>& waypoints, double speed) {
   if (waypoints.size() < 2) throw std::invalid_argument("waypointTrajectory: need two points");
   if (!(speed > 0.0)) throw std::invalid_argument("waypointTrajectory: speed must be > 0");
   const std::size_t n = waypoints.size();
@@ -99,12 +99,12 @@ env::Trajectory waypointTrajectory(const std::vector<Eigen::Vector3d>& waypoints
     // A full reversal has no bisector: stop there.
     if (bisector.norm() > 1e-6) velocities[i] = speed * bisector.normalized();
   }
-  std::vector<env::PolynomialSegment> segments;
+  std::vector<PolynomialSegment> segments;
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    planners::BoundaryState start;
+    BoundaryState start;
     start.position = waypoints[i];
     start.velocity = velocities[i];
-    planners::BoundaryState end;
+    BoundaryState end;
     end.position = waypoints[i + 1];
     end.velocity = velocities[i + 1];
     // Rest-to-rest legs need longer than length/speed to keep the peak speed near the cruise
@@ -115,9 +115,9 @@ env::Trajectory waypointTrajectory(const std::vector<Eigen::Vector3d>& waypoints
     const double stretch = starts_at_rest && ends_at_rest     ? 35.0 / 16.0
                            : (starts_at_rest || ends_at_rest) ? 1.5
                                                               : 1.0;
-    segments.push_back(planners::minSnapSegment(start, end, stretch * length / speed));
+    segments.push_back(minSnapSegment(start, end, stretch * length / speed));
   }
-  return env::Trajectory(std::move(segments));
+  return Trajectory(std::move(segments));
 }
 
-}  // namespace peacock::bench
+}  // namespace peacock::env

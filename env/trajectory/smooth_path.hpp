@@ -4,19 +4,17 @@
 #include <optional>
 #include <vector>
 
+#include "env/trajectory/min_snap.hpp"
 #include "env/trajectory/trajectory.hpp"
-#include "planners/min_snap.hpp"
-#include "planners/planner.hpp"
 
-namespace peacock::planners::common {
+namespace peacock::env {
 
+/// The limits a smoothed path keeps (a planner's: planners::limitsOf(PlannerContext)).
 struct MotionLimits {
   double max_speed = 5.0;                   // m/s
   double max_acceleration = 10.0;           // m/s^2
   double max_yaw_rate = 3.141592653589793;  // rad/s
 };
-
-MotionLimits limitsOf(const PlannerContext& context);
 
 /// How smoothPath gives each leg its first time before scaling.
 enum class TimeAllocation {
@@ -37,7 +35,7 @@ struct SmoothPathOptions {
   std::size_t yaw_segments = 0;
 };
 
-/// Minimum-snap piecewise trajectory (one planners/min_snap degree-7 segment per waypoint
+/// Minimum-snap piecewise trajectory (one min_snap degree-7 segment per waypoint
 /// pair) from `start` through the waypoints, ending at rest at the last one. A first waypoint
 /// within 1e-6 m of start.position is skipped (callers may pass the branch root).
 ///
@@ -59,22 +57,21 @@ struct SmoothPathOptions {
 /// without it, the segments leave yaw to the yaw policy (face the direction of travel).
 ///
 /// Throws std::invalid_argument on empty waypoints, non-finite input or non-positive limits.
-env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
-                           const BoundaryState& start, double start_yaw,
-                           std::optional<double> final_yaw, const MotionLimits& limits);
+Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints, const BoundaryState& start,
+                      double start_yaw, std::optional<double> final_yaw,
+                      const MotionLimits& limits);
 /// Whether smoothPath skips waypoints[0]: within 1e-6 m of start.position, with more after it.
 bool skipsFirstWaypoint(const std::vector<Eigen::Vector3d>& waypoints, const BoundaryState& start);
 
 /// The same with a time allocation and a yaw horizon (the overload above uses the defaults).
-env::Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints,
-                           const BoundaryState& start, double start_yaw,
-                           std::optional<double> final_yaw, const MotionLimits& limits,
-                           const SmoothPathOptions& options);
+Trajectory smoothPath(const std::vector<Eigen::Vector3d>& waypoints, const BoundaryState& start,
+                      double start_yaw, std::optional<double> final_yaw, const MotionLimits& limits,
+                      const SmoothPathOptions& options);
 
 /// The part of `trajectory` from time t (clamped to its duration) on, re-timed to start at 0:
 /// a planner that keeps flying its previous plan hands this over. At the end: a short hold.
 /// Throws std::invalid_argument on an empty trajectory.
-env::Trajectory trajectoryFrom(const env::Trajectory& trajectory, double t);
+Trajectory trajectoryFrom(const Trajectory& trajectory, double t);
 
 /// Peak speed and acceleration of a trajectory sampled every dt seconds (tests, planners).
 struct TrajectoryPeaks {
@@ -82,13 +79,13 @@ struct TrajectoryPeaks {
   double acceleration = 0.0;
   double yaw_rate = 0.0;  // explicit-yaw segments only
 };
-TrajectoryPeaks samplePeaks(const env::Trajectory& trajectory, double dt);
+TrajectoryPeaks samplePeaks(const Trajectory& trajectory, double dt);
 
 /// Whether `trajectory`, flown from `start`, keeps the speed and acceleration limits: its peaks
 /// sampled every 0.01 s are no higher than each limit, or than the start's own speed or
 /// acceleration when that is already above it (a planner cannot undo the state it inherits).
 /// Yaw rate is not checked here: smoothPath times explicit yaw within its limit.
-bool withinLimits(const env::Trajectory& trajectory, const BoundaryState& start,
+bool withinLimits(const Trajectory& trajectory, const BoundaryState& start,
                   const MotionLimits& limits);
 
-}  // namespace peacock::planners::common
+}  // namespace peacock::env

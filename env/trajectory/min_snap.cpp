@@ -1,13 +1,13 @@
-#include "planners/min_snap.hpp"
+#include "env/trajectory/min_snap.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace peacock::planners {
+namespace peacock::env {
 namespace {
 
-constexpr int kN = env::PolynomialSegment::kCoefficients;
+constexpr int kN = PolynomialSegment::kCoefficients;
 static_assert(kN == 8, "minimum snap needs degree 7: 8 coefficients");
 
 // k!/(k-d)!: the factor tau^k picks up after d derivatives.
@@ -47,8 +47,8 @@ MinSnapBoundarySolver::MinSnapBoundarySolver(double duration) : duration_(durati
   }
 }
 
-env::PolynomialSegment MinSnapBoundarySolver::solve(const BoundaryState& start,
-                                                    const BoundaryState& end) const {
+PolynomialSegment MinSnapBoundarySolver::solve(const BoundaryState& start,
+                                               const BoundaryState& end) const {
   if (!finite(start) || !finite(end)) {
     throw std::invalid_argument("MinSnapBoundarySolver::solve: non-finite boundary state");
   }
@@ -64,7 +64,7 @@ env::PolynomialSegment MinSnapBoundarySolver::solve(const BoundaryState& start,
   }
   const Eigen::Matrix<double, 8, 3> normalised = lu_.solve(b);
 
-  env::PolynomialSegment segment;
+  PolynomialSegment segment;
   segment.duration = duration_;
   for (int k = 0; k < kN; ++k) {
     segment.coefficients.col(k) = normalised.row(k).transpose() / time_powers_(k);
@@ -72,12 +72,12 @@ env::PolynomialSegment MinSnapBoundarySolver::solve(const BoundaryState& start,
   return segment;
 }
 
-env::PolynomialSegment minSnapSegment(const BoundaryState& start, const BoundaryState& end,
-                                      double duration) {
+PolynomialSegment minSnapSegment(const BoundaryState& start, const BoundaryState& end,
+                                 double duration) {
   return MinSnapBoundarySolver(duration).solve(start, end);
 }
 
-double snapCost(const env::PolynomialSegment& segment) {
+double snapCost(const PolynomialSegment& segment) {
   // snap(t) = sum_{k>=4} f_k c_k t^(k-4) with f_k = k!/(k-4)!, so
   // int_0^T snap^2 = sum_{k,l>=4} f_k f_l c_k.c_l T^(k+l-7) / (k+l-7).
   const double t = segment.duration;
@@ -93,13 +93,13 @@ double snapCost(const env::PolynomialSegment& segment) {
   return cost;
 }
 
-env::PolynomialSegment yawInPlaceSegment(const Eigen::Vector3d& p, double yaw0, double delta,
-                                         double duration) {
+PolynomialSegment yawInPlaceSegment(const Eigen::Vector3d& p, double yaw0, double delta,
+                                    double duration) {
   BoundaryState from, to;
   from.position.x() = yaw0;
   to.position.x() = yaw0 + delta;
-  const env::PolynomialSegment profile = minSnapSegment(from, to, duration);
-  env::PolynomialSegment segment;
+  const PolynomialSegment profile = minSnapSegment(from, to, duration);
+  PolynomialSegment segment;
   segment.duration = duration;
   segment.coefficients.col(0) = p;
   segment.explicit_yaw = true;
@@ -111,4 +111,4 @@ double yawInPlaceDuration(double delta, double max_yaw_rate) {
   return 35.0 / 16.0 * std::abs(delta) / max_yaw_rate * 1.05;
 }
 
-}  // namespace peacock::planners
+}  // namespace peacock::env

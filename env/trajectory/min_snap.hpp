@@ -5,7 +5,7 @@
 
 #include "env/trajectory/trajectory.hpp"
 
-namespace peacock::planners {
+namespace peacock::env {
 
 /// Position and its first three derivatives at one end of a segment (zero-initialised).
 struct BoundaryState {
@@ -32,7 +32,7 @@ class MinSnapBoundarySolver {
 
   /// Segment of this solver's duration from start to end. Throws std::invalid_argument on a
   /// non-finite boundary value.
-  env::PolynomialSegment solve(const BoundaryState& start, const BoundaryState& end) const;
+  PolynomialSegment solve(const BoundaryState& start, const BoundaryState& end) const;
 
  private:
   double duration_;
@@ -41,20 +41,20 @@ class MinSnapBoundarySolver {
 };
 
 /// One-off convenience: MinSnapBoundarySolver(duration).solve(start, end).
-env::PolynomialSegment minSnapSegment(const BoundaryState& start, const BoundaryState& end,
-                                      double duration);
+PolynomialSegment minSnapSegment(const BoundaryState& start, const BoundaryState& end,
+                                 double duration);
 
 /// Segment holding position p with an explicit yaw from yaw0 to yaw0 + delta, rest to rest:
 /// the minimum-snap profile in yaw (peak rate 35/16 * delta / duration). Planners turn in place
 /// with it (Peacock's recovery yaw, frontier's look-around).
-env::PolynomialSegment yawInPlaceSegment(const Eigen::Vector3d& p, double yaw0, double delta,
-                                         double duration);
+PolynomialSegment yawInPlaceSegment(const Eigen::Vector3d& p, double yaw0, double delta,
+                                    double duration);
 
 /// Duration of a yawInPlaceSegment turning by delta whose peak rate (35/16 of the mean) stays
 /// 5% under max_yaw_rate: the planners' recovery turns.
 double yawInPlaceDuration(double delta, double max_yaw_rate);
 
 /// Analytic snap cost int_0^T |p''''(t)|^2 dt, summed over the three axes.
-double snapCost(const env::PolynomialSegment& segment);
+double snapCost(const PolynomialSegment& segment);
 
-}  // namespace peacock::planners
+}  // namespace peacock::env

@@ -1,6 +1,7 @@
 #include "env/core/input_error.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <sstream>
 #include <system_error>
 
@@ -25,6 +26,12 @@ std::string numberText(double value) {
   char buffer[32];
   const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
   return error == std::errc() ? std::string(buffer, end) : std::to_string(value);
+}
+
+void requirePositiveNumber(const std::string& file, int line, const std::string& field,
+                           double value) {
+  if (!std::isfinite(value) || value <= 0.0)
+    throw InputError(file, line, field, "expected a finite number > 0, got " + numberText(value));
 }
 
 std::string roundedText(double value) {

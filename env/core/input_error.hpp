@@ -34,6 +34,11 @@ std::string numberText(T value) {
   return std::to_string(value);
 }
 
+/// Throws InputError(file, line, field, "expected a finite number > 0, got v") unless value is
+/// finite and > 0.
+void requirePositiveNumber(const std::string& file, int line, const std::string& field,
+                           double value);
+
 /// A number as a person reads it in a message about sizes: six significant digits
 /// ("2e+300", "1.5e+06"), as std::ostream prints it.
 std::string roundedText(double value);

@@ -23,10 +23,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 std::string shapeName(const Shape& s) { return s.model + "::" + s.link + "::" + s.collision; }
 
 void requirePositive(const World& world, const Shape& s, double value, const char* what) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw InputError(world.source_file, 0, shapeName(s) + "." + what,
-                     "expected a finite number > 0, got " + std::to_string(value));
-  }
+  requirePositiveNumber(world.source_file, 0, shapeName(s) + "." + what, value);
 }
 
 void requireFinitePose(const World& world, const Shape& s) {

@@ -13,10 +13,7 @@ constexpr double kMinClimb = 1e-3;                // m
 constexpr double kPeakSpeedFactor = 35.0 / 16.0;  // max of s'(u) for the polynomial below
 
 void requirePositive(const char* field, double value) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw InputError("", 0, std::string("takeoff.") + field,
-                     "expected a finite number > 0, got " + std::to_string(value));
-  }
+  requirePositiveNumber("", 0, std::string("takeoff.") + field, value);
 }
 
 }  // namespace

@@ -18,12 +18,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string fixed(double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
 // Baseline entry: status, metric values, map hash.
 struct Entry {
   std::string status;
@@ -193,14 +187,14 @@ BaselineComparison compareToBaseline(const std::vector<SuiteEpisode>& episodes,
       const double after = m.value(e.record);
       if (before == after || (std::isnan(before) && std::isnan(after))) continue;
       if (std::isnan(before) || std::isnan(after)) {  // defined on one side only
-        row(e.id, m.name, std::isnan(before) ? "null" : fixed(before),
-            std::isnan(after) ? "null" : fixed(after), "", true);
+        row(e.id, m.name, std::isnan(before) ? "null" : env::roundedText(before),
+            std::isnan(after) ? "null" : env::roundedText(after), "", true);
         continue;
       }
       const double change = std::abs(after - before);
       const double relative = change / std::max(std::abs(before), 1e-12);
-      row(e.id, m.name, fixed(before), fixed(after),
-          (after > before ? "+" : "-") + fixed(100.0 * relative) + "%",
+      row(e.id, m.name, env::roundedText(before), env::roundedText(after),
+          (after > before ? "+" : "-") + env::roundedText(100.0 * relative) + "%",
           exact ||
               (change > m.absolute_tolerance && change > m.relative_tolerance * std::abs(before)));
     }

@@ -14,8 +14,6 @@
 namespace peacock::metrics {
 namespace {
 
-std::string fixed(double value, int digits) { return fixedDigits(value, digits); }
-
 // A count with its sign ("+3", "0", "-2").
 std::string signedCount(long long n) { return (n > 0 ? "+" : "") + std::to_string(n); }
 
@@ -118,10 +116,11 @@ std::string metricTable(const std::vector<Group>& groups, bool mean_std) {
       if (d.count == 0) {
         cells += " – |";
       } else if (mean_std) {
-        cells += " " + fixed(d.mean, m.digits) + " ± " + fixed(d.stddev, m.digits) + over + " |";
+        cells += " " + fixedDigits(d.mean, m.digits) + " ± " + fixedDigits(d.stddev, m.digits) +
+                 over + " |";
       } else {
-        cells += " " + fixed(d.median, m.digits) + " [" + fixed(d.q1, m.digits) + ", " +
-                 fixed(d.q3, m.digits) + "]" + over + " |";
+        cells += " " + fixedDigits(d.median, m.digits) + " [" + fixedDigits(d.q1, m.digits) + ", " +
+                 fixedDigits(d.q3, m.digits) + "]" + over + " |";
       }
     }
     out += std::to_string(n) + " |" + cells + "\n";
@@ -133,7 +132,7 @@ std::string metricTable(const std::vector<Group>& groups, bool mean_std) {
     out += "| maze (published) | " + row.label + " | published figure | one flight | 1 |";
     for (const SuiteMetric& m : suiteMetrics()) {
       const auto value = published(row, m.csv_name);
-      out += value ? " " + fixed(*value, m.digits) + " |" : " – |";
+      out += value ? " " + fixedDigits(*value, m.digits) + " |" : " – |";
     }
     out += "\n";
   }
@@ -154,8 +153,8 @@ std::string outcomeTable(const std::vector<Group>& groups) {
     const std::size_t n = g.members.size();
     const Interval ci = wilsonInterval(successes(g), n);
     out += "| " + rowLabel(*g.first) + " | " + std::to_string(n) + " | " +
-           fixed(100.0 * static_cast<double>(successes(g)) / static_cast<double>(n), 0) + "% [" +
-           fixed(100.0 * ci.low, 0) + ", " + fixed(100.0 * ci.high, 0) + "] |";
+           fixedDigits(100.0 * static_cast<double>(successes(g)) / static_cast<double>(n), 0) +
+           "% [" + fixedDigits(100.0 * ci.low, 0) + ", " + fixedDigits(100.0 * ci.high, 0) + "] |";
     for (const std::string& outcome : suiteOutcomes())
       out += " " + std::to_string(g.count(outcome)) + " |";
     std::size_t speed_episodes = 0, speed_cycles = 0, accel_episodes = 0, accel_cycles = 0;
@@ -241,9 +240,10 @@ std::string pairwiseTable(const std::vector<Group>& groups) {
         row.p = wilcoxonSignedRankP(differences);
         row.direction = c.a_better > c.b_better ? 1 : (c.b_better > c.a_better ? -1 : 0);
         row.cells = head + m.title + " | " + std::to_string(c.pairs) + " | " +
-                    fixed(c.median_difference, m.digits) + " [" + fixed(ci.low, m.digits) + ", " +
-                    fixed(ci.high, m.digits) + "] | " + std::to_string(c.a_better) + " | " +
-                    std::to_string(c.b_better) + " | " + std::to_string(c.ties) + " | ";
+                    fixedDigits(c.median_difference, m.digits) + " [" +
+                    fixedDigits(ci.low, m.digits) + ", " + fixedDigits(ci.high, m.digits) + "] | " +
+                    std::to_string(c.a_better) + " | " + std::to_string(c.b_better) + " | " +
+                    std::to_string(c.ties) + " | ";
         rows.push_back(row);
       }
     }
@@ -347,9 +347,9 @@ std::string suiteTableMarkdown(const std::vector<SuiteEpisode>& episodes) {
   for (const SuiteEpisode& e : episodes) {
     out +=
         "| " + rowLabel(e) + " | " + std::to_string(e.meta.seed) + " | " + e.record.status + " | ";
-    out += e.has_metrics ? fixed(e.record.end_time_s, 2) + " | " +
-                               fixed(e.record.table3.mapped_volume_m3, 0) + " | " +
-                               fixed(e.record.coverage, 3) + " |\n"
+    out += e.has_metrics ? fixedDigits(e.record.end_time_s, 2) + " | " +
+                               fixedDigits(e.record.table3.mapped_volume_m3, 0) + " | " +
+                               fixedDigits(e.record.coverage, 3) + " |\n"
                          : "– | – | – |\n";
   }
   return out;
@@ -410,9 +410,10 @@ std::string suiteTimingMarkdown(const std::vector<SuiteEpisode>& episodes) {
     }
     const Distribution a = distributionOf(p50), b = distributionOf(p99), c = distributionOf(wall);
     out += "| " + rowLabel(*g.first) + " | " + std::to_string(a.count) + " | " +
-           fixed(a.median, 3) + " [" + fixed(a.min, 3) + ", " + fixed(a.max, 3) + "] | " +
-           fixed(b.median, 3) + " [" + fixed(b.min, 3) + ", " + fixed(b.max, 3) + "] | " +
-           fixed(c.median, 1) + " [" + fixed(c.min, 1) + ", " + fixed(c.max, 1) + "] |\n";
+           fixedDigits(a.median, 3) + " [" + fixedDigits(a.min, 3) + ", " + fixedDigits(a.max, 3) +
+           "] | " + fixedDigits(b.median, 3) + " [" + fixedDigits(b.min, 3) + ", " +
+           fixedDigits(b.max, 3) + "] | " + fixedDigits(c.median, 1) + " [" +
+           fixedDigits(c.min, 1) + ", " + fixedDigits(c.max, 1) + "] |\n";
   }
   out +=
       "\nCells: median [min, max] over the group's episodes of each episode's own median (p99) "

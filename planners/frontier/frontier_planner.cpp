@@ -20,12 +20,6 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kAtRest = 1e-3;                    // m/s
 constexpr double kViewTakenYaw = 10.0 * kDegToRad;  // a target this close in yaw and position...
 
-void requirePositive(const char* field, double v) {
-  if (!std::isfinite(v) || v <= 0.0) {
-    throw env::InputError("", 0, field, "expected a finite number > 0, got " + env::numberText(v));
-  }
-}
-
 double pathLength(const std::vector<Eigen::Vector3d>& path) {
   double length = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
@@ -42,10 +36,10 @@ FrontierPlanner::FrontierPlanner(const FrontierParams& params) : params_(params)
 }
 
 void FrontierPlanner::setup(const PlannerContext& context) {
-  requirePositive("map_resolution", context.map_resolution);
-  requirePositive("max_speed", context.max_speed);
-  requirePositive("max_acceleration", context.max_acceleration);
-  requirePositive("max_yaw_rate", context.max_yaw_rate);
+  env::requirePositiveNumber("", 0, "map_resolution", context.map_resolution);
+  env::requirePositiveNumber("", 0, "max_speed", context.max_speed);
+  env::requirePositiveNumber("", 0, "max_acceleration", context.max_acceleration);
+  env::requirePositiveNumber("", 0, "max_yaw_rate", context.max_yaw_rate);
   if (!std::isfinite(context.vehicle_radius) || context.vehicle_radius < 0.0) {
     throw env::InputError(
         "", 0, "vehicle_radius",

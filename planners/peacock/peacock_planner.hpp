@@ -48,13 +48,10 @@ class PeacockPlanner final : public Planner {
   PlannerLimits effectiveLimits() const override;
 
   const PeacockParams& params() const { return params_; }
-  bool isSetUp() const { return bunch_.has_value(); }
   /// The precomputed bunch; throws std::logic_error before setup().
   const PeacockBunch& bunch() const;
   /// Score of the latest plan() (empty matrix before the first).
   const ScoreResult& lastScore() const { return last_score_; }
-  /// rest for level 0, else cruise (a moving start, at v or, with time_scale, slower).
-  BunchStart lastStart() const { return last_level_ == 0 ? BunchStart::rest : BunchStart::cruise; }
   int lastLevel() const { return last_level_; }
   int consecutiveRecoveries() const { return recoveries_; }
   /// +1 (counter-clockwise) or -1: the side, left or right of the heading, with more unknown

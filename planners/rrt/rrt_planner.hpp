@@ -62,8 +62,6 @@ class RrtPlanner final : public Planner {
 
   const RrtParams& params() const { return params_; }
   const std::vector<BranchNode>& rememberedBranch() const { return remembered_; }
-  /// Replaces the remembered branch (tests: re-seeding against a changed map).
-  void setRememberedBranch(std::vector<BranchNode> branch) { remembered_ = std::move(branch); }
   const CycleRecord& lastCycle() const { return last_; }
 
  private:

@@ -10,9 +10,12 @@
 
 #include "env/core/input_error.hpp"
 #include "env/map/occupancy_map.hpp"
+#include "tests/planners/plan_counter.hpp"
 
 namespace peacock::planners {
 namespace {
+
+using testing::counter;
 
 // The paper's literal reading; tests of an addition switch it on.
 PeacockParams literalParams() { return literalAlgorithm1Params(); }
@@ -55,7 +58,6 @@ class PeacockPlannerTest : public ::testing::Test {
 TEST_F(PeacockPlannerTest, PlanBeforeSetupFails) {
   PeacockPlanner planner{literalParams()};
   EXPECT_EQ(planner.name(), "peacock");
-  EXPECT_FALSE(planner.isSetUp());
   EXPECT_THROW(planner.bunch(), std::logic_error);
   const env::VehicleState s = stateAt(position, yaw, 0.0);
   const PlanResult r = planner.plan({s, map, 0.0});
@@ -66,12 +68,12 @@ TEST_F(PeacockPlannerTest, PlanBeforeSetupFails) {
 TEST_F(PeacockPlannerTest, FromRestReturnsTheBestFirstStepReAnchored) {
   PeacockPlanner planner{literalParams()};
   planner.setup(context());
-  ASSERT_TRUE(planner.isSetUp());
+  ASSERT_NO_THROW(planner.bunch());
   EXPECT_EQ(planner.bunch().sampleSpacing(), 0.5);  // map resolution
   const env::VehicleState s = stateAt(position, yaw, 0.0);
   const PlanResult r = planner.plan({s, map, 0.0});
   ASSERT_EQ(r.status, PlanStatus::ok) << r.message;
-  EXPECT_EQ(planner.lastStart(), BunchStart::rest);
+  EXPECT_EQ(counter(r, "from_rest"), 1.0);
   EXPECT_EQ(r.replan_after, 2.0);  // from rest: rest_start_period_factor x T
   EXPECT_EQ(r.trajectory.duration(), 2.0);
   EXPECT_EQ(r.stats.candidates_evaluated, 81u);
@@ -101,14 +103,13 @@ TEST_F(PeacockPlannerTest, AtCruiseSpeedUsesTheCruiseBunchTrackedToItsEnd) {
   const env::VehicleState s = stateAt(position, yaw, 4.8);  // tracking error: still cruise
   const PlanResult r = planner.plan({s, map, 3.0});
   ASSERT_EQ(r.status, PlanStatus::ok);
-  EXPECT_EQ(planner.lastStart(), BunchStart::cruise);
+  EXPECT_EQ(counter(r, "from_rest"), 0.0);
   EXPECT_EQ(r.replan_after, 1.0);  // the whole step: the next one starts where it ends
   const env::ReferenceSample start = r.trajectory.sample(0.0);
   EXPECT_NEAR((start.velocity - 5.0 * Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0)).norm(), 0.0,
               1e-9);
   // Below v/2 along the heading: from rest.
-  planner.plan({stateAt(position, yaw, 2.4), map, 4.0});
-  EXPECT_EQ(planner.lastStart(), BunchStart::rest);
+  EXPECT_EQ(counter(planner.plan({stateAt(position, yaw, 2.4), map, 4.0}), "from_rest"), 1.0);
 }
 
 TEST_F(PeacockPlannerTest, RecoveryBrakesThenYawsInPlace) {
@@ -246,12 +247,7 @@ TEST_F(PeacockPlannerTest, EveryCycleReportsTheCandidatesKilledByEachRule) {
   PeacockPlanner planner{literalParams()};
   planner.setup(boxedIn(position));
   const PlanResult r = planner.plan({stateAt(position, yaw, 0.0), map, 0.0});
-  const auto value = [&](const std::string& name) {
-    for (const auto& [key, v] : r.stats.counters)
-      if (key == name) return v;
-    ADD_FAILURE() << "no counter " << name;
-    return -1.0;
-  };
+  const auto value = [&](const std::string& name) { return counter(r, name); };
   EXPECT_EQ(value("killed_flight_volume"), 81.0);
   for (const char* other :
        {"killed_acceleration", "killed_speed", "killed_first_step_occupied",
@@ -469,7 +465,7 @@ TEST_F(PeacockPlannerTest, AccelerationCheckKeepsTheChosenStepWithinTheLimit) {
   planner.setup(c);
   const PlanResult r = planner.plan({stateAt(position, yaw, 5.0), map, 0.0});
   ASSERT_EQ(r.status, PlanStatus::ok);
-  EXPECT_EQ(planner.lastStart(), BunchStart::cruise);
+  EXPECT_EQ(counter(r, "from_rest"), 0.0);
   EXPECT_GT(planner.lastScore().infeasible, 0u);
   double peak = 0.0;
   for (int k = 0; k <= 200; ++k)

@@ -15,6 +15,7 @@
 #include "metrics/io/episode_json.hpp"
 #include "planners/common/visibility.hpp"
 #include "tests/bench/test_scenarios.hpp"
+#include "tests/planners/plan_counter.hpp"
 #include "tests/planners/rrt/rrt_test_world.hpp"
 
 namespace peacock::planners {
@@ -36,13 +37,7 @@ env::VehicleState at(const Eigen::Vector3d& p, double yaw = 0.0) {
   return s;
 }
 
-double counter(const PlanResult& r, const std::string& name) {
-  for (const auto& [n, v] : r.stats.counters) {
-    if (n == name) return v;
-  }
-  ADD_FAILURE() << "no counter " << name;
-  return -1.0;
-}
+using testing::counter;
 
 bool sameTrajectory(const env::Trajectory& a, const env::Trajectory& b) {
   if (a.segments().size() != b.segments().size()) return false;
@@ -526,32 +521,44 @@ TEST_P(RrtPlannerTest, FromRestATreeWithoutAnEdgeTurnsInPlace) {
 }
 
 TEST_P(RrtPlannerTest, TheRememberedBranchIsRecheckedAndItsGainsRecomputed) {
-  const Eigen::Vector3d n1(2.0, 1.0, 1.5);
-  const Eigen::Vector3d n2(2.0, 2.5, 1.5);
   RrtRoom room;
-  RrtPlanner planner(testParams(), GetParam());
+  RrtParams params = testParams();
+  params.yaw_samples = 1;  // a vertex's gain is then the one at its yaw, for either kind
+  RrtPlanner planner(params, GetParam());
   planner.setup(room.context);
-  planner.setRememberedBranch({{n1, 0.3}, {n2, -1.0}});
+  // The next cycle starts at the executed vertex (at rest there, as a stop-and-go flight).
+  const auto executedVertex = [&] {
+    const auto& cycle = planner.lastCycle();
+    return cycle.vertices[static_cast<std::size_t>(cycle.best_branch[1])].position;
+  };
   ASSERT_EQ(planner.plan({at({1.0, 1.0, 1.5}), room.map, 0.0, nullptr}).status, PlanStatus::ok);
+  // What the first cycle kept of its best branch beyond the executed edge.
+  const std::vector<RrtPlanner::BranchNode> kept = planner.rememberedBranch();
+  ASSERT_GE(kept.size(), 2u);
+  ASSERT_EQ(planner.plan({at(executedVertex()), room.map, 0.0, nullptr}).status, PlanStatus::ok);
   const auto& c = planner.lastCycle();
-  EXPECT_EQ(c.reseeded, 2u);
-  EXPECT_EQ(c.vertices[1].position, n1);
-  EXPECT_EQ(c.vertices[2].position, n2);
-  EXPECT_EQ(c.vertices[2].parent, 1);
-  EXPECT_EQ(c.yaws[2], -1.0);
+  EXPECT_EQ(c.remembered, kept.size());
+  EXPECT_EQ(c.reseeded, kept.size());
   const common::Frustum frustum = common::Frustum::fromCamera(room.context.camera, 4.5);
-  EXPECT_EQ(c.gains[2],
-            common::visibilityGain(room.map, n2, -1.0, frustum, room.context.map_bounds, {}).gain);
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    EXPECT_LT((c.vertices[k + 1].position - kept[k].position).norm(), 1e-9);
+    EXPECT_EQ(c.yaws[k + 1], kept[k].yaw);
+    // Gains are recomputed against today's map, not carried over.
+    EXPECT_EQ(c.gains[k + 1], common::visibilityGain(room.map, kept[k].position, kept[k].yaw,
+                                                     frustum, room.context.map_bounds, {})
+                                  .gain);
+  }
 
-  // The edge n1 -> n2 became occupied: n2 is dropped, n1 kept.
-  common::testing::markOccupied(room.map, {2.25, 1.75, 1.75});
-  planner.setRememberedBranch({{n1, 0.3}, {n2, -1.0}});
-  ASSERT_EQ(planner.plan({at({1.0, 1.0, 1.5}), room.map, 0.0, nullptr}).status, PlanStatus::ok);
+  // The edge between the next kept pair became occupied: the second is dropped, the first kept.
+  const std::vector<RrtPlanner::BranchNode> next = planner.rememberedBranch();
+  ASSERT_GE(next.size(), 2u);
+  common::testing::markOccupied(room.map, 0.5 * (next[0].position + next[1].position));
+  ASSERT_EQ(planner.plan({at(executedVertex()), room.map, 0.0, nullptr}).status, PlanStatus::ok);
   const auto& d = planner.lastCycle();
-  EXPECT_EQ(d.remembered, 2u);
-  EXPECT_EQ(d.reseeded, 1u);
-  EXPECT_EQ(d.vertices[1].position, n1);
-  for (const TreeVertex& v : d.vertices) EXPECT_NE(v.position, n2);
+  EXPECT_EQ(d.remembered, next.size());
+  EXPECT_LT(d.reseeded, next.size());
+  EXPECT_LT((d.vertices[1].position - next[0].position).norm(), 1e-9);
+  for (const TreeVertex& v : d.vertices) EXPECT_GT((v.position - next[1].position).norm(), 1e-9);
 }
 
 TEST_P(RrtPlannerTest, SameSeedSameCyclesWhateverRanBefore) {

@@ -72,6 +72,32 @@ if(PEACOCK_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The Python module (bench/python/, docs/python.md "Building"): built when pybind11 and numpy
+# are found, in plain builds only. An ASan build's extension cannot load into the stock python3,
+# and an embedded interpreter's allocations read as leaks (docs/python.md "Sanitizer builds").
+# The module links the static libraries into a shared object, so they are compiled as PIC.
+set(PEACOCK_PYTHON OFF)
+if(PEACOCK_SANITIZE OR PEACOCK_FUZZ)
+  message(STATUS "Python module: off in sanitizer and fuzz builds; its tests are not registered")
+else()
+  # Debian's python3 has python3-numpy and python3-pybind11; a pyenv shim first on PATH may not.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+  set(PYBIND11_FINDPYTHON ON)  # pybind11 takes the Python3 found here
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND AND Python3_NumPy_FOUND)
+    set(PEACOCK_PYTHON ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    add_compile_options(-fno-semantic-interposition)
+    message(STATUS "Python module: on (pybind11 ${pybind11_VERSION}, Python ${Python3_VERSION})")
+  else()
+    message(STATUS "Python module: not built: pybind11 (pybind11-dev) or numpy (python3-numpy) "
+      "not found; its tests skip, and fail under PEACOCK_CI=1")
+  endif()
+endif()
+
 # Third-party headers are system headers so their warnings do not drown ours.
 add_library(peacock_third_party INTERFACE)
 target_include_directories(peacock_third_party SYSTEM INTERFACE
@@ -172,6 +198,31 @@ target_link_libraries(peacock_suite PUBLIC peacock_sim peacock_metrics_report)
 peacock_library(peacock_cli bench/cli)
 target_link_libraries(peacock_cli PUBLIC peacock_suite CLI11::CLI11)
 
+# bench/python/: the extension peacock_bench._peacock and its package, into build/python
+# (PYTHONPATH=build/python). pinned_libm is linked in, bound to the module's own calls
+# (-Bsymbolic), as into every executable (docs/python.md "Determinism").
+set(PEACOCK_PYTHON_PATH "")
+set(PEACOCK_PYTHON_EXE "")
+if(PEACOCK_PYTHON)
+  set(PEACOCK_PYTHON_EXE ${Python3_EXECUTABLE})
+  set(PEACOCK_PYTHON_PATH ${PROJECT_BINARY_DIR}/python)
+  pybind11_add_module(peacock_python_module MODULE
+    bench/python/peacock_module.cpp bench/python/python_planner.cpp)
+  set_target_properties(peacock_python_module PROPERTIES OUTPUT_NAME _peacock
+    LIBRARY_OUTPUT_DIRECTORY ${PEACOCK_PYTHON_PATH}/peacock_bench)
+  target_compile_options(peacock_python_module PRIVATE ${PEACOCK_WARNINGS})
+  target_include_directories(peacock_python_module PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(peacock_python_module PRIVATE peacock_sim peacock_pinned_libm)
+  target_link_options(peacock_python_module PRIVATE -Wl,-Bsymbolic)
+  file(GLOB peacock_python_files CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/bench/python/peacock_bench/*.py)
+  foreach(file ${peacock_python_files})
+    get_filename_component(name ${file} NAME)
+    add_custom_command(TARGET peacock_python_module POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${file} ${PEACOCK_PYTHON_PATH}/peacock_bench/${name})
+  endforeach()
+endif()
+
 peacock_executable(peacock-bench bench/cli/peacock_bench_main.cpp)
 target_link_libraries(peacock-bench PRIVATE peacock_cli)
 
@@ -186,14 +237,21 @@ include(GoogleTest)
 # One test binary per source folder; tests/<folder>/<name>_test.cpp tests <folder>/<name>.cpp.
 foreach(folder env planners metrics bench repository)
   file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/${folder}/*_test.cpp)
+  if(PEACOCK_SANITIZE OR PEACOCK_FUZZ)  # the module is not built there (see above)
+    list(FILTER test_sources EXCLUDE REGEX "/tests/bench/python/")
+  endif()
   if(test_sources)
     peacock_executable(${folder}_tests ${test_sources})
     target_link_libraries(${folder}_tests PRIVATE peacock_cli GTest::gtest_main GTest::gmock)
     target_include_directories(${folder}_tests PRIVATE ${PROJECT_SOURCE_DIR})
     target_compile_definitions(${folder}_tests PRIVATE
       PEACOCK_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
-      PEACOCK_BENCH_EXE="$<TARGET_FILE:peacock-bench>")
+      PEACOCK_BENCH_EXE="$<TARGET_FILE:peacock-bench>"
+      PEACOCK_PYTHON_PATH="${PEACOCK_PYTHON_PATH}" PEACOCK_PYTHON_EXE="${PEACOCK_PYTHON_EXE}")
     add_dependencies(${folder}_tests peacock-bench)
+    if(PEACOCK_PYTHON)
+      add_dependencies(${folder}_tests peacock_python_module)
+    endif()
     # One label per test (docs/ci.md): unit (the libraries' tests), integration (bench's:
     # episodes through the CLI), slow (integration tests of seconds: the suite engine's, input
     # mutation). ctest -L unit runs the unit tests alone, ctest -LE slow all but the slow.

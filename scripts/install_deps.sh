@@ -13,6 +13,8 @@ packages=(
   libsleef-dev
   # suite report --plots (scripts/plot_suite.py) and the GNU parallel suite example
   python3-matplotlib python3-numpy parallel
+  # the Python module (bench/python/, docs/python.md)
+  pybind11-dev python3-pybind11 python3-dev
   # scripts/fuzz.sh (the libFuzzer pass scripts/test.sh runs): clang 14 and its fuzzer runtime
   clang-14 libclang-rt-14-dev
   # a rebuild after a small change recompiles only what changed (CMakeLists.txt uses it if present)

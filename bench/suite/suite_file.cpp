@@ -1,20 +1,24 @@
 #include "bench/suite/suite_file.hpp"
 
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <optional>
+#include <regex>
 #include <set>
 #include <sstream>
 
 #include "bench/sim/episode_runner.hpp"
 #include "bench/sim/planner_context.hpp"
 #include "bench/sim/simulated_world.hpp"
+#include "bench/suite/episode_job.hpp"
 #include "env/core/input_error.hpp"
 #include "env/core/resource_limits.hpp"
 #include "env/core/yaml_fields.hpp"
@@ -28,7 +32,8 @@ namespace {
 struct PlannerEntry {
   std::string name;
   std::string label;
-  YAML::Node params;  // mapping or null
+  YAML::Node params;   // mapping or null
+  std::string python;  // "package.module:Class" of a Python planner, else ""
 };
 
 std::string readText(const std::filesystem::path& file) {
@@ -36,6 +41,48 @@ std::string readText(const std::filesystem::path& file) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+// A suite's `python: package.module:Class` (docs/python.md "Suites"): well formed, the module
+// importable from the suite file's folder (or PYTHONPATH) with the built module beside it, the
+// class in it. Returns the class name, the entry's default label.
+std::string checkPythonPlanner(const std::string& spec, const std::filesystem::path& base,
+                               env::YamlFields& fields) {
+  static const std::regex form(
+      R"(^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*:[A-Za-z_][A-Za-z0-9_]*$)");
+  if (!std::regex_match(spec, form))
+    fields.fail("python", "expected package.module:Class (a module path, a colon, a class), got '" +
+                              spec + "'");
+  if (std::string(PEACOCK_PYTHON_EXE).empty())
+    fields.fail("python",
+                "this peacock-bench was built without the Python module (pybind11-dev "
+                "and python3-numpy, docs/python.md \"Building\")");
+  const std::string module = spec.substr(0, spec.find(':'));
+  const std::string name = spec.substr(spec.find(':') + 1);
+  const std::string script =
+      "import importlib, sys; sys.path[:0] = [sys.argv[1], sys.argv[2]]; "
+      "m = importlib.import_module(sys.argv[3]); "
+      "sys.exit(0 if isinstance(getattr(m, sys.argv[4], None), type) else "
+      "'no class ' + sys.argv[4] + ' in module ' + sys.argv[3])";
+  const std::filesystem::path log =
+      std::filesystem::temp_directory_path() /
+      ("peacock_python_check_" + std::to_string(static_cast<long>(::getpid())) + ".log");
+  const std::string command = shellQuoted(PEACOCK_PYTHON_EXE) + " -c " + shellQuoted(script) + " " +
+                              shellQuoted(base.string()) + " " + shellQuoted(PEACOCK_PYTHON_PATH) +
+                              " " + shellQuoted(module) + " " + shellQuoted(name) + " >" +
+                              shellQuoted(log.string()) + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::string output = readText(log);
+  std::filesystem::remove(log);
+  if (status != 0) {
+    // The exception's last line says what went wrong (ModuleNotFoundError: ...).
+    while (!output.empty() && output.back() == '\n') output.pop_back();
+    const std::string last =
+        output.substr(output.rfind('\n') == std::string::npos ? 0 : output.rfind('\n') + 1);
+    fields.fail("python", "expected an importable module with class " + name + " (from " +
+                              base.string() + " or PYTHONPATH): " + last);
+  }
+  return name;
 }
 
 // Bytes of an episode folder name: 255 (NAME_MAX) less ".partial." or ".stale." and a pid.
@@ -111,10 +158,12 @@ std::string fnv1aHex(const std::string& text) {
 }
 
 std::vector<std::string> EpisodeSpec::runArgs() const {
+  const std::string named = python_class.empty() ? planner : "python:" + python_class;
   std::vector<std::string> args = {
-      "--scenario", scenario_file, "--planner", planner,  "--planner-params-yaml",
+      "--scenario", scenario_file, "--planner", named,    "--planner-params-yaml",
       params_yaml,  "--mode",      mode,        "--seed", std::to_string(seed)};
   for (const std::string& a : overrides.runArgs()) args.push_back(a);
+  if (!python_class.empty()) args.insert(args.end(), {"--python-path", python_path});
   return args;
 }
 
@@ -142,13 +191,20 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
   for (std::size_t i = 0; i < planner_fields.size(); ++i) {
     env::YamlFields& p = planner_fields[i];
     PlannerEntry entry;
-    p.require("name", entry.name);
-    if (std::find(known.begin(), known.end(), entry.name) == known.end()) {
-      std::string list;
-      for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
-      p.fail("name", "unknown planner '" + entry.name + "'; known planners: " + list);
+    if (p.has("python")) {
+      if (p.has("name")) p.fail("name", "give a planner's name or python, not both");
+      p.require("python", entry.python);
+      entry.name = "python";
+      entry.label = checkPythonPlanner(entry.python, base, p);
+    } else {
+      p.require("name", entry.name);
+      if (std::find(known.begin(), known.end(), entry.name) == known.end()) {
+        std::string list;
+        for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
+        p.fail("name", "unknown planner '" + entry.name + "'; known planners: " + list);
+      }
+      entry.label = entry.name;
     }
-    entry.label = entry.name;
     p.read("label", entry.label);
     if (entry.label.empty() || safeName(entry.label) != entry.label)
       p.fail("label", "expected a label of letters, digits and - _ = . +");
@@ -297,6 +353,10 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
             e.scenario_name = scenario.name;
             e.planner = entry.name;
             e.label = entry.label;
+            if (!entry.python.empty()) {
+              e.python_class = entry.python;
+              e.python_path = base.string();
+            }
             e.variant = variant;
             e.params_yaml = params_yaml;
             e.mode = mode;
@@ -316,7 +376,7 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
                                         entry.label.substr(0, 40) + "' or the values");
             std::string identity = scenario_text + "\n" + e.label + "\n" + e.variant + "\n";
             for (const std::string& a : e.runArgs())
-              if (a != e.scenario_file) identity += a + "\n";
+              if (a != e.scenario_file && a != e.python_path) identity += a + "\n";
             e.spec_hash = fnv1aHex(identity);
             suite.episodes.push_back(e);
           }
@@ -409,6 +469,7 @@ void checkSuite(const SuiteFile& suite, std::ostream* progress) {
       if (other.scenario_file != e.scenario_file) continue;
       const std::string key = other.label + "|" + other.variant;
       if (!checked_planners.insert(e.scenario_file + "|" + key).second) continue;
+      if (!other.python_class.empty()) continue;  // checked importable at load
       const YAML::Node params = YAML::Load(other.params_yaml);
       env::YamlFields fields(params, suite.file,
                              "planners[" + other.label + "].params" +

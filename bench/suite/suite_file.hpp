@@ -15,7 +15,11 @@ struct EpisodeSpec {
   std::string id;             // its folder's name under DIR/episodes (filesystem-safe)
   std::string scenario_file;  // absolute
   std::string scenario_name;
-  std::string planner;      // registry name
+  std::string planner;  // registry name; "python" for a Python planner
+  // A Python planner (docs/python.md "Suites"): "package.module:Class", and the folder it is
+  // imported from (the suite file's); both "" for a registered planner.
+  std::string python_class;
+  std::string python_path;
   std::string label;        // the planner entry's label (default: its name)
   std::string variant;      // "key=value,..." of the entry's grid point; "" without a grid
   std::string params_yaml;  // the variant's parameters, one-line flow YAML mapping

@@ -153,7 +153,9 @@ std::vector<EpisodeJob> suiteJobs(const SuiteFile& suite, const SuiteRunOptions&
                 e.label,    e.variant,   e.mode,          e.seed};
     job.run_args = e.runArgs();
     job.wall_limit_s = suite.episode_wall_limit_s;
-    job.executable = options.episode_executable;
+    // A Python planner's episode runs in the module's episode program, which takes run's
+    // arguments (docs/python.md "Suites").
+    job.executable = e.python_class.empty() ? options.episode_executable : PEACOCK_PYTHON_RUNNER;
     jobs.push_back(job);
   }
   return jobs;

@@ -30,6 +30,8 @@ class GreedyFrontier:
         self.flight_volume = context["flight_volume"]
         self.radius = context["vehicle_radius"]
         self.step = 0.5 * context["map_resolution"]
+        self.max_speed = context["max_speed"]
+        self.max_acceleration = context["max_acceleration"]
         # The sphere's six extremes, and twice as far out: a margin for walls seen edge-on.
         extremes = np.vstack([np.eye(3), -np.eye(3)]) * self.radius
         self.offsets = np.vstack([np.zeros(3), extremes, 2.0 * extremes])
@@ -60,7 +62,12 @@ class GreedyFrontier:
             # Stop a radius short: the frontier cell borders unknown space.
             end = end - direction / np.linalg.norm(direction) * min(self.radius, 0.5 * length)
             if self._clear(world_map, position, end):
-                return {"waypoints": [end], "replan_after": 1.0,
+                # A rest-to-rest min-snap leg of length L at peak speed v peaks at about
+                # 1.57 v^2 / L of acceleration: short legs fly slower to keep the limit.
+                leg = float(np.linalg.norm(end - position))
+                speed = min(0.8 * self.max_speed,
+                            np.sqrt(0.9 * self.max_acceleration * leg / 1.57))
+                return {"waypoints": [end], "speed": float(speed), "replan_after": 1.0,
                         "counters": {"frontier_cells": float(len(cells))}}
         return {"status": "no_feasible_move",
                 "message": f"none of the {len(order)} nearest frontier cells is in free sight"}

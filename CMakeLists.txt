@@ -210,7 +210,10 @@ if(PEACOCK_PYTHON)
     bench/python/peacock_module.cpp bench/python/python_planner.cpp)
   set_target_properties(peacock_python_module PROPERTIES OUTPUT_NAME _peacock
     LIBRARY_OUTPUT_DIRECTORY ${PEACOCK_PYTHON_PATH}/peacock_bench)
-  target_compile_options(peacock_python_module PRIVATE ${PEACOCK_WARNINGS})
+  # GCC 12 at -O2 without pybind11's LTO (RelWithDebInfo) reports false null-dereference and
+  # maybe-uninitialized warnings inside libstdc++ and Eigen as pybind11's casters inline them.
+  target_compile_options(peacock_python_module PRIVATE ${PEACOCK_WARNINGS}
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-null-dereference -Wno-maybe-uninitialized>)
   target_include_directories(peacock_python_module PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(peacock_python_module PRIVATE peacock_sim peacock_pinned_libm)
   target_link_options(peacock_python_module PRIVATE -Wl,-Bsymbolic)

@@ -25,6 +25,16 @@ void* glibcLibm() {
   return handle;
 }
 
+// The scope a shared library such as OctoMap resolves sin, exp, ... in: the main program and
+// what it loaded at start (LD_PRELOAD included). Not RTLD_DEFAULT: called from a Python extension
+// that holds the pinned definitions itself, RTLD_DEFAULT found the extension's own and called
+// the process pinned while OctoMap, FCL and OMPL were calling glibc's.
+void* programScope() {
+  static void* handle = dlopen(nullptr, RTLD_NOW);
+  if (handle == nullptr) throw std::runtime_error("libm probe: cannot open the program's scope");
+  return handle;
+}
+
 void* lookup(void* where, const char* name) {
   void* symbol = dlsym(where, name);
   if (symbol == nullptr) throw std::runtime_error(std::string("libm probe: no symbol ") + name);
@@ -43,14 +53,14 @@ double argumentFor(const std::string& name, double u) {
 
 bool libmIsPinned() {
   const auto pinned = [](const char* name) {
-    return lookup(RTLD_DEFAULT, name) != lookup(glibcLibm(), name);
+    return lookup(programScope(), name) != lookup(glibcLibm(), name);
   };
   return std::all_of(kUnary.begin(), kUnary.end(), pinned) &&
          std::all_of(kBinary.begin(), kBinary.end(), pinned);
 }
 
 std::uint64_t libmProbeHash(LibmSource source) {
-  void* where = source == LibmSource::glibc ? glibcLibm() : RTLD_DEFAULT;
+  void* where = source == LibmSource::glibc ? glibcLibm() : programScope();
   constexpr int kArguments = 200000;  // enough that glibc's FMA and SSE2 variants disagree
   ProbeHash hash;
   ProbeRandom random(88172645463325252ull);

@@ -246,6 +246,140 @@ PlanResult FrontierPlanner::keepOrHold(const Start& start, double elapsed, PlanR
   return result;
 }
 
+double& FrontierPlanner::counter(PlanStats& stats, const char* name) {
+  for (auto& [n, value] : stats.counters)
+    if (n == name) return value;
+  throw std::logic_error("FrontierPlanner: no counter " + std::string(name));
+}
+
+// Viewpoints of every cluster; candidates are those not blacklisted, each with the cost bound
+// that uses the straight distance for the path length.
+FrontierPlanner::Candidates FrontierPlanner::candidatesOf(const PlanRequest& request,
+                                                          const Start& start, PlanStats& stats) {
+  const double now = request.sim_time;
+  Candidates out;
+  next_cache_.clear();
+  const env::MotionLimits limits = limitsOf(context_);
+  for (std::size_t c = 0; c < clusters_.size(); ++c) {
+    const std::vector<Viewpoint>& viewpoints = viewpointsOf(clusters_[c], request.map, stats);
+    if (viewpoints.empty()) ++out.dormant;
+    for (const Viewpoint& vp : viewpoints) {
+      if (blacklist_.contains(vp.position, now)) {
+        ++out.blacklisted;
+        continue;
+      }
+      // A view already taken whose cells are still frontier: the visibility
+      // estimate was wrong (e.g. a ray through unknown space), so do not come
+      // back to it.
+      if ((vp.position - start.boundary.position).norm() <= params_.blacklist_radius &&
+          yawDifference(vp.yaw, start.yaw) < kViewTakenYaw) {
+        blacklist_.add(vp.position, now);
+        ++out.blacklisted;
+        continue;
+      }
+      TargetCostInput in{start.boundary.position, start.boundary.velocity, start.yaw, vp.position,
+                         vp.yaw};
+      const double bound =
+          targetCost(params_.target_choice, in, (vp.position - start.boundary.position).norm(),
+                     limits.max_speed, limits.max_yaw_rate, params_.w_dir);
+      out.list.push_back({c, vp, bound});
+    }
+  }
+  cache_.swap(next_cache_);
+  return out;
+}
+
+// The start is not in known free space (unknown cells in the vehicle's own sphere, never seen:
+// behind the camera at take-off): yaw in place to see them, up to max_start_recoveries; moving,
+// brake first.
+PlanResult FrontierPlanner::recoverInvalidStart(const Start& start, double elapsed,
+                                                PlanResult result, const env::OccupancyMap& map) {
+  if (start.boundary.velocity.norm() > kAtRest ||
+      start_recoveries_ >= params_.max_start_recoveries) {
+    if (start.boundary.velocity.norm() <= kAtRest) {
+      // Frontiers remain but no path can leave the start: infeasible, not a planner failure
+      // (it was planner_failed before 2026-12-21).
+      result.status = PlanStatus::no_feasible_move;
+      result.message =
+          "the vehicle's position stays invalid for path "
+          "planning (unknown or "
+          "occupied cells within radius + clearance) after " +
+          std::to_string(start_recoveries_) + " yaw recoveries";
+      return result;
+    }
+    return keepOrHold(start, elapsed, std::move(result), "start invalid; braking", map);
+  }
+  ++start_recoveries_;
+  trajectory_ = env::Trajectory();
+  target_cells_.clear();
+  const double step = params_.recovery_yaw_step_deg * kDegToRad;
+  const double duration = env::yawInPlaceDuration(step, context_.max_yaw_rate);
+  result.status = PlanStatus::recovery;
+  result.trajectory =
+      env::Trajectory({env::yawInPlaceSegment(start.boundary.position, start.yaw, step, duration)});
+  result.replan_after = duration;
+  result.message = "start position not in known free space; yaw recovery " +
+                   std::to_string(start_recoveries_) + " of " +
+                   std::to_string(params_.max_start_recoveries);
+  return result;
+}
+
+// Candidates in order of their bound, each with an OMPL path and a smoothed trajectory, up to
+// max_path_attempts or until the bound exceeds the best cost found; a viewpoint no path reached
+// is blacklisted.
+FrontierPlanner::PathChoice FrontierPlanner::bestPath(const PlanRequest& request,
+                                                      const Start& start,
+                                                      std::vector<Candidate>& candidates) {
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; });
+  const ompl::base::SpaceInformationPtr si = common::makeSpaceInformation(
+      context_, *validity_, request.map, common::derivedSeed(context_.seed, cycle_ * 64));
+  common::PathPlanOptions options;
+  options.planner = params_.path_planner;
+  options.iterations = static_cast<unsigned>(params_.path_iterations);
+  const env::MotionLimits limits = limitsOf(context_);
+
+  PathChoice choice;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (const Candidate& candidate : candidates) {
+    if (choice.attempts >= params_.max_path_attempts || candidate.bound >= best_cost) break;
+    if (!viewpoint_validity_->positionValid(request.map, candidate.viewpoint.position)) continue;
+    ++choice.attempts;
+    common::PathPlanStats path_stats;
+    const std::vector<Eigen::Vector3d> path = common::planPath(
+        si, start.boundary.position, candidate.viewpoint.position, options,
+        common::derivedSeed(context_.seed,
+                            cycle_ * 64 + 1 + static_cast<std::uint64_t>(choice.attempts)),
+        &path_stats);
+    choice.iterations += path_stats.iterations;
+    if (path.empty()) {
+      blacklist_.add(candidate.viewpoint.position, request.sim_time);
+      ++choice.unreachable;
+      continue;
+    }
+    // A path that cannot be smoothed from the current state (at speed, braking would leave
+    // known free space) says nothing about reachability: no blacklisting, just not now.
+    bool braked_first = false;
+    std::optional<env::Trajectory> trajectory =
+        smoothTrajectory(path, start, candidate.viewpoint.yaw, request.map, &braked_first);
+    if (!trajectory) {
+      ++choice.unsmoothable;
+      continue;
+    }
+    TargetCostInput in{start.boundary.position, start.boundary.velocity, start.yaw,
+                       candidate.viewpoint.position, candidate.viewpoint.yaw};
+    const double cost = targetCost(params_.target_choice, in, pathLength(path), limits.max_speed,
+                                   limits.max_yaw_rate, params_.w_dir);
+    if (cost < best_cost) {
+      best_cost = cost;
+      choice.best = &candidate;
+      choice.trajectory = std::move(trajectory);
+      choice.braked_first = braked_first;
+    }
+  }
+  return choice;
+}
+
 PlanResult FrontierPlanner::plan(const PlanRequest& request) {
   PlanResult result;
   if (!grid_ || !validity_ || !frustum_) {
@@ -279,11 +413,6 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
                     {"paths_braked_first", 0.0},
                     {"unchecked_brakes", 0.0},
                     {"replanned", 0.0}};
-  auto counter = [&](const char* name) -> double& {
-    for (auto& [n, value] : stats.counters)
-      if (n == name) return value;
-    throw std::logic_error("FrontierPlanner: no counter " + std::string(name));
-  };
   stats.map_lookups = grid_->leavesRead();
   auto finish = [&](PlanResult& r) {
     r.stats.map_lookups += validity_->lookups() + occupied_validity_->lookups() +
@@ -300,157 +429,43 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
     return finish(result);
   }
   replan_reason_ = why;
-  counter("replanned") = 1.0;
+  counter(stats, "replanned") = 1.0;
   blacklist_.expire(now);
 
-  // Viewpoints of every cluster; candidates are those not blacklisted.
-  struct Candidate {
-    std::size_t cluster;
-    Viewpoint viewpoint;
-    double bound;  // the cost with the straight distance for the path length
-  };
-  std::vector<Candidate> candidates;
-  std::size_t dormant = 0, blacklisted = 0;
-  next_cache_.clear();
-  const env::MotionLimits limits = limitsOf(context_);
-  for (std::size_t c = 0; c < clusters_.size(); ++c) {
-    const std::vector<Viewpoint>& viewpoints = viewpointsOf(clusters_[c], request.map, stats);
-    if (viewpoints.empty()) ++dormant;
-    for (const Viewpoint& vp : viewpoints) {
-      if (blacklist_.contains(vp.position, now)) {
-        ++blacklisted;
-        continue;
-      }
-      // A view already taken whose cells are still frontier: the visibility
-      // estimate was wrong (e.g. a ray through unknown space), so do not come
-      // back to it.
-      if ((vp.position - start.boundary.position).norm() <= params_.blacklist_radius &&
-          yawDifference(vp.yaw, start.yaw) < kViewTakenYaw) {
-        blacklist_.add(vp.position, now);
-        ++blacklisted;
-        continue;
-      }
-      TargetCostInput in{start.boundary.position, start.boundary.velocity, start.yaw, vp.position,
-                         vp.yaw};
-      const double bound =
-          targetCost(params_.target_choice, in, (vp.position - start.boundary.position).norm(),
-                     limits.max_speed, limits.max_yaw_rate, params_.w_dir);
-      candidates.push_back({c, vp, bound});
-    }
-  }
-  cache_.swap(next_cache_);
-  stats.candidates_evaluated = candidates.size();
-
-  if (candidates.empty()) {
+  Candidates candidates = candidatesOf(request, start, stats);
+  stats.candidates_evaluated = candidates.list.size();
+  if (candidates.list.empty()) {
     result = keepOrHold(start, elapsed, std::move(result), "", request.map);
     // A blacklisted viewpoint is an informative view no path reached: infeasible, not done.
     // Clusters without a valid viewpoint are FUEL's dormant frontiers, which it counts as
     // explored (no free pose sees min_visible_cells of them).
-    result.status =
-        blacklisted > 0 ? PlanStatus::no_feasible_move : PlanStatus::no_informative_move;
-    result.message = std::string(blacklisted > 0 ? "every viewpoint left is unreachable"
-                                                 : "no cluster with a valid viewpoint left") +
+    const bool unreachable = candidates.blacklisted > 0;
+    result.status = unreachable ? PlanStatus::no_feasible_move : PlanStatus::no_informative_move;
+    result.message = std::string(unreachable ? "every viewpoint left is unreachable"
+                                             : "no cluster with a valid viewpoint left") +
                      " (" + std::to_string(clusters_.size()) + " clusters, " +
-                     std::to_string(dormant) + " without a valid viewpoint, " +
-                     std::to_string(blacklisted) + " viewpoints blacklisted as unreachable)";
+                     std::to_string(candidates.dormant) + " without a valid viewpoint, " +
+                     std::to_string(candidates.blacklisted) +
+                     " viewpoints blacklisted as unreachable)";
     return finish(result);
   }
-
   if (!validity_->positionValid(request.map, start.boundary.position)) {
-    // Unknown cells in the vehicle's own sphere (never seen: behind the camera
-    // at take-off).
-    if (start.boundary.velocity.norm() > kAtRest ||
-        start_recoveries_ >= params_.max_start_recoveries) {
-      if (start.boundary.velocity.norm() <= kAtRest) {
-        // Frontiers remain but no path can leave the start: infeasible, not a planner failure
-        // (it was planner_failed before 2026-12-21).
-        result.status = PlanStatus::no_feasible_move;
-        result.message =
-            "the vehicle's position stays invalid for path "
-            "planning (unknown or "
-            "occupied cells within radius + clearance) after " +
-            std::to_string(start_recoveries_) + " yaw recoveries";
-        return finish(result);
-      }
-      result = keepOrHold(start, elapsed, std::move(result), "start invalid; braking", request.map);
-      return finish(result);
-    }
-    ++start_recoveries_;
-    trajectory_ = env::Trajectory();
-    target_cells_.clear();
-    const double step = params_.recovery_yaw_step_deg * kDegToRad;
-    const double duration = env::yawInPlaceDuration(step, context_.max_yaw_rate);
-    result.status = PlanStatus::recovery;
-    result.trajectory = env::Trajectory(
-        {env::yawInPlaceSegment(start.boundary.position, start.yaw, step, duration)});
-    result.replan_after = duration;
-    result.message = "start position not in known free space; yaw recovery " +
-                     std::to_string(start_recoveries_) + " of " +
-                     std::to_string(params_.max_start_recoveries);
+    result = recoverInvalidStart(start, elapsed, std::move(result), request.map);
     return finish(result);
   }
 
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const Candidate& a, const Candidate& b) { return a.bound < b.bound; });
-  const ompl::base::SpaceInformationPtr si = common::makeSpaceInformation(
-      context_, *validity_, request.map, common::derivedSeed(context_.seed, cycle_ * 64));
-  common::PathPlanOptions options;
-  options.planner = params_.path_planner;
-  options.iterations = static_cast<unsigned>(params_.path_iterations);
-
-  double best_cost = std::numeric_limits<double>::infinity();
-  std::optional<env::Trajectory> best_trajectory;
-  const Candidate* best = nullptr;
-  bool best_braked_first = false;
-  int attempts = 0, unreachable = 0, unsmoothable = 0;
-  std::uint64_t iterations = 0;
-  for (const Candidate& candidate : candidates) {
-    if (attempts >= params_.max_path_attempts || candidate.bound >= best_cost) break;
-    if (!viewpoint_validity_->positionValid(request.map, candidate.viewpoint.position)) continue;
-    ++attempts;
-    common::PathPlanStats path_stats;
-    const std::vector<Eigen::Vector3d> path = common::planPath(
-        si, start.boundary.position, candidate.viewpoint.position, options,
-        common::derivedSeed(context_.seed, cycle_ * 64 + 1 + static_cast<std::uint64_t>(attempts)),
-        &path_stats);
-    iterations += path_stats.iterations;
-    if (path.empty()) {
-      blacklist_.add(candidate.viewpoint.position, now);
-      ++unreachable;
-      continue;
-    }
-    // A path that cannot be smoothed from the current state (at speed, braking would leave
-    // known free space) says nothing about reachability: no blacklisting, just not now.
-    bool braked_first = false;
-    std::optional<env::Trajectory> trajectory =
-        smoothTrajectory(path, start, candidate.viewpoint.yaw, request.map, &braked_first);
-    if (!trajectory) {
-      ++unsmoothable;
-      continue;
-    }
-    TargetCostInput in{start.boundary.position, start.boundary.velocity, start.yaw,
-                       candidate.viewpoint.position, candidate.viewpoint.yaw};
-    const double cost = targetCost(params_.target_choice, in, pathLength(path), limits.max_speed,
-                                   limits.max_yaw_rate, params_.w_dir);
-    if (cost < best_cost) {
-      best_cost = cost;
-      best = &candidate;
-      best_trajectory = std::move(trajectory);
-      best_braked_first = braked_first;
-    }
-  }
-  counter("path_attempts") = attempts;
-  counter("paths_not_smoothable") = unsmoothable;
-  counter("path_iterations") = static_cast<double>(iterations);
-  counter("paths_braked_first") = best_braked_first ? 1.0 : 0.0;
-
-  if (best == nullptr) {
+  PathChoice choice = bestPath(request, start, candidates.list);
+  counter(stats, "path_attempts") = choice.attempts;
+  counter(stats, "paths_not_smoothable") = choice.unsmoothable;
+  counter(stats, "path_iterations") = static_cast<double>(choice.iterations);
+  counter(stats, "paths_braked_first") = choice.braked_first ? 1.0 : 0.0;
+  if (choice.best == nullptr) {
     ++failed_cycles_;
-    const std::string why_not = "no path to any of " + std::to_string(attempts) +
-                                " targets tried (" + std::to_string(candidates.size()) +
-                                " candidates; " + std::to_string(unreachable) +
-                                " unreachable, blacklisted; " + std::to_string(unsmoothable) +
-                                " paths not smoothable from the current state)";
+    const std::string why_not =
+        "no path to any of " + std::to_string(choice.attempts) + " targets tried (" +
+        std::to_string(candidates.list.size()) + " candidates; " +
+        std::to_string(choice.unreachable) + " unreachable, blacklisted; " +
+        std::to_string(choice.unsmoothable) + " paths not smoothable from the current state)";
     if (failed_cycles_ >= params_.max_failed_cycles) {
       // Informative targets exist but none can be reached or flown to: every candidate is
       // infeasible, which tables count apart from a planner that failed to produce anything.
@@ -463,10 +478,10 @@ PlanResult FrontierPlanner::plan(const PlanRequest& request) {
   }
   failed_cycles_ = 0;
   start_recoveries_ = 0;
-  trajectory_ = std::move(*best_trajectory);
+  trajectory_ = std::move(*choice.trajectory);
   trajectory_start_ = now;
-  target_ = best->viewpoint;
-  target_cells_ = clusters_[best->cluster].cells;
+  target_ = choice.best->viewpoint;
+  target_cells_ = clusters_[choice.best->cluster].cells;
   result.status = PlanStatus::ok;
   result.trajectory = trajectory_;
   result.replan_after = std::min(params_.check_interval, trajectory_.duration());

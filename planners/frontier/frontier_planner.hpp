@@ -86,6 +86,34 @@ class FrontierPlanner final : public Planner {
   PlanResult keepOrHold(const Start& start, double elapsed, PlanResult result,
                         const std::string& why, const env::OccupancyMap& map);
 
+  // A target of this cycle: a viewpoint of a cluster and its cost with the straight distance.
+  struct Candidate {
+    std::size_t cluster;
+    Viewpoint viewpoint;
+    double bound;
+  };
+  struct Candidates {
+    std::vector<Candidate> list;
+    std::size_t dormant = 0;      // clusters without a valid viewpoint
+    std::size_t blacklisted = 0;  // viewpoints left out as unreachable
+  };
+  // The cheapest flyable path over the candidates tried, and how the tries went.
+  struct PathChoice {
+    const Candidate* best = nullptr;
+    std::optional<env::Trajectory> trajectory;
+    bool braked_first = false;
+    int attempts = 0;
+    int unreachable = 0;
+    int unsmoothable = 0;
+    std::uint64_t iterations = 0;
+  };
+  static double& counter(PlanStats& stats, const char* name);
+  Candidates candidatesOf(const PlanRequest& request, const Start& start, PlanStats& stats);
+  PlanResult recoverInvalidStart(const Start& start, double elapsed, PlanResult result,
+                                 const env::OccupancyMap& map);
+  PathChoice bestPath(const PlanRequest& request, const Start& start,
+                      std::vector<Candidate>& candidates);
+
   FrontierParams params_;
   PlannerContext context_;
   std::optional<FrontierGrid> grid_;

@@ -108,219 +108,212 @@ PlanResult RrtPlanner::plan(const PlanRequest& request) {
   }
 }
 
-PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
-  PlanResult result;
-  const std::uint64_t cycle = cycle_++;
-  const env::OccupancyMap& map = request.map;
-  last_ = {};
-
+RrtPlanner::Cycle RrtPlanner::beginCycle(const PlanRequest& request) {
+  Cycle c{request};
   // The root: where the reference is (dynamic mode keeps it continuous), else the state.
-  env::BoundaryState start;
-  double start_yaw = request.state.yaw;
+  c.start_yaw = request.state.yaw;
   if (params_.anchor_at_reference && request.reference != nullptr) {
-    start.position = request.reference->position;
-    start.velocity = request.reference->velocity;
-    start.acceleration = request.reference->acceleration;
-    start.jerk = request.reference->jerk;
-    if (request.reference->explicit_yaw) start_yaw = env::wrapAngle(request.reference->yaw);
+    c.start.position = request.reference->position;
+    c.start.velocity = request.reference->velocity;
+    c.start.acceleration = request.reference->acceleration;
+    c.start.jerk = request.reference->jerk;
+    if (request.reference->explicit_yaw) c.start_yaw = env::wrapAngle(request.reference->yaw);
   } else {
-    start.position = request.state.position;
-    start.velocity = request.state.velocity;
+    c.start.position = request.state.position;
+    c.start.velocity = request.state.velocity;
   }
-  const Eigen::Vector3d root = start.position;
+  const Eigen::Vector3d& root = c.start.position;
 
   // The start must hold the vehicle sphere with its clearance; if only the bare sphere fits,
   // this cycle's tree uses the bare sphere (else no edge could leave the start), and if not
   // even that, there is no feasible move.
   validity_->treatAsFreeAround(root);
   bare_validity_->treatAsFreeAround(root);
-  const std::uint64_t lookups_before = validity_->lookups() + bare_validity_->lookups();
+  c.lookups_before = validity_->lookups() + bare_validity_->lookups();
   last_.bare_clearance = !validity_->positionValid(request.map, root);
-  common::VehicleValidity& validity = last_.bare_clearance ? *bare_validity_ : *validity_;
-  auto lookupsNow = [&] { return validity_->lookups() + bare_validity_->lookups(); };
+  c.validity = last_.bare_clearance ? &*bare_validity_ : &*validity_;
+  c.at_rest =
+      c.start.velocity.norm() <= kAtRestSpeed && c.start.acceleration.norm() <= kAtRestAcceleration;
+  return c;
+}
 
-  std::uint64_t gain_lookups = 0;
-  std::uint64_t cells_visited = 0;
-  std::uint64_t rays_cast = 0;
-  std::uint64_t gain_evaluations = 0;
-  auto finish = [&](PlanResult& r, double best_value, std::size_t nodes) {
-    r.stats.candidates_evaluated = gain_evaluations;
-    r.stats.map_lookups = lookupsNow() - lookups_before + gain_lookups;
-    r.stats.counters = {{"tree_nodes", static_cast<double>(nodes)},
-                        {"gain_evaluations", static_cast<double>(gain_evaluations)},
-                        {"cells_visited", static_cast<double>(cells_visited)},
-                        {"rays_cast", static_cast<double>(rays_cast)},
-                        {"best_gain", best_value},
-                        {"reseeded_nodes", static_cast<double>(last_.reseeded)},
-                        {"bare_clearance", last_.bare_clearance ? 1.0 : 0.0},
-                        {"kept_previous", last_.kept_previous ? 1.0 : 0.0},
-                        {"braked", last_.braked ? 1.0 : 0.0},
-                        {"held", last_.held ? 1.0 : 0.0},
-                        {"turned", last_.turned ? 1.0 : 0.0},
-                        {"unchecked_stop", last_.unchecked ? 1.0 : 0.0},
-                        {"escaped", last_.escaped ? 1.0 : 0.0},
-                        {"rest_at_waypoint", last_.rest_at_waypoint ? 1.0 : 0.0},
-                        {"look_ahead", last_.look_ahead ? 1.0 : 0.0},
-                        {"value_rewired", static_cast<double>(last_.value_rewired)}};
-  };
+void RrtPlanner::finish(const Cycle& c, PlanResult& r, double best_value, std::size_t nodes) const {
+  r.stats.candidates_evaluated = c.gain_evaluations;
+  r.stats.map_lookups =
+      validity_->lookups() + bare_validity_->lookups() - c.lookups_before + c.gain_lookups;
+  r.stats.counters = {{"tree_nodes", static_cast<double>(nodes)},
+                      {"gain_evaluations", static_cast<double>(c.gain_evaluations)},
+                      {"cells_visited", static_cast<double>(c.cells_visited)},
+                      {"rays_cast", static_cast<double>(c.rays_cast)},
+                      {"best_gain", best_value},
+                      {"reseeded_nodes", static_cast<double>(last_.reseeded)},
+                      {"bare_clearance", last_.bare_clearance ? 1.0 : 0.0},
+                      {"kept_previous", last_.kept_previous ? 1.0 : 0.0},
+                      {"braked", last_.braked ? 1.0 : 0.0},
+                      {"held", last_.held ? 1.0 : 0.0},
+                      {"turned", last_.turned ? 1.0 : 0.0},
+                      {"unchecked_stop", last_.unchecked ? 1.0 : 0.0},
+                      {"escaped", last_.escaped ? 1.0 : 0.0},
+                      {"rest_at_waypoint", last_.rest_at_waypoint ? 1.0 : 0.0},
+                      {"look_ahead", last_.look_ahead ? 1.0 : 0.0},
+                      {"value_rewired", static_cast<double>(last_.value_rewired)}};
+}
 
-  // Acceptable: every sampled point a valid vehicle position, and within the limits (or no
-  // worse than a start that is already beyond them).
-  auto acceptable = [&](const env::Trajectory& t) {
-    if (!env::withinLimits(t, start, limits_)) return false;
-    const double dt = validity.motionStep() / std::max(limits_.max_speed, 1e-3);
-    const int steps = static_cast<int>(std::ceil(t.duration() / dt));
-    for (int i = 0; i <= steps; ++i) {
-      if (!validity.positionValid(map, t.sample(std::min(t.duration(), i * dt)).position)) {
-        return false;
-      }
+// Acceptable: every sampled point a valid vehicle position, and within the limits (or no
+// worse than a start that is already beyond them).
+bool RrtPlanner::acceptable(const Cycle& c, const env::Trajectory& t) const {
+  if (!env::withinLimits(t, c.start, limits_)) return false;
+  const double dt = c.validity->motionStep() / std::max(limits_.max_speed, 1e-3);
+  const int steps = static_cast<int>(std::ceil(t.duration() / dt));
+  for (int i = 0; i <= steps; ++i) {
+    if (!c.validity->positionValid(c.request.map,
+                                   t.sample(std::min(t.duration(), i * dt)).position)) {
+      return false;
     }
-    return true;
-  };
-
-  // No acceptable move this cycle (why). Moving: brake to rest along the velocity, else keep
-  // flying the previous plan, each checked; only if neither holds, no_feasible_move. At rest:
-  // hold and retry with the next cycle's samples, up to max_infeasible_cycles in a row.
-  const bool at_rest =
-      start.velocity.norm() <= kAtRestSpeed && start.acceleration.norm() <= kAtRestAcceleration;
-  // Hands over a fallback trajectory, flown to its end before the next cycle.
-  auto hand = [&](env::Trajectory t, PlanStatus status, std::string message,
-                  double best_value = 0.0, std::size_t nodes = 0) {
-    PlanResult r;
-    r.status = status;
-    r.message = std::move(message);
-    r.replan_after = t.duration();
-    previous_ = t;
-    previous_time_ = request.sim_time;
-    r.trajectory = std::move(t);
-    finish(r, best_value, nodes);
-    return r;
-  };
-  // look_around: the tree has no edge at all, so from rest turn in place rather than hold.
-  auto noMove = [&](const std::string& why, double best_value, std::size_t nodes,
-                    bool look_around = false) {
-    PlanResult r;
-    if (!at_rest) {
-      for (const double factor : env::kBrakeDistanceFactors) {
-        env::Trajectory brake = env::brakeToRest(start, start_yaw, factor, limits_);
-        if (!acceptable(brake)) continue;
-        last_.braked = true;
-        return hand(std::move(brake), PlanStatus::recovery, why + "; braking to rest", best_value,
-                    nodes);
-      }
-      if (!previous_.empty()) {
-        // (From a moving start the turn onto the new branch can swing out of free space or
-        // over a limit, and no straight stop may fit either.)
-        env::Trajectory rest = env::trajectoryFrom(previous_, request.sim_time - previous_time_);
-        if (acceptable(rest)) {
-          last_.kept_previous = true;
-          return hand(std::move(rest), PlanStatus::ok, why + "; kept flying the previous plan",
-                      best_value, nodes);
-        }
-      }
-      if (!previous_.empty()) {
-        // No checked stop exists (a cell beside the vehicle turned occupied within its sphere's
-        // reach, closer than it can stop): the reference keeps stopping as it already does, at
-        // the end of the previous plan, and the next cycle escapes from rest.
-        env::Trajectory rest = env::trajectoryFrom(previous_, request.sim_time - previous_time_);
-        last_.kept_previous = true;
-        last_.unchecked = true;
-        return hand(std::move(rest), PlanStatus::recovery,
-                    why + "; no checked stop: kept stopping along the previous plan", best_value,
-                    nodes);
-      }
-      r.status = PlanStatus::no_feasible_move;
-      r.message = why +
-                  " (moving, and neither a brake to rest nor the rest of the previous plan "
-                  "stays in known free space within the limits)";
-      finish(r, best_value, nodes);
-      return r;
-    }
-    ++infeasible_cycles_;
-    if (infeasible_cycles_ >= params_.max_infeasible_cycles) {
-      r.status = PlanStatus::no_feasible_move;
-      r.message = why + " (from rest, " + std::to_string(infeasible_cycles_) + " cycles in a row)";
-      finish(r, best_value, nodes);
-      return r;
-    }
-    if (look_around && params_.recovery_yaw_step_deg != 0.0) {
-      last_.turned = true;
-      const double step = params_.recovery_yaw_step_deg * std::numbers::pi / 180.0;
-      const double duration = env::yawInPlaceDuration(step, context_.max_yaw_rate);
-      return hand(
-          env::Trajectory({env::yawInPlaceSegment(start.position, start_yaw, step, duration)}),
-          PlanStatus::recovery,
-          why + "; turning in place to see more (" + std::to_string(infeasible_cycles_) + " of " +
-              std::to_string(params_.max_infeasible_cycles) + ")",
-          best_value, nodes);
-    }
-    last_.held = true;
-    return hand(env::holdAt(start.position, start_yaw, params_.hold_duration), PlanStatus::recovery,
-                why + "; holding at rest to retry (" + std::to_string(infeasible_cycles_) + " of " +
-                    std::to_string(params_.max_infeasible_cycles) + ")",
-                best_value, nodes);
-  };
-
-  if (!validity.positionValid(map, root)) {
-    remembered_.clear();
-    // (Not from inside an occupied cell: that is a collision, not a stale margin.)
-    if (at_rest && map.state(root, 16) != env::CellState::occupied) {
-      // Escape: the shortest straight move (rest to rest, so it stays on the line) to a valid
-      // position along which the sphere never touches more blocking cells than at the start.
-      const std::size_t blocking_now = validity.blockingCells(map, root);
-      for (const double length : kEscapeLengths) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          for (int dy = -1; dy <= 1; ++dy) {
-            for (int dz = -1; dz <= 1; ++dz) {
-              if (dx == 0 && dy == 0 && dz == 0) continue;
-              const Eigen::Vector3d end = root + Eigen::Vector3d(dx, dy, dz).normalized() * length;
-              if (!validity.positionValid(map, end)) continue;
-              const int steps = static_cast<int>(std::ceil(length / validity.motionStep()));
-              bool deeper = false;
-              for (int i = 1; i < steps && !deeper; ++i) {
-                deeper =
-                    validity.blockingCells(map, root + (end - root) * i / steps) > blocking_now;
-              }
-              if (deeper) continue;
-              last_.escaped = true;
-              return hand(env::smoothPath({end}, start, start_yaw, start_yaw, limits_),
-                          PlanStatus::recovery,
-                          "the start is not a valid vehicle position; escaping " +
-                              std::to_string(length) + " m to a valid one");
-            }
-          }
-        }
-      }
-    }
-    return noMove(
-        "the start is not a valid vehicle position (an occupied cell within the "
-        "vehicle sphere, or outside the flight volume)",
-        0.0, 0);
   }
+  return true;
+}
 
-  const auto si = common::makeSpaceInformation(context_, validity, map,
-                                               cycleSeed(context_.seed, cycle, kSamplerStream));
-  ExplorationTree tree(kind_, si, params_.extension_range, params_.rewire_factor);
-  if (!tree.start(root)) return noMove("OMPL rejects the start state", 0.0, 0);
+// Hands over a fallback trajectory, flown to its end before the next cycle.
+PlanResult RrtPlanner::hand(const Cycle& c, env::Trajectory t, PlanStatus status,
+                            std::string message, double best_value, std::size_t nodes) {
+  PlanResult r;
+  r.status = status;
+  r.message = std::move(message);
+  r.replan_after = t.duration();
+  previous_ = t;
+  previous_time_ = c.request.sim_time;
+  r.trajectory = std::move(t);
+  finish(c, r, best_value, nodes);
+  return r;
+}
+
+// No acceptable move this cycle (why). Moving: brake to rest along the velocity, else keep
+// flying the previous plan, each checked; only if neither holds, no_feasible_move. At rest:
+// hold and retry with the next cycle's samples, up to max_infeasible_cycles in a row.
+// look_around: the tree has no edge at all, so from rest turn in place rather than hold.
+PlanResult RrtPlanner::noMove(const Cycle& c, const std::string& why, double best_value,
+                              std::size_t nodes, bool look_around) {
+  if (!c.at_rest) return noMoveWhileMoving(c, why, best_value, nodes);
+  PlanResult r;
+  ++infeasible_cycles_;
+  if (infeasible_cycles_ >= params_.max_infeasible_cycles) {
+    r.status = PlanStatus::no_feasible_move;
+    r.message = why + " (from rest, " + std::to_string(infeasible_cycles_) + " cycles in a row)";
+    finish(c, r, best_value, nodes);
+    return r;
+  }
+  if (look_around && params_.recovery_yaw_step_deg != 0.0) {
+    last_.turned = true;
+    const double step = params_.recovery_yaw_step_deg * std::numbers::pi / 180.0;
+    const double duration = env::yawInPlaceDuration(step, context_.max_yaw_rate);
+    return hand(
+        c, env::Trajectory({env::yawInPlaceSegment(c.start.position, c.start_yaw, step, duration)}),
+        PlanStatus::recovery,
+        why + "; turning in place to see more (" + std::to_string(infeasible_cycles_) + " of " +
+            std::to_string(params_.max_infeasible_cycles) + ")",
+        best_value, nodes);
+  }
+  last_.held = true;
+  return hand(c, env::holdAt(c.start.position, c.start_yaw, params_.hold_duration),
+              PlanStatus::recovery,
+              why + "; holding at rest to retry (" + std::to_string(infeasible_cycles_) + " of " +
+                  std::to_string(params_.max_infeasible_cycles) + ")",
+              best_value, nodes);
+}
+
+PlanResult RrtPlanner::noMoveWhileMoving(const Cycle& c, const std::string& why, double best_value,
+                                         std::size_t nodes) {
+  for (const double factor : env::kBrakeDistanceFactors) {
+    env::Trajectory brake = env::brakeToRest(c.start, c.start_yaw, factor, limits_);
+    if (!acceptable(c, brake)) continue;
+    last_.braked = true;
+    return hand(c, std::move(brake), PlanStatus::recovery, why + "; braking to rest", best_value,
+                nodes);
+  }
+  if (!previous_.empty()) {
+    // (From a moving start the turn onto the new branch can swing out of free space or
+    // over a limit, and no straight stop may fit either.)
+    env::Trajectory rest = env::trajectoryFrom(previous_, c.request.sim_time - previous_time_);
+    if (acceptable(c, rest)) {
+      last_.kept_previous = true;
+      return hand(c, std::move(rest), PlanStatus::ok, why + "; kept flying the previous plan",
+                  best_value, nodes);
+    }
+    // No checked stop exists (a cell beside the vehicle turned occupied within its sphere's
+    // reach, closer than it can stop): the reference keeps stopping as it already does, at
+    // the end of the previous plan, and the next cycle escapes from rest.
+    last_.kept_previous = true;
+    last_.unchecked = true;
+    return hand(c, std::move(rest), PlanStatus::recovery,
+                why + "; no checked stop: kept stopping along the previous plan", best_value,
+                nodes);
+  }
+  PlanResult r;
+  r.status = PlanStatus::no_feasible_move;
+  r.message = why +
+              " (moving, and neither a brake to rest nor the rest of the previous plan "
+              "stays in known free space within the limits)";
+  finish(c, r, best_value, nodes);
+  return r;
+}
+
+// From rest at a start that is no longer a valid vehicle position (not inside an occupied cell:
+// that is a collision, not a stale margin): the shortest straight move (rest to rest, so it
+// stays on the line) to a valid position along which the sphere never touches more blocking
+// cells than at the start.
+std::optional<PlanResult> RrtPlanner::escape(const Cycle& c) {
+  const env::OccupancyMap& map = c.request.map;
+  const Eigen::Vector3d& root = c.start.position;
+  if (!c.at_rest || map.state(root, 16) == env::CellState::occupied) return std::nullopt;
+  const std::size_t blocking_now = c.validity->blockingCells(map, root);
+  for (const double length : kEscapeLengths) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          if (dx == 0 && dy == 0 && dz == 0) continue;
+          const Eigen::Vector3d end = root + Eigen::Vector3d(dx, dy, dz).normalized() * length;
+          if (!c.validity->positionValid(map, end)) continue;
+          const int steps = static_cast<int>(std::ceil(length / c.validity->motionStep()));
+          bool deeper = false;
+          for (int i = 1; i < steps && !deeper; ++i) {
+            deeper = c.validity->blockingCells(map, root + (end - root) * i / steps) > blocking_now;
+          }
+          if (deeper) continue;
+          last_.escaped = true;
+          return hand(c, env::smoothPath({end}, c.start, c.start_yaw, c.start_yaw, limits_),
+                      PlanStatus::recovery,
+                      "the start is not a valid vehicle position; escaping " +
+                          std::to_string(length) + " m to a valid one");
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+// NBVP's tree of one cycle: the remembered branch re-inserted (each vertex connected to its
+// nearest vertex, the edge rechecked against today's map, dropped if blocked), then growth by
+// counts, initial_nodes first, then one node at a time until a positive value, up to
+// cutoff_nodes; every sample drawn counts against max_samples. Each new vertex gets the best of
+// yaw_samples yaws' gains; rrtstar with value_rewiring re-parents on the value.
+RrtPlanner::GrownTree RrtPlanner::growTree(Cycle& c, ExplorationTree& tree, std::uint64_t cycle) {
+  const env::OccupancyMap& map = c.request.map;
+  GrownTree g;
   std::mt19937_64 yaw_rng(cycleSeed(context_.seed, cycle, kYawStream));
-  std::vector<double> yaws{start_yaw};
-  std::vector<double> gains{0.0};
+  g.yaws = {c.start_yaw};
+  g.gains = {0.0};
 
-  // NBVP's re-insertion of the rest of the previous best branch: each vertex connected to its
-  // nearest vertex, the edge rechecked against today's map, dropped if blocked.
   last_.remembered = remembered_.size();
   for (const BranchNode& node : remembered_) {
     if (static_cast<int>(tree.size()) >= params_.cutoff_nodes) break;
     if (tree.insertNearest(node.position) >= 0) {
-      yaws.push_back(node.yaw);
+      g.yaws.push_back(node.yaw);
       ++last_.reseeded;
     }
   }
   remembered_.clear();
 
-  std::vector<TreeVertex> vertices;
-  std::vector<BranchValue> values;
-  int best = -1;
   const double lambda = params_.lambda_per_extension / params_.extension_range;
   const int yaw_samples =
       params_.yaw_samples > 0 ? params_.yaw_samples : (kind_ == TreeKind::rrtstar ? 4 : 1);
@@ -330,41 +323,40 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
                      lambda);
   }
   auto evaluate = [&] {
-    vertices = tree.vertices();
-    while (yaws.size() < vertices.size()) yaws.push_back(drawYaw(yaw_rng));
-    for (std::size_t i = gains.size(); i < vertices.size(); ++i) {
+    g.vertices = tree.vertices();
+    while (g.yaws.size() < g.vertices.size()) g.yaws.push_back(drawYaw(yaw_rng));
+    for (std::size_t i = g.gains.size(); i < g.vertices.size(); ++i) {
       // The best of yaw_samples evenly spaced yaws from the drawn one (ties: the first).
       double best_gain = -1.0;
-      const double drawn = yaws[i];
+      const double drawn = g.yaws[i];
       for (int k = 0; k < yaw_samples; ++k) {
         const double yaw =
             k == 0 ? drawn : env::wrapAngle(drawn + 2.0 * std::numbers::pi * k / yaw_samples);
-        const common::GainResult g = common::visibilityGain(
-            map, vertices[i].position, yaw, *frustum_, context_.map_bounds, weights_);
-        ++gain_evaluations;
-        cells_visited += g.cells_visited;
-        rays_cast += g.rays_cast;
-        gain_lookups += g.map_lookups;
-        if (g.gain > best_gain) {
-          best_gain = g.gain;
-          yaws[i] = yaw;
+        const common::GainResult gain = common::visibilityGain(
+            map, g.vertices[i].position, yaw, *frustum_, context_.map_bounds, weights_);
+        ++c.gain_evaluations;
+        c.cells_visited += gain.cells_visited;
+        c.rays_cast += gain.rays_cast;
+        c.gain_lookups += gain.map_lookups;
+        if (gain.gain > best_gain) {
+          best_gain = gain.gain;
+          g.yaws[i] = yaw;
         }
       }
-      gains.push_back(best_gain);
+      g.gains.push_back(best_gain);
     }
     if (rewiring) {
-      rewiring->update(vertices, gains, [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-        return validity.motionValid(map, a, b);
-      });
-      vertices = rewiring->vertices();
+      rewiring->update(g.vertices, g.gains,
+                       [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+                         return c.validity->motionValid(map, a, b);
+                       });
+      g.vertices = rewiring->vertices();
       last_.value_rewired = rewiring->rewired();
     }
-    values = discountedValues(vertices, gains, lambda);
-    best = bestVertex(values, vertices);
+    g.values = discountedValues(g.vertices, g.gains, lambda);
+    g.best = bestVertex(g.values, g.vertices);
   };
 
-  // Growth by counts (NBVP): initial_nodes first, then one node at a time until a positive
-  // value, up to cutoff_nodes; every sample drawn counts against max_samples.
   std::uint64_t samples_left = static_cast<std::uint64_t>(params_.max_samples);
   std::size_t target = static_cast<std::size_t>(params_.initial_nodes);
   evaluate();
@@ -375,122 +367,154 @@ PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
       last_.samples += drawn;
       evaluate();
     }
-    if (best >= 0 && tree.size() >= static_cast<std::size_t>(params_.initial_nodes)) break;
+    if (g.best >= 0 && tree.size() >= static_cast<std::size_t>(params_.initial_nodes)) break;
     if (tree.size() >= static_cast<std::size_t>(params_.cutoff_nodes) || samples_left == 0) break;
     target = std::max(target, tree.size() + 1);
   }
 
-  last_.vertices = vertices;
-  last_.yaws = yaws;
-  last_.gains = gains;
-  for (const BranchValue& v : values) last_.values.push_back(v.value);
-  const double best_value = best >= 0 ? values[static_cast<std::size_t>(best)].value : 0.0;
+  last_.vertices = g.vertices;
+  last_.yaws = g.yaws;
+  last_.gains = g.gains;
+  for (const BranchValue& v : g.values) last_.values.push_back(v.value);
+  return g;
+}
 
-  if (vertices.size() <= 1) {
-    return noMove(
-        "no edge could be grown from the start in " + std::to_string(last_.samples) + " samples",
-        0.0, vertices.size(), true);
-  }
-  if (best < 0 && vertices.size() < static_cast<std::size_t>(params_.cutoff_nodes)) {
-    // The sample budget ran out before the tree reached the cutoff: the tree could not grow
-    // (clutter, a clearance too wide for the gaps), which says nothing about what is left to
-    // explore. A move problem, not exploration complete.
-    return noMove("the tree could not grow past " + std::to_string(vertices.size()) +
-                      " vertices in " + std::to_string(last_.samples) + " samples (cutoff " +
-                      std::to_string(params_.cutoff_nodes) + "), none with a positive gain",
-                  0.0, vertices.size());
-  }
-  if (best < 0) {
-    result.status = PlanStatus::no_informative_move;
-    result.message = "no vertex with a positive gain among " + std::to_string(vertices.size()) +
-                     " (cutoff " + std::to_string(params_.cutoff_nodes) + ", " +
-                     std::to_string(last_.samples) + " samples)";
-    finish(result, 0.0, vertices.size());
-    return result;
-  }
-
-  const std::vector<int> branch = branchTo(vertices, best);
-  last_.best_branch = branch;
-  auto at = [&](std::size_t k) { return vertices[static_cast<std::size_t>(branch[k])].position; };
-  // The executed prefix: whole edges up to execute_length (at least the first edge); the
-  // edge that crosses execute_length is cut there.
-  std::vector<Eigen::Vector3d> waypoints;
-  std::size_t executed_end = 0;  // branch index of the last vertex the flight reaches
-  std::size_t final_vertex = 1;  // branch index of the vertex whose sampled yaw it turns to
+// The executed prefix of a branch: whole edges up to execute_length (at least the first edge);
+// the edge that crosses execute_length is cut there.
+RrtPlanner::Prefix RrtPlanner::executedPrefix(const GrownTree& g,
+                                              const std::vector<int>& branch) const {
+  const auto at = [&](std::size_t k) {
+    return g.vertices[static_cast<std::size_t>(branch[k])].position;
+  };
+  Prefix p;
   double flown = 0.0;
   for (std::size_t k = 1; k < branch.size(); ++k) {
     const double edge = (at(k) - at(k - 1)).norm();
     if (params_.execute_length > 0.0 && k > 1 && flown + edge > params_.execute_length) {
       const double part = params_.execute_length - flown;
       if (part > 1e-3) {
-        waypoints.push_back(at(k - 1) + (at(k) - at(k - 1)) * (part / edge));
-        final_vertex = k;
+        p.waypoints.push_back(at(k - 1) + (at(k) - at(k - 1)) * (part / edge));
+        p.final_vertex = k;
       }
       break;
     }
-    waypoints.push_back(at(k));
+    p.waypoints.push_back(at(k));
     flown += edge;
-    executed_end = k;
-    final_vertex = k;
+    p.executed_end = k;
+    p.final_vertex = k;
     if (params_.execute_length <= 0.0 || flown >= params_.execute_length) break;
   }
+  return p;
+}
 
-  // The executor (planners/common/waypoint_execution): continuous flies on past the prefix's
-  // end along the rest of the branch, else a straight look-ahead of one extension_range, and
-  // rests there only when nothing past it passes the check.
-  auto execute = [&](std::vector<Eigen::Vector3d> executed, std::size_t end_index,
-                     std::size_t yaw_index) {
-    common::ExecutionRequest execution;
-    execution.executed = std::move(executed);
-    for (std::size_t k = end_index + 1; k < branch.size(); ++k) {
-      execution.continuation.push_back(at(k));
-    }
-    execution.look_ahead = params_.extension_range;
-    execution.start = start;
-    execution.start_yaw = start_yaw;
-    execution.final_yaw = yaws[static_cast<std::size_t>(branch[yaw_index])];
-    execution.limits = limits_;
-    execution.pattern = params_.execution;
-    execution.lead_time = params_.replan_lead_time;
-    return common::planExecution(execution, acceptable);
-  };
-  // (A prefix cut inside an edge continues along the rest of that edge.)
-  std::optional<common::ExecutionPlan> plan = execute(waypoints, executed_end, final_vertex);
-  if (!plan && waypoints.size() > 1) {
+// The executor (planners/common/waypoint_execution): continuous flies on past the prefix's
+// end along the rest of the branch, else a straight look-ahead of one extension_range, and
+// rests there only when nothing past it passes the check. (A prefix cut inside an edge
+// continues along the rest of that edge.)
+std::optional<common::ExecutionPlan> RrtPlanner::execute(const Cycle& c, const GrownTree& g,
+                                                         const std::vector<int>& branch,
+                                                         const Prefix& prefix) const {
+  common::ExecutionRequest execution;
+  execution.executed = prefix.waypoints;
+  for (std::size_t k = prefix.executed_end + 1; k < branch.size(); ++k) {
+    execution.continuation.push_back(g.vertices[static_cast<std::size_t>(branch[k])].position);
+  }
+  execution.look_ahead = params_.extension_range;
+  execution.start = c.start;
+  execution.start_yaw = c.start_yaw;
+  execution.final_yaw = g.yaws[static_cast<std::size_t>(branch[prefix.final_vertex])];
+  execution.limits = limits_;
+  execution.pattern = params_.execution;
+  execution.lead_time = params_.replan_lead_time;
+  return common::planExecution(execution,
+                               [&](const env::Trajectory& t) { return acceptable(c, t); });
+}
+
+void RrtPlanner::remember(const GrownTree& g, const std::vector<int>& branch, std::size_t from) {
+  for (std::size_t k = from; k < branch.size(); ++k) {
+    const auto vertex = static_cast<std::size_t>(branch[k]);
+    remembered_.push_back({g.vertices[vertex].position, g.yaws[vertex]});
+  }
+}
+
+PlanResult RrtPlanner::planCycle(const PlanRequest& request) {
+  const std::uint64_t cycle = cycle_++;
+  last_ = {};
+  Cycle c = beginCycle(request);
+  if (!c.validity->positionValid(request.map, c.start.position)) {
+    remembered_.clear();
+    if (std::optional<PlanResult> escaped = escape(c)) return std::move(*escaped);
+    return noMove(c,
+                  "the start is not a valid vehicle position (an occupied cell within the "
+                  "vehicle sphere, or outside the flight volume)",
+                  0.0, 0);
+  }
+
+  const auto si = common::makeSpaceInformation(context_, *c.validity, request.map,
+                                               cycleSeed(context_.seed, cycle, kSamplerStream));
+  ExplorationTree tree(kind_, si, params_.extension_range, params_.rewire_factor);
+  if (!tree.start(c.start.position)) return noMove(c, "OMPL rejects the start state", 0.0, 0);
+  const GrownTree g = growTree(c, tree, cycle);
+  const std::size_t nodes = g.vertices.size();
+  if (nodes <= 1) {
+    return noMove(
+        c, "no edge could be grown from the start in " + std::to_string(last_.samples) + " samples",
+        0.0, nodes, true);
+  }
+  if (g.best < 0 && nodes < static_cast<std::size_t>(params_.cutoff_nodes)) {
+    // The sample budget ran out before the tree reached the cutoff: the tree could not grow
+    // (clutter, a clearance too wide for the gaps), which says nothing about what is left to
+    // explore. A move problem, not exploration complete.
+    return noMove(c,
+                  "the tree could not grow past " + std::to_string(nodes) + " vertices in " +
+                      std::to_string(last_.samples) + " samples (cutoff " +
+                      std::to_string(params_.cutoff_nodes) + "), none with a positive gain",
+                  0.0, nodes);
+  }
+  if (g.best < 0) {
+    PlanResult result;
+    result.status = PlanStatus::no_informative_move;
+    result.message = "no vertex with a positive gain among " + std::to_string(nodes) + " (cutoff " +
+                     std::to_string(params_.cutoff_nodes) + ", " + std::to_string(last_.samples) +
+                     " samples)";
+    finish(c, result, 0.0, nodes);
+    return result;
+  }
+  const double best_value = g.values[static_cast<std::size_t>(g.best)].value;
+
+  const std::vector<int> branch = branchTo(g.vertices, g.best);
+  last_.best_branch = branch;
+  Prefix prefix = executedPrefix(g, branch);
+  std::optional<common::ExecutionPlan> plan = execute(c, g, branch, prefix);
+  if (!plan && prefix.waypoints.size() > 1) {
     // The smooth curve through several edges left the checked corridor: fly the first edge.
-    waypoints = {at(1)};
-    executed_end = 1;
-    plan = execute(waypoints, executed_end, 1);
+    prefix = {{g.vertices[static_cast<std::size_t>(branch[1])].position}, 1, 1};
+    plan = execute(c, g, branch, prefix);
   }
   if (!plan) {
     // Moving, the best branch seeds the next tree (from wherever the brake leaves the vehicle).
     // At rest, the next tree starts here again: its first edge passed the tree's spaced checks
     // but not the trajectory's finer ones, and re-inserted it would be the best again, every
     // cycle until no_feasible_move (maze seed 5).
-    if (!at_rest) {
-      for (std::size_t k = 1; k < branch.size(); ++k) {
-        remembered_.push_back({at(k), yaws[static_cast<std::size_t>(branch[k])]});
-      }
-    }
-    return noMove(
-        "the smooth trajectory along the best branch's first edge leaves free space "
-        "or exceeds a limit",
-        best_value, vertices.size());
+    if (!c.at_rest) remember(g, branch, 1);
+    return noMove(c,
+                  "the smooth trajectory along the best branch's first edge leaves free space "
+                  "or exceeds a limit",
+                  best_value, nodes);
   }
   last_.rest_at_waypoint = plan->rests_at_prefix_end;
   last_.look_ahead = plan->used_look_ahead;
 
   // Remember the rest of the best branch for the next tree.
-  for (std::size_t k = executed_end + 1; k < branch.size(); ++k) {
-    remembered_.push_back({at(k), yaws[static_cast<std::size_t>(branch[k])]});
-  }
+  remember(g, branch, prefix.executed_end + 1);
+  PlanResult result;
   result.status = PlanStatus::ok;
   infeasible_cycles_ = 0;
   previous_ = plan->trajectory;
   previous_time_ = request.sim_time;
   result.trajectory = std::move(plan->trajectory);
   result.replan_after = plan->replan_after;
-  finish(result, best_value, vertices.size());
+  finish(c, result, best_value, nodes);
   return result;
 }
 

@@ -9,7 +9,9 @@
 #include "env/trajectory/smooth_path.hpp"
 #include "planners/common/vehicle_validity.hpp"
 #include "planners/common/visibility.hpp"
+#include "planners/common/waypoint_execution.hpp"
 #include "planners/planner.hpp"
+#include "planners/rrt/branch_value.hpp"
 #include "planners/rrt/exploration_tree.hpp"
 #include "planners/rrt/rrt_params.hpp"
 
@@ -65,7 +67,52 @@ class RrtPlanner final : public Planner {
   const CycleRecord& lastCycle() const { return last_; }
 
  private:
+  // One cycle's start and counters, shared by the steps planCycle takes.
+  struct Cycle {
+    explicit Cycle(const PlanRequest& r) : request(r) {}
+    const PlanRequest& request;
+    env::BoundaryState start;
+    double start_yaw = 0.0;
+    bool at_rest = false;
+    common::VehicleValidity* validity = nullptr;  // the clearance's sphere, or the bare one
+    std::uint64_t lookups_before = 0;
+    std::uint64_t gain_lookups = 0;
+    std::uint64_t cells_visited = 0;
+    std::uint64_t rays_cast = 0;
+    std::uint64_t gain_evaluations = 0;
+  };
+  // One cycle's tree with each vertex's yaw, gain and discounted value.
+  struct GrownTree {
+    std::vector<TreeVertex> vertices;
+    std::vector<double> yaws;
+    std::vector<double> gains;
+    std::vector<BranchValue> values;
+    int best = -1;  // the vertex of the best positive value, -1 for none
+  };
+  // The part of the best branch a cycle flies.
+  struct Prefix {
+    std::vector<Eigen::Vector3d> waypoints;
+    std::size_t executed_end = 0;  // branch index of the last vertex the flight reaches
+    std::size_t final_vertex = 1;  // branch index of the vertex whose sampled yaw it turns to
+  };
+
   PlanResult planCycle(const PlanRequest& request);
+  Cycle beginCycle(const PlanRequest& request);
+  void finish(const Cycle& c, PlanResult& r, double best_value, std::size_t nodes) const;
+  bool acceptable(const Cycle& c, const env::Trajectory& t) const;
+  PlanResult hand(const Cycle& c, env::Trajectory t, PlanStatus status, std::string message,
+                  double best_value = 0.0, std::size_t nodes = 0);
+  PlanResult noMove(const Cycle& c, const std::string& why, double best_value, std::size_t nodes,
+                    bool look_around = false);
+  PlanResult noMoveWhileMoving(const Cycle& c, const std::string& why, double best_value,
+                               std::size_t nodes);
+  std::optional<PlanResult> escape(const Cycle& c);
+  GrownTree growTree(Cycle& c, ExplorationTree& tree, std::uint64_t cycle);
+  Prefix executedPrefix(const GrownTree& g, const std::vector<int>& branch) const;
+  std::optional<common::ExecutionPlan> execute(const Cycle& c, const GrownTree& g,
+                                               const std::vector<int>& branch,
+                                               const Prefix& prefix) const;
+  void remember(const GrownTree& g, const std::vector<int>& branch, std::size_t from);
 
   RrtParams params_;
   TreeKind kind_;

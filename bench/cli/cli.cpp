@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <ostream>
 #include <sstream>
 
@@ -390,153 +392,282 @@ int hostCommand(bool probe, std::ostream& out) {
   return 0;
 }
 
+int plannersCommand(const std::string& table, std::ostream& out) {
+  if (!table.empty()) {
+    out << planners::plannerParameterTable(table);
+    return 0;
+  }
+  // The defaults as the readers resolve them: the same declaration a run records.
+  for (const std::string& name : planners::plannerNames()) {
+    env::YamlFields fields(YAML::Node(YAML::NodeType::Map), "defaults");
+    planners::createPlanner(name, fields);
+    out << name << ":\n";
+    std::istringstream lines(fields.resolvedYaml());
+    for (std::string line; std::getline(lines, line);) out << "  " << line << "\n";
+  }
+  out << "(bounds: docs/bad_input.md \"Limits\"; meanings: docs/planners/)\n";
+  return 0;
+}
+
+int rankCommand(const std::vector<std::string>& dirs, const std::string& label_list,
+                const std::string& out_file, std::ostream& out) {
+  std::vector<metrics::EpisodeRow> rows;
+  for (const std::string& dir : dirs) {
+    const std::vector<metrics::EpisodeRow> more =
+        metrics::readEpisodeTableCsv(std::filesystem::path(dir) / "episodes.csv");
+    rows.insert(rows.end(), more.begin(), more.end());
+  }
+  std::vector<std::string> labels;
+  std::stringstream items(label_list);
+  for (std::string item; std::getline(items, item, ',');)
+    if (!item.empty()) labels.push_back(item);
+  const metrics::WorldRanking ranking = metrics::rankWorlds(rows, labels);
+  if (ranking.cells.empty())
+    throw env::InputError(dirs.front(), 0, "--labels",
+                          "expected a world where two of the labels flew, found none");
+  std::string command = "peacock-bench rank";
+  for (const std::string& d : dirs) command += " " + d;
+  if (!label_list.empty()) command += " --labels " + label_list;
+  command += " --out " + out_file;
+  metrics::writeFileAtomically(
+      out_file, "# Planners ranked per world and across worlds\n\nMade by `" + command + "`.\n\n" +
+                    metrics::worldRankingMarkdown(ranking, dirs));
+  out << "rank: " << ranking.planners.size() << " planners over " << ranking.cells.size()
+      << " cells -> " << out_file << "\n";
+  return 0;
+}
+
+int claimsCommand(const std::string& file, const std::string& out_file, std::ostream& out) {
+  const std::vector<metrics::Claim> spec = metrics::readClaimsFile(file);
+  const std::vector<metrics::ClaimRow> rows = metrics::evaluateClaims(spec);
+  metrics::writeFileAtomically(out_file, metrics::claimsMarkdown(spec, rows, file));
+  out << "claims: " << spec.size() << " claims, " << rows.size() << " rows -> " << out_file << "\n";
+  return 0;
+}
+
+// One subcommand: its CLI11 node and what it runs once parsed. Each add*Command declares its
+// options into state its action owns.
+struct Command {
+  CLI::App* app;
+  std::function<int()> run;
+};
+using Commands = std::vector<Command>;
+
+void addFlyCommand(CLI::App& app, Commands& commands, std::ostream& out) {
+  struct Args {
+    EpisodeArgs episode;
+    std::string waypoints;
+    double speed = 2.0;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* fly = app.add_subcommand("fly", "fly a scripted waypoint path with the camera on");
+  addEpisodeOptions(*fly, args->episode);
+  fly->add_option("--waypoints", args->waypoints, "CSV of x,y,z waypoints")->required();
+  fly->add_option("--speed", args->speed, "cruise speed along the path, m/s")->check(kFiniteNumber);
+  commands.push_back(
+      {fly, [args, &out] { return flyCommand(args->episode, args->waypoints, args->speed, out); }});
+}
+
+void addRunCommand(CLI::App& app, Commands& commands, std::ostream& out, std::ostream& err) {
+  struct Args {
+    EpisodeArgs episode;
+    std::string planner = "peacock";
+    std::string params_file;
+    std::string params_text;
+    double snapshot_at = -1.0;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* run = app.add_subcommand("run", "run one exploration episode");
+  addEpisodeOptions(*run, args->episode);
+  run->add_option("--planner", args->planner, "planner name");
+  run->add_option("--planner-params", args->params_file, "planner parameter YAML");
+  run->add_option("--planner-params-yaml", args->params_text,
+                  "planner parameters as inline YAML (e.g. '{speed: 3}'; what suites pass)");
+  run->add_option("--time-limit", args->episode.time_limit,
+                  "override the scenario's time_limit (s)")
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
+  run->add_option("--start-jitter", args->episode.start_jitter,
+                  "override start.jitter_position: start x, y uniform in +-this many m")
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
+  run->add_option("--yaw-jitter", args->episode.yaw_jitter,
+                  "override start.jitter_yaw_deg: start yaw uniform in +-this many degrees")
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
+  run->add_option("--camera-noise", args->episode.camera_noise,
+                  "override camera.noise_stddev: depth noise standard deviation (m)")
+      ->check(kFiniteNumber)
+      ->default_str("the scenario's");
+  run->add_option("--snapshot-at", args->snapshot_at,
+                  "also save the first planning cycle at or after this episode time (s) as "
+                  "snapshot.yaml + snapshot.ot, for benchmarks")
+      ->check(kFiniteNumber)
+      ->default_str("never");
+  commands.push_back({run, [args, &out, &err] {
+                        return runCommand(args->episode, args->planner, args->params_file,
+                                          args->params_text, args->snapshot_at, out, err);
+                      }});
+}
+
+void addSuiteFileCommands(CLI::App& suite, Commands& commands, std::ostream& out,
+                          std::ostream& err) {
+  auto run_args = std::make_shared<SuiteFileArgs>();
+  CLI::App* run = suite.add_subcommand(
+      "run", "run every episode of a suite file as its own process, resumable; then report");
+  run->add_option("file", run_args->file, "suite YAML (e.g. bench/suites/paper.yaml)")->required();
+  run->add_option("--out", run_args->out_dir, "results folder")->required();
+  run->add_option("-j,--jobs", run_args->jobs, "episode processes at once (default 1)");
+  run->add_flag("--overwrite", run_args->overwrite,
+                "remove a suite's own files (marker, episodes, report) from an --out folder of "
+                "another suite; other files stay");
+  run->add_flag("--plots", run_args->plots, "also draw the plots (python3-matplotlib)");
+  run->add_flag("--large", run_args->large, "allow a suite of more than 10000 episodes");
+  run->add_option("--episode-exe", run_args->episode_exe,
+                  "run each episode as '<this> run ...' instead of peacock-bench (a wrapper)");
+  commands.push_back(
+      {run, [run_args, &out, &err] { return suiteRunCommand(*run_args, out, err); }});
+
+  auto plan_args = std::make_shared<SuiteFileArgs>();
+  CLI::App* plan = suite.add_subcommand(
+      "plan", "print one self-contained episode command per line (GNU parallel, Slurm arrays)");
+  plan->add_option("file", plan_args->file, "suite YAML")->required();
+  plan->add_option("--out", plan_args->out_dir, "results folder")->required();
+  plan->add_flag("--overwrite", plan_args->overwrite,
+                 "remove a suite's own files (marker, episodes, report) from an --out "
+                 "folder of another suite; other files stay");
+  plan->add_flag("--large", plan_args->large, "allow a suite of more than 10000 episodes");
+  plan->add_option("--episode-exe", plan_args->episode_exe,
+                   "run each episode as '<this> run ...' instead of peacock-bench");
+  commands.push_back(
+      {plan, [plan_args, &out, &err] { return suitePlanCommand(*plan_args, out, err); }});
+}
+
+void addSuiteResultCommands(CLI::App& suite, Commands& commands, std::ostream& out,
+                            std::ostream& err) {
+  struct Args {
+    std::string report_dir;
+    bool report_plots = false;
+    std::string baseline_dir, baseline_file;
+    std::string compare_dir, compare_file;
+    bool compare_exact = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* report = suite.add_subcommand(
+      "report", "merge the episode folders of DIR into tables, OMPL logs (and plots)");
+  report->add_option("dir", args->report_dir, "results folder")->required();
+  report->add_flag("--plots", args->report_plots, "also draw the plots (python3-matplotlib)");
+  commands.push_back({report, [args, &out, &err] {
+                        const SuiteFolderLock lock(args->report_dir, "suite report", false);
+                        writeSuiteReport(args->report_dir, args->report_plots, out, err);
+                        return 0;
+                      }});
+
+  CLI::App* baseline = suite.add_subcommand(
+      "baseline", "write the regression baseline (status and metrics per episode) of DIR");
+  baseline->add_option("dir", args->baseline_dir, "results folder")->required();
+  baseline->add_option("--out", args->baseline_file, "baseline JSON to write")->required();
+  commands.push_back({baseline, [args, &out] {
+                        return suiteBaselineCommand(args->baseline_dir, args->baseline_file, out);
+                      }});
+
+  CLI::App* compare = suite.add_subcommand(
+      "compare", "compare DIR with a baseline: exit 1 on a regression, 2 on bad input");
+  compare->add_option("dir", args->compare_dir, "results folder")->required();
+  compare->add_option("baseline", args->compare_file, "baseline JSON")->required();
+  compare->add_flag("--exact", args->compare_exact,
+                    "every difference is a regression: any metric, any map hash");
+  commands.push_back({compare, [args, &out] {
+                        return suiteCompareCommand(args->compare_dir, args->compare_file,
+                                                   args->compare_exact, out);
+                      }});
+}
+
+void addSuiteEpisodeCommand(CLI::App& suite, Commands& commands, std::ostream& err) {
+  struct Args {
+    EpisodeJob job;
+    std::string out;
+  };
+  auto args = std::make_shared<Args>();
+  EpisodeJob& job = args->job;
+  CLI::App* episode = suite.add_subcommand(
+      "episode", "run one suite episode as a supervised child (what suite plan prints)");
+  episode->add_option("--out", args->out, "the episode's folder")->required();
+  episode->add_option("--suite", job.meta.suite, "suite name")->required();
+  episode->add_option("--spec-hash", job.meta.spec_hash, "spec hash")->required();
+  episode->add_option("--scenario-name", job.meta.scenario, "scenario name")->required();
+  episode->add_option("--label", job.meta.label, "planner label")->required();
+  episode->add_option("--variant", job.meta.variant, "parameter grid point");
+  episode->add_option("--wall-limit", job.wall_limit_s,
+                      "kill the episode after this many wall-clock seconds (0: never)");
+  episode->add_option("--episode-exe", job.executable,
+                      "run '<this> run ...' instead of peacock-bench run");
+  episode->add_option("run_args", job.run_args, "peacock-bench run arguments")->required();
+  commands.push_back({episode, [args, &err] {
+                        args->job.out = args->out;
+                        return suiteEpisodeCommand(args->job, err);
+                      }});
+}
+
+void addResultCommands(CLI::App& app, Commands& commands, std::ostream& out) {
+  struct Args {
+    std::string claims_file, claims_out;
+    std::vector<std::string> rank_dirs;
+    std::string rank_labels, rank_out;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* claims = app.add_subcommand(
+      "claims", "re-test every claim of a claims file on committed results (results/claims.md)");
+  claims->add_option("file", args->claims_file, "claims file (results/claims.yaml)")->required();
+  claims->add_option("--out", args->claims_out, "Markdown file to write")->required();
+  commands.push_back(
+      {claims, [args, &out] { return claimsCommand(args->claims_file, args->claims_out, out); }});
+
+  CLI::App* rank = app.add_subcommand(
+      "rank", "rank planners per world and across worlds from results folders' episodes.csv");
+  rank->add_option("dirs", args->rank_dirs, "results folders (each with episodes.csv)")->required();
+  rank->add_option("--labels", args->rank_labels,
+                   "planner labels to rank, comma-separated (default: all)");
+  rank->add_option("--out", args->rank_out, "Markdown file to write")->required();
+  commands.push_back({rank, [args, &out] {
+                        return rankCommand(args->rank_dirs, args->rank_labels, args->rank_out, out);
+                      }});
+}
+
+void addInfoCommands(CLI::App& app, Commands& commands, std::ostream& out) {
+  auto table = std::make_shared<std::string>();
+  CLI::App* planners_list = app.add_subcommand(
+      "planners", "list every planner with each parameter and its default (as a run records it)");
+  planners_list->add_option("--table", *table,
+                            "print NAME's parameters as a Markdown table (key, default, allowed, "
+                            "meaning), as its docs/planners page holds it");
+  commands.push_back({planners_list, [table, &out] { return plannersCommand(*table, out); }});
+
+  auto probe = std::make_shared<bool>(false);
+  CLI::App* host = app.add_subcommand(
+      "host", "print this host's record (CPU, x86-64 level, Embree ISA, libm) as results keep it");
+  host->add_flag("--probe", *probe,
+                 "also print the ISA probe hashes (scripts/host_emulation.sh reads them)");
+  commands.push_back({host, [probe, &out] { return hostCommand(*probe, out); }});
+}
+
 }  // namespace
 
 int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   CLI::App app{"peacock-bench: a deterministic benchmark harness for UAV exploration planners"};
   app.require_subcommand(1);
   app.option_defaults()->always_capture_default();  // --help shows each option's default
-
-  EpisodeArgs fly_args;
-  std::string waypoints;
-  double speed = 2.0;
-  CLI::App* fly = app.add_subcommand("fly", "fly a scripted waypoint path with the camera on");
-  addEpisodeOptions(*fly, fly_args);
-  fly->add_option("--waypoints", waypoints, "CSV of x,y,z waypoints")->required();
-  fly->add_option("--speed", speed, "cruise speed along the path, m/s")->check(kFiniteNumber);
-
-  EpisodeArgs run_args;
-  std::string planner_name = "peacock";
-  std::string params_file;
-  CLI::App* run = app.add_subcommand("run", "run one exploration episode");
-  addEpisodeOptions(*run, run_args);
-  run->add_option("--planner", planner_name, "planner name");
-  run->add_option("--planner-params", params_file, "planner parameter YAML");
-  std::string params_text;
-  run->add_option("--planner-params-yaml", params_text,
-                  "planner parameters as inline YAML (e.g. '{speed: 3}'; what suites pass)");
-  run->add_option("--time-limit", run_args.time_limit, "override the scenario's time_limit (s)")
-      ->check(kFiniteNumber)
-      ->default_str("the scenario's");
-  run->add_option("--start-jitter", run_args.start_jitter,
-                  "override start.jitter_position: start x, y uniform in +-this many m")
-      ->check(kFiniteNumber)
-      ->default_str("the scenario's");
-  run->add_option("--yaw-jitter", run_args.yaw_jitter,
-                  "override start.jitter_yaw_deg: start yaw uniform in +-this many degrees")
-      ->check(kFiniteNumber)
-      ->default_str("the scenario's");
-  run->add_option("--camera-noise", run_args.camera_noise,
-                  "override camera.noise_stddev: depth noise standard deviation (m)")
-      ->check(kFiniteNumber)
-      ->default_str("the scenario's");
-  double snapshot_at = -1.0;
-  run->add_option("--snapshot-at", snapshot_at,
-                  "also save the first planning cycle at or after this episode time (s) as "
-                  "snapshot.yaml + snapshot.ot, for benchmarks")
-      ->check(kFiniteNumber)
-      ->default_str("never");
-
+  Commands commands;
+  addFlyCommand(app, commands, out);
+  addRunCommand(app, commands, out, err);
   CLI::App* suite = app.add_subcommand(
       "suite", "comparison suites: suite run / plan / report / ... (docs/suites.md)");
   suite->require_subcommand(0, 1);
-
-  SuiteFileArgs suite_run_args;
-  CLI::App* suite_run = suite->add_subcommand(
-      "run", "run every episode of a suite file as its own process, resumable; then report");
-  suite_run->add_option("file", suite_run_args.file, "suite YAML (e.g. bench/suites/paper.yaml)")
-      ->required();
-  suite_run->add_option("--out", suite_run_args.out_dir, "results folder")->required();
-  suite_run->add_option("-j,--jobs", suite_run_args.jobs, "episode processes at once (default 1)");
-  suite_run->add_flag(
-      "--overwrite", suite_run_args.overwrite,
-      "remove a suite's own files (marker, episodes, report) from an --out folder of "
-      "another suite; other files stay");
-  suite_run->add_flag("--plots", suite_run_args.plots, "also draw the plots (python3-matplotlib)");
-  suite_run->add_flag("--large", suite_run_args.large, "allow a suite of more than 10000 episodes");
-  suite_run->add_option(
-      "--episode-exe", suite_run_args.episode_exe,
-      "run each episode as '<this> run ...' instead of peacock-bench (a wrapper)");
-
-  SuiteFileArgs suite_plan_args;
-  CLI::App* suite_plan = suite->add_subcommand(
-      "plan", "print one self-contained episode command per line (GNU parallel, Slurm arrays)");
-  suite_plan->add_option("file", suite_plan_args.file, "suite YAML")->required();
-  suite_plan->add_option("--out", suite_plan_args.out_dir, "results folder")->required();
-  suite_plan->add_flag("--overwrite", suite_plan_args.overwrite,
-                       "remove a suite's own files (marker, episodes, report) from an --out "
-                       "folder of another suite; other files stay");
-  suite_plan->add_flag("--large", suite_plan_args.large,
-                       "allow a suite of more than 10000 episodes");
-  suite_plan->add_option("--episode-exe", suite_plan_args.episode_exe,
-                         "run each episode as '<this> run ...' instead of peacock-bench");
-
-  std::string report_dir;
-  bool report_plots = false;
-  CLI::App* suite_report = suite->add_subcommand(
-      "report", "merge the episode folders of DIR into tables, OMPL logs (and plots)");
-  suite_report->add_option("dir", report_dir, "results folder")->required();
-  suite_report->add_flag("--plots", report_plots, "also draw the plots (python3-matplotlib)");
-
-  std::string baseline_dir, baseline_file;
-  CLI::App* suite_baseline = suite->add_subcommand(
-      "baseline", "write the regression baseline (status and metrics per episode) of DIR");
-  suite_baseline->add_option("dir", baseline_dir, "results folder")->required();
-  suite_baseline->add_option("--out", baseline_file, "baseline JSON to write")->required();
-  std::string compare_dir, compare_file;
-  CLI::App* suite_compare = suite->add_subcommand(
-      "compare", "compare DIR with a baseline: exit 1 on a regression, 2 on bad input");
-  suite_compare->add_option("dir", compare_dir, "results folder")->required();
-  suite_compare->add_option("baseline", compare_file, "baseline JSON")->required();
-  bool compare_exact = false;
-  suite_compare->add_flag("--exact", compare_exact,
-                          "every difference is a regression: any metric, any map hash");
-
-  std::string claims_file, claims_out;
-  CLI::App* claims = app.add_subcommand(
-      "claims", "re-test every claim of a claims file on committed results (results/claims.md)");
-  claims->add_option("file", claims_file, "claims file (results/claims.yaml)")->required();
-  claims->add_option("--out", claims_out, "Markdown file to write")->required();
-
-  std::vector<std::string> rank_dirs;
-  std::string rank_labels, rank_out;
-  CLI::App* rank = app.add_subcommand(
-      "rank", "rank planners per world and across worlds from results folders' episodes.csv");
-  rank->add_option("dirs", rank_dirs, "results folders (each with episodes.csv)")->required();
-  rank->add_option("--labels", rank_labels,
-                   "planner labels to rank, comma-separated (default: all)");
-  rank->add_option("--out", rank_out, "Markdown file to write")->required();
-
-  CLI::App* planners_list = app.add_subcommand(
-      "planners", "list every planner with each parameter and its default (as a run records it)");
-  std::string planner_table;
-  planners_list->add_option("--table", planner_table,
-                            "print NAME's parameters as a Markdown table (key, default, allowed, "
-                            "meaning), as its docs/planners page holds it");
-
-  bool host_probe = false;
-  CLI::App* host = app.add_subcommand(
-      "host", "print this host's record (CPU, x86-64 level, Embree ISA, libm) as results keep it");
-  host->add_flag("--probe", host_probe,
-                 "also print the ISA probe hashes (scripts/host_emulation.sh reads them)");
-
-  EpisodeJob episode_job;
-  std::string episode_out;
-  CLI::App* suite_episode = suite->add_subcommand(
-      "episode", "run one suite episode as a supervised child (what suite plan prints)");
-  suite_episode->add_option("--out", episode_out, "the episode's folder")->required();
-  suite_episode->add_option("--suite", episode_job.meta.suite, "suite name")->required();
-  suite_episode->add_option("--spec-hash", episode_job.meta.spec_hash, "spec hash")->required();
-  suite_episode->add_option("--scenario-name", episode_job.meta.scenario, "scenario name")
-      ->required();
-  suite_episode->add_option("--label", episode_job.meta.label, "planner label")->required();
-  suite_episode->add_option("--variant", episode_job.meta.variant, "parameter grid point");
-  suite_episode->add_option("--wall-limit", episode_job.wall_limit_s,
-                            "kill the episode after this many wall-clock seconds (0: never)");
-  suite_episode->add_option("--episode-exe", episode_job.executable,
-                            "run '<this> run ...' instead of peacock-bench run");
-  suite_episode->add_option("run_args", episode_job.run_args, "peacock-bench run arguments")
-      ->required();
+  addSuiteFileCommands(*suite, commands, out, err);
+  addSuiteResultCommands(*suite, commands, out, err);
+  addResultCommands(app, commands, out);
+  addInfoCommands(app, commands, out);
+  addSuiteEpisodeCommand(*suite, commands, err);
 
   // --version: the build an episode.json would record (commit, compiler, libraries).
   if (args.size() == 1 && args.front() == "--version") {
@@ -568,76 +699,12 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     return env::kBadInputExitStatus;
   }
   try {
-    if (*fly) return flyCommand(fly_args, waypoints, speed, out);
-    if (*suite_run) return suiteRunCommand(suite_run_args, out, err);
-    if (*suite_plan) return suitePlanCommand(suite_plan_args, out, err);
-    if (*suite_report) {
-      const SuiteFolderLock lock(report_dir, "suite report", false);
-      writeSuiteReport(report_dir, report_plots, out, err);
-      return 0;
-    }
-    if (*suite_baseline) return suiteBaselineCommand(baseline_dir, baseline_file, out);
-    if (*suite_compare) return suiteCompareCommand(compare_dir, compare_file, compare_exact, out);
-    if (*host) return hostCommand(host_probe, out);
-    if (*planners_list) {
-      if (!planner_table.empty()) {
-        out << planners::plannerParameterTable(planner_table);
-        return 0;
-      }
-      // The defaults as the readers resolve them: the same declaration a run records.
-      for (const std::string& name : planners::plannerNames()) {
-        env::YamlFields fields(YAML::Node(YAML::NodeType::Map), "defaults");
-        planners::createPlanner(name, fields);
-        out << name << ":\n";
-        std::istringstream lines(fields.resolvedYaml());
-        for (std::string line; std::getline(lines, line);) out << "  " << line << "\n";
-      }
-      out << "(bounds: docs/bad_input.md \"Limits\"; meanings: docs/planners/)\n";
-      return 0;
-    }
-    if (*rank) {
-      std::vector<metrics::EpisodeRow> rows;
-      for (const std::string& dir : rank_dirs) {
-        const std::vector<metrics::EpisodeRow> more =
-            metrics::readEpisodeTableCsv(std::filesystem::path(dir) / "episodes.csv");
-        rows.insert(rows.end(), more.begin(), more.end());
-      }
-      std::vector<std::string> labels;
-      std::stringstream items(rank_labels);
-      for (std::string item; std::getline(items, item, ',');)
-        if (!item.empty()) labels.push_back(item);
-      const metrics::WorldRanking ranking = metrics::rankWorlds(rows, labels);
-      if (ranking.cells.empty())
-        throw env::InputError(rank_dirs.front(), 0, "--labels",
-                              "expected a world where two of the labels flew, found none");
-      std::string command = "peacock-bench rank";
-      for (const std::string& d : rank_dirs) command += " " + d;
-      if (!rank_labels.empty()) command += " --labels " + rank_labels;
-      command += " --out " + rank_out;
-      metrics::writeFileAtomically(
-          rank_out, "# Planners ranked per world and across worlds\n\nMade by `" + command +
-                        "`.\n\n" + metrics::worldRankingMarkdown(ranking, rank_dirs));
-      out << "rank: " << ranking.planners.size() << " planners over " << ranking.cells.size()
-          << " cells -> " << rank_out << "\n";
-      return 0;
-    }
-    if (*claims) {
-      const std::vector<metrics::Claim> spec = metrics::readClaimsFile(claims_file);
-      const std::vector<metrics::ClaimRow> rows = metrics::evaluateClaims(spec);
-      metrics::writeFileAtomically(claims_out, metrics::claimsMarkdown(spec, rows, claims_file));
-      out << "claims: " << spec.size() << " claims, " << rows.size() << " rows -> " << claims_out
-          << "\n";
-      return 0;
-    }
-    if (*suite_episode) {
-      episode_job.out = episode_out;
-      return suiteEpisodeCommand(episode_job, err);
-    }
-    if (*suite)  // the in-process form (suite --scenario ... --out) was removed: suite files only
-      throw env::InputError("", 0, "suite",
-                            "expected a subcommand: run, plan, report, baseline, compare or "
-                            "episode with a suite file (docs/suites.md)");
-    return runCommand(run_args, planner_name, params_file, params_text, snapshot_at, out, err);
+    for (const Command& command : commands)
+      if (*command.app) return command.run();
+    // The in-process form (suite --scenario ... --out) was removed: suite files only.
+    throw env::InputError("", 0, "suite",
+                          "expected a subcommand: run, plan, report, baseline, compare or "
+                          "episode with a suite file (docs/suites.md)");
   } catch (const env::InputError& e) {
     err << "peacock-bench: bad input: " << e.what() << "\n";
     return env::kBadInputExitStatus;

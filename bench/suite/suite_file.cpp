@@ -144,44 +144,10 @@ std::vector<std::pair<std::string, std::string>> gridPoints(const PlannerEntry& 
   return points;
 }
 
-}  // namespace
-
-std::string fnv1aHex(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  char out[17];
-  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
-  return out;
-}
-
-std::vector<std::string> EpisodeSpec::runArgs() const {
-  const std::string named = python_class.empty() ? planner : "python:" + python_class;
-  std::vector<std::string> args = {
-      "--scenario", scenario_file, "--planner", named,    "--planner-params-yaml",
-      params_yaml,  "--mode",      mode,        "--seed", std::to_string(seed)};
-  for (const std::string& a : overrides.runArgs()) args.push_back(a);
-  if (!python_class.empty()) args.insert(args.end(), {"--python-path", python_path});
-  return args;
-}
-
-SuiteFile loadSuiteFile(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  const std::filesystem::path base = std::filesystem::absolute(path).parent_path();
-  const YAML::Node root_node = env::loadYamlFile(file);
-  env::YamlFields root(root_node, file);
-  SuiteFile suite;
-  suite.file = file;
-  root.require("name", suite.name);
-  if (suite.name.empty() || safeName(suite.name) != suite.name)
-    root.fail("name", "expected a non-empty name of letters, digits and - _ = . +");
-
-  std::vector<std::string> scenario_names;
-  root.require("scenarios", scenario_names);
-  if (scenario_names.empty()) root.fail("scenarios", "expected at least one scenario file");
-
+// The planner entries of a suite file: a registered planner's name or a Python class, a unique
+// label, and parameters whose lists make a grid.
+std::vector<PlannerEntry> readPlannerEntries(env::YamlFields& root, const YAML::Node& root_node,
+                                             const std::filesystem::path& base) {
   if (!root.has("planners")) root.fail("planners", "required key is missing");
   std::vector<PlannerEntry> entries;
   std::vector<env::YamlFields> planner_fields = root.children("planners");
@@ -198,11 +164,9 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
       entry.label = checkPythonPlanner(entry.python, base, p);
     } else {
       p.require("name", entry.name);
-      if (std::find(known.begin(), known.end(), entry.name) == known.end()) {
-        std::string list;
-        for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
-        p.fail("name", "unknown planner '" + entry.name + "'; known planners: " + list);
-      }
+      if (std::find(known.begin(), known.end(), entry.name) == known.end())
+        p.fail("name", "unknown planner '" + entry.name +
+                           "'; known planners: " + planners::knownPlanners());
       entry.label = entry.name;
     }
     p.read("label", entry.label);
@@ -238,6 +202,11 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
     entries.push_back(entry);
   }
 
+  return entries;
+}
+
+// The vehicle modes, each once.
+std::vector<std::string> readModes(env::YamlFields& root) {
   std::vector<std::string> modes = {"kinematic", "dynamic"};
   root.read("modes", modes);
   if (modes.empty()) root.fail("modes", "expected at least one of kinematic, dynamic");
@@ -249,6 +218,11 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
       root.fail("modes", "mode '" + modes[i] + "' is listed twice");
   }
 
+  return modes;
+}
+
+// The seeds: a count (0 .. count - 1) or a list of distinct unsigned integers.
+std::vector<std::uint64_t> readSeeds(env::YamlFields& root, const YAML::Node& root_node) {
   std::vector<std::uint64_t> seeds;
   if (!root.has("seeds")) root.fail("seeds", "required key is missing (a count or a list)");
   if (root_node["seeds"].IsSequence()) {
@@ -279,6 +253,11 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
     for (int i = 0; i < count; ++i) seeds.push_back(static_cast<std::uint64_t>(i));
   }
 
+  return seeds;
+}
+
+// What the suite overrides in every scenario: start jitter, camera noise, time limit.
+ScenarioOverrides readOverrides(env::YamlFields& root) {
   ScenarioOverrides overrides;
   if (root.has("start_jitter")) {
     env::YamlFields jitter = root.child("start_jitter");
@@ -313,13 +292,12 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
     }
     overrides.time_limit_s = limit;
   }
-  if (root.has("episode_wall_limit_s")) {
-    root.read("episode_wall_limit_s", suite.episode_wall_limit_s);
-    if (!(std::isfinite(suite.episode_wall_limit_s) && suite.episode_wall_limit_s > 0.0))
-      root.fail("episode_wall_limit_s", "expected a number > 0 (s of wall-clock time)");
-  }
-  root.finish();
-  // The grid is expanded into one spec per episode: bounded before it is built.
+  return overrides;
+}
+
+// The grid is expanded into one spec per episode: bounded before it is built.
+void requireEpisodeCount(env::YamlFields& root, const std::vector<PlannerEntry>& entries,
+                         std::size_t scenarios, std::size_t modes, std::size_t seeds) {
   double episodes = 0.0;
   for (const PlannerEntry& entry : entries) {
     double points = 1.0;
@@ -328,11 +306,19 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
         if (kv.second.IsSequence()) points *= static_cast<double>(kv.second.size());
     episodes += points;
   }
-  episodes *= static_cast<double>(scenario_names.size() * modes.size() * seeds.size());
+  episodes *= static_cast<double>(scenarios * modes * seeds);
   if (episodes > static_cast<double>(env::limits::kMaxSuiteEpisodes))
     root.fail("planners", "the suite expands to " + std::to_string(episodes) +
                               " episodes, more than the limit of 100000");
+}
 
+// One spec per scenario x planner entry x grid point x mode x seed, each with its folder name and
+// the hash a resumed run compares.
+void expandEpisodes(SuiteFile& suite, env::YamlFields& root, const std::filesystem::path& base,
+                    const std::vector<std::string>& scenario_names,
+                    const std::vector<PlannerEntry>& entries, const std::vector<std::string>& modes,
+                    const std::vector<std::uint64_t>& seeds, const ScenarioOverrides& overrides) {
+  const std::string& file = suite.file;
   for (const std::string& scenario_name : scenario_names) {
     const std::filesystem::path scenario_path =
         std::filesystem::absolute(base / scenario_name).lexically_normal();
@@ -384,6 +370,58 @@ SuiteFile loadSuiteFile(const std::filesystem::path& path) {
       }
     }
   }
+}
+
+}  // namespace
+
+std::string fnv1aHex(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+std::vector<std::string> EpisodeSpec::runArgs() const {
+  const std::string named = python_class.empty() ? planner : "python:" + python_class;
+  std::vector<std::string> args = {
+      "--scenario", scenario_file, "--planner", named,    "--planner-params-yaml",
+      params_yaml,  "--mode",      mode,        "--seed", std::to_string(seed)};
+  for (const std::string& a : overrides.runArgs()) args.push_back(a);
+  if (!python_class.empty()) args.insert(args.end(), {"--python-path", python_path});
+  return args;
+}
+
+SuiteFile loadSuiteFile(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  const std::filesystem::path base = std::filesystem::absolute(path).parent_path();
+  const YAML::Node root_node = env::loadYamlFile(file);
+  env::YamlFields root(root_node, file);
+  SuiteFile suite;
+  suite.file = file;
+  root.require("name", suite.name);
+  if (suite.name.empty() || safeName(suite.name) != suite.name)
+    root.fail("name", "expected a non-empty name of letters, digits and - _ = . +");
+
+  std::vector<std::string> scenario_names;
+  root.require("scenarios", scenario_names);
+  if (scenario_names.empty()) root.fail("scenarios", "expected at least one scenario file");
+  const std::vector<PlannerEntry> entries = readPlannerEntries(root, root_node, base);
+  const std::vector<std::string> modes = readModes(root);
+  const std::vector<std::uint64_t> seeds = readSeeds(root, root_node);
+  const ScenarioOverrides overrides = readOverrides(root);
+  if (root.has("episode_wall_limit_s")) {
+    root.read("episode_wall_limit_s", suite.episode_wall_limit_s);
+    if (!(std::isfinite(suite.episode_wall_limit_s) && suite.episode_wall_limit_s > 0.0))
+      root.fail("episode_wall_limit_s", "expected a number > 0 (s of wall-clock time)");
+  }
+  root.finish();
+  requireEpisodeCount(root, entries, scenario_names.size(), modes.size(), seeds.size());
+  expandEpisodes(suite, root, base, scenario_names, entries, modes, seeds, overrides);
+
   std::set<std::string> ids;
   for (const EpisodeSpec& e : suite.episodes)
     if (!ids.insert(e.id).second)

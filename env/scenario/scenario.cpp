@@ -51,15 +51,15 @@ struct KeyReader {
   double degrees = 0.0;  // the last Degrees key as read, for its range message
 
   template <typename T>
-  void operator()(const char* key, T& value) {
+  void operator()(const char* key, T& value, const char* /*doc*/) {
     fields.read(key, value);
   }
-  void operator()(const char* key, Degrees member) {
+  void operator()(const char* key, Degrees member, const char* /*doc*/) {
     degrees = member.radians / kDegToRad;
     fields.read(key, degrees);
     member.radians = degrees * kDegToRad;
   }
-  void operator()(const char* key, RangeModel& model) {
+  void operator()(const char* key, RangeModel& model, const char* /*doc*/) {
     std::string text = toString(model);
     fields.read(key, text);
     if (text == "euclidean") {

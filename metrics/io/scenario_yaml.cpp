@@ -64,11 +64,13 @@ class YamlText {
 struct KeyWriter {
   YamlText& y;
   template <typename T>
-  void operator()(const char* key, const T& value) {
+  void operator()(const char* key, const T& value, const char* /*doc*/) {
     y.add(key, value);
   }
-  void operator()(const char* key, env::Degrees member) { y.add(key, member.radians / kDegToRad); }
-  void operator()(const char* key, env::RangeModel model) {
+  void operator()(const char* key, env::Degrees member, const char* /*doc*/) {
+    y.add(key, member.radians / kDegToRad);
+  }
+  void operator()(const char* key, env::RangeModel model, const char* /*doc*/) {
     y.add(key, std::string(env::toString(model)));
   }
 };

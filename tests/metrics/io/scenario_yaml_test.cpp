@@ -63,13 +63,19 @@ struct KeyValues {
     s << v;
     return s.str();
   }
-  void operator()(const char* key, double v) { (*out)[section + "." + key] = text(v); }
-  void operator()(const char* key, int v) { (*out)[section + "." + key] = std::to_string(v); }
-  void operator()(const char* key, const Eigen::Vector3d& v) {
+  void operator()(const char* key, double v, const char* /*doc*/) {
+    (*out)[section + "." + key] = text(v);
+  }
+  void operator()(const char* key, int v, const char* /*doc*/) {
+    (*out)[section + "." + key] = std::to_string(v);
+  }
+  void operator()(const char* key, const Eigen::Vector3d& v, const char* /*doc*/) {
     (*out)[section + "." + key] = text(v.x()) + "," + text(v.y()) + "," + text(v.z());
   }
-  void operator()(const char* key, env::Degrees d) { (*this)(key, d.radians); }
-  void operator()(const char* key, env::RangeModel m) {
+  void operator()(const char* key, env::Degrees d, const char* doc) {
+    (*this)(key, d.radians, doc);
+  }
+  void operator()(const char* key, env::RangeModel m, const char* /*doc*/) {
     (*out)[section + "." + key] = env::toString(m);
   }
 };

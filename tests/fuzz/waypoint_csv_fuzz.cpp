@@ -25,8 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
   try {
-    const auto points = env::loadWaypoints(file);
-    const peacock::env::Trajectory path = env::waypointTrajectory(points, 2.0);
+    const auto points = peacock::env::loadWaypoints(file);
+    const peacock::env::Trajectory path = peacock::env::waypointTrajectory(points, 2.0);
     if (!std::isfinite(path.duration()) || !path.sample(0.0).position.allFinite() ||
         !path.sample(path.duration()).position.allFinite())
       std::abort();
